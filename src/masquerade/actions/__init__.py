@@ -1,0 +1,1 @@
+"""Action library: states → joint trajectories and faces, smooth transitions within limits."""
