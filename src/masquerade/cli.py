@@ -34,8 +34,11 @@ def echo_json(data: object) -> None:
     typer.echo(json.dumps(data, indent=2, ensure_ascii=False))
 
 
+JsonFlag = Annotated[bool, typer.Option("--json", help="Print JSON instead of tables.")]
+
+
 @app.command()
-def vocabulary(file: VocabularyOption = None, as_json: Annotated[bool, typer.Option("--json")] = False) -> None:
+def vocabulary(file: VocabularyOption = None, as_json: JsonFlag = False) -> None:
     """Print the robot's cues: motions, faces, observation factors and observations."""
     from masquerade.vocabulary import load_vocabulary
 

@@ -44,7 +44,8 @@ def read_data(path: Path) -> Any:
             return json.loads(text)
         return yaml.safe_load(text)
     except json.JSONDecodeError as error:
-        raise InputError(f"{path}: invalid JSON at line {error.lineno} column {error.colno}: {error.msg}") from None
+        where = f"line {error.lineno} column {error.colno}"
+        raise InputError(f"{path}: invalid JSON at {where}: {error.msg}") from None
     except yaml.YAMLError as error:
         raise InputError(f"{path}: invalid YAML: {error}") from None
 
