@@ -23,3 +23,15 @@ class FaceCommand:
     t: float
     face: str
     emoji: str
+
+
+@dataclass(frozen=True, slots=True)
+class JointSpec:
+    """One actuated joint and its limits: position (rad), velocity, acceleration and jerk (per second)."""
+
+    name: str
+    lower: float
+    upper: float
+    max_velocity: float
+    max_acceleration: float
+    max_jerk: float

@@ -1,0 +1,233 @@
+"""What the runtime tells its subscribers (viewer, event log, metrics), and the JSONL event log.
+
+The core loop only publishes; observers subscribe. Every event is a frozen dataclass with a time
+stamp `t` (seconds on the runtime's clock) and a `kind`; a log line is `{"kind": ..., "t": ..., ...}`.
+"""
+
+from __future__ import annotations
+
+import json
+from collections.abc import Iterator
+from dataclasses import asdict, dataclass, fields
+from pathlib import Path
+from typing import IO, Any, ClassVar, Protocol
+
+from masquerade.io import InputError
+
+
+@dataclass(frozen=True, slots=True)
+class PersonFrame:
+    """One person in one frame: keypoints (robot base frame, metres), observation and curiosity."""
+
+    id: str
+    keypoints: dict[str, tuple[float, float, float]]
+    observation: str
+    curiosity: float
+    refined_curiosity: float
+    heading: float
+
+
+@dataclass(frozen=True, slots=True)
+class SessionStart:
+    """Once at the start: what runs, so a replay can rebuild the scene and the behaviour graph."""
+
+    kind: ClassVar[str] = "session_start"
+    t: float
+    persona: str
+    robot_urdf: str
+    source: str
+    database: dict[str, Any]
+
+
+@dataclass(frozen=True, slots=True)
+class FrameEvent:
+    kind: ClassVar[str] = "frame"
+    t: float
+    people: tuple[PersonFrame, ...]
+    person_of_interest: str | None
+
+
+@dataclass(frozen=True, slots=True)
+class ObservationChange:
+    kind: ClassVar[str] = "observation_change"
+    t: float
+    person: str
+    previous: str | None
+    observation: str
+
+
+@dataclass(frozen=True, slots=True)
+class PersonOfInterestChange:
+    kind: ClassVar[str] = "person_of_interest"
+    t: float
+    previous: str | None
+    person: str | None
+
+
+@dataclass(frozen=True, slots=True)
+class DecisionEvent:
+    """The behaviour engine chose a state; `trigger` and `reason` say why."""
+
+    kind: ClassVar[str] = "decision"
+    t: float
+    previous_state: str
+    state: str
+    motion: str
+    face: str
+    trigger: str
+    person: str | None
+    observation: str
+    reason: str
+    heading: float
+
+
+@dataclass(frozen=True, slots=True)
+class TransitionStart:
+    kind: ClassVar[str] = "transition_start"
+    t: float
+    from_motion: str
+    to_motion: str
+    duration: float
+    yaw_index: int
+
+
+@dataclass(frozen=True, slots=True)
+class JointsEvent:
+    kind: ClassVar[str] = "joints"
+    t: float
+    names: tuple[str, ...]
+    positions: tuple[float, ...]
+
+
+@dataclass(frozen=True, slots=True)
+class FaceEvent:
+    kind: ClassVar[str] = "face"
+    t: float
+    face: str
+    emoji: str
+
+
+@dataclass(frozen=True, slots=True)
+class WatchdogEvent:
+    """`status` is "lost" (no frame for the timeout: robot to safe idle) or "resumed"."""
+
+    kind: ClassVar[str] = "watchdog"
+    t: float
+    status: str
+    message: str
+
+
+@dataclass(frozen=True, slots=True)
+class WarningEvent:
+    kind: ClassVar[str] = "warning"
+    t: float
+    message: str
+
+
+Event = (
+    SessionStart
+    | FrameEvent
+    | ObservationChange
+    | PersonOfInterestChange
+    | DecisionEvent
+    | TransitionStart
+    | JointsEvent
+    | FaceEvent
+    | WatchdogEvent
+    | WarningEvent
+)
+EVENT_TYPES: dict[str, type[Any]] = {
+    cls.kind: cls
+    for cls in (
+        SessionStart,
+        FrameEvent,
+        ObservationChange,
+        PersonOfInterestChange,
+        DecisionEvent,
+        TransitionStart,
+        JointsEvent,
+        FaceEvent,
+        WatchdogEvent,
+        WarningEvent,
+    )
+}
+
+
+class Subscriber(Protocol):
+    def on_event(self, event: Event) -> None: ...
+
+
+class EventBus:
+    """Fan-out of events to subscribers, in the order they subscribed."""
+
+    def __init__(self) -> None:
+        self._subscribers: list[Subscriber] = []
+
+    def subscribe(self, subscriber: Subscriber) -> None:
+        self._subscribers.append(subscriber)
+
+    def publish(self, event: Event) -> None:
+        for subscriber in self._subscribers:
+            subscriber.on_event(event)
+
+
+def event_to_dict(event: Event) -> dict[str, Any]:
+    return {"kind": event.kind, **asdict(event)}
+
+
+def event_from_dict(data: dict[str, Any]) -> Event:
+    """Rebuild an event from its log form; raises ValueError naming what is wrong."""
+    kind = data.get("kind")
+    cls = EVENT_TYPES.get(str(kind))
+    if cls is None:
+        raise ValueError(f"unknown event kind {kind!r}")
+    values = {f.name: data[f.name] for f in fields(cls) if f.name in data}
+    missing = [f.name for f in fields(cls) if f.name not in data]
+    if missing:
+        raise ValueError(f"{kind} event lacks {', '.join(missing)}")
+    if cls is FrameEvent:
+        values["people"] = tuple(
+            PersonFrame(**{**p, "keypoints": {k: tuple(v) for k, v in p["keypoints"].items()}})
+            for p in values["people"]
+        )
+    elif cls is JointsEvent:
+        values["names"] = tuple(values["names"])
+        values["positions"] = tuple(values["positions"])
+    event: Event = cls(**values)
+    return event
+
+
+class EventLog:
+    """A subscriber writing one JSON object per line; joint events are thinned to `joint_rate` Hz."""
+
+    def __init__(self, path: Path, joint_rate: float = 25.0) -> None:
+        self.path = Path(path)
+        self.path.parent.mkdir(parents=True, exist_ok=True)
+        self._file: IO[str] = self.path.open("w", encoding="utf-8")
+        self._joint_period = 1.0 / joint_rate if joint_rate > 0 else float("inf")
+        self._last_joint_t = float("-inf")
+
+    def on_event(self, event: Event) -> None:
+        if isinstance(event, JointsEvent):
+            if event.t - self._last_joint_t < self._joint_period - 1e-9:
+                return
+            self._last_joint_t = event.t
+        self._file.write(json.dumps(event_to_dict(event), separators=(",", ":")) + "\n")
+
+    def close(self) -> None:
+        self._file.close()
+
+
+def read_event_log(path: Path) -> Iterator[Event]:
+    """Events of a JSONL log in order; a bad line is an `InputError` naming the file and line."""
+    path = Path(path)
+    if not path.is_file():
+        raise InputError(f"{path}: no such file")
+    with path.open(encoding="utf-8") as file:
+        for number, line in enumerate(file, start=1):
+            if not line.strip():
+                continue
+            try:
+                yield event_from_dict(json.loads(line))
+            except (ValueError, TypeError, KeyError) as error:
+                raise InputError(f"{path}:{number}: {error}") from None
