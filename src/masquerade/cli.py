@@ -76,6 +76,12 @@ def schema(name: Annotated[str, typer.Argument(help=f"One of: {', '.join(SCHEMAS
     echo_json(model.model_json_schema())
 
 
+from masquerade.behavior.cli import check, show  # noqa: E402  (light: heavy imports are inside)
+
+app.command()(check)
+app.command()(show)
+
+
 def main(argv: list[str] | None = None) -> None:
     """Entry point: bad input ends with its message on stderr and exit status 1, never a traceback."""
     try:
