@@ -39,6 +39,9 @@ class TurnTakingConfig:
     min_multiplier    floor of the multiplier, so nobody is ignored for ever.
     switch_margin     a challenger must beat the current person's refined score by this ratio
                       (beyond the paper: no ping-pong between two equal scores).
+    min_turn          seconds a person of interest keeps attention while present ...
+    interrupt_ratio   ... unless a challenger beats them by this ratio: someone who starts waving
+                      is answered at once (the paper's limitation: slow reaction in groups).
     memory            seconds a person's multiplier is kept after they vanish, so a re-entry
                       within this time does not start afresh.
     """
@@ -50,6 +53,8 @@ class TurnTakingConfig:
     max_curiosity: float = 3.0
     min_multiplier: float = 0.05
     switch_margin: float = 1.05
+    min_turn: float = 4.0
+    interrupt_ratio: float = 1.5
     memory: float = 10.0
 
     def decrease_rate(self, curiosity: float) -> float:
@@ -74,6 +79,7 @@ class TurnTaking:
         self._log_increase = math.log(self.config.increase_rate)
         self._log_floor = math.log(self.config.min_multiplier)
         self.person_of_interest: str | None = None
+        self._turn_start = 0.0
 
     def update(self, t: float, guests: Sequence[Guest]) -> str | None:
         """Advance to time t with the guests seen now; returns the person of interest's id (or None)."""
@@ -106,8 +112,13 @@ class TurnTaking:
                 current_score = track.refined
             if track.refined > best:
                 best, best_id = track.refined, guest.id
-        if current_score > -math.inf and best < current_score * config.switch_margin:
-            best_id = current
+        if current_score > -math.inf:
+            held = t - self._turn_start < config.min_turn
+            needed = config.interrupt_ratio if held else config.switch_margin
+            if best < current_score * needed:
+                best_id = current
+        if best_id != current:
+            self._turn_start = t
         self.person_of_interest = best_id
         if len(tracks) > len(guests):
             self._forget(t)
