@@ -1,0 +1,93 @@
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from masquerade.io import InputError
+from masquerade.perception.formats.bvh import read_bvh
+
+SMALL = """HIERARCHY
+ROOT hips
+{
+  OFFSET 0 0 0
+  CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation
+  JOINT arm
+  {
+    OFFSET 10 0 0
+    CHANNELS 3 Zrotation Xrotation Yrotation
+    End Site
+    {
+      OFFSET 5 0 0
+    }
+  }
+}
+MOTION
+Frames: 2
+Frame Time: 0.5
+0 100 0 0 0 0 0 0 0
+1 100 0 90 0 0 0 90 0
+"""
+
+
+def write(tmp_path: Path, text: str) -> Path:
+    path = tmp_path / "clip.bvh"
+    path.write_text(text)
+    return path
+
+
+def test_bandai_namco_clips_are_30_fps_upright_in_centimetres(shared_data: Path) -> None:
+    files = sorted((shared_data / "mocap" / "bandai_namco").glob("*.bvh"))
+    assert len(files) >= 10
+    for file in files:
+        clip = read_bvh(file)
+        assert clip.frame_time == pytest.approx(1 / 30, rel=1e-3)
+        assert clip.n_frames > 10
+        assert all(parent < j for j, parent in enumerate(clip.parents))
+        positions = clip.world_positions()
+        assert positions.shape == (clip.n_frames, len(clip.joint_names), 3)
+        head_height = positions[:, clip.index("Head"), 1]
+        toe_height = positions[:, clip.index("Toes_L"), 1]
+        # Y up, centimetres: a standing adult's head is 1.2-1.8 m above the toes.
+        assert 120 < np.median(head_height - toe_height) < 180, file.name
+        rotations = clip.world_rotations()
+        assert np.allclose(rotations @ np.swapaxes(rotations, -1, -2), np.eye(3), atol=1e-9)
+
+
+def test_forward_kinematics_composes_parent_rotation_and_position_channels(tmp_path: Path) -> None:
+    clip = read_bvh(write(tmp_path, SMALL))
+    assert clip.joint_names == ("hips", "arm")
+    assert clip.parents == (-1, 0)
+    positions = clip.world_positions()
+    assert positions[0, 1] == pytest.approx([10, 100, 0])
+    # Frame 1: the root turned 90° about Z (x → y) and moved 1 along x.
+    assert positions[1, 0] == pytest.approx([1, 100, 0])
+    assert positions[1, 1] == pytest.approx([1, 110, 0])
+    # The arm adds 90° about its local X after the root's Z: the end site still points along y.
+    end = clip.end_site_positions()[1]
+    assert end[1] == pytest.approx([1, 115, 0])
+    assert clip.world_rotations()[1, 1] @ np.array([0, 1, 0]) == pytest.approx([0, 0, 1])
+
+
+@pytest.mark.parametrize(
+    ("broken", "line"),
+    [
+        (SMALL.replace("OFFSET 10 0 0", "OFFSET 10 zero 0"), 8),
+        (SMALL.replace("CHANNELS 3 Zrotation", "CHANNELS 4 Zrotation"), 9),
+        (SMALL.replace("1 100 0 90 0 0 0 90 0", "1 100 0 90 0 0 0 90"), 20),
+        (SMALL.replace("1 100 0 90 0 0 0 90 0", "1 100 0 nan 0 0 0 90 0"), 20),
+        (SMALL.replace("Frames: 2", "Frames: 3"), 17),
+        (SMALL.replace("MOTION", "ROOT again"), 16),
+        (SMALL[: SMALL.index("MOTION")], 15),
+    ],
+)
+def test_bad_files_name_the_file_and_line(tmp_path: Path, broken: str, line: int) -> None:
+    path = write(tmp_path, broken)
+    with pytest.raises(InputError, match=rf"clip\.bvh: line {line}:"):
+        read_bvh(path)
+
+
+def test_missing_file_is_an_input_error(tmp_path: Path) -> None:
+    with pytest.raises(InputError, match="no such file"):
+        read_bvh(tmp_path / "absent.bvh")
