@@ -1,0 +1,80 @@
+"""The perception engine's thresholds and weights, in one file-loadable model with documented defaults."""
+
+from __future__ import annotations
+
+from pydantic import BaseModel, ConfigDict, Field
+
+
+class CuriosityWeights(BaseModel):
+    """The weights of equation (5) and the habituation time constant."""
+
+    model_config = ConfigDict(frozen=True, extra="forbid")
+
+    bias: float = Field(1.0, description="w_0: curiosity of a person standing still at the robot's base.")
+    distance: float = Field(-0.2, description="w_d per metre of nose distance (negative: nearer is more).")
+    raised_hand: float = Field(0.5, description="w_h per raised hand.")
+    hand_speed: float = Field(0.5, description="w_v per m/s of a raised hand's speed.")
+    gaze: float = Field(0.5, description="w_g times g(p) ∈ [-1, 1].")
+    approach: float = Field(0.5, description="w_a per m/s of approach velocity (negative when leaving).")
+    habituation_seconds: float = Field(1.0, gt=0, description="τ of Θ(t) = 1 − exp(−t_seen / τ) (s).")
+
+
+class PerceptionConfig(BaseModel):
+    """Thresholds and weights of the perception engine (defaults documented per field)."""
+
+    model_config = ConfigDict(frozen=True, extra="forbid")
+
+    camera_position: tuple[float, float, float] = Field(
+        (0.0, 0.0, 1.2), description="Camera position in the robot base frame (m); gaze is measured from it."
+    )
+    close_distance: float = Field(
+        1.5, gt=0, description="t_d (m): horizontal distance of the nose from the robot below which 'close'."
+    )
+    distance_band: float = Field(0.2, ge=0, description="Hysteresis band around t_d (m).")
+    gaze_threshold: float = Field(
+        0.5, ge=-1, le=1, description="t_g: g(p) above this is 'gaze' (0.5: the face within about 60°)."
+    )
+    gaze_band: float = Field(0.1, ge=0, description="Hysteresis band around t_g.")
+    raise_margin: float = Field(
+        0.30,
+        description=(
+            "A hand is raised when the wrist is above nose level minus this (m). The paper uses nose level "
+            "(0); people greet with the hand at shoulder height, so the default is lower."
+        ),
+    )
+    raise_above_elbow: float = Field(
+        0.03,
+        description="...and the wrist is at least this much above the elbow (m), when the elbow is seen.",
+    )
+    raise_band: float = Field(0.05, ge=0, description="Hysteresis band of the raise test (m).")
+    wave_speed: float = Field(
+        0.25, gt=0, description="t_v (m/s): speed of a raised wrist relative to the torso that is 'waving'."
+    )
+    wave_band: float = Field(0.1, ge=0, description="Hysteresis band around t_v (m/s).")
+    hand_smoothing: float = Field(0.08, gt=0, description="Time constant of the wrist position filter (s).")
+    speed_smoothing: float = Field(0.3, gt=0, description="Time constant of the wrist speed filter (s).")
+    approach_window: float = Field(
+        1.0, gt=0, description="L_v (s): the nose track over which approach is measured."
+    )
+    approach_speed: float = Field(
+        0.2,
+        gt=0,
+        description="t_a (m/s): radial speed toward (away from) the robot that is approach (leave).",
+    )
+    approach_band: float = Field(0.1, ge=0, description="Hysteresis band around ±t_a (m/s).")
+    hold_seconds: float = Field(
+        1.0, ge=0, description="How long a factor that cannot be computed keeps its last value (s)."
+    )
+    remove_after: float = Field(0.5, gt=0, description="A person unseen this long leaves the guest base (s).")
+    match_distance: float = Field(
+        1.0, gt=0, description="Farthest a person moves between two frames and keeps their id (m)."
+    )
+    reentry_seconds: float = Field(
+        5.0,
+        ge=0,
+        description="A person who reappears within this time near where they left gets their id back (s).",
+    )
+    reentry_distance: float = Field(
+        1.5, ge=0, description="...and within this distance of where they were last seen (m)."
+    )
+    curiosity: CuriosityWeights = Field(default_factory=CuriosityWeights)

@@ -1,0 +1,258 @@
+"""Body features → the five observation factors of the paper (section III-D), per person and frame.
+
+The paper's features, with two things it leaves out and a person would expect:
+
+- hysteresis: each factor changes only when its measure crosses the threshold by half a band, so a
+  person standing at t_d does not flicker between close and far;
+- missing keypoints: a factor that cannot be computed this frame keeps its last value for
+  `hold_seconds`, then falls back to its default (0 hands, far, no_gaze, not_waving, static).
+
+Everything is measured in the robot base frame (REP-103) and all time comes from the caller. Plain
+`math` on tuples instead of numpy: a person is a handful of 3-vectors, where numpy's call overhead
+would dominate the per-person budget.
+"""
+
+from __future__ import annotations
+
+import math
+from collections import deque
+from collections.abc import Mapping
+from dataclasses import dataclass
+
+from masquerade.perception.config import PerceptionConfig
+from masquerade.perception.skeleton import Point
+
+HANDS = ("left", "right")
+
+__all__ = ["Features", "PerceptionConfig", "PersonFeatures", "gaze_function", "hysteresis"]
+
+
+@dataclass(frozen=True, slots=True)
+class Features:
+    """One person's discrete factors and the continuous measures behind them (curiosity uses those)."""
+
+    raised_hands: int
+    close: bool
+    gaze: bool
+    waving: bool
+    approaching: str  # approach | static | leave
+    distance: float  # m, horizontal, from the robot's z axis (inf when never seen)
+    hands_raised: tuple[bool, bool]  # left, right
+    hand_speeds: tuple[float, float]  # m/s relative to the torso, left, right
+    gaze_value: float  # g(p) in [-1, 1], 0 when unknown
+    approach_velocity: float  # m/s toward the robot (negative: away), 0 when unknown
+
+    def factor_values(self) -> dict[str, str]:
+        """The paper's factors as vocabulary values."""
+        return {
+            "raised_hands": str(self.raised_hands),
+            "distance": "close" if self.close else "far",
+            "gaze": "gaze" if self.gaze else "no_gaze",
+            "hand_velocity": "waving" if self.waving else "not_waving",
+            "approaching": self.approaching,
+        }
+
+
+def hysteresis(value: float, threshold: float, band: float, previous: bool) -> bool:
+    """value > threshold, changing only once the value is half a band past the threshold."""
+    if value > threshold + band / 2:
+        return True
+    if value < threshold - band / 2:
+        return False
+    return previous
+
+
+def gaze_function(nose: Point, left_eye: Point, right_eye: Point, camera: Point) -> float | None:
+    """g(p): cosine between the normal of the nose-eyes plane (out of the face) and nose → camera.
+
+    The paper's position vector of the nose runs from the camera; we use its opposite, so that 1 means
+    the face points at the camera. None when the three points or the camera are degenerate.
+    """
+    ax, ay, az = left_eye[0] - nose[0], left_eye[1] - nose[1], left_eye[2] - nose[2]
+    bx, by, bz = right_eye[0] - nose[0], right_eye[1] - nose[1], right_eye[2] - nose[2]
+    # (left − nose) × (right − nose) points out of the face for a right-handed frame.
+    nx, ny, nz = ay * bz - az * by, az * bx - ax * bz, ax * by - ay * bx
+    cx, cy, cz = camera[0] - nose[0], camera[1] - nose[1], camera[2] - nose[2]
+    norm = math.sqrt((nx * nx + ny * ny + nz * nz) * (cx * cx + cy * cy + cz * cz))
+    if norm < 1e-12:
+        return None
+    return (nx * cx + ny * cy + nz * cz) / norm
+
+
+def _wave_reference(kp: Mapping[str, Point], side: str) -> Point | None:
+    """The body point a wave is measured against: the elbow the forearm turns about, else the torso.
+
+    Relative motion, so that walking past or bowing (the whole arm moving with the body) is no wave.
+    """
+    elbow = kp.get(f"{side}_elbow")
+    if elbow is not None:
+        return elbow
+    if "neck" in kp:
+        return kp["neck"]
+    if "left_shoulder" in kp and "right_shoulder" in kp:
+        a, b = kp["left_shoulder"], kp["right_shoulder"]
+        return ((a[0] + b[0]) / 2, (a[1] + b[1]) / 2, (a[2] + b[2]) / 2)
+    return kp.get("pelvis")
+
+
+class PersonFeatures:
+    """The per-person memory that features need across frames (filters, histories, last values)."""
+
+    __slots__ = (
+        "_approaching",
+        "_close",
+        "_config",
+        "_distance",
+        "_gaze",
+        "_gaze_value",
+        "_hand_filtered",
+        "_hand_speed",
+        "_hand_waving",
+        "_last_t",
+        "_raised",
+        "_seen",
+        "_track",
+        "_velocity",
+    )
+
+    def __init__(self, config: PerceptionConfig) -> None:
+        self._config = config
+        self._last_t: float | None = None
+        self._close = False
+        self._distance = math.inf
+        self._gaze = False
+        self._gaze_value = 0.0
+        self._raised = [False, False]
+        self._hand_filtered: list[Point | None] = [None, None]
+        self._hand_speed = [0.0, 0.0]
+        self._hand_waving = [False, False]
+        self._approaching = "static"
+        self._velocity = 0.0
+        self._track: deque[tuple[float, float]] = deque()
+        # When each measure was last computed: distance, gaze, left hand, right hand, hand speeds, approach.
+        self._seen = [-math.inf] * 6
+
+    def update(self, t: float, kp: Mapping[str, Point]) -> Features:
+        """Fold in this frame's keypoints (possibly empty) and return the factors at time t."""
+        c = self._config
+        dt = t - self._last_t if self._last_t is not None else 0.0
+        self._last_t = t
+        seen = self._seen
+
+        # Distance and approach: the nose, or another torso point (horizontal distance is the same).
+        body = kp.get("nose") or kp.get("neck") or kp.get("pelvis")
+        if body is not None:
+            distance = math.hypot(body[0], body[1])
+            self._distance = distance
+            self._close = not hysteresis(distance, c.close_distance, c.distance_band, not self._close)
+            seen[0] = t
+            self._update_approach(t, distance)
+
+        nose = kp.get("nose")
+        left_eye, right_eye = kp.get("left_eye"), kp.get("right_eye")
+        if nose is not None and left_eye is not None and right_eye is not None:
+            g = gaze_function(nose, left_eye, right_eye, c.camera_position)
+            if g is not None:
+                self._gaze_value = g
+                self._gaze = hysteresis(g, c.gaze_threshold, c.gaze_band, self._gaze)
+                seen[1] = t
+
+        for i, side in enumerate(HANDS):
+            wrist = kp.get(f"{side}_wrist")
+            if wrist is None:
+                continue
+            if nose is not None:
+                self._raised[i] = self._raise_test(wrist, kp.get(f"{side}_elbow"), nose, self._raised[i])
+                seen[2 + i] = t
+            reference = _wave_reference(kp, side)
+            if reference is not None:
+                relative = (wrist[0] - reference[0], wrist[1] - reference[1], wrist[2] - reference[2])
+                self._update_hand_speed(i, dt, relative)
+                seen[4] = t
+
+        self._expire(t)
+        raised = self._raised
+        waving = [raised[i] and self._hand_waving[i] for i in range(2)]
+        return Features(
+            raised_hands=raised[0] + raised[1],
+            close=self._close,
+            gaze=self._gaze,
+            waving=waving[0] or waving[1],
+            approaching=self._approaching,
+            distance=self._distance,
+            hands_raised=(raised[0], raised[1]),
+            hand_speeds=(self._hand_speed[0], self._hand_speed[1]),
+            gaze_value=self._gaze_value,
+            approach_velocity=self._velocity,
+        )
+
+    def _raise_test(self, wrist: Point, elbow: Point | None, nose: Point, previous: bool) -> bool:
+        c = self._config
+        above_nose = hysteresis(wrist[2] - nose[2], -c.raise_margin, c.raise_band, previous)
+        if elbow is None:
+            return above_nose
+        return above_nose and hysteresis(wrist[2] - elbow[2], c.raise_above_elbow, c.raise_band, previous)
+
+    def _update_hand_speed(self, i: int, dt: float, relative: Point) -> None:
+        c = self._config
+        previous = self._hand_filtered[i]
+        if previous is None or dt <= 0:
+            if previous is None:
+                self._hand_filtered[i] = relative
+            return
+        alpha = 1.0 - math.exp(-dt / c.hand_smoothing)
+        filtered = (
+            previous[0] + alpha * (relative[0] - previous[0]),
+            previous[1] + alpha * (relative[1] - previous[1]),
+            previous[2] + alpha * (relative[2] - previous[2]),
+        )
+        self._hand_filtered[i] = filtered
+        # Only a raised hand's motion counts: the stroke that brings a hand up (to clasp them before a
+        # bow, say) is not a wave, and neither is the arm swing of walking.
+        speed = math.dist(filtered, previous) / dt if self._raised[i] else 0.0
+        beta = 1.0 - math.exp(-dt / c.speed_smoothing)
+        self._hand_speed[i] += beta * (speed - self._hand_speed[i])
+        self._hand_waving[i] = hysteresis(
+            self._hand_speed[i], c.wave_speed, c.wave_band, self._hand_waving[i]
+        )
+
+    def _update_approach(self, t: float, distance: float) -> None:
+        c = self._config
+        track = self._track
+        if track and t <= track[-1][0]:
+            return
+        track.append((t, distance))
+        while len(track) > 2 and track[1][0] <= t - c.approach_window:
+            track.popleft()
+        t0, d0 = track[0]
+        if t - t0 < c.approach_window / 2:
+            return  # not enough history yet: keep the last reading
+        self._velocity = (d0 - distance) / (t - t0)
+        self._seen[5] = t
+        v, threshold, band = self._velocity, c.approach_speed, c.approach_band
+        state = self._approaching
+        if hysteresis(v, threshold, band, state == "approach"):
+            self._approaching = "approach"
+        elif hysteresis(-v, threshold, band, state == "leave"):
+            self._approaching = "leave"
+        else:
+            self._approaching = "static"
+
+    def _expire(self, t: float) -> None:
+        """Fall back to the defaults for measures not computed for longer than hold_seconds."""
+        limit = t - self._config.hold_seconds
+        seen = self._seen
+        if seen[0] < limit:
+            self._close, self._distance = False, math.inf
+            self._track.clear()
+        if seen[1] < limit:
+            self._gaze, self._gaze_value = False, 0.0
+        for i in range(2):
+            if seen[2 + i] < limit:
+                self._raised[i] = False
+        if seen[4] < limit:
+            self._hand_filtered = [None, None]
+            self._hand_speed = [0.0, 0.0]
+            self._hand_waving = [False, False]
+        if seen[5] < limit:
+            self._approaching, self._velocity = "static", 0.0

@@ -1,0 +1,92 @@
+"""The one body type of perception: named keypoints in the robot base frame.
+
+Every converter (ZED, MediaPipe, COCO, BVH, recordings, the simulator) produces `Skeleton`s in
+ROS REP-103 (x forward, y left, z up), metres, from the robot base. A keypoint the source did not
+see is absent from the mapping, never NaN: `Skeleton.from_points` drops non-finite values.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Iterable, Mapping
+from dataclasses import dataclass
+from types import MappingProxyType
+
+import numpy as np
+
+Point = tuple[float, float, float]
+
+KEYPOINTS = (
+    "nose",
+    "left_eye",
+    "right_eye",
+    "left_ear",
+    "right_ear",
+    "left_shoulder",
+    "right_shoulder",
+    "left_elbow",
+    "right_elbow",
+    "left_wrist",
+    "right_wrist",
+    "left_hip",
+    "right_hip",
+    "neck",
+    "pelvis",
+)
+"""The keypoint names of DESIGN.md; converters map their layouts onto these."""
+
+# Where a person "is" for tracking and heading: the first of these that the source gives.
+_ANCHORS = (("pelvis",), ("left_hip", "right_hip"), ("neck",), ("left_shoulder", "right_shoulder"), ("nose",))
+
+
+def mean_point(points: list[Point]) -> Point:
+    n = len(points)
+    return (sum(p[0] for p in points) / n, sum(p[1] for p in points) / n, sum(p[2] for p in points) / n)
+
+
+@dataclass(frozen=True, slots=True)
+class Skeleton:
+    """One person's keypoints (robot base frame, metres); `id` is the source's track id, if it has one."""
+
+    id: str | None
+    keypoints: Mapping[str, Point]
+
+    @classmethod
+    def from_points(cls, id: str | None, points: Iterable[tuple[str, Iterable[float]]]) -> Skeleton:
+        """Build from (name, xyz) pairs, dropping any point that is not three finite numbers."""
+        kept: dict[str, Point] = {}
+        for name, xyz in points:
+            values = tuple(float(v) for v in xyz)
+            if len(values) == 3 and all(math.isfinite(v) for v in values):
+                kept[name] = (values[0], values[1], values[2])
+        return cls(id, MappingProxyType(kept))
+
+    def anchor(self) -> Point | None:
+        """The point that stands for the whole person: pelvis, hip centre, neck, shoulder centre or nose."""
+        kp = self.keypoints
+        for names in _ANCHORS:
+            if all(name in kp for name in names):
+                return mean_point([kp[name] for name in names])
+        return mean_point(list(kp.values())) if kp else None
+
+    def transformed(self, rotation: np.ndarray, translation: Iterable[float]) -> Skeleton:
+        """The same keypoints under p ↦ R p + t (e.g. camera frame → robot base frame)."""
+        if not self.keypoints:
+            return self
+        names = list(self.keypoints)
+        points = np.array([self.keypoints[n] for n in names]) @ np.asarray(rotation).T + np.asarray(
+            translation
+        )
+        return Skeleton.from_points(self.id, zip(names, points, strict=True))
+
+    def as_json(self) -> dict[str, object]:
+        """The person object of the JSONL recording format."""
+        return {"id": self.id, "keypoints": {name: list(p) for name, p in self.keypoints.items()}}
+
+
+@dataclass(frozen=True, slots=True)
+class Frame:
+    """Everyone a source saw at time `t` (seconds on the source's clock)."""
+
+    t: float
+    skeletons: tuple[Skeleton, ...]
