@@ -1,0 +1,154 @@
+"""The library's full check: every variant and every transition the paper defines, against the limits.
+
+Variants are checked from their analytic derivatives at the control rate and for self-collision;
+transitions start at each whole second of each variant and go to the start of every other motion
+in the same yaw variant (as the paper's in-betweening does), checked from ruckig's position extrema,
+its states at the control rate and the jerk of successive accelerations. Self-collision along
+transitions is checked in the centre yaw variant: the waist yaw turns the whole upper body, so
+the other variants only differ by how the arms pass the fixed base.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+from masquerade.actions.clips import Clip
+from masquerade.actions.library import ActionLibrary, sampled_collisions
+from masquerade.actions.robot import RobotModel
+from masquerade.actions.transitions import Transition, TransitionPlanner
+
+TOLERANCE = 1e-6  # relative slack for floating-point rounding at a limit
+TRANSITION_COLLISION_RATE = 10.0  # Hz
+
+
+@dataclass(frozen=True)
+class CheckReport:
+    clips: int
+    variants: int
+    transitions: int
+    violations: int
+    collisions: int
+    repairs: int
+    braked_transitions: int
+    problems: tuple[str, ...] = field(default=())
+
+    def to_summary(self) -> dict[str, Any]:
+        return {
+            "clips": self.clips,
+            "variants": self.variants,
+            "transitions": self.transitions,
+            "violations": self.violations,
+            "collisions": self.collisions,
+            "repairs": self.repairs,
+            "braked_transitions": self.braked_transitions,
+            "problems": list(self.problems),
+        }
+
+
+def limit_problems(
+    robot: RobotModel,
+    positions: np.ndarray,
+    velocities: np.ndarray,
+    accelerations: np.ndarray,
+    jerks: np.ndarray,
+) -> list[str]:
+    """Which limits (T, N) samples break, as 'quantity joint' strings."""
+    problems = []
+    low, high = robot.lower - TOLERANCE, robot.upper + TOLERANCE
+    bad = np.any((positions < low) | (positions > high), axis=0)
+    problems += [f"position {n}" for n, b in zip(robot.joint_names, bad, strict=True) if b]
+    for quantity, values, limit in (
+        ("velocity", velocities, robot.max_velocity),
+        ("acceleration", accelerations, robot.max_acceleration),
+        ("jerk", jerks, robot.max_jerk),
+    ):
+        bad = np.any(np.abs(values) > limit * (1 + TOLERANCE) + TOLERANCE, axis=0)
+        problems += [f"{quantity} {n}" for n, b in zip(robot.joint_names, bad, strict=True) if b]
+    return problems
+
+
+def transition_problems(robot: RobotModel, transition: Transition, rate: float) -> list[str]:
+    """Limits a transition breaks: exact position extrema, then p, v, a at the rate and jerk between."""
+    problems = []
+    for _, trajectory in transition.segments:
+        low = np.array([e.min for e in trajectory.position_extrema])
+        high = np.array([e.max for e in trajectory.position_extrema])
+        bad = (low < robot.lower - TOLERANCE) | (high > robot.upper + TOLERANCE)
+        problems += [f"position {n}" for n, b in zip(robot.joint_names, bad, strict=True) if b]
+    times = np.linspace(0.0, transition.duration, round(transition.duration * rate) + 1)
+    states = [transition.state(t) for t in times]
+    positions, velocities, accelerations = (np.array([s[k] for s in states]) for k in range(3))
+    # a step's mean jerk is at most its peak jerk: a mean above the limit is a break
+    jerks = np.diff(accelerations, axis=0) / np.diff(times)[:, None]
+    return problems + limit_problems(robot, positions, velocities, accelerations, jerks)
+
+
+def check_library(library: ActionLibrary, control_rate: float = 100.0) -> CheckReport:
+    robot = library.robot
+    problems: list[str] = []
+    violations = collisions = transitions = braked = 0
+    for (motion, index), clip in library.variants.items():
+        found = limit_problems(robot, *clip.sample(clip.sample_times(control_rate)))
+        touching = sampled_collisions(robot, clip)
+        violations += bool(found)
+        collisions += bool(touching)
+        problems += [f"{motion}[{index}]: {p}" for p in found]
+        problems += [f"{motion}[{index}]: {a} touches {b} at {t:.2f} s" for t, a, b in touching[:1]]
+    planner = TransitionPlanner(robot, control_rate)
+    centre = len(library.yaw_offsets) // 2
+    for index in range(len(library.yaw_offsets)):
+        for source in library.motion_names:
+            clip = library.clip(source, index)
+            for second in range(int(clip.duration) + 1):
+                start = clip.state(float(second))
+                for target in library.motion_names:
+                    if target == source:
+                        continue
+                    transition = planner.plan(start, library.clip(target, index).state(0.0))
+                    transitions += 1
+                    braked += transition.braked
+                    found = transition_problems(robot, transition, control_rate)
+                    touching = _transition_collisions(robot, transition) if index == centre else []
+                    violations += bool(found)
+                    collisions += bool(touching)
+                    name = f"{source}@{second}s->{target}[{index}]"
+                    problems += [f"{name}: {p}" for p in found]
+                    problems += [f"{name}: {a} touches {b} at {t:.2f} s" for t, a, b in touching[:1]]
+    return CheckReport(
+        clips=len(library.clips),
+        variants=len(library.variants),
+        transitions=transitions,
+        violations=violations,
+        collisions=collisions,
+        repairs=len(library.repairs),
+        braked_transitions=braked,
+        problems=tuple(problems),
+    )
+
+
+def _transition_collisions(robot: RobotModel, transition: Transition) -> list[tuple[float, str, str]]:
+    times = np.arange(0.0, transition.duration, 1.0 / TRANSITION_COLLISION_RATE)
+    return [(float(t), a, b) for t in times for a, b, _ in robot.collisions(transition.state(float(t))[0])]
+
+
+def export_rows(
+    library: ActionLibrary, source: str, target: str, yaw_index: int, start: float, rate: float
+) -> tuple[np.ndarray, np.ndarray]:
+    """Times and (T, N) positions: `source` from its start to `start` s, the transition, then `target`."""
+    first: Clip = library.clip(source, yaw_index)
+    second: Clip = library.clip(target, yaw_index)
+    transition = TransitionPlanner(library.robot, rate).plan(first.state(start), second.state(0.0))
+    total = start + transition.duration + second.duration
+    times = np.arange(round(total * rate) + 1) / rate
+    rows = []
+    for t in times:
+        if t < start:
+            rows.append(first.state(t)[0])
+        elif t < start + transition.duration:
+            rows.append(transition.state(t - start)[0])
+        else:
+            rows.append(second.state(t - start - transition.duration)[0])
+    return times, np.array(rows)

@@ -1,0 +1,236 @@
+"""Motion clips: joint-space keyframes turned into smooth trajectories inside the robot's limits.
+
+A clip file (`masquerade.clip/1`, YAML) lists keyframes `{t: seconds, joint: radians, ...}`; a
+keyframe names the joints that change, the others keep their previous value (the first keyframe
+starts from the rest pose). Between keyframes each joint follows a quintic Hermite segment whose
+velocity comes from a shape-preserving (PCHIP) estimate and whose acceleration is the slope of those
+velocities, so the motion is C² and does not overshoot its keyframes. A clip that would break a
+velocity, acceleration or jerk limit is slowed down as a whole (time-scaled) until it fits.
+"""
+
+from __future__ import annotations
+
+import itertools
+from dataclasses import dataclass, field
+from importlib import resources
+from pathlib import Path
+from typing import TYPE_CHECKING, Literal
+
+import numpy as np
+import yaml
+from pydantic import BaseModel, ConfigDict, Field, PositiveFloat, model_validator
+from scipy.interpolate import BPoly, PchipInterpolator
+
+from masquerade.io import InputError, atomic_write_text, load_model
+
+if TYPE_CHECKING:
+    from masquerade.actions.robot import RobotModel
+
+SAMPLES_PER_SECOND = 250  # limit checks sample this densely (a 4 ms grid)
+TIME_SCALE_MARGIN = 1.01  # slow a clip 1 % more than the sampled peaks demand
+
+
+class ClipFile(BaseModel):
+    """One motion as keyframes for one robot."""
+
+    model_config = ConfigDict(frozen=True, extra="forbid")
+    format: Literal["masquerade.clip/1"] = "masquerade.clip/1"
+    name: str = Field(pattern=r"^[A-Za-z0-9_\-]+$")
+    robot: str = Field(description="The robot whose joints the keyframes name.")
+    loop: bool = Field(False, description="Played again and again (looking around, breathing).")
+    duration: PositiveFloat | None = Field(
+        None, description="Loops only: when the clip is back at its first keyframe."
+    )
+    source: str = Field("keyframes", description="Where the motion comes from.")
+    keyframes: list[dict[str, float]] = Field(min_length=2, description="{t: s, joint: rad, ...}")
+
+    @model_validator(mode="after")
+    def _check(self) -> ClipFile:
+        if any("t" not in frame for frame in self.keyframes):
+            raise ValueError("every keyframe needs t")
+        times = [frame["t"] for frame in self.keyframes]
+        if times[0] != 0.0:
+            raise ValueError("the first keyframe is at t: 0")
+        if any(b <= a for a, b in itertools.pairwise(times)):
+            raise ValueError("keyframe times must increase")
+        if self.loop and (self.duration is None or self.duration <= times[-1]):
+            raise ValueError("a loop needs a duration after its last keyframe")
+        if not self.loop and self.duration is not None:
+            raise ValueError("duration is for loops; a clip that does not loop ends at its last keyframe")
+        return self
+
+
+def _hermite(times: np.ndarray, positions: np.ndarray, loop: bool) -> BPoly:
+    """A C² piecewise quintic through the keyframes (for a loop the last keyframe equals the first)."""
+    if loop:
+        period = times[-1] - times[0]
+        pad_t = np.concatenate([times[-3:-1] - period, times, times[1:3] + period])
+        pad_p = np.concatenate([positions[-3:-1], positions, positions[1:3]])
+        velocities = PchipInterpolator(pad_t, pad_p).derivative()(pad_t)
+        accelerations = np.gradient(velocities, pad_t, axis=0)[2:-2]
+        velocities = velocities[2:-2]
+    else:
+        velocities = PchipInterpolator(times, positions).derivative()(times)
+        velocities[[0, -1]] = 0.0
+        accelerations = np.gradient(velocities, times, axis=0)
+        accelerations[[0, -1]] = 0.0
+    return BPoly.from_derivatives(times, np.stack([positions, velocities, accelerations], axis=1))
+
+
+@dataclass(frozen=True)
+class Clip:
+    """A motion as a smooth joint trajectory, sampled with `state(t)`; times in seconds from its start.
+
+    `keyframes` (K, N) are at `times` (already time-scaled); `time_scale` ≥ 1 says how much the
+    authored timing was slowed to stay inside the limits.
+    """
+
+    name: str
+    joint_names: tuple[str, ...]
+    times: np.ndarray
+    keyframes: np.ndarray
+    loop: bool
+    time_scale: float = 1.0
+    source: str = "keyframes"
+    curve: BPoly = field(init=False, repr=False, compare=False)
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "curve", _hermite(self.times, self.keyframes, self.loop))
+
+    @classmethod
+    def fit(
+        cls,
+        name: str,
+        times: np.ndarray,
+        keyframes: np.ndarray,
+        robot: RobotModel,
+        loop: bool = False,
+        source: str = "keyframes",
+    ) -> Clip:
+        """Build a clip, slowed down as a whole where its authored timing would break a limit."""
+        times = np.asarray(times, dtype=float)
+        keyframes = np.asarray(keyframes, dtype=float)
+        clip = cls(name, robot.joint_names, times, keyframes, loop, 1.0, source)
+        _, velocity, acceleration, jerk = clip.sample(clip.sample_times())
+        ratio = max(
+            1.0,
+            float(np.max(np.abs(velocity) / robot.max_velocity)),
+            float(np.max(np.abs(acceleration) / robot.max_acceleration)) ** 0.5,
+            float(np.max(np.abs(jerk) / robot.max_jerk)) ** (1.0 / 3.0),
+        )
+        if ratio == 1.0:
+            return clip
+        scale = ratio * TIME_SCALE_MARGIN
+        return cls(name, robot.joint_names, times * scale, keyframes, loop, scale, source)
+
+    def refit(self, keyframes: np.ndarray, robot: RobotModel) -> Clip:
+        """The same timing with other keyframe positions (a yaw variant, a repair), time-scaled again."""
+        return Clip.fit(self.name, self.times / self.time_scale, keyframes, robot, self.loop, self.source)
+
+    @property
+    def duration(self) -> float:
+        return float(self.times[-1])
+
+    def sample_times(self, rate: float = SAMPLES_PER_SECOND) -> np.ndarray:
+        """An even grid over the clip, ends included."""
+        return np.linspace(0.0, self.duration, max(2, int(np.ceil(self.duration * rate)) + 1))
+
+    def local_time(self, t: float) -> float:
+        """Clip time for t seconds after the start: loops wrap, other clips hold their last pose."""
+        if self.loop:
+            return float(t % self.duration)
+        return float(min(max(t, 0.0), self.duration))
+
+    def state(self, t: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Position, velocity and acceleration t seconds after the clip started."""
+        if not self.loop and t >= self.duration:
+            return self.keyframes[-1].copy(), np.zeros(len(self.joint_names)), np.zeros(len(self.joint_names))
+        local = self.local_time(t)
+        return self.curve(local), self.curve(local, 1), self.curve(local, 2)
+
+    def sample(self, times: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """(T, N) positions, velocities, accelerations and jerks at clip times inside [0, duration]."""
+        times = np.asarray(times, dtype=float)
+        return self.curve(times), self.curve(times, 1), self.curve(times, 2), self.curve(times, 3)
+
+
+def motions_folder() -> Path:
+    """The shipped clips."""
+    with resources.as_file(resources.files("masquerade") / "data" / "motions") as path:
+        return path
+
+
+def load_clip(path: Path, robot: RobotModel) -> Clip:
+    """Read a clip file for this robot: unknown joints and positions outside the limits are errors."""
+    spec = load_model(ClipFile, path)
+    names = robot.joint_names
+    current = robot.rest_pose.copy()
+    rows = []
+    for index, frame in enumerate(spec.keyframes):
+        for joint, value in frame.items():
+            if joint == "t":
+                continue
+            if joint not in names:
+                raise InputError(f"{path}: keyframes.{index}: {joint!r} is not a joint of robot {robot.name}")
+            k = names.index(joint)
+            if not robot.lower[k] <= value <= robot.upper[k]:
+                raise InputError(
+                    f"{path}: keyframes.{index}.{joint}: {value} outside [{robot.lower[k]}, {robot.upper[k]}]"
+                )
+            current[k] = value
+        rows.append(current.copy())
+    times = [frame["t"] for frame in spec.keyframes]
+    if spec.loop:
+        assert spec.duration is not None  # the model checked it
+        times.append(spec.duration)
+        rows.append(rows[0])
+    clip = Clip.fit(spec.name, np.array(times), np.array(rows), robot, spec.loop, spec.source)
+    low, high = (
+        clip.sample(clip.sample_times())[0].min(axis=0),
+        clip.sample(clip.sample_times())[0].max(axis=0),
+    )
+    outside = [
+        n
+        for n, lo, hi, a, b in zip(names, low, high, robot.lower, robot.upper, strict=True)
+        if lo < a or hi > b
+    ]
+    if outside:
+        raise InputError(
+            f"{path}: the trajectory between keyframes leaves the limits of {', '.join(outside)}"
+        )
+    return clip
+
+
+def load_clips(robot: RobotModel, folder: Path | None = None) -> dict[str, Clip]:
+    """Every clip file (*.yaml) in a folder, by motion name."""
+    folder = folder or motions_folder() / robot.name
+    if not folder.is_dir():
+        raise InputError(f"no motion clips for robot {robot.name!r}: {folder} is not a folder")
+    clips = {}
+    for path in sorted(folder.glob("*.yaml")):
+        clip = load_clip(path, robot)
+        clips[clip.name] = clip
+    return clips
+
+
+def clip_to_yaml(clip: Clip, robot_name: str) -> str:
+    """A clip file with every joint in every keyframe (the output of retargeting)."""
+    times, rows = clip.times / clip.time_scale, clip.keyframes
+    if clip.loop:
+        times, rows = times[:-1], rows[:-1]
+    frames = [
+        {
+            "t": round(float(t), 4),
+            **{n: round(float(v), 4) for n, v in zip(clip.joint_names, row, strict=True)},
+        }
+        for t, row in zip(times, rows, strict=True)
+    ]
+    spec = ClipFile(name=clip.name, robot=robot_name, loop=clip.loop, source=clip.source, keyframes=frames)
+    if clip.loop:
+        spec = spec.model_copy(update={"duration": round(float(clip.times[-1] / clip.time_scale), 4)})
+    data = spec.model_dump(exclude_none=True)
+    return yaml.safe_dump(data, sort_keys=False, default_flow_style=None, width=200)
+
+
+def save_clip(clip: Clip, robot_name: str, path: Path) -> None:
+    atomic_write_text(path, clip_to_yaml(clip, robot_name))

@@ -1,0 +1,31 @@
+# The default masquerade robot: what its URDF cannot say (radians, seconds).
+format: masquerade.robot/1
+name: default
+urdf: default.urdf
+waist_yaw: waist_yaw
+head: head
+face_screen: face_screen
+hands: {left: left_hand, right: right_hand}
+# Velocity limits come from the URDF; acceleration and jerk limits are the robot's own.
+joints:
+  waist_yaw: {max_acceleration: 4.0, max_jerk: 30.0}
+  waist_pitch: {max_acceleration: 3.0, max_jerk: 25.0}
+  head_pan: {max_acceleration: 8.0, max_jerk: 80.0}
+  head_tilt: {max_acceleration: 8.0, max_jerk: 80.0}
+  left_shoulder_pitch: {max_acceleration: 12.0, max_jerk: 150.0}
+  left_shoulder_roll: {max_acceleration: 12.0, max_jerk: 150.0}
+  left_shoulder_yaw: {max_acceleration: 15.0, max_jerk: 200.0}
+  left_elbow: {max_acceleration: 15.0, max_jerk: 200.0}
+  right_shoulder_pitch: {max_acceleration: 12.0, max_jerk: 150.0}
+  right_shoulder_roll: {max_acceleration: 12.0, max_jerk: 150.0}
+  right_shoulder_yaw: {max_acceleration: 15.0, max_jerk: 200.0}
+  right_elbow: {max_acceleration: 15.0, max_jerk: 200.0}
+# Arms hang a little away from the body, elbows slightly bent; joints not named rest at 0.
+rest_pose:
+  left_shoulder_roll: 0.12
+  right_shoulder_roll: 0.12
+  left_elbow: 0.3
+  right_elbow: 0.3
+# Raising one of these joints moves every link below it away from the body: the collision repair.
+repair_joints: [left_shoulder_roll, right_shoulder_roll]
+collision_margin: 0.005
