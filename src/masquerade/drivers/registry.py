@@ -1,0 +1,92 @@
+"""Open a robot driver from a spec string, importing a backend's library only when it is used.
+
+Specs: `sim`, `record:FILE`, `stream` or `stream:ws://HOST:PORT` (default ws://127.0.0.1:8765;
+port 0 picks a free one), `ros2` or `ros2:/NAMESPACE` (default /masquerade).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Sequence
+from urllib.parse import urlsplit
+
+from masquerade.actions.commands import JointSpec
+from masquerade.drivers.base import Driver
+from masquerade.drivers.safety import ViolationCallback
+from masquerade.io import InputError
+
+Opener = Callable[[str, Sequence[JointSpec], ViolationCallback | None], Driver]
+
+
+def _missing(extra: str, error: ImportError) -> InputError:
+    return InputError(f"the {extra} driver needs {error.name}: install masquerade[{extra}]")
+
+
+def _sim(argument: str, joints: Sequence[JointSpec], on_violation: ViolationCallback | None) -> Driver:
+    from masquerade.drivers.sim import SimDriver
+
+    if argument:
+        raise InputError(f"driver sim takes no argument, got {argument!r}")
+    return SimDriver(joints, on_violation)
+
+
+def _record(argument: str, joints: Sequence[JointSpec], on_violation: ViolationCallback | None) -> Driver:
+    from masquerade.drivers.record import RecordDriver
+
+    if not argument:
+        raise InputError("driver record needs a file: record:FILE.jsonl")
+    try:
+        return RecordDriver(argument, joints, on_violation)
+    except OSError as error:
+        raise InputError(f"{argument}: cannot write: {error.strerror}") from None
+
+
+def _stream(argument: str, joints: Sequence[JointSpec], on_violation: ViolationCallback | None) -> Driver:
+    try:
+        from masquerade.drivers.stream import DEFAULT_PORT, StreamDriver
+    except ImportError as error:
+        raise _missing("stream", error) from None
+    url = urlsplit(argument or f"ws://127.0.0.1:{DEFAULT_PORT}")
+    try:
+        port = url.port if url.port is not None else DEFAULT_PORT
+    except ValueError:
+        raise InputError(f"driver stream: bad port in {argument!r}") from None
+    if url.scheme != "ws" or not url.hostname or url.path not in ("", "/"):
+        raise InputError(f"driver stream wants ws://HOST:PORT, got {argument!r}")
+    try:
+        return StreamDriver(joints, url.hostname, port, on_violation)
+    except OSError as error:
+        raise InputError(str(error)) from None
+
+
+def _ros2(argument: str, joints: Sequence[JointSpec], on_violation: ViolationCallback | None) -> Driver:
+    try:
+        from masquerade.drivers.ros2 import DEFAULT_NAMESPACE, Ros2Driver
+    except ImportError as error:
+        raise _missing("ros2", error) from None
+    namespace = argument or DEFAULT_NAMESPACE
+    if not namespace.startswith("/") or any(
+        not part.isidentifier() for part in namespace.strip("/").split("/")
+    ):
+        raise InputError(f"driver ros2 wants a ROS namespace such as /masquerade, got {argument!r}")
+    return Ros2Driver(joints, namespace, on_violation=on_violation)
+
+
+DRIVERS: dict[str, Opener] = {"sim": _sim, "record": _record, "stream": _stream, "ros2": _ros2}
+
+
+def open_driver(
+    spec: str, joints: Sequence[JointSpec], on_violation: ViolationCallback | None = None
+) -> Driver:
+    """The driver a spec names (`sim`, `record:FILE`, `stream:ws://HOST:PORT`, `ros2[:/NAMESPACE]`).
+
+    `on_violation` is called with every `LimitViolation` (clamped or rejected command); the
+    driver's `guard` counts them either way.
+    """
+    name, _, argument = spec.partition(":")
+    opener = DRIVERS.get(name)
+    if opener is None:
+        raise InputError(f"unknown driver {spec!r}; one of: sim, record:FILE, stream:ws://HOST:PORT, ros2")
+    try:
+        return opener(argument, joints, on_violation)
+    except ValueError as error:
+        raise InputError(f"driver {name}: {error}") from None
