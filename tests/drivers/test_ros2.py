@@ -1,0 +1,85 @@
+"""The ros2 driver: a DDS subscriber in another process receives JointTrajectory and face String."""
+
+from __future__ import annotations
+
+import json
+import math
+import os
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+
+from masquerade.actions.commands import JointCommand, JointSpec
+from masquerade.actions.faces import face_command
+from masquerade.drivers import open_driver
+from masquerade.drivers.ros2 import Ros2Driver
+from masquerade.drivers.ros2_msgs import Time, dds_topic
+from masquerade.io import InputError
+
+LISTENER = Path(__file__).with_name("ros2_listener.py")
+NAMES = ("waist_yaw", "head_pan", "r_shoulder")
+
+
+def test_ros_names_follow_ros2_on_dds() -> None:
+    assert dds_topic("/masquerade/joint_trajectory") == "rt/masquerade/joint_trajectory"
+    assert Time.of(1.7) == Time(sec=1, nanosec=700_000_000)
+    assert Time.of(-1.7) == Time(sec=-2, nanosec=300_000_000)
+
+
+def test_a_subscriber_in_another_process_receives_trajectories_and_the_face(
+    joints: tuple[JointSpec, ...], monkeypatch: pytest.MonkeyPatch
+) -> None:
+    domain = 100 + os.getpid() % 100  # apart from other test runs on this machine
+    monkeypatch.setenv("ROS_DOMAIN_ID", str(domain))
+    monkeypatch.delenv("CYCLONEDDS_URI", raising=False)
+    count = 6
+    listener = subprocess.Popen(
+        [sys.executable, str(LISTENER), "--domain", str(domain), "--count", str(count)],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+        env={k: v for k, v in os.environ.items() if k != "CYCLONEDDS_URI"},
+    )
+    try:
+        assert listener.stdout is not None
+        assert listener.stdout.readline().strip() == "ready"
+        with open_driver("ros2", joints) as driver:
+            assert isinstance(driver, Ros2Driver)
+            deadline = time.monotonic() + 15.0
+            while driver.subscribers < 1:
+                assert time.monotonic() < deadline, "the listener never matched"
+                time.sleep(0.02)
+            driver.show_face(face_command(0.5, "scared"))
+            for k in range(count - 1):
+                t = 0.5 + 0.01 * k
+                driver.send(JointCommand(t, NAMES, (0.01 * k, 0.0, -0.5), (1.0, 0.0, 0.0), (0.0, 0.5, 0.0)))
+            driver.send(JointCommand(2.0, NAMES, (0.05, 4.0, math.pi), (0.0, 9.0, 0.0), (0.0, 0.0, 0.0)))
+            out, err = listener.communicate(timeout=30)
+    finally:
+        listener.kill()
+    assert listener.returncode == 0, err
+    lines = [json.loads(line) for line in out.splitlines()]
+    trajectories = [m for m in lines if m["topic"] == "joint_trajectory"]
+    faces = [m for m in lines if m["topic"] == "face"]
+    assert faces == [{"topic": "face", "type": "std_msgs::msg::dds_::String_", "data": "scared"}]
+    assert len(trajectories) == count
+    first = trajectories[0]
+    assert first["type"] == "trajectory_msgs::msg::dds_::JointTrajectory_"
+    assert first["joint_names"] == list(NAMES)
+    assert first["stamp"] == [0, 500_000_000]
+    assert first["positions"] == [0.0, 0.0, -0.5]
+    assert first["velocities"] == [1.0, 0.0, 0.0]
+    assert first["accelerations"] == [0.0, 0.5, 0.0]
+    assert first["time_from_start"] == [0, 0]
+    assert trajectories[3]["positions"] == [0.03, 0.0, -0.5]
+    clamped = trajectories[-1]
+    assert clamped["positions"] == [0.05, 0.5, 0.5]  # head_pan and r_shoulder at their upper limits
+    assert clamped["velocities"] == [0.0, 3.0, 0.0]
+
+
+def test_a_bad_namespace_is_refused(joints: tuple[JointSpec, ...]) -> None:
+    with pytest.raises(InputError, match="namespace"):
+        open_driver("ros2:robot one", joints)
