@@ -1,0 +1,67 @@
+"""The live web view: an observer of the runtime's events, and the controls it hands back.
+
+`open_viewer("viser")` serves the 3D scene and the panel on 127.0.0.1; subscribe the returned
+viewer to the runtime's `EventBus`. The controls (pause, speed, persona) call a `RuntimeControls`
+that the runtime (or a `Replay`) provides; they are called from the web server's threads.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Sequence
+from typing import Protocol, runtime_checkable
+
+from masquerade.events import Event
+from masquerade.io import InputError
+from masquerade.viewer.replay import Replay, replay_log
+
+
+@runtime_checkable
+class RuntimeControls(Protocol):
+    """What a person may change from the view while the system runs."""
+
+    @property
+    def personas(self) -> Sequence[str]:
+        """Names `set_persona` accepts, for the selector; empty hides it."""
+        ...
+
+    def set_paused(self, paused: bool) -> None: ...
+
+    def set_speed(self, speed: float) -> None:
+        """Simulation speed as a multiple of real time."""
+        ...
+
+    def set_persona(self, name: str) -> None: ...
+
+
+@runtime_checkable
+class Viewer(Protocol):
+    @property
+    def url(self) -> str: ...
+
+    def on_event(self, event: Event) -> None: ...
+
+    def close(self) -> None: ...
+
+
+def _open_viser(host: str, port: int, controls: RuntimeControls | None) -> Viewer:
+    try:
+        from masquerade.viewer.viser_view import ViserViewer
+    except ImportError as error:
+        raise InputError(f"the viser viewer needs {error.name}: install masquerade[viewer]") from None
+    return ViserViewer(host=host, port=port, controls=controls)
+
+
+VIEWERS: dict[str, Callable[[str, int, RuntimeControls | None], Viewer]] = {"viser": _open_viser}
+
+
+def open_viewer(
+    spec: str = "viser", host: str = "127.0.0.1", port: int = 8080, controls: RuntimeControls | None = None
+) -> Viewer:
+    """Start the viewer named `spec`; a busy port moves on to the next free one (see `Viewer.url`)."""
+    factory = VIEWERS.get(spec)
+    if factory is None:
+        raise InputError(f"unknown viewer {spec!r}; known: {', '.join(sorted(VIEWERS))}")
+    return factory(host, port, controls)
+
+
+__all__ = ["VIEWERS", "Replay", "RuntimeControls", "Viewer", "open_viewer", "replay_log"]

@@ -1,0 +1,200 @@
+"""What the view shows, computed from events alone: no browser, no server, no wall clock.
+
+The viser front end (`viser_view.py`) only draws what these functions and classes give, so the
+logic is tested without a socket: throttling on the runtime's clock, the skeleton's bones, the
+people's colours and labels, the curiosity history and the panel's markdown.
+"""
+
+from __future__ import annotations
+
+import math
+from collections import deque
+from collections.abc import Iterable, Mapping, Sequence
+from typing import Any
+
+import numpy as np
+
+from masquerade.events import DecisionEvent, PersonFrame
+from masquerade.vocabulary import Observation
+
+# The skeleton format's keypoints (DESIGN.md) joined into a stick figure; a bone is drawn only when
+# the source gave both of its ends.
+BONES: tuple[tuple[str, str], ...] = (
+    ("nose", "left_eye"),
+    ("nose", "right_eye"),
+    ("left_eye", "left_ear"),
+    ("right_eye", "right_ear"),
+    ("nose", "neck"),
+    ("neck", "left_shoulder"),
+    ("neck", "right_shoulder"),
+    ("left_shoulder", "right_shoulder"),
+    ("left_shoulder", "left_elbow"),
+    ("left_elbow", "left_wrist"),
+    ("right_shoulder", "right_elbow"),
+    ("right_elbow", "right_wrist"),
+    ("left_shoulder", "left_hip"),
+    ("right_shoulder", "right_hip"),
+    ("left_hip", "right_hip"),
+    ("neck", "pelvis"),
+    ("pelvis", "left_hip"),
+    ("pelvis", "right_hip"),
+)
+
+HEAD_KEYPOINTS = ("left_eye", "right_eye", "left_ear", "right_ear", "neck")
+
+# Saturated colours, far from the robot's greys and the face screen's cyan, so each person stands out.
+PALETTE: tuple[tuple[int, int, int], ...] = (
+    (46, 204, 64),
+    (255, 65, 54),
+    (177, 13, 201),
+    (255, 133, 27),
+    (240, 18, 190),
+    (133, 20, 75),
+    (61, 153, 112),
+    (0, 116, 217),
+)
+
+
+class RateLimiter:
+    """Lets an update through at most `rate` times a second of event time (the runtime's clock).
+
+    Counting on the events' own time stamps keeps the view deterministic and independent of how
+    fast the runtime runs; a clock that goes back (a new session, a replay restarted) starts over.
+    """
+
+    def __init__(self, rate: float) -> None:
+        if rate <= 0:
+            raise ValueError(f"rate must be positive, got {rate}")
+        self.period = 1.0 / rate
+        self._last = -math.inf
+
+    def due(self, t: float) -> bool:
+        if t < self._last or t - self._last >= self.period - 1e-9:
+            self._last = t
+            return True
+        return False
+
+
+class PersonColours:
+    """A fixed colour for each person id, in the order people first appear."""
+
+    def __init__(self) -> None:
+        self._assigned: dict[str, tuple[int, int, int]] = {}
+
+    def __call__(self, person: str) -> tuple[int, int, int]:
+        if person not in self._assigned:
+            self._assigned[person] = PALETTE[len(self._assigned) % len(PALETTE)]
+        return self._assigned[person]
+
+
+def skeleton_segments(keypoints: Mapping[str, Sequence[float]]) -> np.ndarray:
+    """The person's bones as an (N, 2, 3) array of segment ends, metres in the robot base frame."""
+    segments = [(keypoints[a], keypoints[b]) for a, b in BONES if a in keypoints and b in keypoints]
+    return np.asarray(segments, dtype=np.float32).reshape(-1, 2, 3)
+
+
+def head_position(keypoints: Mapping[str, Sequence[float]]) -> np.ndarray | None:
+    """Where the head is: the nose, else the middle of the eyes/ears/neck the source gave."""
+    if "nose" in keypoints:
+        return np.asarray(keypoints["nose"], dtype=float)
+    near_head = [
+        keypoints[k] for k in ("left_eye", "right_eye", "left_ear", "right_ear", "neck") if k in keypoints
+    ]
+    if near_head:
+        return np.mean(np.asarray(near_head, dtype=float), axis=0)
+    return None
+
+
+def above_head(keypoints: Mapping[str, Sequence[float]], height: float) -> np.ndarray:
+    """`height` metres above the highest keypoint: where the person's label and marker go."""
+    points = np.asarray(list(keypoints.values()), dtype=float).reshape(-1, 3)
+    top = points[np.argmax(points[:, 2])] if len(points) else np.zeros(3)
+    return top + np.array([0.0, 0.0, height])
+
+
+def observation_text(key: str) -> str:
+    """An observation key as a person reads it: `hands 1 · close · gaze · waving · approach`."""
+    observation = Observation.parse(key)
+    if observation.is_nobody:
+        return key
+    return " · ".join(f"{name} {value}" if value.isdigit() else value for name, value in observation.values)
+
+
+def person_label(person: PersonFrame, of_interest: bool) -> str:
+    marker = "★ " if of_interest else ""
+    return (
+        f"{marker}{person.id}  curiosity {person.curiosity:.2f} (refined {person.refined_curiosity:.2f})\n"
+        f"{observation_text(person.observation)}"
+    )
+
+
+class CuriosityHistory:
+    """Refined curiosity of each person over the last `window` seconds, for the plot."""
+
+    def __init__(self, window: float = 60.0) -> None:
+        self.window = window
+        self._samples: deque[tuple[float, dict[str, float]]] = deque()
+
+    def add(self, t: float, people: Iterable[PersonFrame]) -> None:
+        if self._samples and t < self._samples[-1][0]:
+            self._samples.clear()
+        self._samples.append((t, {p.id: p.refined_curiosity for p in people}))
+        while self._samples and self._samples[0][0] < t - self.window:
+            self._samples.popleft()
+
+    def series(self) -> tuple[np.ndarray, dict[str, np.ndarray]]:
+        """Sample times and, per person (first appearance first), values with NaN where absent."""
+        times = np.asarray([t for t, _ in self._samples], dtype=float)
+        ids = list(dict.fromkeys(person for _, values in self._samples for person in values))
+        values = {
+            person: np.asarray([v.get(person, math.nan) for _, v in self._samples], dtype=float)
+            for person in ids
+        }
+        return times, values
+
+
+def status_markdown(persona: str, source: str, state: str | None, t: float, alert: str | None) -> str:
+    lines = [
+        f"**Persona** {persona or '—'}  ·  **source** `{source or '—'}`",
+        f"**State** `{state or '—'}`  ·  t = {t:.1f} s",
+    ]
+    if alert:
+        lines.append(f"⚠ {alert}")
+    return "\n\n".join(lines)
+
+
+def decision_markdown(decision: DecisionEvent | None) -> str:
+    if decision is None:
+        return "*No decision yet.*"
+    person = decision.person if decision.person is not None else "nobody"
+    return (
+        f"**{decision.previous_state} → {decision.state}** at {decision.t:.1f} s "
+        f"(motion `{decision.motion}`, face `{decision.face}`)\n\n"
+        f"Trigger: {decision.trigger}; person {person}, {observation_text(decision.observation)}\n\n"
+        f"> {decision.reason}"
+    )
+
+
+def next_state_counts(row: Mapping[str, Any]) -> dict[str, int]:
+    """How many observations lead from one state to each next state (stochastic rows count each)."""
+    counts: dict[str, int] = {}
+    for target in row.values():
+        for state in [target] if isinstance(target, str) else [s for s, p in target.items() if p > 0]:
+            counts[state] = counts.get(state, 0) + 1
+    return dict(sorted(counts.items(), key=lambda item: (-item[1], item[0])))
+
+
+def graph_markdown(database: Mapping[str, Any], current: str | None, previous: str | None) -> str:
+    """The behaviour database as a table, the current state highlighted and the edge just taken named."""
+    transitions = database.get("transitions", {})
+    rows = ["| | state | motion · face | leads to (observations) |", "|---|---|---|---|"]
+    for state in database.get("states", []):
+        name = state["name"]
+        leads = ", ".join(f"{s} ({n})" for s, n in next_state_counts(transitions.get(name, {})).items())
+        if name == current:
+            came_from = f" ← from {previous}" if previous and previous != current else ""
+            rows.append(f"| ▶ | **{name}**{came_from} | **{state['motion']} · {state['face']}** | {leads} |")
+        else:
+            initial = " (initial)" if name == database.get("initial_state") else ""
+            rows.append(f"| | {name}{initial} | {state['motion']} · {state['face']} | {leads} |")
+    return "\n".join(rows)

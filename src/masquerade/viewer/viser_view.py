@@ -1,0 +1,357 @@
+"""The viser front end: the robot from its URDF, the people's skeletons, the face, the panel.
+
+It subscribes to the runtime's events and draws them; it never drives the runtime except through
+the `RuntimeControls` the panel's controls call. Joint updates are throttled on the events' own
+clock (`model.RateLimiter`), so a runtime faster than real time does not flood the browser.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from functools import partial
+from pathlib import Path
+from typing import TYPE_CHECKING, Any
+
+import numpy as np
+import viser
+import viser.transforms as vtf
+import yourdfpy
+from viser.extras import ViserUrdf
+
+from masquerade.events import (
+    DecisionEvent,
+    Event,
+    FaceEvent,
+    FrameEvent,
+    JointsEvent,
+    SessionStart,
+    WarningEvent,
+    WatchdogEvent,
+)
+from masquerade.viewer import model
+from masquerade.viewer.face import HEIGHT, WIDTH, face_image
+
+if TYPE_CHECKING:
+    from masquerade.viewer import RuntimeControls
+
+# Links searched, in order, for the robot's face screen; the face goes on the +x (forward, REP-103)
+# side of the link's first box visual.
+SCREEN_LINKS = ("screen", "face", "head")
+# The image plane of viser shows its picture towards local -z with local -y up; this turns it to
+# face the link's +x with +z up.
+SCREEN_ROTATION = np.array([[0.0, 0.0, -1.0], [1.0, 0.0, 0.0], [0.0, -1.0, 0.0]])
+POI_COLOUR = (255, 200, 0)
+MAX_ALERTS = 4
+# Places of the panel's sections; the plot is made anew when people come and go and keeps its place.
+ROBOT_ORDER, CONTROLS_ORDER, PLOT_ORDER, GRAPH_ORDER = 1.0, 2.0, 3.0, 4.0
+
+
+def _css(colour: tuple[int, int, int]) -> str:
+    return "#{:02x}{:02x}{:02x}".format(*colour)
+
+
+@dataclass(frozen=True, slots=True)
+class Screen:
+    """Where the face is drawn: a link and the pose and size of the picture in that link's frame."""
+
+    link: str
+    pose: np.ndarray  # 4×4, link frame → picture frame
+    width: float
+    height: float
+
+
+def find_screen(urdf: yourdfpy.URDF) -> Screen | None:
+    """The robot's face screen, or None when no link is named like one."""
+    link = next((name for name in SCREEN_LINKS if name in urdf.link_map), None)
+    if link is None:
+        return None
+    boxes = [v for v in urdf.link_map[link].visuals if v.geometry is not None and v.geometry.box is not None]
+    visual_pose = np.eye(4)
+    depth, width, height = 0.2, 0.16, 0.12
+    if boxes:
+        if boxes[0].origin is not None:
+            visual_pose = np.asarray(boxes[0].origin, dtype=float)
+        depth, box_width, box_height = (float(s) for s in boxes[0].geometry.box.size)
+        width, height = _fit(box_width * 0.92, box_height * 0.92, WIDTH / HEIGHT)
+    offset = np.eye(4)
+    offset[:3, :3] = SCREEN_ROTATION
+    offset[0, 3] = depth / 2 + 0.002
+    return Screen(link, visual_pose @ offset, width, height)
+
+
+def _fit(width: float, height: float, aspect: float) -> tuple[float, float]:
+    """The largest width×height of the picture's aspect ratio inside the box face."""
+    return (width, width / aspect) if width / aspect <= height else (height * aspect, height)
+
+
+@dataclass(slots=True)
+class _PersonNodes:
+    skeleton: viser.LineSegmentsHandle
+    head: viser.IcosphereHandle
+    label: viser.LabelHandle
+
+
+class ViserViewer:
+    """A `Viewer` serving a viser scene and panel; `url` is where to open it."""
+
+    def __init__(
+        self,
+        host: str = "127.0.0.1",
+        port: int = 8080,
+        controls: RuntimeControls | None = None,
+        joint_rate: float = 30.0,
+        plot_rate: float = 4.0,
+        plot_window: float = 60.0,
+    ) -> None:
+        self._host = host
+        self._controls = controls
+        self._server = viser.ViserServer(host=host, port=port, verbose=False)
+        self._joint_limiter = model.RateLimiter(joint_rate)
+        self._plot_limiter = model.RateLimiter(plot_rate)
+        self._history = model.CuriosityHistory(plot_window)
+        self._colours = model.PersonColours()
+        self._people: dict[str, _PersonNodes] = {}
+        self._database: dict[str, Any] = {}
+        self._urdf_path: str | None = None
+        self._urdf: yourdfpy.URDF | None = None
+        self._urdf_view: ViserUrdf | None = None
+        self._screen: Screen | None = None
+        self._configuration = np.zeros(0)
+        self._pending_joints = False
+        self._plot_ids: tuple[str, ...] = ()
+        self._session: SessionStart | None = None
+        self._state: str | None = None
+        self._previous_state: str | None = None
+        self._alerts: list[str] = []
+        self._t = 0.0
+        self._controls_personas: tuple[str, ...] = ()
+        self._persona_control: viser.GuiDropdownHandle[str] | None = None
+        self.joint_updates = 0
+        """How many joint configurations were sent to the browser (after throttling)."""
+        self._build_scene()
+        self._build_panel()
+
+    @property
+    def url(self) -> str:
+        return f"http://{self._host}:{self._server.get_port()}"
+
+    @property
+    def server(self) -> viser.ViserServer:
+        return self._server
+
+    def close(self) -> None:
+        self._server.stop()
+
+    # The scene and the panel.
+
+    def _build_scene(self) -> None:
+        scene = self._server.scene
+        scene.set_up_direction("+z")
+        scene.add_grid("/floor", width=8.0, height=8.0, position=(2.0, 0.0, 0.0))
+        self._server.initial_camera.position = (3.0, -2.0, 1.9)
+        self._server.initial_camera.look_at = (0.9, 0.0, 0.9)
+        self._robot_root = scene.add_frame("/robot", show_axes=False)
+        self._face = scene.add_image("/robot/face", face_image("neutral"), 0.16, 0.12, visible=False)
+        self._poi = scene.add_icosphere("/person_of_interest", radius=0.06, color=POI_COLOUR, visible=False)
+
+    def _build_panel(self) -> None:
+        gui = self._server.gui
+        gui.configure_theme(control_width="large")
+        with gui.add_folder("Robot", order=ROBOT_ORDER):
+            self._status = gui.add_markdown(model.status_markdown("", "", None, 0.0, None))
+            self._face_panel = gui.add_image(face_image("neutral"), label="face: neutral", format="png")
+            self._decision = gui.add_markdown(model.decision_markdown(None))
+        if self._controls is not None:
+            self._add_controls(self._controls)
+        self._plot: viser.GuiUplotHandle | None = None
+        with gui.add_folder("Behaviour graph", order=GRAPH_ORDER):
+            self._graph = gui.add_markdown("*Waiting for the session to start.*")
+
+    def _add_controls(self, controls: RuntimeControls) -> None:
+        gui = self._server.gui
+        with gui.add_folder("Controls", order=CONTROLS_ORDER):
+            paused = gui.add_checkbox("Paused", initial_value=False)
+            speed = gui.add_slider("Speed", min=0.1, max=10.0, step=0.1, initial_value=1.0)
+            paused.on_update(lambda _: controls.set_paused(paused.value))
+            speed.on_update(lambda _: controls.set_speed(float(speed.value)))
+            self.paused_control = paused
+            self.speed_control = speed
+            self._controls_personas = tuple(controls.personas)
+            if self._controls_personas:
+                persona = gui.add_dropdown("Persona", self._controls_personas)
+                persona.on_update(lambda _: self._choose_persona(controls, persona.value))
+                self._persona_control = persona
+
+    def _choose_persona(self, controls: RuntimeControls, name: str) -> None:
+        if self._session is None or name != self._session.persona:
+            controls.set_persona(name)
+
+    # Events.
+
+    def on_event(self, event: Event) -> None:
+        self._t = event.t
+        if isinstance(event, SessionStart):
+            self._start_session(event)
+        elif isinstance(event, JointsEvent):
+            self._set_joints(event)
+        elif isinstance(event, FrameEvent):
+            self._show_people(event)
+        elif isinstance(event, FaceEvent):
+            self._show_face(event.face)
+        elif isinstance(event, DecisionEvent):
+            self._show_decision(event)
+        elif isinstance(event, WatchdogEvent):
+            self._alert(f"watchdog {event.status}: {event.message}")
+        elif isinstance(event, WarningEvent):
+            self._alert(event.message)
+        if self._pending_joints and self._joint_limiter.due(event.t):
+            self._render_joints()
+
+    def _start_session(self, event: SessionStart) -> None:
+        self._session = event
+        self._database = event.database
+        self._state = event.database.get("initial_state")
+        self._previous_state = None
+        if event.robot_urdf != self._urdf_path:
+            self._load_robot(event.robot_urdf)
+        if self._persona_control is not None and event.persona in self._controls_personas:
+            # viser declares `value` with a setter that mypy reads as read-only through its generics.
+            self._persona_control.value = event.persona  # type: ignore[misc]
+        self._refresh_text()
+
+    def _load_robot(self, path: str) -> None:
+        if self._urdf_view is not None:
+            self._urdf_view.remove()
+            self._urdf_view = None
+            self._face.visible = False
+        self._urdf_path = path
+        try:
+            urdf = yourdfpy.URDF.load(
+                path,
+                build_scene_graph=True,
+                load_meshes=True,
+                filename_handler=partial(yourdfpy.filename_handler_magic, dir=Path(path).parent),
+            )
+        except (OSError, ValueError) as error:
+            self._alert(f"robot model {path} could not be loaded: {error}")
+            return
+        self._urdf = urdf
+        self._urdf_view = ViserUrdf(self._server, urdf, root_node_name="/robot")
+        self._configuration = np.zeros(len(urdf.actuated_joint_names))
+        self._joint_index = {name: i for i, name in enumerate(urdf.actuated_joint_names)}
+        self._screen = find_screen(urdf)
+        if self._screen is not None:
+            self._face.render_width = self._screen.width
+            self._face.render_height = self._screen.height
+            self._face.visible = True
+        self._render_joints()
+
+    def _set_joints(self, event: JointsEvent) -> None:
+        if self._urdf is None:
+            return
+        for name, position in zip(event.names, event.positions, strict=True):
+            index = self._joint_index.get(name)
+            if index is not None:
+                self._configuration[index] = position
+        self._pending_joints = True
+
+    def _render_joints(self) -> None:
+        if self._urdf_view is None or self._urdf is None:
+            return
+        with self._server.atomic():
+            self._urdf_view.update_cfg(self._configuration)
+            if self._screen is not None:
+                pose = self._urdf.get_transform(self._screen.link) @ self._screen.pose
+                self._face.wxyz = vtf.SO3.from_matrix(pose[:3, :3]).wxyz
+                self._face.position = pose[:3, 3]
+        self._pending_joints = False
+        self.joint_updates += 1
+
+    def _show_people(self, event: FrameEvent) -> None:
+        present = {person.id for person in event.people}
+        for gone in set(self._people) - present:
+            nodes = self._people.pop(gone)
+            for handle in (nodes.skeleton, nodes.head, nodes.label):
+                handle.remove()
+        self._poi.visible = False
+        for person in event.people:
+            of_interest = person.id == event.person_of_interest
+            segments = model.skeleton_segments(person.keypoints)
+            head = model.head_position(person.keypoints)
+            nodes = self._people.get(person.id) or self._add_person(person.id, segments)
+            nodes.skeleton.points = segments
+            nodes.head.visible = head is not None
+            if head is not None:
+                nodes.head.position = head
+            nodes.label.text = model.person_label(person, of_interest)
+            nodes.label.position = model.above_head(person.keypoints, 0.3)
+            if of_interest:
+                self._poi.position = model.above_head(person.keypoints, 0.22)
+                self._poi.visible = True
+        if self._plot_limiter.due(event.t):
+            self._history.add(event.t, event.people)
+            self._draw_plot()
+            self._refresh_text()
+
+    def _add_person(self, person: str, segments: np.ndarray) -> _PersonNodes:
+        scene = self._server.scene
+        colour = self._colours(person)
+        nodes = _PersonNodes(
+            scene.add_line_segments(f"/people/{person}/skeleton", segments, colour, thickness=0.04),
+            scene.add_icosphere(f"/people/{person}/head", radius=0.11, color=colour),
+            scene.add_label(f"/people/{person}/label", "", anchor="bottom-center"),
+        )
+        self._people[person] = nodes
+        return nodes
+
+    def _draw_plot(self) -> None:
+        times, values = self._history.series()
+        ids = tuple(values)
+        if len(times) < 2 or not ids:
+            return
+        data = (times, *(values[i] for i in ids))
+        if self._plot is not None and ids == self._plot_ids:
+            self._plot.data = data
+            return
+        if self._plot is not None:
+            self._plot.remove()
+        series = (
+            viser.uplot.Series(label="t (s)"),
+            *(viser.uplot.Series(label=i, stroke=_css(self._colours(i)), width=2) for i in ids),
+        )
+        self._plot = self._server.gui.add_uplot(
+            data,
+            series,
+            title="refined curiosity",
+            scales={"x": {"time": False}},
+            aspect=1.6,
+            order=PLOT_ORDER,
+        )
+        self._plot_ids = ids
+
+    def _show_face(self, face: str) -> None:
+        picture = face_image(face)
+        self._face.image = picture
+        self._face_panel.image = picture
+        self._face_panel.label = f"face: {face}"
+
+    def _show_decision(self, event: DecisionEvent) -> None:
+        self._previous_state, self._state = event.previous_state, event.state
+        self._decision.content = model.decision_markdown(event)
+        self._refresh_text()
+
+    def _alert(self, message: str) -> None:
+        self._alerts = [*self._alerts, f"{self._t:.1f} s: {message}"][-MAX_ALERTS:]
+        self._refresh_text()
+
+    def _refresh_text(self) -> None:
+        session = self._session
+        self._status.content = model.status_markdown(
+            session.persona if session else "",
+            session.source if session else "",
+            self._state,
+            self._t,
+            " · ".join(self._alerts) if self._alerts else None,
+        )
+        if self._database:
+            self._graph.content = model.graph_markdown(self._database, self._state, self._previous_state)
