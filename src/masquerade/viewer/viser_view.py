@@ -85,7 +85,9 @@ def _fit(width: float, height: float, aspect: float) -> tuple[float, float]:
 
 
 @dataclass(slots=True)
-class _PersonNodes:
+class PersonNodes:
+    """The scene nodes drawing one person."""
+
     skeleton: viser.LineSegmentsHandle
     head: viser.IcosphereHandle
     label: viser.LabelHandle
@@ -110,7 +112,7 @@ class ViserViewer:
         self._plot_limiter = model.RateLimiter(plot_rate)
         self._history = model.CuriosityHistory(plot_window)
         self._colours = model.PersonColours()
-        self._people: dict[str, _PersonNodes] = {}
+        self.people: dict[str, PersonNodes] = {}
         self._database: dict[str, Any] = {}
         self._urdf_path: str | None = None
         self._urdf: yourdfpy.URDF | None = None
@@ -125,7 +127,7 @@ class ViserViewer:
         self._alerts: list[str] = []
         self._t = 0.0
         self._controls_personas: tuple[str, ...] = ()
-        self._persona_control: viser.GuiDropdownHandle[str] | None = None
+        self.persona_control: viser.GuiDropdownHandle[str] | None = None
         self.joint_updates = 0
         """How many joint configurations were sent to the browser (after throttling)."""
         self._build_scene()
@@ -139,6 +141,13 @@ class ViserViewer:
     def server(self) -> viser.ViserServer:
         return self._server
 
+    @property
+    def configuration(self) -> dict[str, float]:
+        """The joint positions last drawn, by actuated joint name."""
+        if self._urdf is None:
+            return {}
+        return {name: float(self._urdf.cfg[i]) for i, name in enumerate(self._urdf.actuated_joint_names)}
+
     def close(self) -> None:
         self._server.stop()
 
@@ -151,21 +160,21 @@ class ViserViewer:
         self._server.initial_camera.position = (3.0, -2.0, 1.9)
         self._server.initial_camera.look_at = (0.9, 0.0, 0.9)
         self._robot_root = scene.add_frame("/robot", show_axes=False)
-        self._face = scene.add_image("/robot/face", face_image("neutral"), 0.16, 0.12, visible=False)
-        self._poi = scene.add_icosphere("/person_of_interest", radius=0.06, color=POI_COLOUR, visible=False)
+        self.face_screen = scene.add_image("/robot/face", face_image("neutral"), 0.16, 0.12, visible=False)
+        self.marker = scene.add_icosphere("/person_of_interest", radius=0.06, color=POI_COLOUR, visible=False)
 
     def _build_panel(self) -> None:
         gui = self._server.gui
         gui.configure_theme(control_width="large")
         with gui.add_folder("Robot", order=ROBOT_ORDER):
-            self._status = gui.add_markdown(model.status_markdown("", "", None, 0.0, None))
-            self._face_panel = gui.add_image(face_image("neutral"), label="face: neutral", format="png")
-            self._decision = gui.add_markdown(model.decision_markdown(None))
+            self.status_text = gui.add_markdown(model.status_markdown("", "", None, 0.0, None))
+            self.face_panel = gui.add_image(face_image("neutral"), label="face: neutral", format="png")
+            self.decision_text = gui.add_markdown(model.decision_markdown(None))
         if self._controls is not None:
             self._add_controls(self._controls)
-        self._plot: viser.GuiUplotHandle | None = None
+        self.plot: viser.GuiUplotHandle | None = None
         with gui.add_folder("Behaviour graph", order=GRAPH_ORDER):
-            self._graph = gui.add_markdown("*Waiting for the session to start.*")
+            self.graph_text = gui.add_markdown("*Waiting for the session to start.*")
 
     def _add_controls(self, controls: RuntimeControls) -> None:
         gui = self._server.gui
@@ -180,7 +189,7 @@ class ViserViewer:
             if self._controls_personas:
                 persona = gui.add_dropdown("Persona", self._controls_personas)
                 persona.on_update(lambda _: self._choose_persona(controls, persona.value))
-                self._persona_control = persona
+                self.persona_control = persona
 
     def _choose_persona(self, controls: RuntimeControls, name: str) -> None:
         if self._session is None or name != self._session.persona:
@@ -214,16 +223,16 @@ class ViserViewer:
         self._previous_state = None
         if event.robot_urdf != self._urdf_path:
             self._load_robot(event.robot_urdf)
-        if self._persona_control is not None and event.persona in self._controls_personas:
+        if self.persona_control is not None and event.persona in self._controls_personas:
             # viser declares `value` with a setter that mypy reads as read-only through its generics.
-            self._persona_control.value = event.persona  # type: ignore[misc]
+            self.persona_control.value = event.persona  # type: ignore[misc]
         self._refresh_text()
 
     def _load_robot(self, path: str) -> None:
         if self._urdf_view is not None:
             self._urdf_view.remove()
             self._urdf_view = None
-            self._face.visible = False
+            self.face_screen.visible = False
         self._urdf_path = path
         try:
             urdf = yourdfpy.URDF.load(
@@ -232,7 +241,9 @@ class ViserViewer:
                 load_meshes=True,
                 filename_handler=partial(yourdfpy.filename_handler_magic, dir=Path(path).parent),
             )
-        except (OSError, ValueError) as error:
+        except Exception as error:
+            # yourdfpy trips over a malformed file with whatever its parser raises (KeyError, lxml's
+            # errors, ValueError); an observer reports it and must not stop the runtime.
             self._alert(f"robot model {path} could not be loaded: {error}")
             return
         self._urdf = urdf
@@ -241,9 +252,9 @@ class ViserViewer:
         self._joint_index = {name: i for i, name in enumerate(urdf.actuated_joint_names)}
         self._screen = find_screen(urdf)
         if self._screen is not None:
-            self._face.render_width = self._screen.width
-            self._face.render_height = self._screen.height
-            self._face.visible = True
+            self.face_screen.render_width = self._screen.width
+            self.face_screen.render_height = self._screen.height
+            self.face_screen.visible = True
         self._render_joints()
 
     def _set_joints(self, event: JointsEvent) -> None:
@@ -262,23 +273,23 @@ class ViserViewer:
             self._urdf_view.update_cfg(self._configuration)
             if self._screen is not None:
                 pose = self._urdf.get_transform(self._screen.link) @ self._screen.pose
-                self._face.wxyz = vtf.SO3.from_matrix(pose[:3, :3]).wxyz
-                self._face.position = pose[:3, 3]
+                self.face_screen.wxyz = vtf.SO3.from_matrix(pose[:3, :3]).wxyz
+                self.face_screen.position = pose[:3, 3]
         self._pending_joints = False
         self.joint_updates += 1
 
     def _show_people(self, event: FrameEvent) -> None:
         present = {person.id for person in event.people}
-        for gone in set(self._people) - present:
-            nodes = self._people.pop(gone)
+        for gone in set(self.people) - present:
+            nodes = self.people.pop(gone)
             for handle in (nodes.skeleton, nodes.head, nodes.label):
                 handle.remove()
-        self._poi.visible = False
+        self.marker.visible = False
         for person in event.people:
             of_interest = person.id == event.person_of_interest
             segments = model.skeleton_segments(person.keypoints)
             head = model.head_position(person.keypoints)
-            nodes = self._people.get(person.id) or self._add_person(person.id, segments)
+            nodes = self.people.get(person.id) or self._add_person(person.id, segments)
             nodes.skeleton.points = segments
             nodes.head.visible = head is not None
             if head is not None:
@@ -286,22 +297,22 @@ class ViserViewer:
             nodes.label.text = model.person_label(person, of_interest)
             nodes.label.position = model.above_head(person.keypoints, 0.3)
             if of_interest:
-                self._poi.position = model.above_head(person.keypoints, 0.22)
-                self._poi.visible = True
+                self.marker.position = model.above_head(person.keypoints, 0.22)
+                self.marker.visible = True
         if self._plot_limiter.due(event.t):
             self._history.add(event.t, event.people)
             self._draw_plot()
             self._refresh_text()
 
-    def _add_person(self, person: str, segments: np.ndarray) -> _PersonNodes:
+    def _add_person(self, person: str, segments: np.ndarray) -> PersonNodes:
         scene = self._server.scene
         colour = self._colours(person)
-        nodes = _PersonNodes(
+        nodes = PersonNodes(
             scene.add_line_segments(f"/people/{person}/skeleton", segments, colour, thickness=0.04),
             scene.add_icosphere(f"/people/{person}/head", radius=0.11, color=colour),
             scene.add_label(f"/people/{person}/label", "", anchor="bottom-center"),
         )
-        self._people[person] = nodes
+        self.people[person] = nodes
         return nodes
 
     def _draw_plot(self) -> None:
@@ -310,16 +321,16 @@ class ViserViewer:
         if len(times) < 2 or not ids:
             return
         data = (times, *(values[i] for i in ids))
-        if self._plot is not None and ids == self._plot_ids:
-            self._plot.data = data
+        if self.plot is not None and ids == self._plot_ids:
+            self.plot.data = data
             return
-        if self._plot is not None:
-            self._plot.remove()
+        if self.plot is not None:
+            self.plot.remove()
         series = (
             viser.uplot.Series(label="t (s)"),
             *(viser.uplot.Series(label=i, stroke=_css(self._colours(i)), width=2) for i in ids),
         )
-        self._plot = self._server.gui.add_uplot(
+        self.plot = self._server.gui.add_uplot(
             data,
             series,
             title="refined curiosity",
@@ -331,13 +342,13 @@ class ViserViewer:
 
     def _show_face(self, face: str) -> None:
         picture = face_image(face)
-        self._face.image = picture
-        self._face_panel.image = picture
-        self._face_panel.label = f"face: {face}"
+        self.face_screen.image = picture
+        self.face_panel.image = picture
+        self.face_panel.label = f"face: {face}"
 
     def _show_decision(self, event: DecisionEvent) -> None:
         self._previous_state, self._state = event.previous_state, event.state
-        self._decision.content = model.decision_markdown(event)
+        self.decision_text.content = model.decision_markdown(event)
         self._refresh_text()
 
     def _alert(self, message: str) -> None:
@@ -346,7 +357,7 @@ class ViserViewer:
 
     def _refresh_text(self) -> None:
         session = self._session
-        self._status.content = model.status_markdown(
+        self.status_text.content = model.status_markdown(
             session.persona if session else "",
             session.source if session else "",
             self._state,
@@ -354,4 +365,4 @@ class ViserViewer:
             " · ".join(self._alerts) if self._alerts else None,
         )
         if self._database:
-            self._graph.content = model.graph_markdown(self._database, self._state, self._previous_state)
+            self.graph_text.content = model.graph_markdown(self._database, self._state, self._previous_state)

@@ -1,0 +1,112 @@
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+from viewer_synthetic import DATABASE, PASSING, WAVING, decision, frame, standing_person
+
+from masquerade.viewer import model
+
+
+def test_rate_limiter_lets_through_30_updates_a_second_of_event_time() -> None:
+    limiter = model.RateLimiter(30.0)
+    due = [t for t in np.arange(0.0, 1.0, 0.001) if limiter.due(float(t))]
+    assert len(due) == 30
+    assert np.allclose(np.diff(due), 1 / 30, atol=0.0011)
+
+
+def test_rate_limiter_starts_over_when_the_clock_goes_back() -> None:
+    limiter = model.RateLimiter(10.0)
+    assert limiter.due(5.0)
+    assert not limiter.due(5.05)
+    assert limiter.due(0.0)
+
+
+def test_rate_limiter_rejects_a_rate_that_is_not_positive() -> None:
+    with pytest.raises(ValueError, match="rate"):
+        model.RateLimiter(0.0)
+
+
+def test_skeleton_draws_only_bones_whose_two_ends_are_present() -> None:
+    keypoints = standing_person()
+    assert model.skeleton_segments(keypoints).shape == (len(model.BONES), 2, 3)
+    del keypoints["left_elbow"]
+    segments = model.skeleton_segments(keypoints)
+    assert segments.shape == (len(model.BONES) - 2, 2, 3)
+    assert model.skeleton_segments({"nose": (1.0, 0.0, 1.6)}).shape == (0, 2, 3)
+
+
+def test_head_is_the_nose_else_the_middle_of_what_the_source_gave() -> None:
+    assert model.head_position({"nose": (1.0, 2.0, 3.0)}) == pytest.approx([1.0, 2.0, 3.0])
+    ears = {"left_ear": (1.0, 0.1, 1.6), "right_ear": (1.0, -0.1, 1.6)}
+    assert model.head_position(ears) == pytest.approx([1.0, 0.0, 1.6])
+    assert model.head_position({"left_hip": (1.0, 0.0, 1.0)}) is None
+
+
+def test_label_goes_above_the_highest_keypoint() -> None:
+    keypoints = standing_person(wave_phase=0.0)
+    assert model.above_head(keypoints, 0.3) == pytest.approx([*keypoints["left_wrist"][:2], 1.75 + 0.3])
+
+
+def test_people_keep_their_colour_and_get_distinct_ones() -> None:
+    colours = model.PersonColours()
+    first, second = colours("3"), colours("9")
+    assert first != second
+    assert colours("3") == first
+
+
+def test_label_names_the_person_their_curiosity_and_observation() -> None:
+    person = frame(1.0, waving=True).people[0]
+    label = model.person_label(person, of_interest=True)
+    assert label.startswith("★ 7")
+    assert "0.80" in label and "0.72" in label
+    assert "raised_hands 1 · close · gaze · waving · static" in label
+    assert not model.person_label(person, of_interest=False).startswith("★")
+    assert model.observation_text("nobody") == "nobody"
+
+
+def test_curiosity_history_keeps_the_window_and_marks_absence_with_nan() -> None:
+    history = model.CuriosityHistory(window=10.0)
+    history.add(0.0, frame(0.0, waving=False, person="a").people)
+    history.add(5.0, (*frame(5.0, waving=True, person="a").people, *frame(5.0, False, person="b").people))
+    history.add(12.0, frame(12.0, waving=False, person="b").people)
+    times, values = history.series()
+    assert times.tolist() == [5.0, 12.0]
+    assert list(values) == ["a", "b"]
+    assert values["a"][0] == pytest.approx(0.72) and math.isnan(values["a"][1])
+    assert values["b"].tolist() == pytest.approx([0.18, 0.18])
+
+
+def test_curiosity_history_starts_over_when_time_goes_back() -> None:
+    history = model.CuriosityHistory()
+    history.add(30.0, frame(30.0, waving=False).people)
+    history.add(1.0, frame(1.0, waving=False).people)
+    assert history.series()[0].tolist() == [1.0]
+
+
+def test_next_states_are_counted_over_observations_with_stochastic_rows() -> None:
+    assert model.next_state_counts(DATABASE["transitions"]["greet"]) == {"read_book": 2, "grumble": 1, "greet": 1}
+    assert model.next_state_counts({WAVING: {"a": 1.0, "b": 0.0}, PASSING: "a"}) == {"a": 2}
+
+
+def test_graph_highlights_the_current_state_and_the_edge_taken() -> None:
+    table = model.graph_markdown(DATABASE, current="greet", previous="read_book")
+    rows = {line.split("|")[2].strip(): line for line in table.splitlines()[2:]}
+    assert rows["**greet** ← from read_book"].startswith("| ▶ |")
+    assert "read_book (initial)" in rows
+    assert sum(line.startswith("| ▶") for line in table.splitlines()) == 1
+    assert "greet (1)" in rows["read_book (initial)"]
+
+
+def test_decision_text_gives_the_transition_and_its_reason() -> None:
+    text = model.decision_markdown(decision(4.0, "read_book", "greet", "wave_hand_big", "smile"))
+    assert "read_book → greet" in text
+    assert "person 7 waves from close by" in text
+    assert "wave_hand_big" in text
+    assert model.decision_markdown(None) == "*No decision yet.*"
+
+
+def test_status_shows_an_alert_only_when_there_is_one() -> None:
+    assert "⚠" not in model.status_markdown("Scrooge", "sim:cafe", "read_book", 1.0, None)
+    assert "⚠ watchdog lost" in model.status_markdown("Scrooge", "sim:cafe", "idle", 1.0, "watchdog lost")

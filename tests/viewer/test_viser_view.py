@@ -1,0 +1,183 @@
+"""The viser viewer's handling of events, read back from its scene and panel (no browser needed)."""
+
+from __future__ import annotations
+
+from collections.abc import Iterator
+from dataclasses import dataclass, field
+
+import numpy as np
+import pytest
+from viewer_synthetic import (
+    JOINTS,
+    WAVING,
+    decision,
+    face,
+    frame,
+    joints,
+    session_start,
+    standing_person,
+)
+
+from masquerade.events import FrameEvent, PersonFrame, WarningEvent, WatchdogEvent
+from masquerade.io import InputError
+from masquerade.viewer import RuntimeControls, Viewer, open_viewer
+from masquerade.viewer.face import face_image
+from masquerade.viewer.viser_view import ViserViewer
+
+
+@dataclass
+class RecordingControls:
+    personas: tuple[str, ...] = ("Test", "Scrooge")
+    calls: list[tuple[str, object]] = field(default_factory=list)
+
+    def set_paused(self, paused: bool) -> None:
+        self.calls.append(("paused", paused))
+
+    def set_speed(self, speed: float) -> None:
+        self.calls.append(("speed", speed))
+
+    def set_persona(self, name: str) -> None:
+        self.calls.append(("persona", name))
+
+
+@pytest.fixture
+def controls() -> RecordingControls:
+    return RecordingControls()
+
+
+@pytest.fixture
+def viewer(controls: RecordingControls) -> Iterator[ViserViewer]:
+    opened = open_viewer("viser", port=0, controls=controls)
+    assert isinstance(opened, ViserViewer)
+    yield opened
+    opened.close()
+
+
+def test_open_viewer_serves_on_loopback_and_is_a_viewer(viewer: ViserViewer) -> None:
+    assert isinstance(viewer, Viewer)
+    assert viewer.url.startswith("http://127.0.0.1:")
+    assert int(viewer.url.rsplit(":", 1)[1]) > 0
+
+
+def test_an_unknown_viewer_is_an_input_error() -> None:
+    with pytest.raises(InputError, match="unknown viewer 'vr'; known: viser"):
+        open_viewer("vr")
+
+
+def test_recording_controls_satisfy_the_protocol(controls: RecordingControls) -> None:
+    assert isinstance(controls, RuntimeControls)
+
+
+def test_session_start_loads_the_robot_and_puts_the_face_on_its_screen(viewer: ViserViewer) -> None:
+    viewer.on_event(session_start())
+    assert set(viewer.configuration) == set(JOINTS)
+    assert viewer.face_screen.visible
+    # The test robot's screen faces forward 0.105 m + half its 0.02 m depth in front of the head, 1.04 m up.
+    assert viewer.face_screen.position == pytest.approx([0.117, 0.0, 1.04], abs=1e-3)
+    assert "**State** `read_book`" in viewer.status_text.content
+    assert "| ▶ | **read_book** |" in viewer.graph_text.content
+
+
+def test_joints_are_drawn_at_30_hz_of_event_time_and_the_last_one_arrives(viewer: ViserViewer) -> None:
+    viewer.on_event(session_start())
+    drawn_at_start = viewer.joint_updates
+    for i in range(1000):  # one second at 1 kHz, as a fast simulation publishes it
+        viewer.on_event(joints(i / 1000, lift=i / 1000))
+    assert viewer.joint_updates - drawn_at_start == pytest.approx(30, abs=1)
+    viewer.on_event(frame(1.05, waving=False))
+    assert viewer.configuration["left_shoulder_pitch"] == pytest.approx(-0.999)
+
+
+def test_joints_turn_the_face_with_the_head(viewer: ViserViewer) -> None:
+    viewer.on_event(session_start())
+    viewer.on_event(joints(0.5, lift=0.0))
+    assert viewer.configuration["head_yaw"] == pytest.approx(0.18)
+    x, y, _ = viewer.face_screen.position
+    assert np.arctan2(y, x) == pytest.approx(0.18, abs=1e-3)
+
+
+def test_each_person_is_drawn_labelled_and_the_one_of_interest_marked(viewer: ViserViewer) -> None:
+    viewer.on_event(session_start())
+    other = PersonFrame("9", standing_person(x=2.5, y=-1.0), WAVING, 0.3, 0.25, -0.4)
+    event = frame(1.0, waving=True)
+    viewer.on_event(FrameEvent(1.0, (*event.people, other), person_of_interest="9"))
+    assert set(viewer.people) == {"7", "9"}
+    assert viewer.people["7"].skeleton.points.shape == (18, 2, 3)
+    assert not np.array_equal(viewer.people["7"].skeleton.colors, viewer.people["9"].skeleton.colors)
+    assert viewer.people["9"].label.text.startswith("★ 9  curiosity 0.30")
+    assert not viewer.people["7"].label.text.startswith("★")
+    assert viewer.marker.visible
+    assert viewer.marker.position == pytest.approx([2.4, -1.0, 1.66 + 0.22], abs=0.05)
+    viewer.on_event(FrameEvent(2.0, (), person_of_interest=None))
+    assert viewer.people == {}
+    assert not viewer.marker.visible
+
+
+def test_curiosity_plot_follows_the_people(viewer: ViserViewer) -> None:
+    viewer.on_event(session_start())
+    for i in range(400):  # 100 frames a second
+        viewer.on_event(frame(i / 100, waving=i >= 200))
+    assert viewer.plot is not None
+    times, curiosity = viewer.plot.data
+    assert len(times) == 16  # 4 Hz of event time over 4 s
+    assert curiosity[0] == pytest.approx(0.18) and curiosity[-1] == pytest.approx(0.72)
+
+
+def test_a_decision_moves_the_highlight_and_shows_its_reason(viewer: ViserViewer) -> None:
+    viewer.on_event(session_start())
+    viewer.on_event(decision(2.0, "read_book", "greet", "wave_hand_big", "smile"))
+    assert "**State** `greet`" in viewer.status_text.content
+    assert "| ▶ | **greet** ← from read_book |" in viewer.graph_text.content
+    assert "person 7 waves from close by" in viewer.decision_text.content
+
+
+def test_a_face_event_changes_the_screen_and_the_panel(viewer: ViserViewer) -> None:
+    viewer.on_event(session_start())
+    viewer.on_event(face(2.0, "angry"))
+    assert np.array_equal(viewer.face_screen.image, face_image("angry"))
+    assert np.array_equal(viewer.face_panel.image, face_image("angry"))
+    assert viewer.face_panel.label == "face: angry"
+
+
+def test_watchdog_and_warnings_are_shown(viewer: ViserViewer) -> None:
+    viewer.on_event(session_start())
+    viewer.on_event(WatchdogEvent(3.0, "lost", "no frame for 0.5 s: robot to idle"))
+    viewer.on_event(WarningEvent(3.5, "camera frame dropped"))
+    assert "watchdog lost: no frame for 0.5 s" in viewer.status_text.content
+    assert "camera frame dropped" in viewer.status_text.content
+
+
+def test_a_robot_model_that_cannot_be_read_is_reported_not_raised(viewer: ViserViewer, tmp_path) -> None:
+    broken = tmp_path / "robot.urdf"
+    broken.write_text("<robot name='x'><link></robot>")
+    viewer.on_event(session_start(urdf=broken))
+    assert "could not be loaded" in viewer.status_text.content
+    viewer.on_event(joints(0.1, lift=1.0))
+    assert viewer.configuration == {}
+
+
+def test_controls_call_the_runtime(viewer: ViserViewer, controls: RecordingControls) -> None:
+    viewer.on_event(session_start())
+    viewer.paused_control.value = True
+    viewer.speed_control.value = 2.5
+    assert viewer.persona_control is not None
+    viewer.persona_control.value = "Scrooge"
+    assert controls.calls == [("paused", True), ("speed", 2.5), ("persona", "Scrooge")]
+
+
+def test_the_session_persona_shows_in_the_selector_without_asking_for_it(
+    viewer: ViserViewer, controls: RecordingControls
+) -> None:
+    start = session_start()
+    viewer.on_event(type(start)(1.0, "Scrooge", start.robot_urdf, start.source, start.database))
+    assert viewer.persona_control is not None and viewer.persona_control.value == "Scrooge"
+    assert controls.calls == []
+
+
+def test_without_controls_the_panel_has_none() -> None:
+    viewer = open_viewer(port=0)
+    try:
+        assert isinstance(viewer, ViserViewer)
+        assert viewer.persona_control is None
+    finally:
+        viewer.close()
