@@ -86,7 +86,8 @@ def test_curiosity_history_starts_over_when_time_goes_back() -> None:
 
 
 def test_next_states_are_counted_over_observations_with_stochastic_rows() -> None:
-    assert model.next_state_counts(DATABASE["transitions"]["greet"]) == {"read_book": 2, "grumble": 1, "greet": 1}
+    greet = DATABASE["transitions"]["greet"]
+    assert model.next_state_counts(greet) == {"read_book": 2, "grumble": 1, "greet": 1}
     assert model.next_state_counts({WAVING: {"a": 1.0, "b": 0.0}, PASSING: "a"}) == {"a": 2}
 
 
