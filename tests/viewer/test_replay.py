@@ -1,0 +1,141 @@
+"""Replaying an event log: paced by its time stamps on an injected clock, with pause and speed."""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import pytest
+from viewer_synthetic import decision, face, frame, session_start
+
+from masquerade.events import Event, EventLog
+from masquerade.io import InputError
+from masquerade.viewer import Replay, RuntimeControls, replay_log
+
+
+class FakeClock:
+    def __init__(self) -> None:
+        self.now = 100.0
+        self.slept: list[float] = []
+
+    def __call__(self) -> float:
+        return self.now
+
+    def sleep(self, seconds: float) -> None:
+        assert seconds > 0
+        self.slept.append(seconds)
+        self.now += seconds
+
+
+@dataclass
+class Recorder:
+    clock: FakeClock
+    received: list[tuple[float, Event]] = field(default_factory=list)
+    on_receive: Callable[[Event], None] | None = None
+
+    def on_event(self, event: Event) -> None:
+        self.received.append((self.clock.now, event))
+        if self.on_receive is not None:
+            self.on_receive(event)
+
+
+@pytest.fixture
+def log(tmp_path: Path) -> Path:
+    path = tmp_path / "events.jsonl"
+    event_log = EventLog(path)
+    for event in (
+        session_start(0.0),
+        frame(1.0, waving=False),
+        decision(3.0, "read_book", "greet", "wave_hand_big", "smile"),
+        face(3.0, "smile"),
+        frame(7.0, waving=True),
+    ):
+        event_log.on_event(event)
+    event_log.close()
+    return path
+
+
+def play(log: Path, speed: float) -> Recorder:
+    clock = FakeClock()
+    received = Recorder(clock)
+    assert Replay(log, speed, clock=clock, sleep=clock.sleep).run(received) == 5
+    return received
+
+
+def offsets(recorder: Recorder) -> list[float]:
+    return [round(wall - 100.0, 6) for wall, _ in recorder.received]
+
+
+def test_events_arrive_at_their_time_stamps_divided_by_speed(log: Path) -> None:
+    assert offsets(play(log, 1.0)) == [0.0, 1.0, 3.0, 3.0, 7.0]
+    assert offsets(play(log, 2.0)) == [0.0, 0.5, 1.5, 1.5, 3.5]
+
+
+def test_events_keep_their_content_and_order(log: Path) -> None:
+    kinds = [event.kind for _, event in play(log, 4.0).received]
+    assert kinds == ["session_start", "frame", "decision", "face", "frame"]
+
+
+def test_infinite_speed_plays_without_waiting(log: Path) -> None:
+    recorder = play(log, math.inf)
+    assert offsets(recorder) == [0.0] * 5
+    assert recorder.clock.slept == []
+
+
+def test_a_slow_subscriber_does_not_push_the_later_events_back(log: Path) -> None:
+    def slow(_: Event) -> None:
+        clock.now += 0.4
+
+    clock = FakeClock()
+    recorder = Recorder(clock, on_receive=slow)
+    Replay(log, 1.0, clock=clock, sleep=clock.sleep).run(recorder)
+    assert offsets(recorder) == [0.0, 1.0, 3.0, 3.4, 7.0]
+
+
+def test_pause_holds_the_replay_and_resuming_keeps_the_gaps(log: Path) -> None:
+    clock = FakeClock()
+    paused_until = 100.0 + 1.0 + 2.0
+
+    def pause_after_first_frame(event: Event) -> None:
+        if event.kind == "frame" and event.t == 1.0:
+            replay.set_paused(True)
+
+    def sleep(seconds: float) -> None:
+        clock.sleep(seconds)
+        if clock.now >= paused_until:
+            replay.set_paused(False)
+
+    replay = Replay(log, 1.0, clock=clock, sleep=sleep, poll=0.5)
+    recorder = Recorder(clock, on_receive=pause_after_first_frame)
+    replay.run(recorder)
+    assert offsets(recorder) == [0.0, 1.0, 5.0, 5.0, 9.0]
+
+
+def test_speed_changes_apply_to_what_is_left(log: Path) -> None:
+    clock = FakeClock()
+    replay = Replay(log, 1.0, clock=clock, sleep=clock.sleep)
+
+    def faster_after_decision(event: Event) -> None:
+        if event.kind == "decision":
+            replay.set_speed(4.0)
+
+    recorder = Recorder(clock, on_receive=faster_after_decision)
+    replay.run(recorder)
+    assert offsets(recorder) == [0.0, 1.0, 3.0, 3.0, 4.0]
+
+
+def test_replay_is_the_views_controls_but_cannot_switch_persona(log: Path) -> None:
+    replay = Replay(log)
+    assert isinstance(replay, RuntimeControls)
+    assert replay.personas == ()
+    with pytest.raises(ValueError, match="persona it recorded"):
+        replay.set_persona("Scrooge")
+    with pytest.raises(ValueError, match="positive"):
+        replay.set_speed(0.0)
+
+
+def test_replay_log_of_a_missing_file_is_an_input_error(tmp_path: Path) -> None:
+    with pytest.raises(InputError, match="no such file"):
+        replay_log(tmp_path / "missing.jsonl", Recorder(FakeClock()))
