@@ -76,6 +76,12 @@ def schema(name: Annotated[str, typer.Argument(help=f"One of: {', '.join(SCHEMAS
     echo_json(model.model_json_schema())
 
 
+from masquerade.evaluation.cli import metrics, study_app  # noqa: E402  (light: heavy imports are inside)
+
+app.add_typer(study_app, name="study")
+app.command()(metrics)
+
+
 def main(argv: list[str] | None = None) -> None:
     """Entry point: bad input ends with its message on stderr and exit status 1, never a traceback."""
     try:
