@@ -145,6 +145,10 @@ BAD_CONFUSION = {
         "row 5: unknown persona 'Scroge' in column chosen",
     ),
     "empty cell": ([HEADER, (1, "Spock", "", 50)], "row 2: empty chosen"),
+    "participant twice": (
+        [HEADER, *ANSWERS[:3], (2, "Minion", "Minion", 50)],
+        "row 5: participant '2' is already on row 3",
+    ),
     "short row": ([HEADER, (1, "Spock", "Spock")], "row 2: 3 values, the header has 4"),
 }
 

@@ -50,7 +50,8 @@ def read_table(path: Path, columns: Sequence[str]) -> list[Row]:
     """The data rows of a CSV file as (row number, {column: text}) for the columns asked for.
 
     Column names match without case or surrounding spaces; other columns are ignored; blank
-    lines are skipped; an empty cell in a wanted column is an error.
+    lines are skipped; an empty cell in a wanted column is an error, and so is a participant
+    named twice (the paper's studies are between-subjects: k indexes participants).
     """
     path = Path(path)
     rows: list[Row] = []
@@ -92,6 +93,16 @@ def read_table(path: Path, columns: Sequence[str]) -> list[Row]:
         raise InputError(f"{path}: cannot read: {error.strerror}") from None
     if not rows:
         raise InputError(f"{path}: no data rows under the header")
+    if "participant" in columns:
+        first_row: dict[str, int] = {}
+        for line, values in rows:
+            participant = values["participant"]
+            if participant in first_row:
+                raise InputError(
+                    f"{path}: row {line}: participant {participant!r} is already on row "
+                    f"{first_row[participant]} (a between-subjects study has one row per participant)"
+                )
+            first_row[participant] = line
     return rows
 
 
