@@ -80,6 +80,10 @@ from masquerade.behavior.cli import check, show  # noqa: E402  (light: heavy imp
 
 app.command()(check)
 app.command()(show)
+from masquerade.evaluation.cli import metrics, study_app  # noqa: E402  (light: heavy imports are inside)
+
+app.add_typer(study_app, name="study")
+app.command()(metrics)
 
 
 def main(argv: list[str] | None = None) -> None:
