@@ -1,0 +1,112 @@
+"""The paper's personas as presets, and `load_persona`, the runtime's way to get a behaviour database.
+
+The four personality presets are those of the paper's first study (it says "cooperative" for
+agreeable, as the paper did in its prompts); the six characters are the second study's four and
+its two distractors. Their databases, built with the offline backend, ship in
+`masquerade/data/personas/<name>.json` (rebuild them with `masquerade infuse NAME -o ...`).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from importlib import resources
+from pathlib import Path
+
+from masquerade.behavior.database import BehaviorDatabase, load_database
+from masquerade.io import InputError
+from masquerade.vocabulary import Vocabulary
+
+
+@dataclass(frozen=True, slots=True)
+class Preset:
+    name: str
+    title: str
+    description: str
+
+
+PRESETS: tuple[Preset, ...] = (
+    Preset(
+        "extroverted-cooperative",
+        "Extroverted and cooperative",
+        "An extroverted and cooperative robot: outgoing, friendly and helpful. It loves meeting people, "
+        "makes friends easily, radiates joy and is eager to help anyone who comes by.",
+    ),
+    Preset(
+        "introverted-cooperative",
+        "Introverted and cooperative",
+        "An introverted and cooperative robot: quiet, reserved and kind. It prefers to be alone and "
+        "avoids crowds, but it is polite, trusts people and is gentle with anyone who comes by.",
+    ),
+    Preset(
+        "extroverted-uncooperative",
+        "Extroverted and uncooperative",
+        "An extroverted and uncooperative robot: loud, bold and rude. It seeks attention and "
+        "excitement, takes charge, mocks and insults people and loves a good fight.",
+    ),
+    Preset(
+        "introverted-uncooperative",
+        "Introverted and uncooperative",
+        "An introverted and uncooperative robot: withdrawn, cold and unfriendly. It keeps others at a "
+        "distance, prefers to be alone, distrusts people and is not interested in their problems.",
+    ),
+    Preset(
+        "cowardly-lion",
+        "The Cowardly Lion (The Wizard of Oz)",
+        "The Cowardly Lion from The Wizard of Oz: a big lion who is afraid of many things. He panics "
+        "easily, fears the worst and hides or cries when someone comes near, yet he is kind and gentle "
+        "and longs for courage.",
+    ),
+    Preset(
+        "minion",
+        "A Minion (Despicable Me)",
+        "A Minion from Despicable Me: a small, playful and mischievous yellow creature. Always excited, "
+        "it has a lot of fun, acts wild and crazy, teases people and is friendly to everyone.",
+    ),
+    Preset(
+        "scrooge",
+        "Ebenezer Scrooge (A Christmas Carol)",
+        "Ebenezer Scrooge from A Christmas Carol: a cold, greedy and grumpy old miser. He gets irritated "
+        "easily, loses his temper, distrusts people, is indifferent to the feelings of others and "
+        "wants every visitor gone.",
+    ),
+    Preset(
+        "spock",
+        "Spock (Star Trek)",
+        "Spock from Star Trek: a calm, logical and reserved Vulcan officer. He remains calm under "
+        "pressure, keeps a neutral face, is precise and polite, and does not understand people who get "
+        "emotional.",
+    ),
+    Preset(
+        "captain-america",
+        "Captain America (The Avengers)",
+        "Captain America from The Avengers: a brave, confident and kind leader. He takes charge, feels "
+        "comfortable around people, keeps his promises, is loyal and greets everyone warmly.",
+    ),
+    Preset(
+        "sloth",
+        "Flash the sloth (Zootopia)",
+        "Flash the sloth from Zootopia: an extremely slow, sleepy and friendly sloth. He likes to take "
+        "it easy, is never in a hurry, smiles slowly and is kind and patient with everyone.",
+    ),
+)
+
+
+def preset(name: str) -> Preset:
+    """The preset called `name`; an unknown name is an `InputError` listing the presets."""
+    for candidate in PRESETS:
+        if candidate.name == name:
+            return candidate
+    raise InputError(f"unknown persona {name!r}; presets are: {', '.join(p.name for p in PRESETS)}")
+
+
+def preset_database_path(name: str) -> Path:
+    """Where the shipped database of a preset lives (inside the installed package)."""
+    return Path(str(resources.files("masquerade") / "data" / "personas" / f"{preset(name).name}.json"))
+
+
+def load_persona(name_or_path: str | Path, vocabulary: Vocabulary) -> BehaviorDatabase:
+    """A preset's shipped database, or a database file; validated against `vocabulary`."""
+    text = str(name_or_path)
+    if isinstance(name_or_path, Path) or text.endswith(".json") or "/" in text or Path(text).is_file():
+        return load_database(Path(text), vocabulary)
+    return load_database(preset_database_path(text), vocabulary)
