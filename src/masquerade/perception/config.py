@@ -77,4 +77,7 @@ class PerceptionConfig(BaseModel):
     reentry_distance: float = Field(
         1.5, ge=0, description="...and within this distance of where they were last seen (m)."
     )
+    reentry_height: float = Field(
+        0.15, ge=0, description="...and whose body height differs by no more than this (m)."
+    )
     curiosity: CuriosityWeights = Field(default_factory=CuriosityWeights)

@@ -29,6 +29,7 @@ class _Person:
     position: Point
     first_seen: float
     last_seen: float
+    height: float  # top of the body (m): tells a returning person from someone else at the same door
 
 
 @dataclass(frozen=True, slots=True)
@@ -42,14 +43,27 @@ class Tracked:
     last_seen: float
 
 
-def _pair(rows: Sequence[Point], columns: Sequence[Point], gate: float) -> list[tuple[int, int]]:
-    """Minimum-total-distance pairs (row, column) on the floor plane, none farther apart than gate."""
+def _top(skeleton: Skeleton) -> float:
+    return max(p[2] for p in skeleton.keypoints.values())
+
+
+def _pair(
+    rows: Sequence[Point],
+    columns: Sequence[Point],
+    gate: float,
+    heights: tuple[Sequence[float], Sequence[float]] | None = None,
+    height_gate: float = math.inf,
+) -> list[tuple[int, int]]:
+    """Minimum-total-distance pairs (row, column) on the floor plane, none farther apart than gate
+    (nor differing in height by more than height_gate, when heights are given)."""
     if not rows or not columns:
         return []
     a = np.array([(p[0], p[1]) for p in rows])
     b = np.array([(p[0], p[1]) for p in columns])
     cost = np.hypot(a[:, None, 0] - b[None, :, 0], a[:, None, 1] - b[None, :, 1])
     cost[~(cost <= gate)] = _FAR
+    if heights is not None:
+        cost[np.abs(np.subtract.outer(np.asarray(heights[0]), np.asarray(heights[1]))) > height_gate] = _FAR
     r, c = linear_sum_assignment(cost)
     return [(int(i), int(j)) for i, j in zip(r, c, strict=True) if cost[i, j] < _FAR]
 
@@ -102,7 +116,11 @@ class Tracker:
         # Newcomers: someone who left recently near here, or a new person.
         lost = [p for p in self._lost.values() if p.id not in seen]
         returning = _pair(
-            [a for _, a in newcomers], [p.position for p in lost], self._config.reentry_distance
+            [a for _, a in newcomers],
+            [p.position for p in lost],
+            self._config.reentry_distance,
+            ([_top(s) for s, _ in newcomers], [p.height for p in lost]),
+            self._config.reentry_height,
         )
         back = {i: lost[j].id for i, j in returning}
         for i, (skeleton, anchor) in enumerate(newcomers):
@@ -111,11 +129,13 @@ class Tracker:
                 self._by_source[skeleton.id] = person_id
             seen[person_id] = (skeleton, anchor)
 
-        for person_id, (_, anchor) in seen.items():
+        for person_id, (skeleton, anchor) in seen.items():
             person = self._active.get(person_id) or self._lost.pop(person_id, None)
+            top = _top(skeleton)
             if person is None:
-                person = _Person(person_id, anchor, t, t)
+                person = _Person(person_id, anchor, t, t, top)
             person.position, person.last_seen = anchor, t
+            person.height += 0.1 * (top - person.height)
             self._active[person_id] = person
         return self._result(t, seen)
 

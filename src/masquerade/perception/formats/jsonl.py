@@ -1,0 +1,76 @@
+"""The skeleton recording of DESIGN.md: one JSON frame a line, robot base frame, metres.
+
+`{"t": 12.033, "people": [{"id": "3", "keypoints": {"nose": [x, y, z], ...}}]}`; a missing keypoint is
+absent. Reading drops non-finite points (some writers emit NaN); writing is atomic.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from collections.abc import Iterable
+from pathlib import Path
+
+from masquerade.io import InputError, atomic_write_text
+from masquerade.perception.skeleton import Frame, Skeleton
+
+
+def frame_to_json(frame: Frame) -> str:
+    """One line of the recording (without the newline)."""
+    people = [skeleton.as_json() for skeleton in frame.skeletons]
+    return json.dumps({"t": round(frame.t, 6), "people": people}, separators=(",", ":"), allow_nan=False)
+
+
+def frame_from_json(line: str, where: str) -> Frame:
+    """Parse one line; `where` ("file:line") prefixes every error."""
+    try:
+        data = json.loads(line)
+    except json.JSONDecodeError as error:
+        raise InputError(f"{where}: invalid JSON: {error.msg}") from None
+    if not isinstance(data, dict):
+        raise InputError(f"{where}: a frame is an object with 't' and 'people'")
+    t = data.get("t")
+    if not isinstance(t, int | float) or isinstance(t, bool) or not math.isfinite(t):
+        raise InputError(f"{where}: t: expected a finite number of seconds, got {t!r}")
+    people = data.get("people", [])
+    if not isinstance(people, list):
+        raise InputError(f"{where}: people: expected a list")
+    skeletons = []
+    for i, person in enumerate(people):
+        if not isinstance(person, dict) or not isinstance(person.get("keypoints", {}), dict):
+            raise InputError(
+                f"{where}: people[{i}]: expected {{'id': ..., 'keypoints': {{name: [x, y, z]}}}}"
+            )
+        person_id = person.get("id")
+        points = []
+        for name, xyz in person.get("keypoints", {}).items():
+            if not isinstance(xyz, list) or len(xyz) != 3 or not all(_is_number(v) for v in xyz):
+                raise InputError(f"{where}: people[{i}].keypoints.{name}: expected [x, y, z], got {xyz!r}")
+            points.append((name, xyz))
+        skeletons.append(Skeleton.from_points(None if person_id is None else str(person_id), points))
+    return Frame(float(t), tuple(skeletons))
+
+
+def _is_number(value: object) -> bool:
+    return isinstance(value, int | float) and not isinstance(value, bool)
+
+
+def read_recording(path: Path | str) -> tuple[Frame, ...]:
+    """All frames of a recording, in file order; errors name the file and line."""
+    path = Path(path)
+    try:
+        text = path.read_text(encoding="utf-8")
+    except FileNotFoundError:
+        raise InputError(f"{path}: no such file") from None
+    except (OSError, UnicodeDecodeError) as error:
+        raise InputError(f"{path}: cannot read: {error}") from None
+    frames = []
+    for number, line in enumerate(text.splitlines(), start=1):
+        if line.strip():
+            frames.append(frame_from_json(line, f"{path}:{number}"))
+    return tuple(frames)
+
+
+def write_recording(path: Path | str, frames: Iterable[Frame]) -> None:
+    """Write frames atomically: a reader sees the old file or the whole new one."""
+    atomic_write_text(Path(path), "".join(frame_to_json(frame) + "\n" for frame in frames))

@@ -1,0 +1,62 @@
+"""Where skeletons come from: a `PoseSource` protocol and a registry keyed by the spec's prefix.
+
+`open_source("sim:greeting")`, `open_source("replay:visit.jsonl")`, `open_source("camera:0")`, ...
+The runtime drives time: it calls `read(t)` with its clock and gets the frame for that moment, or
+None when there is no new frame (or the source has ended). Hardware sources import their libraries
+only when opened and name the extra to install when they are missing.
+"""
+
+from __future__ import annotations
+
+import importlib
+from collections.abc import Callable
+from typing import Any, Protocol, runtime_checkable
+
+from masquerade.io import InputError
+from masquerade.perception.skeleton import Frame
+
+
+@runtime_checkable
+class PoseSource(Protocol):
+    """A stream of skeleton frames on the runtime's clock."""
+
+    frame_rate: float
+    duration: float | None  # seconds; None for a live source
+
+    def read(self, t: float) -> Frame | None:
+        """The newest frame at time t, or None when none is new (or the source has ended)."""
+        ...
+
+    def close(self) -> None: ...
+
+
+# prefix → "module:function(argument, **options)"; imported only when used.
+SOURCES: dict[str, str] = {
+    "replay": "masquerade.perception.sources.replay:open_replay",
+    "sim": "masquerade.perception.sources.scenario:open_scenario",
+    "camera": "masquerade.perception.sources.camera:open_camera",
+    "video": "masquerade.perception.sources.camera:open_video",
+    "realsense": "masquerade.perception.sources.realsense:open_realsense",
+    "zed": "masquerade.perception.sources.zed:open_zed",
+}
+
+
+def open_source(spec: str, **options: Any) -> PoseSource:
+    """Open `KIND[:ARGUMENT]`, e.g. `sim:cafe`, `replay:FILE.jsonl`, `replay:FILE.bvh`, `camera:0`, `zed`."""
+    kind, _, argument = spec.partition(":")
+    if kind not in SOURCES:
+        raise InputError(f"unknown pose source {spec!r}; one of: {', '.join(f'{k}:...' for k in SOURCES)}")
+    module, _, name = SOURCES[kind].partition(":")
+    opener: Callable[..., PoseSource] = getattr(importlib.import_module(module), name)
+    return opener(argument, **options)
+
+
+def require(module: str, extra: str) -> Any:
+    """Import an optional library, or fail with the extra that provides it."""
+    try:
+        return importlib.import_module(module)
+    except ImportError:
+        raise InputError(f"this source needs {module}: install masquerade[{extra}]") from None
+
+
+__all__ = ["SOURCES", "Frame", "PoseSource", "open_source", "require"]
