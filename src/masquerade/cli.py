@@ -23,6 +23,8 @@ app = typer.Typer(
 SCHEMAS = {
     "vocabulary": "masquerade.vocabulary:Vocabulary",
     "behavior": "masquerade.behavior.database:BehaviorDatabase",
+    "scenario": "masquerade.perception.sources.scenario:Scenario",
+    "perception": "masquerade.perception.config:PerceptionConfig",
 }
 
 VocabularyOption = Annotated[
@@ -80,6 +82,11 @@ from masquerade.behavior.cli import check, show  # noqa: E402  (light: heavy imp
 
 app.command()(check)
 app.command()(show)
+
+from masquerade.perception.cli import observe, record  # noqa: E402  (light: heavy imports are inside)
+
+app.command()(observe)
+app.command()(record)
 
 
 def main(argv: list[str] | None = None) -> None:

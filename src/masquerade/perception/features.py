@@ -212,9 +212,7 @@ class PersonFeatures:
         speed = math.dist(filtered, previous) / dt if self._raised[i] else 0.0
         beta = 1.0 - math.exp(-dt / c.speed_smoothing)
         self._hand_speed[i] += beta * (speed - self._hand_speed[i])
-        self._hand_waving[i] = hysteresis(
-            self._hand_speed[i], c.wave_speed, c.wave_band, self._hand_waving[i]
-        )
+        self._hand_waving[i] = hysteresis(self._hand_speed[i], c.wave_speed, c.wave_band, self._hand_waving[i])
 
     def _update_approach(self, t: float, distance: float) -> None:
         c = self._config

@@ -74,9 +74,7 @@ class Skeleton:
         if not self.keypoints:
             return self
         names = list(self.keypoints)
-        points = np.array([self.keypoints[n] for n in names]) @ np.asarray(rotation).T + np.asarray(
-            translation
-        )
+        points = np.array([self.keypoints[n] for n in names]) @ np.asarray(rotation).T + np.asarray(translation)
         return Skeleton.from_points(self.id, zip(names, points, strict=True))
 
     def as_json(self) -> dict[str, object]:

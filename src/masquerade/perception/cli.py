@@ -1,0 +1,87 @@
+"""`masquerade observe SOURCE` and `masquerade record SOURCE -o FILE.jsonl`.
+
+Both drive the source on a simulated clock at its frame rate (live sources block in `read`), so a
+scenario or a replay runs as fast as the machine allows and prints the same lines every time.
+"""
+
+from __future__ import annotations
+
+import json
+from collections.abc import Iterator
+from pathlib import Path
+from typing import Annotated
+
+import typer
+
+SourceArgument = Annotated[
+    str, typer.Argument(help="sim:NAME|FILE.yaml, replay:FILE.jsonl|FILE.bvh, camera:N, video:FILE, realsense, zed")
+]
+SecondsOption = Annotated[
+    float | None, typer.Option("--seconds", "-s", help="Stop after this many seconds (default: the source's end).")
+]
+PoseModelOption = Annotated[
+    Path | None, typer.Option("--pose-model", help="MediaPipe .task model for camera/video/realsense sources.")
+]
+
+
+def _frames(source: str, seconds: float | None, pose_model: Path | None) -> Iterator[object]:
+    from masquerade.perception.sources import open_source
+
+    options = {"pose_model": pose_model} if pose_model is not None else {}
+    stream = open_source(source, **options)
+    end = seconds if seconds is not None else stream.duration
+    if end is None:
+        end = float("inf")
+    try:
+        step = 1.0 / stream.frame_rate
+        k = 0
+        while k * step < end:
+            frame = stream.read(k * step)
+            if frame is not None:
+                yield frame
+            k += 1
+    finally:
+        stream.close()
+
+
+def observe(
+    source: SourceArgument,
+    as_json: Annotated[bool, typer.Option("--json", help="One JSON object per frame.")] = False,
+    seconds: SecondsOption = None,
+    pose_model: PoseModelOption = None,
+) -> None:
+    """Print, per frame and person, the observation, the curiosity and the person of interest."""
+    from masquerade.behavior.turn_taking import TurnTaking
+    from masquerade.perception.engine import Perception
+    from masquerade.perception.skeleton import Frame
+
+    perception = Perception()
+    turns = TurnTaking()
+    for frame in _frames(source, seconds, pose_model):
+        assert isinstance(frame, Frame)
+        guests = perception.update(frame)
+        interest = turns.update(frame.t, guests)
+        people = [{"id": g.id, "observation": g.observation.key, "curiosity": round(g.curiosity, 4)} for g in guests]
+        if as_json:
+            typer.echo(json.dumps({"t": round(frame.t, 4), "people": people, "person_of_interest": interest}))
+        else:
+            line = "  ".join(
+                f"{'*' if p['id'] == interest else ' '}{p['id']} Φ={p['curiosity']:.2f} {p['observation']}"
+                for p in people
+            )
+            typer.echo(f"{frame.t:8.3f}  {line or 'nobody'}")
+
+
+def record(
+    source: SourceArgument,
+    output: Annotated[Path, typer.Option("--output", "-o", help="The JSONL recording to write.")],
+    seconds: SecondsOption = None,
+    pose_model: PoseModelOption = None,
+) -> None:
+    """Write a source's skeletons to a JSONL recording (written at the end, atomically)."""
+    from masquerade.perception.formats.jsonl import write_recording
+    from masquerade.perception.skeleton import Frame
+
+    frames = [f for f in _frames(source, seconds, pose_model) if isinstance(f, Frame)]
+    write_recording(output, frames)
+    typer.echo(f"{output}: {len(frames)} frames")
