@@ -23,6 +23,8 @@ app = typer.Typer(
 SCHEMAS = {
     "vocabulary": "masquerade.vocabulary:Vocabulary",
     "behavior": "masquerade.behavior.database:BehaviorDatabase",
+    "scenario": "masquerade.perception.sources.scenario:Scenario",
+    "perception": "masquerade.perception.config:PerceptionConfig",
 }
 
 VocabularyOption = Annotated[
@@ -84,6 +86,11 @@ from masquerade.evaluation.cli import metrics, study_app  # noqa: E402  (light: 
 
 app.add_typer(study_app, name="study")
 app.command()(metrics)
+
+from masquerade.perception.cli import observe, record  # noqa: E402  (light: heavy imports are inside)
+
+app.command()(observe)
+app.command()(record)
 
 
 def main(argv: list[str] | None = None) -> None:
