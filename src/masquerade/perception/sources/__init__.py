@@ -38,6 +38,7 @@ SOURCES: dict[str, str] = {
     "video": "masquerade.perception.sources.camera:open_video",
     "realsense": "masquerade.perception.sources.realsense:open_realsense",
     "zed": "masquerade.perception.sources.zed:open_zed",
+    "loop": "masquerade.perception.sources.loop:open_loop",
 }
 
 
