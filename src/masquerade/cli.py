@@ -76,6 +76,11 @@ def schema(name: Annotated[str, typer.Argument(help=f"One of: {', '.join(SCHEMAS
     echo_json(model.model_json_schema())
 
 
+from masquerade.actions.cli import actions_app  # noqa: E402  (a light module: heavy imports inside commands)
+
+app.add_typer(actions_app, name="actions")
+
+
 def main(argv: list[str] | None = None) -> None:
     """Entry point: bad input ends with its message on stderr and exit status 1, never a traceback."""
     try:

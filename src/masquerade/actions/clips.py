@@ -2,10 +2,10 @@
 
 A clip file (`masquerade.clip/1`, YAML) lists keyframes `{t: seconds, joint: radians, ...}`; a
 keyframe names the joints that change, the others keep their previous value (the first keyframe
-starts from the rest pose). Between keyframes each joint follows a quintic Hermite segment whose
-velocity comes from a shape-preserving (PCHIP) estimate and whose acceleration is the slope of those
-velocities, so the motion is C² and does not overshoot its keyframes. A clip that would break a
-velocity, acceleration or jerk limit is slowed down as a whole (time-scaled) until it fits.
+starts from the rest pose). Between keyframes each joint follows a quintic Hermite segment: the
+velocity at a keyframe is the central difference of its neighbours (zero beside a hold) and the
+acceleration the slope of those velocities, so the motion is C² and holds stay still. A clip that
+would break a velocity, acceleration or jerk limit is slowed down as a whole (time-scaled) to fit.
 """
 
 from __future__ import annotations
@@ -19,7 +19,7 @@ from typing import TYPE_CHECKING, Literal
 import numpy as np
 import yaml
 from pydantic import BaseModel, ConfigDict, Field, PositiveFloat, model_validator
-from scipy.interpolate import BPoly, PchipInterpolator
+from scipy.interpolate import BPoly
 
 from masquerade.io import InputError, atomic_write_text, load_model
 
@@ -60,17 +60,26 @@ class ClipFile(BaseModel):
         return self
 
 
+def _velocities(times: np.ndarray, positions: np.ndarray) -> np.ndarray:
+    """Central-difference velocities, zero next to a hold (two equal keyframes) so a hold stays still."""
+    slopes = np.diff(positions, axis=0) / np.diff(times)[:, None]
+    velocities = np.gradient(positions, times, axis=0)
+    holding = (slopes[:-1] == 0.0) | (slopes[1:] == 0.0)
+    velocities[1:-1][holding] = 0.0
+    return velocities
+
+
 def _hermite(times: np.ndarray, positions: np.ndarray, loop: bool) -> BPoly:
     """A C² piecewise quintic through the keyframes (for a loop the last keyframe equals the first)."""
     if loop:
         period = times[-1] - times[0]
         pad_t = np.concatenate([times[-3:-1] - period, times, times[1:3] + period])
         pad_p = np.concatenate([positions[-3:-1], positions, positions[1:3]])
-        velocities = PchipInterpolator(pad_t, pad_p).derivative()(pad_t)
+        velocities = _velocities(pad_t, pad_p)
         accelerations = np.gradient(velocities, pad_t, axis=0)[2:-2]
         velocities = velocities[2:-2]
     else:
-        velocities = PchipInterpolator(times, positions).derivative()(times)
+        velocities = _velocities(times, positions)
         velocities[[0, -1]] = 0.0
         accelerations = np.gradient(velocities, times, axis=0)
         accelerations[[0, -1]] = 0.0
@@ -107,11 +116,16 @@ class Clip:
         loop: bool = False,
         source: str = "keyframes",
     ) -> Clip:
-        """Build a clip, slowed down as a whole where its authored timing would break a limit."""
+        """Build a clip, slowed down as a whole where its authored timing would break a limit; a curve
+        that leaves the position limits between keyframes is a ValueError."""
         times = np.asarray(times, dtype=float)
         keyframes = np.asarray(keyframes, dtype=float)
         clip = cls(name, robot.joint_names, times, keyframes, loop, 1.0, source)
-        _, velocity, acceleration, jerk = clip.sample(clip.sample_times())
+        position, velocity, acceleration, jerk = clip.sample(clip.sample_times())
+        outside = (position.min(axis=0) < robot.lower) | (position.max(axis=0) > robot.upper)
+        if outside.any():
+            joints = ", ".join(n for n, o in zip(robot.joint_names, outside, strict=True) if o)
+            raise ValueError(f"the trajectory between keyframes leaves the limits of {joints}")
         ratio = max(
             1.0,
             float(np.max(np.abs(velocity) / robot.max_velocity)),
@@ -184,21 +198,10 @@ def load_clip(path: Path, robot: RobotModel) -> Clip:
         assert spec.duration is not None  # the model checked it
         times.append(spec.duration)
         rows.append(rows[0])
-    clip = Clip.fit(spec.name, np.array(times), np.array(rows), robot, spec.loop, spec.source)
-    low, high = (
-        clip.sample(clip.sample_times())[0].min(axis=0),
-        clip.sample(clip.sample_times())[0].max(axis=0),
-    )
-    outside = [
-        n
-        for n, lo, hi, a, b in zip(names, low, high, robot.lower, robot.upper, strict=True)
-        if lo < a or hi > b
-    ]
-    if outside:
-        raise InputError(
-            f"{path}: the trajectory between keyframes leaves the limits of {', '.join(outside)}"
-        )
-    return clip
+    try:
+        return Clip.fit(spec.name, np.array(times), np.array(rows), robot, spec.loop, spec.source)
+    except ValueError as error:
+        raise InputError(f"{path}: {error}") from None
 
 
 def load_clips(robot: RobotModel, folder: Path | None = None) -> dict[str, Clip]:

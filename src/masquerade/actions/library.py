@@ -68,7 +68,7 @@ def _yaw_variant(robot: RobotModel, clip: Clip, index: int, offset: float) -> tu
     return clip.refit(keyframes, robot), repairs
 
 
-def _lift_arms(robot: RobotModel, clip: Clip, index: int) -> tuple[Clip, list[Repair]]:
+def lift_arms_clear(robot: RobotModel, clip: Clip, index: int) -> tuple[Clip, list[Repair]]:
     """Raise each arm's repair joint over the keyframes around its collisions until none is left."""
     repairs: list[Repair] = []
     for joint in robot.repair_joints:
@@ -115,7 +115,7 @@ class ActionLibrary:
         for name, clip in self.clips.items():
             for index, offset in enumerate(self.yaw_offsets):
                 variant, changes = _yaw_variant(robot, clip, index, offset)
-                variant, lifted = _lift_arms(robot, variant, index)
+                variant, lifted = lift_arms_clear(robot, variant, index)
                 self.variants[name, index] = variant
                 repairs += changes + lifted
         self.repairs = tuple(repairs)

@@ -8,18 +8,18 @@ face_screen: face_screen
 hands: {left: left_hand, right: right_hand}
 # Velocity limits come from the URDF; acceleration and jerk limits are the robot's own.
 joints:
-  waist_yaw: {max_acceleration: 4.0, max_jerk: 30.0}
-  waist_pitch: {max_acceleration: 3.0, max_jerk: 25.0}
-  head_pan: {max_acceleration: 8.0, max_jerk: 80.0}
-  head_tilt: {max_acceleration: 8.0, max_jerk: 80.0}
-  left_shoulder_pitch: {max_acceleration: 12.0, max_jerk: 150.0}
-  left_shoulder_roll: {max_acceleration: 12.0, max_jerk: 150.0}
-  left_shoulder_yaw: {max_acceleration: 15.0, max_jerk: 200.0}
-  left_elbow: {max_acceleration: 15.0, max_jerk: 200.0}
-  right_shoulder_pitch: {max_acceleration: 12.0, max_jerk: 150.0}
-  right_shoulder_roll: {max_acceleration: 12.0, max_jerk: 150.0}
-  right_shoulder_yaw: {max_acceleration: 15.0, max_jerk: 200.0}
-  right_elbow: {max_acceleration: 15.0, max_jerk: 200.0}
+  waist_yaw: {max_acceleration: 5.0, max_jerk: 50.0}
+  waist_pitch: {max_acceleration: 4.0, max_jerk: 40.0}
+  head_pan: {max_acceleration: 10.0, max_jerk: 150.0}
+  head_tilt: {max_acceleration: 10.0, max_jerk: 150.0}
+  left_shoulder_pitch: {max_acceleration: 15.0, max_jerk: 300.0}
+  left_shoulder_roll: {max_acceleration: 15.0, max_jerk: 300.0}
+  left_shoulder_yaw: {max_acceleration: 20.0, max_jerk: 400.0}
+  left_elbow: {max_acceleration: 20.0, max_jerk: 400.0}
+  right_shoulder_pitch: {max_acceleration: 15.0, max_jerk: 300.0}
+  right_shoulder_roll: {max_acceleration: 15.0, max_jerk: 300.0}
+  right_shoulder_yaw: {max_acceleration: 20.0, max_jerk: 400.0}
+  right_elbow: {max_acceleration: 20.0, max_jerk: 400.0}
 # Arms hang a little away from the body, elbows slightly bent; joints not named rest at 0.
 rest_pose:
   left_shoulder_roll: 0.12

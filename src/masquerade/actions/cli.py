@@ -1,0 +1,157 @@
+"""`masquerade actions ...`: the robot, its clips, the library check, exports and retargeting."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+from typing import Annotated
+
+import typer
+
+from masquerade.io import InputError, atomic_write_text
+
+actions_app = typer.Typer(
+    help="The action library: robot model, motion clips, transitions.", no_args_is_help=True
+)
+
+RobotOption = Annotated[str, typer.Option("--robot", help="A shipped robot name or a robot config file.")]
+JsonFlag = Annotated[bool, typer.Option("--json", help="Print JSON instead of tables.")]
+
+
+def _echo_json(data: object) -> None:
+    typer.echo(json.dumps(data, indent=2))
+
+
+@actions_app.command()
+def robot(robot: RobotOption = "default", as_json: JsonFlag = False) -> None:
+    """Print the robot's joints and limits (radians, seconds)."""
+    from masquerade.actions.robot import load_robot
+
+    model = load_robot(robot)
+    if as_json:
+        _echo_json(model.to_summary())
+        return
+    from rich.console import Console
+    from rich.table import Table
+
+    table = Table(title=f"robot {model.name}: {model.urdf_path}")
+    for column in ("joint", "lower", "upper", "velocity", "acceleration", "jerk", "rest"):
+        table.add_column(column)
+    for joint, rest in zip(model.joints, model.rest_pose, strict=True):
+        values = (joint.lower, joint.upper, joint.max_velocity, joint.max_acceleration, joint.max_jerk, rest)
+        table.add_row(joint.name, *(f"{v:g}" for v in values))
+    Console().print(table)
+    typer.echo(f"waist yaw: {model.waist_yaw}; head: {model.head}; face screen: {model.face_screen}")
+
+
+@actions_app.command("list")
+def list_clips(robot: RobotOption = "default", as_json: JsonFlag = False) -> None:
+    """List the motion clips: duration, loop, time scale, source."""
+    from masquerade.actions.clips import load_clips
+    from masquerade.actions.robot import load_robot
+
+    clips = load_clips(load_robot(robot))
+    rows = [
+        {
+            "name": c.name,
+            "duration": round(c.duration, 3),
+            "loop": c.loop,
+            "time_scale": round(c.time_scale, 3),
+            "source": c.source,
+        }
+        for c in clips.values()
+    ]
+    if as_json:
+        _echo_json(rows)
+        return
+    from rich.console import Console
+    from rich.table import Table
+
+    table = Table(title=f"{len(rows)} clips")
+    for column in rows[0] if rows else ():
+        table.add_column(column)
+    for row in rows:
+        table.add_row(*(str(v) for v in row.values()))
+    Console().print(table)
+
+
+@actions_app.command()
+def check(
+    robot: RobotOption = "default",
+    rate: Annotated[float, typer.Option(help="Control rate (Hz) the checks sample at.")] = 100.0,
+    as_json: JsonFlag = False,
+) -> None:
+    """Check every clip × yaw variant and every transition (each whole second into each other clip)."""
+    from masquerade.actions.check import check_library
+    from masquerade.actions.library import load_library
+
+    library = load_library(robot)
+    report = check_library(library, control_rate=rate)
+    summary = report.to_summary()
+    summary["repair_list"] = [f"{r.motion}[{r.yaw_index}] {r.kind}: {r.detail}" for r in library.repairs]
+    if as_json:
+        _echo_json(summary)
+    else:
+        for key in (
+            "clips",
+            "variants",
+            "transitions",
+            "violations",
+            "collisions",
+            "repairs",
+            "braked_transitions",
+        ):
+            typer.echo(f"{key}: {summary[key]}")
+        for line in summary["repair_list"] + summary["problems"]:
+            typer.echo(f"  {line}")
+    if report.violations or report.collisions:
+        raise typer.Exit(1)
+
+
+@actions_app.command()
+def export(
+    source: Annotated[str, typer.Argument(metavar="FROM", help="The motion played first.")],
+    target: Annotated[str, typer.Argument(metavar="TO", help="The motion transitioned to.")],
+    output: Annotated[Path, typer.Option("-o", "--output", help="CSV file to write.")],
+    yaw: Annotated[int, typer.Option(help="Yaw variant index 0..6.")] = 3,
+    start: Annotated[float, typer.Option(help="Seconds into FROM when the transition starts.")] = 1.0,
+    rate: Annotated[float, typer.Option(help="Samples per second.")] = 100.0,
+    robot: RobotOption = "default",
+) -> None:
+    """Write FROM up to --start, the transition, then TO to its end as CSV: t, then one column per joint."""
+    from masquerade.actions.check import export_rows
+    from masquerade.actions.library import load_library
+
+    if rate <= 0 or start < 0:
+        raise InputError("--rate must be positive and --start not negative")
+    library = load_library(robot)
+    try:
+        times, rows = export_rows(library, source, target, yaw, start, rate)
+    except ValueError as error:
+        raise InputError(str(error)) from None
+    lines = [",".join(("t", *library.robot.joint_names))]
+    lines += [",".join((f"{t:.4f}", *(f"{v:.6f}" for v in row))) for t, row in zip(times, rows, strict=True)]
+    atomic_write_text(output, "\n".join(lines) + "\n")
+    typer.echo(f"wrote {len(times)} rows to {output}")
+
+
+@actions_app.command()
+def retarget(
+    bvh: Annotated[Path, typer.Argument(metavar="FILE.bvh", help="Human motion capture.")],
+    name: Annotated[str, typer.Option(help="The motion's name, e.g. small_bow.")],
+    output: Annotated[Path, typer.Option("-o", "--output", help="Clip file to write (YAML).")],
+    robot: RobotOption = "default",
+) -> None:
+    """Map a BVH clip's arm, spine and head motion onto the robot's joints and write a clip file."""
+    from masquerade.actions.clips import save_clip
+    from masquerade.actions.retarget import retarget_bvh
+    from masquerade.actions.robot import load_robot
+
+    model = load_robot(robot)
+    clip, repairs = retarget_bvh(bvh, model, name)
+    save_clip(clip, model.name, output)
+    typer.echo(
+        f"wrote {output}: {len(clip.times)} keyframes, {clip.duration:.2f} s (time scale {clip.time_scale:.2f})"
+    )
+    for repair in repairs:
+        typer.echo(f"  repair {repair.kind}: {repair.detail}")

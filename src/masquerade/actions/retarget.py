@@ -1,0 +1,163 @@
+"""Retargeting human motion capture (BVH) onto the robot's joints.
+
+A joint mapping, solved in closed form: the person's chest frame comes from the skeleton itself
+(up from hips to neck, left from right to left shoulder), so any BVH axes and units work. The
+chest's forward lean and turn give the waist pitch and yaw; the head's rotation in the chest frame
+gives pan and tilt; each arm's upper-arm and forearm directions in the chest frame give the
+shoulder pitch, roll, yaw and elbow of a spherical shoulder with a hinge elbow (the default robot's
+arm), choosing of the two shoulder solutions the one inside the limits and nearest the last frame.
+This closed form is exact for that arm, so it needs no iterative IK and cannot fail to converge.
+The result is low-pass filtered, thinned to keyframes, clamped inside the joint limits, time-scaled
+to the velocity, acceleration and jerk limits, and any arm that touches the body is lifted clear.
+
+Robots that follow the default robot's joint names and sign conventions (see its URDF) can be
+retargeted; joints a robot lacks are skipped.
+"""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import numpy as np
+from scipy.signal import butter, filtfilt
+
+from masquerade.actions.clips import Clip
+from masquerade.actions.library import Repair, lift_arms_clear
+from masquerade.actions.robot import RobotModel
+from masquerade.io import InputError
+
+# BVH joint names of the skeletons we know, by role.
+ALIASES = {
+    "hips": ("Hips", "hip", "pelvis", "Pelvis"),
+    "neck": ("Neck", "neck", "Neck1"),
+    "head": ("Head", "head"),
+    "left_upper_arm": ("UpperArm_L", "LeftArm", "LeftUpArm", "lShldr", "upperarm_l"),
+    "left_forearm": ("LowerArm_L", "LeftForeArm", "LeftLowArm", "lForeArm", "lowerarm_l"),
+    "left_hand": ("Hand_L", "LeftHand", "lHand", "hand_l"),
+    "right_upper_arm": ("UpperArm_R", "RightArm", "RightUpArm", "rShldr", "upperarm_r"),
+    "right_forearm": ("LowerArm_R", "RightForeArm", "RightLowArm", "rForeArm", "lowerarm_r"),
+    "right_hand": ("Hand_R", "RightHand", "rHand", "hand_r"),
+}
+CUTOFF_HZ = 2.0  # human gestures live below this; mocap jitter above it
+KEYFRAME_RATE = 5.0  # keyframes per second kept from the filtered motion
+LIMIT_MARGIN = 0.05  # rad kept free inside every joint limit (the curve between keyframes may bulge)
+TWIST_FADE = (0.3, 0.8)  # rad of elbow bend: below, the upper-arm twist is ill-defined and fades to 0
+
+
+def _unit(vectors: np.ndarray) -> np.ndarray:
+    return vectors / np.linalg.norm(vectors, axis=-1, keepdims=True)
+
+
+def _role_indices(joint_names: tuple[str, ...], path: Path) -> dict[str, int]:
+    found = {}
+    for role, names in ALIASES.items():
+        match = next((joint_names.index(n) for n in names if n in joint_names), None)
+        if match is None:
+            raise InputError(
+                f"{path}: no joint for the {role.replace('_', ' ')} (looked for {', '.join(names)})"
+            )
+        found[role] = match
+    return found
+
+
+def _chest_frames(positions: np.ndarray, roles: dict[str, int]) -> np.ndarray:
+    """(F, 3, 3) rotations whose columns are the person's forward, left and up in file axes."""
+    up = _unit(positions[:, roles["neck"]] - positions[:, roles["hips"]])
+    left = positions[:, roles["left_upper_arm"]] - positions[:, roles["right_upper_arm"]]
+    left = _unit(left - np.sum(left * up, axis=1, keepdims=True) * up)
+    forward = np.cross(left, up)
+    return np.stack([forward, left, up], axis=2)
+
+
+def _rx(angle: float) -> np.ndarray:
+    c, s = math.cos(angle), math.sin(angle)
+    return np.array([[1, 0, 0], [0, c, -s], [0, s, c]])
+
+
+def _ry(angle: float) -> np.ndarray:
+    c, s = math.cos(angle), math.sin(angle)
+    return np.array([[c, 0, s], [0, 1, 0], [-s, 0, c]])
+
+
+def arm_angles(upper: np.ndarray, fore: np.ndarray, lower: np.ndarray, high: np.ndarray) -> np.ndarray:
+    """(F, 4) shoulder pitch, roll, yaw and elbow for a left arm from unit upper-arm and forearm
+    directions (F, 3) in the chest frame. The arm hangs along -z at zero; pitch turns about -y
+    (forward), roll about x (out), yaw about the upper arm (out), the elbow about -y (bend)."""
+    angles = np.zeros((len(upper), 4))
+    previous = np.zeros(4)
+    for f, (u, d) in enumerate(zip(upper, fore, strict=True)):
+        roll = math.asin(max(-1.0, min(1.0, u[1])))
+        pitch = math.atan2(u[0], -u[2])
+        candidates = []
+        for p, r in ((pitch, roll), (pitch + math.pi, math.pi - roll), (pitch - math.pi, math.pi - roll)):
+            # distance outside the limits first, then distance to the last frame
+            outside = max(0.0, lower[0] - p, p - high[0]) + max(0.0, lower[1] - r, r - high[1])
+            candidates.append((outside, abs(p - previous[0]) + abs(r - previous[1]), p, r))
+        _, _, pitch, roll = min(candidates)
+        elbow = math.acos(max(-1.0, min(1.0, float(u @ d))))
+        local = (_ry(-pitch) @ _rx(roll)).T @ d
+        # a nearly straight arm hardly shows its twist: fade it out rather than follow the noise
+        weight = min(max((elbow - TWIST_FADE[0]) / (TWIST_FADE[1] - TWIST_FADE[0]), 0.0), 1.0)
+        yaw = weight * math.atan2(local[1], local[0])
+        previous = np.clip(np.array([pitch, roll, yaw, elbow]), lower, high)
+        angles[f] = previous
+    return angles
+
+
+def retarget_bvh(path: Path, robot: RobotModel, name: str) -> tuple[Clip, list[Repair]]:
+    """A clip for `robot` from a BVH file, and the collision repairs it needed."""
+    from masquerade.perception.formats.bvh import read_bvh
+
+    bvh = read_bvh(path)
+    roles = _role_indices(bvh.joint_names, Path(path))
+    positions = bvh.world_positions()
+    chest = _chest_frames(positions, roles)
+    start = chest[0]
+    names = robot.joint_names
+    frames = np.tile(robot.rest_pose, (bvh.n_frames, 1))
+
+    def put(joint: str, values: np.ndarray) -> None:
+        if joint in names:
+            frames[:, names.index(joint)] = values
+
+    # waist: the chest's up and forward in the person's starting frame, relative to the first frame
+    up = np.einsum("ij,fi->fj", start, chest[:, :, 2])
+    forward = np.einsum("ij,fi->fj", start, chest[:, :, 0])
+    lean = np.arctan2(up[:, 0], up[:, 2])
+    put("waist_pitch", lean - lean[0])
+    turn = np.unwrap(np.arctan2(forward[:, 1], forward[:, 0]))
+    put("waist_yaw", turn - turn[0])
+    # head: its rotation in the chest frame since the first frame, read off its forward axis
+    head = bvh.world_rotations()[:, roles["head"]]
+    in_chest = np.einsum("fji,fjk->fik", chest, head)
+    change = np.einsum("fij,kj->fik", in_chest, in_chest[0])
+    facing = change[:, :, 0]
+    put("head_pan", np.arctan2(facing[:, 1], facing[:, 0]))
+    put("head_tilt", np.arctan2(-facing[:, 2], np.hypot(facing[:, 0], facing[:, 1])))
+    # arms, the right one mirrored onto the left's conventions
+    for side, mirror in (("left", 1.0), ("right", -1.0)):
+        joints = [f"{side}_shoulder_pitch", f"{side}_shoulder_roll", f"{side}_shoulder_yaw", f"{side}_elbow"]
+        if not all(j in names for j in joints):
+            continue
+        shoulder, elbow, wrist = (
+            positions[:, roles[f"{side}_{part}"]] for part in ("upper_arm", "forearm", "hand")
+        )
+        upper = np.einsum("fji,fj->fi", chest, _unit(elbow - shoulder))
+        fore = np.einsum("fji,fj->fi", chest, _unit(wrist - elbow))
+        upper[:, 1] *= mirror
+        fore[:, 1] *= mirror
+        columns = [names.index(j) for j in joints]
+        angles = arm_angles(upper, fore, robot.lower[columns], robot.upper[columns])
+        for column, values in zip(columns, angles.T, strict=True):
+            frames[:, column] = values
+
+    rate = bvh.frame_rate
+    b, a = butter(2, CUTOFF_HZ / (rate / 2))
+    smooth = filtfilt(b, a, frames, axis=0) if bvh.n_frames > 3 * max(len(a), len(b)) else frames
+    step = max(1, round(rate / KEYFRAME_RATE))
+    keep = np.unique(np.r_[np.arange(0, bvh.n_frames, step), bvh.n_frames - 1])
+    keyframes = np.clip(smooth[keep], robot.lower + LIMIT_MARGIN, robot.upper - LIMIT_MARGIN)
+    source = f"retargeted from {Path(path).name}"
+    clip = Clip.fit(name, keep * bvh.frame_time, keyframes, robot, loop=False, source=source)
+    return lift_arms_clear(robot, clip, index=-1)
