@@ -150,8 +150,7 @@ def retarget(
     model = load_robot(robot)
     clip, repairs = retarget_bvh(bvh, model, name)
     save_clip(clip, model.name, output)
-    typer.echo(
-        f"wrote {output}: {len(clip.times)} keyframes, {clip.duration:.2f} s (time scale {clip.time_scale:.2f})"
-    )
+    summary = f"{len(clip.times)} keyframes, {clip.duration:.2f} s (time scale {clip.time_scale:.2f})"
+    typer.echo(f"wrote {output}: {summary}")
     for repair in repairs:
         typer.echo(f"  repair {repair.kind}: {repair.detail}")
