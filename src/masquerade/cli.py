@@ -10,7 +10,11 @@ from typing import TYPE_CHECKING, Annotated
 
 import typer
 
+from masquerade.actions.cli import actions_app
+from masquerade.behavior.cli import check, show
+from masquerade.evaluation.cli import metrics, study_app
 from masquerade.io import InputError
+from masquerade.perception.cli import observe, record
 
 if TYPE_CHECKING:
     from masquerade.runtime import Runtime
@@ -82,21 +86,6 @@ def schema(name: Annotated[str, typer.Argument(help=f"One of: {', '.join(SCHEMAS
     echo_json(model.model_json_schema())
 
 
-from masquerade.behavior.cli import check, show  # noqa: E402  (light: heavy imports are inside)
-
-app.command()(check)
-app.command()(show)
-from masquerade.evaluation.cli import metrics, study_app  # noqa: E402  (light: heavy imports are inside)
-
-app.add_typer(study_app, name="study")
-app.command()(metrics)
-
-from masquerade.perception.cli import observe, record  # noqa: E402  (light: heavy imports are inside)
-
-app.command()(observe)
-app.command()(record)
-
-
 PersonaOption = Annotated[str, typer.Option("--persona", "-p", help="A preset name or a behaviour database file.")]
 SeedOption = Annotated[int, typer.Option("--seed", help="Seeds the scenario's noise and the stochastic rows.")]
 LogOption = Annotated[Path | None, typer.Option("--log", help="Write every event to this JSONL file.")]
@@ -126,9 +115,7 @@ def _serve(runtime: Runtime, seconds: float | None, log: Path | None) -> float:
 @app.command()
 def simulate(
     persona: PersonaOption,
-    scenario: Annotated[
-        str, typer.Option("--scenario", "-s", help="Scenario file or shipped name (cafe, ...).")
-    ],
+    scenario: Annotated[str, typer.Option("--scenario", "-s", help="Scenario file or shipped name (cafe, ...).")],
     seconds: SecondsOption = None,
     seed: SeedOption = 0,
     log: LogOption = None,
@@ -167,12 +154,8 @@ def simulate(
 @app.command()
 def run(
     persona: PersonaOption,
-    source: Annotated[
-        str, typer.Option("--source", help="camera:N, video:F, realsense, zed, replay:F, sim:S")
-    ],
-    robot: Annotated[
-        str, typer.Option("--robot", help="sim, record:FILE, stream:ws://HOST:PORT, ros2")
-    ] = "sim",
+    source: Annotated[str, typer.Option("--source", help="camera:N, video:F, realsense, zed, replay:F, sim:S")],
+    robot: Annotated[str, typer.Option("--robot", help="sim, record:FILE, stream:ws://HOST:PORT, ros2")] = "sim",
     viewer: Annotated[bool, typer.Option("--viewer", help="Serve the live web view.")] = False,
     port: Annotated[int, typer.Option("--port", help="Port of the web view.")] = 8080,
     log: LogOption = None,
@@ -246,6 +229,16 @@ def _open_view(runtime: Runtime, port: int) -> Viewer:
     runtime.bus.subscribe(view)
     typer.echo(f"masquerade: the live view is at {view.url} (Ctrl-C to stop)")
     return view
+
+
+# Commands of the stages; their modules are light (heavy imports happen inside the commands).
+app.command()(check)
+app.command()(show)
+app.command()(observe)
+app.command()(record)
+app.command()(metrics)
+app.add_typer(actions_app, name="actions")
+app.add_typer(study_app, name="study")
 
 
 def main(argv: list[str] | None = None) -> None:
