@@ -83,3 +83,20 @@ def test_a_subscriber_in_another_process_receives_trajectories_and_the_face(
 def test_a_bad_namespace_is_refused(joints: tuple[JointSpec, ...]) -> None:
     with pytest.raises(InputError, match="namespace"):
         open_driver("ros2:robot one", joints)
+
+
+def test_drivers_on_one_domain_share_it_and_reopen(joints: tuple[JointSpec, ...]) -> None:
+    first = Ros2Driver(joints, domain_id=212)
+    second = Ros2Driver(joints, namespace="/other_robot", domain_id=212)
+    assert second.trajectory_topic == "/other_robot/joint_trajectory"
+    first.close()
+    second.close()
+    Ros2Driver(joints, domain_id=212).close()
+
+
+def test_a_bad_domain_id_is_a_clear_error(
+    joints: tuple[JointSpec, ...], monkeypatch: pytest.MonkeyPatch
+) -> None:
+    monkeypatch.setenv("ROS_DOMAIN_ID", "lab")
+    with pytest.raises(InputError, match="ROS_DOMAIN_ID='lab'"):
+        open_driver("ros2", joints)

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import base64
 import json
 import socket
 import time
@@ -76,16 +77,33 @@ def test_a_late_subscriber_gets_the_current_face_and_state(joints: tuple[JointSp
         assert isinstance(kinds[2], JointsMessage) and kinds[2].positions == (0.3, -0.15, -0.3)
 
 
+def stalled_subscriber(url: str) -> socket.socket:
+    """A WebSocket client that completes the opening handshake and then never reads again."""
+    host, port = url.removeprefix("ws://").split(":")
+    stalled = socket.create_connection((host, int(port)), timeout=5)
+    stalled.setsockopt(socket.SOL_SOCKET, socket.SO_RCVBUF, 4096)
+    key = base64.b64encode(b"masquerade-test!").decode()
+    stalled.sendall(
+        f"GET / HTTP/1.1\r\nHost: {host}:{port}\r\nUpgrade: websocket\r\nConnection: Upgrade\r\n"
+        f"Sec-WebSocket-Key: {key}\r\nSec-WebSocket-Version: 13\r\n\r\n".encode()
+    )
+    response = b""
+    while b"\r\n\r\n" not in response:
+        response += stalled.recv(1)
+    assert response.startswith(b"HTTP/1.1 101")
+    return stalled
+
+
 def test_send_never_waits_for_a_subscriber_that_does_not_read(joints: tuple[JointSpec, ...]) -> None:
     with open_driver("stream:ws://127.0.0.1:0", joints) as driver:
         assert isinstance(driver, StreamDriver)
-        with connect(driver.url, open_timeout=5):
+        with stalled_subscriber(driver.url):
             wait_for_subscribers(driver, 1)
             start = time.perf_counter()
-            for k in range(2000):
+            for k in range(5000):
                 driver.send(joint_command(0.01 * k, 0.0))
             elapsed = time.perf_counter() - start
-        assert elapsed < 1.0, f"2000 sends took {elapsed:.3f} s"
+    assert elapsed < 2.0, f"5000 sends took {elapsed:.3f} s"
 
 
 def test_the_message_schema_is_published() -> None:

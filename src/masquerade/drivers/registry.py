@@ -18,7 +18,8 @@ Opener = Callable[[str, Sequence[JointSpec], ViolationCallback | None], Driver]
 
 
 def _missing(extra: str, error: ImportError) -> InputError:
-    return InputError(f"the {extra} driver needs {error.name}: install masquerade[{extra}]")
+    package = (error.name or extra).partition(".")[0]
+    return InputError(f"the {extra} driver needs {package}: install masquerade[{extra}]")
 
 
 def _sim(argument: str, joints: Sequence[JointSpec], on_violation: ViolationCallback | None) -> Driver:
@@ -60,6 +61,8 @@ def _stream(argument: str, joints: Sequence[JointSpec], on_violation: ViolationC
 
 def _ros2(argument: str, joints: Sequence[JointSpec], on_violation: ViolationCallback | None) -> Driver:
     try:
+        from cyclonedds.core import DDSException
+
         from masquerade.drivers.ros2 import DEFAULT_NAMESPACE, Ros2Driver
     except ImportError as error:
         raise _missing("ros2", error) from None
@@ -68,7 +71,10 @@ def _ros2(argument: str, joints: Sequence[JointSpec], on_violation: ViolationCal
         not part.isidentifier() for part in namespace.strip("/").split("/")
     ):
         raise InputError(f"driver ros2 wants a ROS namespace such as /masquerade, got {argument!r}")
-    return Ros2Driver(joints, namespace, on_violation=on_violation)
+    try:
+        return Ros2Driver(joints, namespace, on_violation=on_violation)
+    except DDSException as error:
+        raise InputError(f"driver ros2: Cyclone DDS refused: {error}") from None
 
 
 DRIVERS: dict[str, Opener] = {"sim": _sim, "record": _record, "stream": _stream, "ros2": _ros2}

@@ -18,6 +18,7 @@ from __future__ import annotations
 
 import os
 from collections.abc import Sequence
+from weakref import WeakValueDictionary
 
 from cyclonedds.core import Policy, Qos
 from cyclonedds.domain import Domain, DomainParticipant
@@ -61,15 +62,28 @@ FACE_QOS = Qos(
 )
 
 
+# A DDS domain is configured once per process; drivers on the same domain share it.
+_domains: WeakValueDictionary[int, Domain] = WeakValueDictionary()
+
+
 def ros_domain_id() -> int:
-    return int(os.environ.get("ROS_DOMAIN_ID", "0"))
+    value = os.environ.get("ROS_DOMAIN_ID", "0")
+    if not value.isdigit() or int(value) > 232:
+        raise ValueError(f"ROS_DOMAIN_ID={value!r} is not a DDS domain number (0 to 232)")
+    return int(value)
 
 
 def open_domain(domain_id: int) -> Domain | None:
-    """The loopback-only domain, unless `CYCLONEDDS_URI` says how to configure Cyclone DDS."""
+    """The loopback-only domain, unless `CYCLONEDDS_URI` says how to configure Cyclone DDS.
+
+    Keep the returned domain while its participants live. None: Cyclone's own configuration applies.
+    """
     if os.environ.get("CYCLONEDDS_URI"):
         return None
-    return Domain(domain_id, LOCALHOST_CONFIG)
+    domain = _domains.get(domain_id)
+    if domain is None:
+        domain = _domains[domain_id] = Domain(domain_id, LOCALHOST_CONFIG)
+    return domain
 
 
 class Ros2Driver(Driver):

@@ -24,6 +24,7 @@ from masquerade.drivers.safety import ViolationCallback
 
 DEFAULT_PORT = 8765
 START_TIMEOUT = 10.0
+CLOSE_TIMEOUT = 1.0
 
 
 class StreamDriver(Driver):
@@ -67,7 +68,8 @@ class StreamDriver(Driver):
         self._loop.close()
 
     async def _listen(self, host: str, port: int) -> Server:
-        return await serve(self._subscriber, host, port)
+        # A subscriber that stopped reading must not hold up close() for long.
+        return await serve(self._subscriber, host, port, close_timeout=CLOSE_TIMEOUT)
 
     async def _subscriber(self, connection: ServerConnection) -> None:
         await connection.send(self._hello)
