@@ -10,6 +10,7 @@ from typing import Annotated
 
 import typer
 
+from masquerade.drivers.cli import app as drivers_app
 from masquerade.io import InputError
 
 app = typer.Typer(
@@ -23,6 +24,7 @@ app = typer.Typer(
 SCHEMAS = {
     "vocabulary": "masquerade.vocabulary:Vocabulary",
     "behavior": "masquerade.behavior.database:BehaviorDatabase",
+    "drivers": "masquerade.drivers.messages:DriverMessage",
 }
 
 VocabularyOption = Annotated[
@@ -74,6 +76,9 @@ def schema(name: Annotated[str, typer.Argument(help=f"One of: {', '.join(SCHEMAS
     module, _, attribute = SCHEMAS[name].partition(":")
     model = getattr(importlib.import_module(module), attribute)
     echo_json(model.model_json_schema())
+
+
+app.add_typer(drivers_app, name="drivers")
 
 
 def main(argv: list[str] | None = None) -> None:

@@ -32,11 +32,11 @@ class JointLimits(_Message):
     """One joint and its limits: position (rad), velocity (rad/s), acceleration, jerk."""
 
     name: str
-    lower: float
-    upper: float
-    max_velocity: float
-    max_acceleration: float
-    max_jerk: float
+    lower: float = Field(description="Lowest position, rad.")
+    upper: float = Field(description="Highest position, rad.")
+    max_velocity: float = Field(gt=0, description="rad/s")
+    max_acceleration: float = Field(gt=0, description="rad/s²")
+    max_jerk: float = Field(gt=0, description="rad/s³")
 
     @classmethod
     def of(cls, spec: JointSpec) -> JointLimits:
@@ -63,11 +63,11 @@ class HelloMessage(_Message):
 
 class JointsMessage(_Message):
     type: Literal["joints"] = "joints"
-    t: float
-    names: tuple[str, ...]
-    positions: tuple[float, ...]
-    velocities: tuple[float, ...] = ()
-    accelerations: tuple[float, ...] = ()
+    t: float = Field(description="Command time, s, on the runtime's clock.")
+    names: tuple[str, ...] = Field(description="Joint names; the lists below follow this order.")
+    positions: tuple[float, ...] = Field(description="rad, inside [lower, upper]")
+    velocities: tuple[float, ...] = Field(default=(), description="rad/s; empty when unknown")
+    accelerations: tuple[float, ...] = Field(default=(), description="rad/s²; empty when unknown")
 
     @classmethod
     def of(cls, command: JointCommand) -> JointsMessage:
@@ -85,8 +85,8 @@ class JointsMessage(_Message):
 
 class FaceMessage(_Message):
     type: Literal["face"] = "face"
-    t: float
-    face: str
+    t: float = Field(description="Shown from this time on, s.")
+    face: str = Field(description="The facial expression's vocabulary name.")
     emoji: str
     svg: str | None = Field(default=None, description="The drawn face, a standalone SVG document.")
 

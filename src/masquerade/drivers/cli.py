@@ -1,0 +1,79 @@
+"""`masquerade drivers ...`: the driver specs, replaying a recording to a robot, the screen's faces."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+from typing import Annotated
+
+import typer
+
+from masquerade.io import InputError
+
+app = typer.Typer(help="Robot drivers: sim, record:FILE, stream:ws://HOST:PORT, ros2.", no_args_is_help=True)
+
+SPECS = {
+    "sim": "kinematic robot in this process; reports its joint state",
+    "record:FILE": "JSONL file of the checked joint commands and faces (masquerade.drivers/1)",
+    "stream:ws://HOST:PORT": "WebSocket server of JSON messages, masquerade.drivers/1 (ws://127.0.0.1:8765)",
+    "ros2[:/NAMESPACE]": "trajectory_msgs/JointTrajectory and std_msgs/String over Cyclone DDS (/masquerade)",
+}
+
+
+@app.command("list")
+def list_drivers(as_json: Annotated[bool, typer.Option("--json", help="Print JSON.")] = False) -> None:
+    """Print the driver specs that --driver accepts."""
+    if as_json:
+        typer.echo(json.dumps(SPECS, indent=2))
+        return
+    for spec, description in SPECS.items():
+        typer.echo(f"{spec:24} {description}")
+
+
+@app.command()
+def replay(
+    recording: Annotated[Path, typer.Argument(help="A file written by the record driver.")],
+    driver: Annotated[str, typer.Option("--driver", "-d", help="Where to send it, e.g. ros2.")] = "sim",
+    speed: Annotated[float, typer.Option(help="Playback speed; 0 sends as fast as possible.")] = 1.0,
+) -> None:
+    """Send a recorded session to a driver at its recorded pace, through the same limit check."""
+    import time
+
+    from masquerade.actions.commands import JointCommand
+    from masquerade.drivers.record import read_recording
+    from masquerade.drivers.registry import open_driver
+
+    if speed < 0:
+        raise InputError(f"--speed must be ≥ 0, got {speed}")
+    session = read_recording(recording)
+    if not session.commands:
+        raise InputError(f"{recording}: no commands to replay")
+    warnings: list[str] = []
+    with open_driver(driver, session.joints, lambda v: warnings.append(str(v))) as robot:
+        start, t0 = time.monotonic(), session.commands[0].t
+        for item in session.commands:
+            if speed > 0:  # pacing against the wall clock is what a replay is for
+                time.sleep(max(0.0, (item.t - t0) / speed - (time.monotonic() - start)))
+            if isinstance(item, JointCommand):
+                robot.send(item)
+            else:
+                robot.show_face(item)
+    for warning in warnings:
+        typer.echo(f"warning: {warning}", err=True)
+    typer.echo(f"replayed {len(session.commands)} commands to {driver}; {len(warnings)} limit warnings")
+
+
+@app.command()
+def faces(
+    out: Annotated[Path | None, typer.Option("--out", "-o", help="Write one NAME.svg per face here.")] = None,
+    vocabulary: Annotated[Path | None, typer.Option("--vocabulary", "-f", help="Vocabulary file.")] = None,
+) -> None:
+    """Print the vocabulary's faces with their emoji, and write their drawn faces as SVG files."""
+    from masquerade.actions.faces import emoji, face_svg
+    from masquerade.io import atomic_write_text
+    from masquerade.vocabulary import load_vocabulary
+
+    for name in load_vocabulary(vocabulary).face_names:
+        typer.echo(f"{emoji(name)}  {name}")
+        if out is not None:
+            atomic_write_text(out / f"{name}.svg", face_svg(name) + "\n")

@@ -1,0 +1,61 @@
+"""`masquerade drivers ...` and `masquerade schema drivers`."""
+
+from __future__ import annotations
+
+import json
+import xml.etree.ElementTree as ET
+from pathlib import Path
+
+import pytest
+from typer.testing import CliRunner
+
+from masquerade.actions.commands import JointCommand, JointSpec
+from masquerade.actions.faces import face_command
+from masquerade.cli import app, main
+from masquerade.drivers import open_driver
+from masquerade.drivers.record import read_recording
+
+runner = CliRunner()
+NAMES = ("waist_yaw", "head_pan", "r_shoulder")
+
+
+def test_replay_sends_a_recording_through_another_driver(
+    joints: tuple[JointSpec, ...], tmp_path: Path
+) -> None:
+    source, copy = tmp_path / "source.jsonl", tmp_path / "copy.jsonl"
+    with open_driver(f"record:{source}", joints) as driver:
+        driver.show_face(face_command(0.0, "yawn"))
+        for k in range(10):
+            driver.send(JointCommand(0.01 * k, NAMES, (0.01 * k, 0.0, 0.0), (1.0, 0.0, 0.0), (0.0, 0.0, 0.0)))
+    result = runner.invoke(
+        app, ["drivers", "replay", str(source), "--driver", f"record:{copy}", "--speed", "0"]
+    )
+    assert result.exit_code == 0, result.output
+    assert "replayed 11 commands" in result.output and "0 limit warnings" in result.output
+    assert read_recording(copy) == read_recording(source)
+
+
+def test_faces_writes_a_drawn_face_per_vocabulary_face(tmp_path: Path) -> None:
+    result = runner.invoke(app, ["drivers", "faces", "--out", str(tmp_path)])
+    assert result.exit_code == 0, result.output
+    assert "😢  cry" in result.output
+    svgs = sorted(tmp_path.glob("*.svg"))
+    assert len(svgs) == 12
+    for svg in svgs:
+        assert ET.parse(svg).getroot().tag.endswith("svg")
+
+
+def test_list_and_schema() -> None:
+    listed = json.loads(runner.invoke(app, ["drivers", "list", "--json"]).output)
+    assert {"sim", "record:FILE", "stream:ws://HOST:PORT", "ros2[:/NAMESPACE]"} == set(listed)
+    schema = json.loads(runner.invoke(app, ["schema", "drivers"]).output)
+    assert schema["discriminator"]["propertyName"] == "type"
+
+
+def test_a_missing_recording_is_a_message_not_a_traceback(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    with pytest.raises(SystemExit) as exit_:
+        main(["drivers", "replay", str(tmp_path / "none.jsonl")])
+    assert exit_.value.code == 1
+    assert "none.jsonl: no such file" in capsys.readouterr().err
