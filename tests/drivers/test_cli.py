@@ -59,3 +59,10 @@ def test_a_missing_recording_is_a_message_not_a_traceback(
         main(["drivers", "replay", str(tmp_path / "none.jsonl")])
     assert exit_.value.code == 1
     assert "none.jsonl: no such file" in capsys.readouterr().err
+
+
+def test_ros2_config_prints_the_drivers_cyclone_configuration() -> None:
+    result = runner.invoke(app, ["drivers", "ros2-config"])
+    root = ET.fromstring(result.output)
+    assert root.tag == "CycloneDDS"
+    assert root.find("./Domain/General/Interfaces/NetworkInterface").get("address") == "127.0.0.1"  # type: ignore[union-attr]

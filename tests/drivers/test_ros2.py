@@ -100,3 +100,28 @@ def test_a_bad_domain_id_is_a_clear_error(
     monkeypatch.setenv("ROS_DOMAIN_ID", "lab")
     with pytest.raises(InputError, match="ROS_DOMAIN_ID='lab'"):
         open_driver("ros2", joints)
+
+
+def test_the_bytes_on_the_wire_are_ros2_cdr() -> None:
+    """rosbags implements ROS 2's message definitions and CDR: our samples must be byte-identical."""
+    from rosbags.typesys import Stores, get_typestore
+
+    from masquerade.drivers.ros2 import joint_trajectory
+    from masquerade.drivers.ros2_msgs import String
+
+    store = get_typestore(Stores.ROS2_HUMBLE)
+    command = JointCommand(12.25, NAMES, (0.1, -0.2, 0.3), (1.0, 0.0, -1.0), (0.5, 0.25, 0.0))
+    ours = joint_trajectory(command, frame_id="base_link").serialize()
+    ros = store.deserialize_cdr(ours, "trajectory_msgs/msg/JointTrajectory")
+    assert (ros.header.stamp.sec, ros.header.stamp.nanosec, ros.header.frame_id) == (
+        12,
+        250_000_000,
+        "base_link",
+    )
+    assert ros.joint_names == list(NAMES)
+    assert ros.points[0].positions.tolist() == [0.1, -0.2, 0.3]
+    assert ros.points[0].accelerations.tolist() == [0.5, 0.25, 0.0]
+    assert ros.points[0].effort.tolist() == []
+    assert store.serialize_cdr(ros, "trajectory_msgs/msg/JointTrajectory").tobytes() == ours
+    text = store.deserialize_cdr(String(data="nod_head").serialize(), "std_msgs/msg/String")
+    assert text.data == "nod_head"

@@ -77,3 +77,15 @@ def faces(
         typer.echo(f"{emoji(name)}  {name}")
         if out is not None:
             atomic_write_text(out / f"{name}.svg", face_svg(name) + "\n")
+
+
+@app.command("ros2-config")
+def ros2_config() -> None:
+    """Print the Cyclone DDS configuration the ros2 driver uses (loopback only), for the ROS 2 side.
+
+    On the ROS 2 machine: export RMW_IMPLEMENTATION=rmw_cyclonedds_cpp
+    CYCLONEDDS_URI="$(masquerade drivers ros2-config)", then `ros2 topic echo /masquerade/face`.
+    """
+    from masquerade.drivers.ros2_config import LOCALHOST_CONFIG
+
+    typer.echo(LOCALHOST_CONFIG)

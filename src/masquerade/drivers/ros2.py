@@ -27,6 +27,7 @@ from cyclonedds.topic import Topic
 
 from masquerade.actions.commands import FaceCommand, JointCommand, JointSpec
 from masquerade.drivers.base import Driver
+from masquerade.drivers.ros2_config import LOCALHOST_CONFIG
 from masquerade.drivers.ros2_msgs import (
     Header,
     JointTrajectory,
@@ -38,14 +39,6 @@ from masquerade.drivers.ros2_msgs import (
 from masquerade.drivers.safety import ViolationCallback
 
 DEFAULT_NAMESPACE = "/masquerade"
-
-# Discovery by unicast on the loopback interface: loopback has no multicast on most machines.
-LOCALHOST_CONFIG = (
-    "<CycloneDDS><Domain Id='any'><General><Interfaces><NetworkInterface address='127.0.0.1'/>"
-    "</Interfaces><AllowMulticast>false</AllowMulticast></General><Discovery>"
-    "<ParticipantIndex>auto</ParticipantIndex><MaxAutoParticipantIndex>50</MaxAutoParticipantIndex>"
-    "<Peers><Peer address='127.0.0.1'/></Peers></Discovery></Domain></CycloneDDS>"
-)
 
 XCDR1 = Policy.DataRepresentation(use_cdrv0_representation=True)
 TRAJECTORY_QOS = Qos(
@@ -86,6 +79,20 @@ def open_domain(domain_id: int) -> Domain | None:
     return domain
 
 
+def joint_trajectory(command: JointCommand, frame_id: str = "") -> JointTrajectory:
+    """One checked command as a one-point JointTrajectory stamped with the command time."""
+    point = JointTrajectoryPoint(
+        positions=list(command.positions),
+        velocities=list(command.velocities),
+        accelerations=list(command.accelerations),
+    )
+    return JointTrajectory(
+        header=Header(stamp=Time.of(command.t), frame_id=frame_id),
+        joint_names=list(command.names),
+        points=[point],
+    )
+
+
 class Ros2Driver(Driver):
     def __init__(
         self,
@@ -118,17 +125,7 @@ class Ros2Driver(Driver):
 
     def _forward(self, command: JointCommand) -> None:
         assert self._trajectory_writer is not None
-        point = JointTrajectoryPoint(
-            positions=list(command.positions),
-            velocities=list(command.velocities),
-            accelerations=list(command.accelerations),
-        )
-        message = JointTrajectory(
-            header=Header(stamp=Time.of(command.t), frame_id=self.frame_id),
-            joint_names=list(command.names),
-            points=[point],
-        )
-        self._trajectory_writer.write(message)
+        self._trajectory_writer.write(joint_trajectory(command, self.frame_id))
 
     def _show(self, face: FaceCommand) -> None:
         assert self._face_writer is not None
