@@ -35,9 +35,19 @@ def test_a_subscriber_in_another_process_receives_trajectories_and_the_face(
     domain = 100 + os.getpid() % 100  # apart from other test runs on this machine
     monkeypatch.setenv("ROS_DOMAIN_ID", str(domain))
     monkeypatch.delenv("CYCLONEDDS_URI", raising=False)
+    namespace = f"/masquerade_test_{os.getpid()}"
     count = 6
     listener = subprocess.Popen(
-        [sys.executable, str(LISTENER), "--domain", str(domain), "--count", str(count)],
+        [
+            sys.executable,
+            str(LISTENER),
+            "--domain",
+            str(domain),
+            "--namespace",
+            namespace,
+            "--count",
+            str(count),
+        ],
         stdout=subprocess.PIPE,
         stderr=subprocess.PIPE,
         text=True,
@@ -46,7 +56,7 @@ def test_a_subscriber_in_another_process_receives_trajectories_and_the_face(
     try:
         assert listener.stdout is not None
         assert listener.stdout.readline().strip() == "ready"
-        with open_driver("ros2", joints) as driver:
+        with open_driver(f"ros2:{namespace}", joints) as driver:
             assert isinstance(driver, Ros2Driver)
             deadline = time.monotonic() + 15.0
             while driver.subscribers < 1:
