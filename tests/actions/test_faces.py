@@ -13,10 +13,10 @@ from masquerade.actions.faces import (
     FaceTransition,
     blend_weight,
     emoji,
-    face,
     face_command,
     face_shape,
     face_svg,
+    get_face,
 )
 from masquerade.vocabulary import default_vocabulary
 
@@ -60,7 +60,7 @@ def test_faces_draw_differently() -> None:
 
 
 def test_a_blend_lies_between_the_two_faces() -> None:
-    smile, angry = face("smile").shape, face("angry").shape
+    smile, angry = get_face("smile").shape, get_face("angry").shape
     half = face_shape("angry", previous="smile", blend=0.5)
     changed = 0
     for field in fields(half):
@@ -83,20 +83,20 @@ def test_a_face_transition_eases_in_over_its_duration() -> None:
     assert weights[0] == 0.0 and weights[-1] == 1.0
     assert weights == sorted(weights)
     assert not change.done(10.1) and change.done(10.3)
-    assert change.shape(9.0) == face("neutral").shape
-    assert change.shape(11.0) == face("excited").shape
+    assert change.shape(9.0) == get_face("neutral").shape
+    assert change.shape(11.0) == get_face("excited").shape
     assert FaceTransition(previous=None, face="cry", start=0.0).weight(0.0) == 1.0
     assert blend_weight(0.15, 0.3) == pytest.approx(0.5)
     assert blend_weight(1.0, 0.0) == 1.0
 
 
 def test_faces_of_a_users_vocabulary_fall_back_sensibly() -> None:
-    assert face("very_happy").shape == face("smile").shape
-    assert face("sleepy-eyes").emoji == emoji("yawn")
-    assert face("big_smile").shape == face("smile").shape
-    unknown = face("zorblax")
+    assert get_face("very_happy").shape == get_face("smile").shape
+    assert get_face("sleepy-eyes").emoji == emoji("yawn")
+    assert get_face("big_smile").shape == get_face("smile").shape
+    unknown = get_face("zorblax")
     assert unknown.name == "zorblax"
-    assert unknown.shape == face("neutral").shape
+    assert unknown.shape == get_face("neutral").shape
     assert ET.fromstring(face_svg("zorblax")).findtext(f"{SVG}title") == "zorblax"
     assert ET.fromstring(face_svg("<&>")).findtext(f"{SVG}title") == "<&>"
 

@@ -192,7 +192,7 @@ ALIASES: dict[str, str] = {
 }
 
 
-def face(name: str) -> Face:
+def get_face(name: str) -> Face:
     """The face of a vocabulary name; an unknown name borrows the face its words suggest, or neutral."""
     known = FACES.get(name)
     if known is not None:
@@ -205,13 +205,13 @@ def face(name: str) -> Face:
     return Face(name, FACES["neutral"].emoji, FACES["neutral"].shape)
 
 
-def emoji(name: str) -> str:
-    return face(name).emoji
+def emoji(face: str) -> str:
+    return get_face(face).emoji
 
 
-def face_command(t: float, name: str) -> FaceCommand:
-    """What the action library sends a driver when the face changes to `name` at time t (s)."""
-    return FaceCommand(t=t, face=name, emoji=face(name).emoji)
+def face_command(t: float, face: str) -> FaceCommand:
+    """What the action library sends a driver when the face changes to `face` at time t (s)."""
+    return FaceCommand(t=t, face=face, emoji=get_face(face).emoji)
 
 
 def blend_weight(elapsed: float, duration: float = BLEND_SECONDS) -> float:
@@ -222,17 +222,17 @@ def blend_weight(elapsed: float, duration: float = BLEND_SECONDS) -> float:
     return x * x * (3.0 - 2.0 * x)
 
 
-def face_shape(name: str, previous: str | None = None, blend: float = 1.0) -> FaceShape:
-    """The shape shown `blend` of the way from `previous` to `name` (blend 1 or no previous: `name`)."""
-    target = face(name).shape
+def face_shape(face: str, previous: str | None = None, blend: float = 1.0) -> FaceShape:
+    """The shape shown `blend` of the way from `previous` to `face` (blend 1 or no previous: `face`)."""
+    target = get_face(face).shape
     if previous is None:
         return target
-    return face(previous).shape.blend(target, blend)
+    return get_face(previous).shape.blend(target, blend)
 
 
-def face_svg(name: str, previous: str | None = None, blend: float = 1.0) -> str:
-    """The drawn face as a standalone SVG document, `blend` of the way from `previous` to `name`."""
-    return draw_face(face_shape(name, previous, blend), title=name)
+def face_svg(face: str, previous: str | None = None, blend: float = 1.0) -> str:
+    """The drawn face as a standalone SVG document, `blend` of the way from `previous` to `face`."""
+    return draw_face(face_shape(face, previous, blend), title=face)
 
 
 def _n(value: float) -> str:
