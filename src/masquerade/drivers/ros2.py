@@ -60,7 +60,7 @@ _domains: WeakValueDictionary[int, Domain] = WeakValueDictionary()
 
 
 def ros_domain_id() -> int:
-    value = os.environ.get("ROS_DOMAIN_ID", "0")
+    value = os.environ.get("ROS_DOMAIN_ID") or "0"  # unset or empty: ROS 2 uses domain 0
     if not value.isdigit() or int(value) > 232:
         raise ValueError(f"ROS_DOMAIN_ID={value!r} is not a DDS domain number (0 to 232)")
     return int(value)
