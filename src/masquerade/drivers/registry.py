@@ -67,9 +67,8 @@ def _ros2(argument: str, joints: Sequence[JointSpec], on_violation: ViolationCal
     except ImportError as error:
         raise _missing("ros2", error) from None
     namespace = argument or DEFAULT_NAMESPACE
-    if not namespace.startswith("/") or any(
-        not part.isidentifier() for part in namespace.strip("/").split("/")
-    ):
+    parts = [part for part in namespace.split("/") if part]
+    if not namespace.startswith("/") or not all(part.isidentifier() for part in parts):
         raise InputError(f"driver ros2 wants a ROS namespace such as /masquerade, got {argument!r}")
     try:
         return Ros2Driver(joints, namespace, on_violation=on_violation)
