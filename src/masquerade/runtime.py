@@ -279,10 +279,15 @@ class Runtime:
                 heading=decision.heading,
             )
         )
-        yaw = self.library.nearest_variant(decision.heading)
-        if decision.changed or decision.trigger == "initial" or yaw != self.player.yaw_index:
+        if decision.changed or decision.trigger in ("initial", "person") or self._off_target(decision.heading):
             self._start_motion(t, decision.state.motion, decision.heading)
         self._set_face(t, decision.state.face)
+
+    def _off_target(self, heading: float) -> bool:
+        """Restart an unchanged motion only when the person has moved by two yaw variants or more
+        (40°): re-aiming at every small step would replay the motion from its start."""
+        current = self.player.yaw_index
+        return current is None or abs(self.library.nearest_variant(heading) - current) >= 2
 
     def _start_motion(self, t: float, motion: str, heading: float) -> None:
         """Plan the motion to begin at the next tick: the command for t has already been sent."""

@@ -35,9 +35,19 @@ def test_a_subscriber_in_another_process_receives_trajectories_and_the_face(
     domain = 100 + os.getpid() % 100  # apart from other test runs on this machine
     monkeypatch.setenv("ROS_DOMAIN_ID", str(domain))
     monkeypatch.delenv("CYCLONEDDS_URI", raising=False)
+    namespace = f"/masquerade_test_{os.getpid()}"
     count = 6
     listener = subprocess.Popen(
-        [sys.executable, str(LISTENER), "--domain", str(domain), "--count", str(count)],
+        [
+            sys.executable,
+            str(LISTENER),
+            "--domain",
+            str(domain),
+            "--namespace",
+            namespace,
+            "--count",
+            str(count),
+        ],
         stdout=subprocess.PIPE,
         stderr=subprocess.PIPE,
         text=True,
@@ -46,7 +56,7 @@ def test_a_subscriber_in_another_process_receives_trajectories_and_the_face(
     try:
         assert listener.stdout is not None
         assert listener.stdout.readline().strip() == "ready"
-        with open_driver("ros2", joints) as driver:
+        with open_driver(f"ros2:{namespace}", joints) as driver:
             assert isinstance(driver, Ros2Driver)
             deadline = time.monotonic() + 15.0
             while driver.subscribers < 1:
@@ -83,3 +93,45 @@ def test_a_subscriber_in_another_process_receives_trajectories_and_the_face(
 def test_a_bad_namespace_is_refused(joints: tuple[JointSpec, ...]) -> None:
     with pytest.raises(InputError, match="namespace"):
         open_driver("ros2:robot one", joints)
+
+
+def test_drivers_on_one_domain_share_it_and_reopen(joints: tuple[JointSpec, ...]) -> None:
+    first = Ros2Driver(joints, domain_id=212)
+    second = Ros2Driver(joints, namespace="/other_robot", domain_id=212)
+    assert second.trajectory_topic == "/other_robot/joint_trajectory"
+    first.close()
+    second.close()
+    Ros2Driver(joints, domain_id=212).close()
+
+
+def test_a_bad_domain_id_is_a_clear_error(
+    joints: tuple[JointSpec, ...], monkeypatch: pytest.MonkeyPatch
+) -> None:
+    monkeypatch.setenv("ROS_DOMAIN_ID", "lab")
+    with pytest.raises(InputError, match="ROS_DOMAIN_ID='lab'"):
+        open_driver("ros2", joints)
+
+
+def test_the_bytes_on_the_wire_are_ros2_cdr() -> None:
+    """rosbags implements ROS 2's message definitions and CDR: our samples must be byte-identical."""
+    from rosbags.typesys import Stores, get_typestore
+
+    from masquerade.drivers.ros2 import joint_trajectory
+    from masquerade.drivers.ros2_msgs import String
+
+    store = get_typestore(Stores.ROS2_HUMBLE)
+    command = JointCommand(12.25, NAMES, (0.1, -0.2, 0.3), (1.0, 0.0, -1.0), (0.5, 0.25, 0.0))
+    ours = joint_trajectory(command, frame_id="base_link").serialize()
+    ros = store.deserialize_cdr(ours, "trajectory_msgs/msg/JointTrajectory")
+    assert (ros.header.stamp.sec, ros.header.stamp.nanosec, ros.header.frame_id) == (
+        12,
+        250_000_000,
+        "base_link",
+    )
+    assert ros.joint_names == list(NAMES)
+    assert ros.points[0].positions.tolist() == [0.1, -0.2, 0.3]
+    assert ros.points[0].accelerations.tolist() == [0.5, 0.25, 0.0]
+    assert ros.points[0].effort.tolist() == []
+    assert store.serialize_cdr(ros, "trajectory_msgs/msg/JointTrajectory").tobytes() == ours
+    text = store.deserialize_cdr(String(data="nod_head").serialize(), "std_msgs/msg/String")
+    assert text.data == "nod_head"

@@ -35,7 +35,7 @@ class EngineConfig:
                         `repetition_window` states (only stochastic rows can avoid repeats).
     """
 
-    min_dwell: float = 1.5
+    min_dwell: float = 0.5
     idle_timeout: float = 20.0
     repetition_penalty: float = 0.0
     repetition_window: int = 3

@@ -18,6 +18,7 @@ from __future__ import annotations
 
 import os
 from collections.abc import Sequence
+from weakref import WeakValueDictionary
 
 from cyclonedds.core import Policy, Qos
 from cyclonedds.domain import Domain, DomainParticipant
@@ -26,6 +27,7 @@ from cyclonedds.topic import Topic
 
 from masquerade.actions.commands import FaceCommand, JointCommand, JointSpec
 from masquerade.drivers.base import Driver
+from masquerade.drivers.ros2_config import LOCALHOST_CONFIG
 from masquerade.drivers.ros2_msgs import (
     Header,
     JointTrajectory,
@@ -37,14 +39,6 @@ from masquerade.drivers.ros2_msgs import (
 from masquerade.drivers.safety import ViolationCallback
 
 DEFAULT_NAMESPACE = "/masquerade"
-
-# Discovery by unicast on the loopback interface: loopback has no multicast on most machines.
-LOCALHOST_CONFIG = (
-    "<CycloneDDS><Domain Id='any'><General><Interfaces><NetworkInterface address='127.0.0.1'/>"
-    "</Interfaces><AllowMulticast>false</AllowMulticast></General><Discovery>"
-    "<ParticipantIndex>auto</ParticipantIndex><MaxAutoParticipantIndex>50</MaxAutoParticipantIndex>"
-    "<Peers><Peer address='127.0.0.1'/></Peers></Discovery></Domain></CycloneDDS>"
-)
 
 XCDR1 = Policy.DataRepresentation(use_cdrv0_representation=True)
 TRAJECTORY_QOS = Qos(
@@ -61,15 +55,42 @@ FACE_QOS = Qos(
 )
 
 
+# A DDS domain is configured once per process; drivers on the same domain share it.
+_domains: WeakValueDictionary[int, Domain] = WeakValueDictionary()
+
+
 def ros_domain_id() -> int:
-    return int(os.environ.get("ROS_DOMAIN_ID", "0"))
+    value = os.environ.get("ROS_DOMAIN_ID") or "0"  # unset or empty: ROS 2 uses domain 0
+    if not value.isdigit() or int(value) > 232:
+        raise ValueError(f"ROS_DOMAIN_ID={value!r} is not a DDS domain number (0 to 232)")
+    return int(value)
 
 
 def open_domain(domain_id: int) -> Domain | None:
-    """The loopback-only domain, unless `CYCLONEDDS_URI` says how to configure Cyclone DDS."""
+    """The loopback-only domain, unless `CYCLONEDDS_URI` says how to configure Cyclone DDS.
+
+    Keep the returned domain while its participants live. None: Cyclone's own configuration applies.
+    """
     if os.environ.get("CYCLONEDDS_URI"):
         return None
-    return Domain(domain_id, LOCALHOST_CONFIG)
+    domain = _domains.get(domain_id)
+    if domain is None:
+        domain = _domains[domain_id] = Domain(domain_id, LOCALHOST_CONFIG)
+    return domain
+
+
+def joint_trajectory(command: JointCommand, frame_id: str = "") -> JointTrajectory:
+    """One checked command as a one-point JointTrajectory stamped with the command time."""
+    point = JointTrajectoryPoint(
+        positions=list(command.positions),
+        velocities=list(command.velocities),
+        accelerations=list(command.accelerations),
+    )
+    return JointTrajectory(
+        header=Header(stamp=Time.of(command.t), frame_id=frame_id),
+        joint_names=list(command.names),
+        points=[point],
+    )
 
 
 class Ros2Driver(Driver):
@@ -104,17 +125,7 @@ class Ros2Driver(Driver):
 
     def _forward(self, command: JointCommand) -> None:
         assert self._trajectory_writer is not None
-        point = JointTrajectoryPoint(
-            positions=list(command.positions),
-            velocities=list(command.velocities),
-            accelerations=list(command.accelerations),
-        )
-        message = JointTrajectory(
-            header=Header(stamp=Time.of(command.t), frame_id=self.frame_id),
-            joint_names=list(command.names),
-            points=[point],
-        )
-        self._trajectory_writer.write(message)
+        self._trajectory_writer.write(joint_trajectory(command, self.frame_id))
 
     def _show(self, face: FaceCommand) -> None:
         assert self._face_writer is not None
