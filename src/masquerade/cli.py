@@ -12,8 +12,8 @@ import typer
 
 from masquerade.actions.cli import actions_app
 from masquerade.behavior.cli import check, show
-from masquerade.evaluation.cli import metrics, study_app
 from masquerade.drivers.cli import app as drivers_app
+from masquerade.evaluation.cli import metrics, study_app
 from masquerade.io import InputError
 from masquerade.perception.cli import observe, record
 
@@ -32,9 +32,9 @@ app = typer.Typer(
 SCHEMAS = {
     "vocabulary": "masquerade.vocabulary:Vocabulary",
     "behavior": "masquerade.behavior.database:BehaviorDatabase",
+    "drivers": "masquerade.drivers.messages:DriverMessage",
     "scenario": "masquerade.perception.sources.scenario:Scenario",
     "perception": "masquerade.perception.config:PerceptionConfig",
-    "drivers": "masquerade.drivers.messages:DriverMessage",
 }
 
 VocabularyOption = Annotated[
@@ -88,6 +88,160 @@ def schema(name: Annotated[str, typer.Argument(help=f"One of: {', '.join(SCHEMAS
     echo_json(model.model_json_schema())
 
 
+PersonaOption = Annotated[str, typer.Option("--persona", "-p", help="A preset name or a behaviour database file.")]
+SeedOption = Annotated[int, typer.Option("--seed", help="Seeds the scenario's noise and the stochastic rows.")]
+LogOption = Annotated[Path | None, typer.Option("--log", help="Write every event to this JSONL file.")]
+SecondsOption = Annotated[float | None, typer.Option("--seconds", help="Stop after this many seconds.")]
+
+
+def _serve(runtime: Runtime, seconds: float | None, log: Path | None) -> float:
+    """Run with Ctrl-C as a clean stop: the first one sends the robot to rest, then files close."""
+    import signal
+
+    from masquerade.events import EventLog
+
+    event_log = EventLog(log) if log is not None else None
+    if event_log is not None:
+        runtime.bus.subscribe(event_log)
+    previous = signal.signal(signal.SIGINT, lambda *_: runtime.stop())
+    try:
+        return runtime.run(seconds)
+    finally:
+        signal.signal(signal.SIGINT, previous)
+        runtime.driver.close()
+        runtime.source.close()
+        if event_log is not None:
+            event_log.close()
+
+
+@app.command()
+def simulate(
+    persona: PersonaOption,
+    scenario: Annotated[str, typer.Option("--scenario", "-s", help="Scenario file or shipped name (cafe, ...).")],
+    seconds: SecondsOption = None,
+    seed: SeedOption = 0,
+    log: LogOption = None,
+    as_json: JsonFlag = False,
+) -> None:
+    """Run a scripted scenario headless on a simulated clock, as fast as the machine allows."""
+    import time
+
+    from masquerade.evaluation.metrics import BehaviorMetrics
+    from masquerade.runtime import DecisionRecord, open_runtime, simulation_summary
+
+    runtime = open_runtime(persona, f"sim:{scenario}", "sim", seed=seed)
+    metrics, record = BehaviorMetrics(), DecisionRecord()
+    runtime.bus.subscribe(metrics)
+    runtime.bus.subscribe(record)
+    started = time.perf_counter()
+    sim_seconds = _serve(runtime, seconds, log)
+    summary = simulation_summary(metrics.report(), record, sim_seconds, time.perf_counter() - started)
+    if as_json:
+        echo_json(summary)
+        return
+    latency = summary["reaction_latency_ms"]
+    typer.echo(
+        f"{runtime.database.persona.name} in {scenario}: {sim_seconds:.1f} s simulated "
+        f"in {summary['wall_seconds']:.2f} s ({summary['speed']:.0f}× real time)"
+    )
+    typer.echo(
+        f"  decisions: {summary['decisions']} "
+        + ", ".join(f"{person}: {n}" for person, n in summary["decisions_per_person"].items())
+    )
+    typer.echo(f"  reaction latency: median {latency['median']} ms, max {latency['max']} ms")
+    typer.echo(f"  states visited: {', '.join(summary['states_visited'])}")
+    typer.echo(f"  attention fairness (Jain): {summary['metrics']['attention']['jain_index']}")
+
+
+@app.command()
+def run(
+    persona: PersonaOption,
+    source: Annotated[str, typer.Option("--source", help="camera:N, video:F, realsense, zed, replay:F, sim:S")],
+    robot: Annotated[str, typer.Option("--robot", help="sim, record:FILE, stream:ws://HOST:PORT, ros2")] = "sim",
+    viewer: Annotated[bool, typer.Option("--viewer", help="Serve the live web view.")] = False,
+    port: Annotated[int, typer.Option("--port", help="Port of the web view.")] = 8080,
+    log: LogOption = None,
+    seconds: SecondsOption = None,
+    seed: SeedOption = 0,
+) -> None:
+    """The real thing: a pose source, a persona and a robot driver on the wall clock."""
+    from masquerade.runtime import RealTimeClock, open_runtime
+
+    runtime = open_runtime(persona, source, robot, seed=seed, clock=RealTimeClock())
+    view = _open_view(runtime, port) if viewer else None
+    try:
+        _serve(runtime, seconds, log)
+    finally:
+        if view is not None:
+            view.close()
+
+
+@app.command()
+def demo(
+    persona: PersonaOption = "minion",
+    scenario: Annotated[str, typer.Option("--scenario", help="Scenario played in a loop.")] = "cafe",
+    seconds: SecondsOption = None,
+    port: Annotated[int, typer.Option("--port", help="Port of the web view.")] = 8080,
+    speed: Annotated[float, typer.Option("--speed", help="Simulation speed, × real time.")] = 1.0,
+    seed: SeedOption = 0,
+) -> None:
+    """The main job on the embedded default: a café of scripted visitors, a persona, the robot in the browser."""
+    from masquerade.persona.presets import PRESETS
+    from masquerade.runtime import RealTimeClock, open_runtime
+
+    runtime = open_runtime(
+        persona,
+        f"loop:sim:{scenario}",
+        "sim",
+        seed=seed,
+        clock=RealTimeClock(speed),
+        personas=[p.name for p in PRESETS],
+    )
+    view = _open_view(runtime, port)
+    try:
+        _serve(runtime, seconds, None)
+    finally:
+        view.close()
+
+
+@app.command()
+def replay(
+    log: Annotated[Path, typer.Argument(help="An event log written with --log.")],
+    port: Annotated[int, typer.Option("--port", help="Port of the web view.")] = 8080,
+    speed: Annotated[float, typer.Option("--speed", help="Replay speed, × real time.")] = 1.0,
+) -> None:
+    """Replay an event log in the live web view."""
+    from masquerade.viewer import Replay, open_viewer
+
+    session = Replay(log, speed)
+    view = open_viewer("viser", port=port, controls=session)
+    typer.echo(f"masquerade replay: open {view.url}")
+    try:
+        session.run(view)
+    except KeyboardInterrupt:
+        pass
+    finally:
+        view.close()
+
+
+def _open_view(runtime: Runtime, port: int) -> Viewer:
+    from masquerade.viewer import open_viewer
+
+    view = open_viewer("viser", port=port, controls=runtime)
+    runtime.bus.subscribe(view)
+    typer.echo(f"masquerade: the live view is at {view.url} (Ctrl-C to stop)")
+    return view
+
+
+# Commands of the stages; their modules are light (heavy imports happen inside the commands).
+app.command()(check)
+app.command()(show)
+app.command()(observe)
+app.command()(record)
+app.command()(metrics)
+app.add_typer(actions_app, name="actions")
+app.add_typer(drivers_app, name="drivers")
+app.add_typer(study_app, name="study")
 
 
 def main(argv: list[str] | None = None) -> None:
