@@ -20,6 +20,9 @@ from dataclasses import dataclass
 
 from masquerade.actions.commands import FaceCommand, JointCommand, JointSpec
 
+ROUNDING = 1e-9
+"""Relative size of an overshoot that is clamped silently, as floating-point rounding."""
+
 STEP_TOLERANCE = 0.02
 """Relative slack on the position step, so a trajectory sampled exactly at max_velocity passes."""
 
@@ -113,10 +116,10 @@ class LimitGuard:
 
         def limited(name: str, kind: str, value: float, low: float, high: float) -> float:
             safe = _clamp(value, low, high)
-            if safe != value:
-                violations.append(
-                    LimitViolation(t, name, kind, value, high if value > high else low, "clamped")
-                )
+            # an overshoot of floating-point size (a trajectory that ends exactly on a limit) is
+            # clamped without a report: it is the limit, up to rounding
+            if abs(safe - value) > ROUNDING * max(1.0, high - low):
+                violations.append(LimitViolation(t, name, kind, value, high if value > high else low, "clamped"))
             return safe
 
         positions, velocities, accelerations = [], [], []
@@ -138,7 +141,10 @@ class LimitGuard:
         for name, position in zip(command.names, positions, strict=True):
             self._last[name] = (t, position)
         if not violations:
-            return command
+            unchanged = positions == list(command.positions) and velocities == list(command.velocities)
+            if unchanged and accelerations == list(command.accelerations):
+                return command
+            return JointCommand(t, command.names, tuple(positions), tuple(velocities), tuple(accelerations))
         self.clamped += 1
         for violation in violations:
             self._report(violation)
