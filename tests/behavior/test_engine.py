@@ -72,6 +72,14 @@ def test_dwell_time_holds_the_motion_and_the_latest_situation_decides(example):
     assert decisions[1].observation == close, "the situation when the dwell ends decides, not a stale one"
 
 
+def test_a_new_person_of_interest_is_answered_during_the_dwell(example):
+    engine = BehaviorEngine(example, config=EngineConfig(min_dwell=2.0))
+    looking = obs(gaze="gaze")
+    timeline = [(0.0, [guest("a", looking)]), (0.5, [guest("a", looking), guest("b", obs(hands=2), curiosity=9.0)])]
+    decisions = simulate(engine, timeline, until=1.0)
+    assert [(round(d.t, 2), d.trigger, d.person) for d in decisions] == [(0.0, "initial", "a"), (0.5, "person", "b")]
+
+
 def test_nobody_when_the_scene_empties(example):
     engine = BehaviorEngine(example, config=EngineConfig(min_dwell=0.0))
     timeline = [(0.0, [guest("a", obs(hands=1, gaze="gaze", waving="waving"))]), (2.0, [])]

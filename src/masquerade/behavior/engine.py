@@ -29,7 +29,9 @@ IDLE = "idle"
 class EngineConfig:
     """When the engine decides.
 
-    min_dwell           seconds a motion plays before another decision may replace it.
+    min_dwell           seconds a motion plays before an observation change may replace it. A new
+                        person of interest is answered at once: turn-taking's minimum turn already
+                        spaces those out, and a crowd needs a robot that reacts (section V).
     idle_timeout        seconds of an unchanged situation after which the table is asked again.
     repetition_penalty  0..1: weight lost by a next state per appearance among the last
                         `repetition_window` states (only stochastic rows can avoid repeats).
@@ -102,7 +104,8 @@ class BehaviorEngine:
         self.observation = observation
         if self._pending is None:
             return None
-        if self._last_decision_t is not None and t - self._last_decision_t < self.config.min_dwell:
+        dwelling = self._last_decision_t is not None and t - self._last_decision_t < self.config.min_dwell
+        if dwelling and self._pending != PERSON:
             return None
         return self._decide(t, self._pending)
 
