@@ -15,6 +15,7 @@ from masquerade.evaluation.metrics import BehaviorMetrics
 from masquerade.events import (
     EventBus,
     EventLog,
+    FrameEvent,
     JointsEvent,
     PersonOfInterestChange,
     WarningEvent,
@@ -116,7 +117,8 @@ def test_a_gap_in_the_frames_sends_the_robot_to_rest_and_back(library, tmp_path:
     watchdog = [e for e in events if isinstance(e, WatchdogEvent)]
     assert [w.status for w in watchdog[:2]] == ["lost", "resumed"]
     lost, resumed = watchdog[0].t, watchdog[1].t
-    assert 5.0 + runtime.config.watchdog_timeout <= lost <= 5.0 + runtime.config.watchdog_timeout + 0.05
+    last_frame = max(e.t for e in events if isinstance(e, FrameEvent) and e.t < lost)
+    assert last_frame + runtime.config.watchdog_timeout < lost <= last_frame + runtime.config.watchdog_timeout + 0.02
     assert 8.0 <= resumed <= 8.1
     at_rest = [e for e in events if isinstance(e, JointsEvent) and lost + 2.5 <= e.t < resumed]
     assert at_rest, "the robot holds its rest pose until frames come back"

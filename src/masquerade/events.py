@@ -198,7 +198,8 @@ def event_from_dict(data: dict[str, Any]) -> Event:
 
 
 class EventLog:
-    """A subscriber writing one JSON object per line; joint events are thinned to `joint_rate` Hz."""
+    """A subscriber writing one JSON object per line; joint events are thinned to `joint_rate` Hz
+    (0: none are written)."""
 
     def __init__(self, path: Path, joint_rate: float = 25.0) -> None:
         self.path = Path(path)
@@ -209,7 +210,7 @@ class EventLog:
 
     def on_event(self, event: Event) -> None:
         if isinstance(event, JointsEvent):
-            if event.t - self._last_joint_t < self._joint_period - 1e-9:
+            if self._joint_period == float("inf") or event.t - self._last_joint_t < self._joint_period - 1e-9:
                 return
             self._last_joint_t = event.t
         self._file.write(json.dumps(event_to_dict(event), separators=(",", ":")) + "\n")
