@@ -34,7 +34,7 @@ class Perception:
         self._people: dict[str, PersonFeatures] = {}
         self._features: dict[str, Features] = {}
         self._skeletons: dict[str, Skeleton] = {}
-        self._observations: dict[tuple[str, ...], Observation] = {}
+        self._observations: dict[tuple[int, bool, bool, bool, str], Observation] = {}
 
     def update(self, frame: Frame) -> tuple[Guest, ...]:
         """Fold in one frame; returns everyone in the guest base (seen within `remove_after`)."""
@@ -84,10 +84,11 @@ class Perception:
         self._skeletons.clear()
 
     def _observation(self, features: Features) -> Observation:
-        values = features.factor_values()
-        key = tuple(values[name] for name in self._factors)
+        # Cached by the discrete values: one dict look-up per person and frame.
+        key = (features.raised_hands, features.close, features.gaze, features.waving, features.approaching)
         observation = self._observations.get(key)
         if observation is None:
+            values = features.factor_values()
             observation = self.vocabulary.observation(**{name: values[name] for name in self._factors})
             self._observations[key] = observation
         return observation
