@@ -88,6 +88,7 @@ class Tracker:
         if t < self._last_t:
             self.reset()  # time went back: a replay looped; nobody carries over
         self._last_t = t
+        self._forget_lost(t)
         seen: dict[str, tuple[Skeleton, Point]] = {}
         anonymous: list[tuple[Skeleton, Point]] = []
         fresh_sources: list[tuple[Skeleton, Point]] = []
@@ -141,17 +142,20 @@ class Tracker:
         removed = [pid for pid, p in self._active.items() if t - p.last_seen > self._config.remove_after]
         for person_id in removed:
             self._lost[person_id] = self._active.pop(person_id)
+        tracked = [
+            Tracked(p.id, seen[p.id][0] if p.id in seen else None, p.position, p.first_seen, p.last_seen)
+            for p in self._active.values()
+        ]
+        return tracked, removed
+
+    def _forget_lost(self, t: float) -> None:
+        """Past `reentry_seconds`, a person who left is gone for good (and so are their source ids)."""
         expired = [pid for pid, p in self._lost.items() if t - p.last_seen > self._config.reentry_seconds]
         for person_id in expired:
             del self._lost[person_id]
         if expired:
             gone = set(expired)
             self._by_source = {s: pid for s, pid in self._by_source.items() if pid not in gone}
-        tracked = [
-            Tracked(p.id, seen[p.id][0] if p.id in seen else None, p.position, p.first_seen, p.last_seen)
-            for p in self._active.values()
-        ]
-        return tracked, removed
 
     def _new_id(self, source_id: str | None) -> str:
         if source_id is not None and source_id not in self._active and source_id not in self._lost:

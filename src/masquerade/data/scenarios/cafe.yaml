@@ -13,7 +13,7 @@ visitors:
       - {at: 15, do: look}
       - {at: 20, do: raise_hand, hand: both, duration: 2}
       - {at: 26, do: turn_away, angle: 120}
-      - {at: 30, do: leave, side: left, duration: 4}
+      - {at: 38, do: leave, side: left, duration: 4}
   - id: farid
     timeline:
       - {at: 8, do: enter, side: right, distance: 3.0, heading: -25, duration: 4}

@@ -1,0 +1,62 @@
+from __future__ import annotations
+
+from masquerade.perception.config import PerceptionConfig
+from masquerade.perception.skeleton import Skeleton
+from masquerade.perception.tracking import Tracker
+
+
+def body(x: float, y: float, pid: str | None = None, height: float = 1.7) -> Skeleton:
+    return Skeleton.from_points(pid, [("pelvis", (x, y, 0.95)), ("nose", (x, y, height - 0.12))])
+
+
+def ids(tracked: list) -> dict[str, tuple[float, float]]:
+    return {t.id: t.position[:2] for t in tracked if t.skeleton is not None}
+
+
+def test_people_without_ids_keep_theirs_when_they_cross_paths_slowly() -> None:
+    tracker = Tracker()
+    first, _ = tracker.update(0.0, [body(2, -1), body(2, 1)])
+    a, b = sorted(ids(first), key=lambda i: ids(first)[i][1])
+    for k in range(1, 40):
+        y = -1 + k * 0.05  # they walk toward each other, 5 cm a frame, and swap sides
+        tracked, _ = tracker.update(k / 30, [body(2, y), body(2, -y)])
+        positions = ids(tracked)
+        assert positions[a][1] == y and positions[b][1] == -y
+
+
+def test_source_ids_are_kept_and_removal_is_after_half_a_second() -> None:
+    tracker = Tracker()
+    tracker.update(0.0, [body(2, 0, "7")])
+    tracked, removed = tracker.update(0.4, [])
+    assert [t.id for t in tracked] == ["7"] and tracked[0].skeleton is None and removed == []
+    tracked, removed = tracker.update(0.6, [])
+    assert tracked == [] and removed == ["7"]
+
+
+def test_reentry_near_the_exit_gets_the_old_id_back() -> None:
+    tracker = Tracker(PerceptionConfig(reentry_seconds=5.0))
+    tracker.update(0.0, [body(2, 3, "4")])
+    tracker.update(1.0, [])  # gone: removed from the guest base
+    tracked, _ = tracker.update(3.0, [body(2.2, 2.8, "9")])  # the camera gives them a new id
+    assert [t.id for t in tracked] == ["4"]
+    # The source keeps using its new id; we keep answering with the old one.
+    tracked, _ = tracker.update(3.1, [body(2.3, 2.7, "9")])
+    assert [t.id for t in tracked] == ["4"]
+
+
+def test_someone_else_at_the_same_door_or_too_late_is_new() -> None:
+    tracker = Tracker(PerceptionConfig(reentry_seconds=5.0))
+    tracker.update(0.0, [body(2, 3, "4")])
+    tracker.update(1.0, [])
+    tracked, _ = tracker.update(2.0, [body(2, 3, "5", height=1.2)])  # a child, not the adult who left
+    assert [t.id for t in tracked] == ["5"]
+    tracker.update(2.0 + 1.0, [])
+    tracked, _ = tracker.update(20.0, [body(2, 3, "6", height=1.2)])  # long after: a new visit
+    assert [t.id for t in tracked] == ["6"]
+
+
+def test_time_going_back_starts_afresh() -> None:
+    tracker = Tracker()
+    tracker.update(5.0, [body(2, 0)])
+    tracked, _ = tracker.update(0.0, [body(-3, 0)])
+    assert len(tracked) == 1
