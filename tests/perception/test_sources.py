@@ -1,5 +1,6 @@
 from __future__ import annotations
 
+import re
 from pathlib import Path
 
 import numpy as np
@@ -109,9 +110,21 @@ def test_nan_in_a_recording_is_dropped(tmp_path: Path) -> None:
     assert dict(frame.skeletons[0].keypoints) == {"neck": (1.0, 0.0, 1.4)}
 
 
-def test_hardware_sources_name_their_extra() -> None:
-    for spec in ("camera:0", "realsense", "zed"):
-        try:
-            open_source(spec)
-        except InputError as error:
-            assert "install masquerade[" in str(error) or "camera" in str(error)
+@pytest.mark.parametrize(
+    ("spec", "module", "advice"),
+    [
+        ("camera:0", "cv2", "masquerade[camera]"),
+        ("realsense", "pyrealsense2", "masquerade[realsense]"),
+        ("zed", "pyzed", "ZED SDK"),
+    ],
+)
+def test_hardware_sources_say_what_to_install(
+    monkeypatch: pytest.MonkeyPatch, spec: str, module: str, advice: str
+) -> None:
+    import sys
+
+    monkeypatch.setitem(sys.modules, module, None)  # as if not installed
+    if module == "pyzed":
+        monkeypatch.setitem(sys.modules, "pyzed.sl", None)
+    with pytest.raises(InputError, match=re.escape(advice)):
+        open_source(spec)
