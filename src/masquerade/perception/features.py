@@ -79,6 +79,17 @@ def gaze_function(nose: Point, left_eye: Point, right_eye: Point, camera: Point)
     return (nx * cx + ny * cy + nz * cz) / norm
 
 
+def _torso(kp: Mapping[str, Point]) -> Point | None:
+    """Where the body is on the floor for approach: the torso, since a nod or a bow moves the nose."""
+    if "pelvis" in kp:
+        return kp["pelvis"]
+    for left, right in (("left_hip", "right_hip"), ("left_shoulder", "right_shoulder")):
+        if left in kp and right in kp:
+            a, b = kp[left], kp[right]
+            return ((a[0] + b[0]) / 2, (a[1] + b[1]) / 2, (a[2] + b[2]) / 2)
+    return kp.get("neck") or kp.get("nose")
+
+
 def _wave_reference(kp: Mapping[str, Point], side: str) -> Point | None:
     """The body point a wave is measured against: the elbow the forearm turns about, else the torso.
 
@@ -107,8 +118,8 @@ class PersonFeatures:
         "_gaze_value",
         "_hand_filtered",
         "_hand_speed",
+        "_hand_t",
         "_hand_waving",
-        "_last_t",
         "_raised",
         "_seen",
         "_track",
@@ -117,7 +128,6 @@ class PersonFeatures:
 
     def __init__(self, config: PerceptionConfig) -> None:
         self._config = config
-        self._last_t: float | None = None
         self._close = False
         self._distance = math.inf
         self._gaze = False
@@ -125,30 +135,33 @@ class PersonFeatures:
         self._raised = [False, False]
         self._hand_filtered: list[Point | None] = [None, None]
         self._hand_speed = [0.0, 0.0]
+        self._hand_t = [-math.inf, -math.inf]
         self._hand_waving = [False, False]
         self._approaching = "static"
         self._velocity = 0.0
         self._track: deque[tuple[float, float]] = deque()
-        # When each measure was last computed: distance, gaze, left hand, right hand, hand speeds, approach.
-        self._seen = [-math.inf] * 6
+        # When each measure was last computed: distance, gaze, raised (left, right), speed (left, right),
+        # approach.
+        self._seen = [-math.inf] * 7
 
     def update(self, t: float, kp: Mapping[str, Point]) -> Features:
         """Fold in this frame's keypoints (possibly empty) and return the factors at time t."""
         c = self._config
-        dt = t - self._last_t if self._last_t is not None else 0.0
-        self._last_t = t
         seen = self._seen
+        nose = kp.get("nose")
 
-        # Distance and approach: the nose, or another torso point (horizontal distance is the same).
-        body = kp.get("nose") or kp.get("neck") or kp.get("pelvis")
+        # Distance ‖p_nose‖ on the floor plane (a tall person is not farther away); the torso stands in
+        # for a nose the source missed.
+        torso = _torso(kp)
+        body = nose or torso
         if body is not None:
             distance = math.hypot(body[0], body[1])
             self._distance = distance
             self._close = not hysteresis(distance, c.close_distance, c.distance_band, not self._close)
             seen[0] = t
-            self._update_approach(t, distance)
+        if torso is not None:
+            self._update_approach(t, math.hypot(torso[0], torso[1]))
 
-        nose = kp.get("nose")
         left_eye, right_eye = kp.get("left_eye"), kp.get("right_eye")
         if nose is not None and left_eye is not None and right_eye is not None:
             g = gaze_function(nose, left_eye, right_eye, c.camera_position)
@@ -167,8 +180,8 @@ class PersonFeatures:
             reference = _wave_reference(kp, side)
             if reference is not None:
                 relative = (wrist[0] - reference[0], wrist[1] - reference[1], wrist[2] - reference[2])
-                self._update_hand_speed(i, dt, relative)
-                seen[4] = t
+                self._update_hand_speed(i, t, relative)
+                seen[4 + i] = t
 
         self._expire(t)
         raised = self._raised
@@ -193,13 +206,15 @@ class PersonFeatures:
             return above_nose
         return above_nose and hysteresis(wrist[2] - elbow[2], c.raise_above_elbow, c.raise_band, previous)
 
-    def _update_hand_speed(self, i: int, dt: float, relative: Point) -> None:
+    def _update_hand_speed(self, i: int, t: float, relative: Point) -> None:
         c = self._config
         previous = self._hand_filtered[i]
+        dt = t - self._hand_t[i]  # since this hand was last seen, not the last frame
         if previous is None or dt <= 0:
             if previous is None:
-                self._hand_filtered[i] = relative
+                self._hand_filtered[i], self._hand_t[i] = relative, t
             return
+        self._hand_t[i] = t
         alpha = 1.0 - math.exp(-dt / c.hand_smoothing)
         filtered = (
             previous[0] + alpha * (relative[0] - previous[0]),
@@ -226,7 +241,7 @@ class PersonFeatures:
         if t - t0 < c.approach_window / 2:
             return  # not enough history yet: keep the last reading
         self._velocity = (d0 - distance) / (t - t0)
-        self._seen[5] = t
+        self._seen[6] = t
         v, threshold, band = self._velocity, c.approach_speed, c.approach_band
         state = self._approaching
         if hysteresis(v, threshold, band, state == "approach"):
@@ -248,9 +263,10 @@ class PersonFeatures:
         for i in range(2):
             if seen[2 + i] < limit:
                 self._raised[i] = False
-        if seen[4] < limit:
-            self._hand_filtered = [None, None]
-            self._hand_speed = [0.0, 0.0]
-            self._hand_waving = [False, False]
-        if seen[5] < limit:
+        for i in range(2):
+            if seen[4 + i] < limit:
+                self._hand_filtered[i] = None
+                self._hand_speed[i] = 0.0
+                self._hand_waving[i] = False
+        if seen[6] < limit:
             self._approaching, self._velocity = "static", 0.0
