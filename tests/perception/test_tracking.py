@@ -1,8 +1,13 @@
 from __future__ import annotations
 
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
 from masquerade.perception.config import PerceptionConfig
 from masquerade.perception.skeleton import Skeleton
-from masquerade.perception.tracking import Tracker
+from masquerade.perception.tracking import Tracker, _pair
 
 
 def body(x: float, y: float, pid: str | None = None, height: float = 1.7) -> Skeleton:
@@ -60,3 +65,22 @@ def test_time_going_back_starts_afresh() -> None:
     tracker.update(5.0, [body(2, 0)])
     tracked, _ = tracker.update(0.0, [body(-3, 0)])
     assert len(tracked) == 1
+
+
+@settings(max_examples=60, deadline=None)
+@given(
+    st.lists(st.tuples(st.floats(-5, 5), st.floats(-5, 5)), min_size=1, max_size=1),
+    st.lists(st.tuples(st.floats(-5, 5), st.floats(-5, 5)), min_size=1, max_size=6),
+)
+def test_single_row_shortcut_is_the_optimal_assignment(rows: list, columns: list) -> None:
+    as_points = [(x, y, 0.0) for x, y in rows], [(x, y, 0.0) for x, y in columns]
+    for first, second in (as_points, as_points[::-1]):
+        pairs = _pair(first, second, gate=3.0)
+        a = np.array([p[:2] for p in first])
+        b = np.array([p[:2] for p in second])
+        cost = np.hypot(*(a[:, None, :] - b[None, :, :]).transpose(2, 0, 1))
+        best = cost.min()
+        if best <= 3.0:
+            assert len(pairs) == 1 and cost[pairs[0]] == pytest.approx(best)
+        else:
+            assert pairs == []

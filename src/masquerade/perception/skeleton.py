@@ -64,7 +64,10 @@ class Skeleton:
     def anchor(self) -> Point | None:
         """The point that stands for the whole person: pelvis, hip centre, neck, shoulder centre or nose."""
         kp = self.keypoints
-        for names in _ANCHORS:
+        pelvis = kp.get("pelvis")
+        if pelvis is not None:
+            return pelvis
+        for names in _ANCHORS[1:]:
             if all(name in kp for name in names):
                 return mean_point([kp[name] for name in names])
         return mean_point(list(kp.values())) if kp else None

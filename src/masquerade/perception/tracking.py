@@ -29,7 +29,7 @@ class _Person:
     position: Point
     first_seen: float
     last_seen: float
-    height: float  # top of the body (m): tells a returning person from someone else at the same door
+    skeleton: Skeleton  # last seen: its height tells a returning person from someone else at the same door
 
 
 @dataclass(frozen=True, slots=True)
@@ -58,6 +58,8 @@ def _pair(
     (nor differing in height by more than height_gate, when heights are given)."""
     if not rows or not columns:
         return []
+    if len(rows) == 1 or len(columns) == 1:
+        return _pair_one(rows, columns, gate, heights, height_gate)
     a = np.array([(p[0], p[1]) for p in rows])
     b = np.array([(p[0], p[1]) for p in columns])
     cost = np.hypot(a[:, None, 0] - b[None, :, 0], a[:, None, 1] - b[None, :, 1])
@@ -66,6 +68,23 @@ def _pair(
         cost[np.abs(np.subtract.outer(np.asarray(heights[0]), np.asarray(heights[1]))) > height_gate] = _FAR
     r, c = linear_sum_assignment(cost)
     return [(int(i), int(j)) for i, j in zip(r, c, strict=True) if cost[i, j] < _FAR]
+
+
+def _pair_one(
+    rows: Sequence[Point],
+    columns: Sequence[Point],
+    gate: float,
+    heights: tuple[Sequence[float], Sequence[float]] | None,
+    height_gate: float,
+) -> list[tuple[int, int]]:
+    """The optimal assignment when one side has a single element: the nearest admissible pair."""
+    best, best_cost = None, gate
+    for i, a in enumerate(rows):
+        for j, b in enumerate(columns):
+            cost = math.hypot(a[0] - b[0], a[1] - b[1])
+            if cost <= best_cost and (heights is None or abs(heights[0][i] - heights[1][j]) <= height_gate):
+                best, best_cost = (i, j), cost
+    return [best] if best is not None else []
 
 
 class Tracker:
@@ -114,12 +133,16 @@ class Tracker:
 
         # Newcomers: someone who left recently near here, or a new person.
         lost = [p for p in self._lost.values() if p.id not in seen]
-        returning = _pair(
-            [a for _, a in newcomers],
-            [p.position for p in lost],
-            self._config.reentry_distance,
-            ([_top(s) for s, _ in newcomers], [p.height for p in lost]),
-            self._config.reentry_height,
+        returning = (
+            _pair(
+                [a for _, a in newcomers],
+                [p.position for p in lost],
+                self._config.reentry_distance,
+                ([_top(s) for s, _ in newcomers], [_top(p.skeleton) for p in lost]),
+                self._config.reentry_height,
+            )
+            if newcomers and lost
+            else []
         )
         back = {i: lost[j].id for i, j in returning}
         for i, (skeleton, anchor) in enumerate(newcomers):
@@ -130,11 +153,9 @@ class Tracker:
 
         for person_id, (skeleton, anchor) in seen.items():
             person = self._active.get(person_id) or self._lost.pop(person_id, None)
-            top = _top(skeleton)
             if person is None:
-                person = _Person(person_id, anchor, t, t, top)
-            person.position, person.last_seen = anchor, t
-            person.height += 0.1 * (top - person.height)
+                person = _Person(person_id, anchor, t, t, skeleton)
+            person.position, person.last_seen, person.skeleton = anchor, t, skeleton
             self._active[person_id] = person
         return self._result(t, seen)
 
