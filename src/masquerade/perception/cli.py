@@ -6,12 +6,16 @@ scenario or a replay runs as fast as the machine allows and prints the same line
 
 from __future__ import annotations
 
+import contextlib
 import json
 from collections.abc import Iterator
 from pathlib import Path
-from typing import Annotated
+from typing import TYPE_CHECKING, Annotated
 
 import typer
+
+if TYPE_CHECKING:
+    from masquerade.perception.skeleton import Frame
 
 SourceArgument = Annotated[
     str, typer.Argument(help="sim:NAME|FILE.yaml, replay:FILE.jsonl|FILE.bvh, camera:N, video:FILE, realsense, zed")
@@ -24,7 +28,8 @@ PoseModelOption = Annotated[
 ]
 
 
-def _frames(source: str, seconds: float | None, pose_model: Path | None) -> Iterator[object]:
+def _frames(source: str, seconds: float | None, pose_model: Path | None) -> Iterator[Frame]:
+    """The source's frames on a simulated clock stepping at its frame rate."""
     from masquerade.perception.sources import open_source
 
     options = {"pose_model": pose_model} if pose_model is not None else {}
@@ -53,12 +58,10 @@ def observe(
     """Print, per frame and person, the observation, the curiosity and the person of interest."""
     from masquerade.behavior.turn_taking import TurnTaking
     from masquerade.perception.engine import Perception
-    from masquerade.perception.skeleton import Frame
 
     perception = Perception()
     turns = TurnTaking()
     for frame in _frames(source, seconds, pose_model):
-        assert isinstance(frame, Frame)
         guests = perception.update(frame)
         interest = turns.update(frame.t, guests)
         people = [{"id": g.id, "observation": g.observation.key, "curiosity": round(g.curiosity, 4)} for g in guests]
@@ -80,8 +83,9 @@ def record(
 ) -> None:
     """Write a source's skeletons to a JSONL recording (written at the end, atomically)."""
     from masquerade.perception.formats.jsonl import write_recording
-    from masquerade.perception.skeleton import Frame
 
-    frames = [f for f in _frames(source, seconds, pose_model) if isinstance(f, Frame)]
+    frames: list[Frame] = []
+    with contextlib.suppress(KeyboardInterrupt):  # a live source runs until stopped: keep what was recorded
+        frames.extend(_frames(source, seconds, pose_model))
     write_recording(output, frames)
     typer.echo(f"{output}: {len(frames)} frames")
