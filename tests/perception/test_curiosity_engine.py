@@ -2,6 +2,9 @@ from __future__ import annotations
 
 import math
 
+import pytest
+
+from masquerade.io import InputError
 from masquerade.perception.config import CuriosityWeights, PerceptionConfig
 from masquerade.perception.curiosity import curiosity, habituation
 from masquerade.perception.engine import Perception
@@ -76,3 +79,20 @@ def test_curiosity_grows_while_someone_stays() -> None:
     perception = Perception()
     values = [perception.update(Frame(k / 30, (person(1.5, 0.0, "a"),)))[0].curiosity for k in range(60)]
     assert values[0] == 0.0 and values[-1] > values[10] > 0.0
+
+
+def test_a_looping_replay_starts_a_fresh_guest_base() -> None:
+    perception = Perception()
+    for k in range(60):
+        perception.update(Frame(k / 30, (person(1.5, 0.0, "a"),)))
+    (guest,) = perception.update(Frame(0.0, (person(1.5, 0.0, "a"),)))
+    assert guest.curiosity == 0.0  # seen for no time at all again
+
+
+def test_a_vocabulary_with_factors_perception_cannot_measure_is_refused() -> None:
+    vocabulary = default_vocabulary()
+    extra = vocabulary.model_copy(
+        update={"factors": (*vocabulary.factors, vocabulary.factors[0].model_copy(update={"name": "smiling"}))}
+    )
+    with pytest.raises(InputError, match="smiling"):
+        Perception(extra)

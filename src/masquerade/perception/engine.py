@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import math
 
+from masquerade.io import InputError
 from masquerade.perception.config import PerceptionConfig
 from masquerade.perception.curiosity import curiosity
 from masquerade.perception.features import Features, PersonFeatures
@@ -29,16 +30,23 @@ class Perception:
         known = {"raised_hands", "distance", "gaze", "hand_velocity", "approaching"}
         if not set(self._factors) <= known:
             unknown = ", ".join(sorted(set(self._factors) - known))
-            raise ValueError(f"vocabulary {self.vocabulary.name!r} has factors perception cannot measure: {unknown}")
+            raise InputError(f"vocabulary {self.vocabulary.name!r} has factors perception cannot measure: {unknown}")
         self._tracker = Tracker(self.config)
         self._people: dict[str, PersonFeatures] = {}
         self._features: dict[str, Features] = {}
         self._skeletons: dict[str, Skeleton] = {}
+        self._last_t = -math.inf
         self._observations: dict[tuple[int, bool, bool, bool, str], Observation] = {}
 
     def update(self, frame: Frame) -> tuple[Guest, ...]:
-        """Fold in one frame; returns everyone in the guest base (seen within `remove_after`)."""
+        """Fold in one frame; returns everyone in the guest base (seen within `remove_after`).
+
+        A frame earlier than the last one (a replay that loops) starts a fresh guest base.
+        """
         t = frame.t
+        if t < self._last_t:
+            self.reset()
+        self._last_t = t
         tracked, removed = self._tracker.update(t, frame.skeletons)
         for person_id in removed:
             self._people.pop(person_id, None)
@@ -82,6 +90,7 @@ class Perception:
         self._people.clear()
         self._features.clear()
         self._skeletons.clear()
+        self._last_t = -math.inf
 
     def _observation(self, features: Features) -> Observation:
         # Cached by the discrete values: one dict look-up per person and frame.
