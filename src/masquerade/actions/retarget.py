@@ -89,18 +89,17 @@ def arm_angles(upper: np.ndarray, fore: np.ndarray, lower: np.ndarray, high: np.
     for f, (u, d) in enumerate(zip(upper, fore, strict=True)):
         roll = math.asin(max(-1.0, min(1.0, u[1])))
         pitch = math.atan2(u[0], -u[2])
-        candidates = []
-        for p, r in ((pitch, roll), (pitch + math.pi, math.pi - roll), (pitch - math.pi, math.pi - roll)):
-            # distance outside the limits first, then distance to the last frame
-            outside = max(0.0, lower[0] - p, p - high[0]) + max(0.0, lower[1] - r, r - high[1])
-            candidates.append((outside, abs(p - previous[0]) + abs(r - previous[1]), p, r))
-        _, _, pitch, roll = min(candidates)
         elbow = math.acos(max(-1.0, min(1.0, float(u @ d))))
-        local = (_ry(-pitch) @ _rx(roll)).T @ d
         # a nearly straight arm hardly shows its twist: fade it out rather than follow the noise
         weight = min(max((elbow - TWIST_FADE[0]) / (TWIST_FADE[1] - TWIST_FADE[0]), 0.0), 1.0)
-        yaw = weight * math.atan2(local[1], local[0])
-        previous = np.clip(np.array([pitch, roll, yaw, elbow]), lower, high)
+        candidates = []
+        for p, r in ((pitch, roll), (pitch + math.pi, math.pi - roll), (pitch - math.pi, math.pi - roll)):
+            local = (_ry(-p) @ _rx(r)).T @ d
+            solution = np.array([p, r, weight * math.atan2(local[1], local[0]), elbow])
+            # distance outside the limits first, then distance to the last frame
+            outside = float(np.sum(np.maximum(0.0, lower - solution) + np.maximum(0.0, solution - high)))
+            candidates.append((outside, float(np.sum(np.abs(solution - previous))), solution))
+        previous = np.clip(min(candidates, key=lambda c: c[:2])[2], lower, high)
         angles[f] = previous
     return angles
 

@@ -1,0 +1,69 @@
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from masquerade.actions.check import limit_problems
+from masquerade.actions.clips import Clip, load_clip, load_clips
+from masquerade.actions.robot import RobotModel
+from masquerade.io import InputError
+from masquerade.vocabulary import default_vocabulary
+
+from .conftest import DATA
+
+
+def test_every_vocabulary_motion_has_a_clip_inside_the_limits(robot: RobotModel) -> None:
+    clips = load_clips(robot)
+    assert set(default_vocabulary().motion_names) <= set(clips)
+    for clip in clips.values():
+        assert clip.joint_names == robot.joint_names
+        assert limit_problems(robot, *clip.sample(clip.sample_times(1000))) == [], clip.name
+    assert {name for name, clip in clips.items() if clip.loop} == {"look_around", "read_book", "standstill"}
+
+
+def test_loops_are_smooth_across_the_seam(robot: RobotModel) -> None:
+    clip = load_clips(robot)["look_around"]
+    before = clip.state(clip.duration - 1e-6)
+    after = clip.state(clip.duration + 1e-6)
+    for a, b in zip(before, after, strict=True):
+        assert np.allclose(a, b, atol=1e-3)
+
+
+def test_non_looping_clip_holds_its_last_pose(robot: RobotModel) -> None:
+    clip = load_clips(robot)["cross_arms"]
+    position, velocity, acceleration = clip.state(clip.duration + 5.0)
+    assert np.allclose(position, clip.keyframes[-1])
+    assert not velocity.any() and not acceleration.any()
+
+
+def test_too_fast_keyframes_are_time_scaled(pointer: RobotModel) -> None:
+    clip = load_clip(DATA / "pointer_motions" / "point.yaml", pointer)
+    assert clip.time_scale > 2.0  # turning 1.4 rad in 0.3 s is far beyond 1 rad/s
+    assert limit_problems(pointer, *clip.sample(clip.sample_times(1000))) == []
+    assert clip.keyframes[1][0] == pytest.approx(1.4)  # the poses stay, only the timing changes
+
+
+def test_keyframes_naming_unknown_joints_or_leaving_limits_are_errors(pointer: RobotModel, tmp_path: Path) -> None:
+    path = tmp_path / "bad.yaml"
+    text = (DATA / "pointer_motions" / "point.yaml").read_text()
+    path.write_text(text.replace("nod: 0.3", "neck: 0.3"))
+    with pytest.raises(InputError, match=r"keyframes.2: 'neck' is not a joint"):
+        load_clip(path, pointer)
+    path.write_text(text.replace("nod: 0.3", "nod: 0.9"))
+    with pytest.raises(InputError, match=r"keyframes.2.nod: 0.9 outside"):
+        load_clip(path, pointer)
+    path.write_text(text.replace("t: 0.6", "t: 0.2"))
+    with pytest.raises(InputError, match="keyframe times must increase"):
+        load_clip(path, pointer)
+
+
+def test_refit_keeps_timing_and_moves_poses(robot: RobotModel) -> None:
+    clip: Clip = load_clips(robot)["standstill"]
+    shifted = clip.keyframes.copy()
+    shifted[:, robot.waist_yaw_index] += 0.5
+    moved = clip.refit(shifted, robot)
+    assert moved.duration == pytest.approx(clip.duration)
+    t = clip.duration / 3
+    assert moved.state(t)[0][robot.waist_yaw_index] == pytest.approx(clip.state(t)[0][robot.waist_yaw_index] + 0.5)

@@ -1,0 +1,79 @@
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from masquerade.actions.robot import RobotModel, load_robot
+from masquerade.io import InputError
+
+from .conftest import DATA, run_cli
+
+
+def test_default_robot_has_waist_head_and_two_arms(robot: RobotModel) -> None:
+    assert robot.waist_yaw == "waist_yaw"
+    assert {"waist_pitch", "head_pan", "head_tilt"} <= set(robot.joint_names)
+    for side in ("left", "right"):
+        assert {f"{side}_shoulder_pitch", f"{side}_shoulder_roll", f"{side}_shoulder_yaw", f"{side}_elbow"} <= set(
+            robot.joint_names
+        )
+    for joint in robot.joints:
+        assert joint.lower < joint.upper
+        assert joint.max_velocity > 0 and joint.max_acceleration > 0 and joint.max_jerk > 0
+    assert np.all((robot.rest_pose >= robot.lower) & (robot.rest_pose <= robot.upper))
+    assert robot.urdf_path.name == "default.urdf" and robot.urdf_path.is_file()
+
+
+def test_forward_kinematics_follows_rep103(robot: RobotModel) -> None:
+    rest = robot.rest_pose
+    head = robot.link_pose(rest, robot.head)[:3, 3]
+    screen = robot.link_pose(rest, robot.face_screen)[:3, 3]
+    left, right = (robot.link_pose(rest, robot.hands[s])[:3, 3] for s in ("left", "right"))
+    assert screen[0] > head[0]  # the face looks forward (+x)
+    assert left[1] > 0 > right[1]  # left is +y
+    assert head[2] > left[2] and head[2] > right[2]  # z is up
+    raised = rest.copy()
+    raised[robot.joint_names.index("right_shoulder_pitch")] = np.pi / 2
+    hand = robot.link_pose(raised, "right_hand")[:3, 3]
+    assert hand[0] > right[0] + 0.3  # shoulder pitch + raises the arm forward
+
+
+def test_collision_geometry_finds_an_arm_in_the_body(robot: RobotModel) -> None:
+    assert robot.collisions(robot.rest_pose) == []
+    inside = robot.rest_pose.copy()
+    for joint, value in (("left_shoulder_yaw", -1.5), ("left_elbow", 2.4), ("left_shoulder_roll", -0.1)):
+        inside[robot.joint_names.index(joint)] = value
+    touching = {frozenset(pair[:2]) for pair in robot.collisions(inside)}
+    assert frozenset(("torso", "left_forearm")) in touching
+
+
+def test_a_second_robot_loads_the_same_way(pointer: RobotModel) -> None:
+    assert pointer.joint_names == ("turn", "nod", "arm_lift", "arm_bend")
+    assert pointer.waist_yaw == "turn"
+    assert pointer.joints[3].max_velocity == 1.5  # the config overrides the URDF's 2.0
+    assert pointer.rest_pose[3] == pytest.approx(0.2)
+    assert pointer.link_pose(pointer.rest_pose, "tip")[2, 3] < 1.25
+
+
+def test_bad_config_names_file_and_field(tmp_path: Path) -> None:
+    text = (DATA / "pointer.yaml").read_text().replace("waist_yaw: turn", "waist_yaw: spin")
+    (tmp_path / "pointer.urdf").write_text((DATA / "pointer.urdf").read_text())
+    bad = tmp_path / "bad.yaml"
+    bad.write_text(text)
+    with pytest.raises(InputError, match=r"bad.yaml: waist_yaw: 'spin'"):
+        load_robot(bad)
+    bad.write_text(text.replace("waist_yaw: spin", "waist_yaw: turn").replace("  nod: {", "  nodd: {"))
+    with pytest.raises(InputError, match="nod has no acceleration and jerk limits"):
+        load_robot(bad)
+    with pytest.raises(InputError, match="unknown robot"):
+        load_robot("no_such_robot")
+
+
+def test_cli_robot_json(capsys: pytest.CaptureFixture[str]) -> None:
+    assert run_cli(["actions", "robot", "--json"]) == 0
+    data = json.loads(capsys.readouterr().out)
+    assert Path(data["urdf"]).is_file()
+    assert len(data["joints"]) == 12
+    assert set(data["joints"][0]) == {"name", "lower", "upper", "max_velocity", "max_acceleration", "max_jerk"}
