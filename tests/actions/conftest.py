@@ -6,10 +6,9 @@ from pathlib import Path
 
 import pytest
 
-from masquerade.cli import main
-
 from masquerade.actions.library import ActionLibrary, load_library
 from masquerade.actions.robot import RobotModel, load_robot
+from masquerade.cli import main
 
 DATA = Path(__file__).parent / "data"
 

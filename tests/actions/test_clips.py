@@ -45,7 +45,9 @@ def test_too_fast_keyframes_are_time_scaled(pointer: RobotModel) -> None:
     assert clip.keyframes[1][0] == pytest.approx(1.4)  # the poses stay, only the timing changes
 
 
-def test_keyframes_naming_unknown_joints_or_leaving_limits_are_errors(pointer: RobotModel, tmp_path: Path) -> None:
+def test_keyframes_naming_unknown_joints_or_leaving_limits_are_errors(
+    pointer: RobotModel, tmp_path: Path
+) -> None:
     path = tmp_path / "bad.yaml"
     text = (DATA / "pointer_motions" / "point.yaml").read_text()
     path.write_text(text.replace("nod: 0.3", "neck: 0.3"))
@@ -66,4 +68,6 @@ def test_refit_keeps_timing_and_moves_poses(robot: RobotModel) -> None:
     moved = clip.refit(shifted, robot)
     assert moved.duration == pytest.approx(clip.duration)
     t = clip.duration / 3
-    assert moved.state(t)[0][robot.waist_yaw_index] == pytest.approx(clip.state(t)[0][robot.waist_yaw_index] + 0.5)
+    assert moved.state(t)[0][robot.waist_yaw_index] == pytest.approx(
+        clip.state(t)[0][robot.waist_yaw_index] + 0.5
+    )

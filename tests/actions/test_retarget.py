@@ -69,7 +69,12 @@ def test_retarget_from_mocap_keeps_limits_and_avoids_the_body(robot: RobotModel,
 def test_cli_retarget_writes_a_clip_that_loads(robot: RobotModel, shared_data: Path, tmp_path: Path) -> None:
     out = tmp_path / "bow.yaml"
     bvh = shared_data / MOCAP / "dataset-1_bow_happy_001.bvh"
-    assert run_cli(["actions", "retarget", str(bvh), "--robot", "default", "--name", "small_bow", "-o", str(out)]) == 0
+    assert (
+        run_cli(
+            ["actions", "retarget", str(bvh), "--robot", "default", "--name", "small_bow", "-o", str(out)]
+        )
+        == 0
+    )
     assert_bows(robot, load_clip(out, robot))
 
 
@@ -82,7 +87,9 @@ def test_closed_form_arm_reproduces_the_directions(robot: RobotModel) -> None:
         q = robot.rest_pose.copy()
         q[columns] = rng.uniform(robot.lower[columns] + 0.1, robot.upper[columns] - 0.1)
         q[columns[3]] = rng.uniform(0.9, 2.0)  # bent enough for the twist to count fully
-        shoulder, elbow, hand = (robot.link_pose(q, link)[:3, 3] for link in ("left_upper_arm", "left_forearm", "left_hand"))
+        shoulder, elbow, hand = (
+            robot.link_pose(q, link)[:3, 3] for link in ("left_upper_arm", "left_forearm", "left_hand")
+        )
         upper = (elbow - shoulder) / np.linalg.norm(elbow - shoulder)
         fore = (hand - elbow) / np.linalg.norm(hand - elbow)
         angles = arm_angles(upper[None], fore[None], robot.lower[columns], robot.upper[columns])[0]

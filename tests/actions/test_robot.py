@@ -16,9 +16,12 @@ def test_default_robot_has_waist_head_and_two_arms(robot: RobotModel) -> None:
     assert robot.waist_yaw == "waist_yaw"
     assert {"waist_pitch", "head_pan", "head_tilt"} <= set(robot.joint_names)
     for side in ("left", "right"):
-        assert {f"{side}_shoulder_pitch", f"{side}_shoulder_roll", f"{side}_shoulder_yaw", f"{side}_elbow"} <= set(
-            robot.joint_names
-        )
+        assert {
+            f"{side}_shoulder_pitch",
+            f"{side}_shoulder_roll",
+            f"{side}_shoulder_yaw",
+            f"{side}_elbow",
+        } <= set(robot.joint_names)
     for joint in robot.joints:
         assert joint.lower < joint.upper
         assert joint.max_velocity > 0 and joint.max_acceleration > 0 and joint.max_jerk > 0
@@ -76,4 +79,11 @@ def test_cli_robot_json(capsys: pytest.CaptureFixture[str]) -> None:
     data = json.loads(capsys.readouterr().out)
     assert Path(data["urdf"]).is_file()
     assert len(data["joints"]) == 12
-    assert set(data["joints"][0]) == {"name", "lower", "upper", "max_velocity", "max_acceleration", "max_jerk"}
+    assert set(data["joints"][0]) == {
+        "name",
+        "lower",
+        "upper",
+        "max_velocity",
+        "max_acceleration",
+        "max_jerk",
+    }

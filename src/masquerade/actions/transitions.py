@@ -24,10 +24,16 @@ State = tuple[np.ndarray, np.ndarray, np.ndarray]  # positions, velocities, acce
 
 @dataclass(frozen=True)
 class Transition:
-    """A transition as ruckig trajectories played one after the other; `state(t)` from its start."""
+    """A transition as ruckig trajectories played one after the other; `state(t)` from its start.
+
+    ruckig meets the target position to about 1e-8 rad; `correction` (target minus where ruckig
+    ends) is blended in along a quintic smoothstep so the next clip takes over exactly, with no
+    step that a differentiating controller would see as a jerk spike.
+    """
 
     segments: tuple[tuple[float, Any], ...]  # (start time, ruckig.Trajectory)
     duration: float
+    correction: np.ndarray
 
     def state(self, t: float) -> State:
         start, trajectory = self.segments[0]
@@ -35,8 +41,13 @@ class Transition:
             if t >= segment[0]:
                 start, trajectory = segment
         local = min(max(t - start, 0.0), trajectory.duration)
-        position, velocity, acceleration = trajectory.at_time(local)
-        return np.array(position), np.array(velocity), np.array(acceleration)
+        position, velocity, acceleration = (np.array(x) for x in trajectory.at_time(local))
+        if self.duration > 0.0:
+            u = min(max(t / self.duration, 0.0), 1.0)
+            position += self.correction * (10 * u**3 - 15 * u**4 + 6 * u**5)
+            velocity += self.correction * (30 * u**2 - 60 * u**3 + 30 * u**4) / self.duration
+            acceleration += self.correction * (60 * u - 180 * u**2 + 120 * u**3) / self.duration**2
+        return position, velocity, acceleration
 
     @property
     def braked(self) -> bool:
@@ -85,11 +96,17 @@ class TransitionPlanner:
         rk = self._ruckig
         direct = self._solve(start, target, rk.ControlInterface.Position, rk.Synchronization.Time)
         if self._inside_limits(direct):
-            return Transition(((0.0, direct),), direct.duration)
+            return Transition(((0.0, direct),), direct.duration, self._miss(direct, target))
         zeros = np.zeros(self._dofs)
         brake = self._solve(start, (zeros, zeros, zeros), rk.ControlInterface.Velocity, rk.Synchronization.No)
         stopped = np.array(brake.at_time(brake.duration)[0])
         move = self._solve(
             (stopped, zeros, zeros), target, rk.ControlInterface.Position, rk.Synchronization.Time
         )
-        return Transition(((0.0, brake), (brake.duration, move)), brake.duration + move.duration)
+        return Transition(
+            ((0.0, brake), (brake.duration, move)), brake.duration + move.duration, self._miss(move, target)
+        )
+
+    @staticmethod
+    def _miss(trajectory: Any, target: State) -> np.ndarray:
+        return target[0] - np.array(trajectory.at_time(trajectory.duration)[0])

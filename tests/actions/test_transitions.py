@@ -1,0 +1,104 @@
+"""Transitions and the streaming player, judged by numerical derivatives of 1 kHz samples."""
+
+from __future__ import annotations
+
+import random
+
+import numpy as np
+import pytest
+
+from masquerade.actions.library import ActionLibrary
+from masquerade.actions.player import ActionPlayer
+from masquerade.actions.robot import RobotModel
+from masquerade.actions.transitions import TransitionPlanner
+
+RATE = 1000.0
+SLACK = 1.02  # finite differences of a piecewise-polynomial profile, a little over the exact peak
+
+
+def assert_inside_limits(robot: RobotModel, positions: np.ndarray) -> None:
+    """Positions (T, N) sampled at RATE: p, v, a and jerk by differences all inside the limits."""
+    h = 1.0 / RATE
+    assert np.all(positions >= robot.lower - 1e-9) and np.all(positions <= robot.upper + 1e-9)
+    velocity = np.diff(positions, axis=0) / h
+    acceleration = np.diff(velocity, axis=0) / h
+    jerk = np.diff(acceleration, axis=0) / h
+    for values, limit, name in (
+        (velocity, robot.max_velocity, "velocity"),
+        (acceleration, robot.max_acceleration, "acceleration"),
+        (jerk, robot.max_jerk, "jerk"),
+    ):
+        worst = np.max(np.abs(values) / limit, axis=0)
+        assert np.all(worst <= SLACK), f"{name}: {dict(zip(robot.joint_names, worst.round(3), strict=True))}"
+
+
+def test_random_transitions_at_1khz_stay_inside_every_limit(library: ActionLibrary) -> None:
+    rng = random.Random(5)
+    robot = library.robot
+    planner = TransitionPlanner(robot, control_rate=RATE)
+    names = library.motion_names
+    for _ in range(40):
+        source, target = rng.sample(names, 2)
+        yaw_from, yaw_to = rng.randrange(7), rng.randrange(7)
+        first, second = library.clip(source, yaw_from), library.clip(target, yaw_to)
+        start = rng.uniform(0.0, first.duration)
+        transition = planner.plan(first.state(start), second.state(0.0))
+        # the clip before, the transition and the clip after, on one 1 kHz grid
+        before = [first.state(start - k / RATE)[0] for k in range(3, 0, -1)]
+        during = [transition.state(k / RATE)[0] for k in range(round(transition.duration * RATE))]
+        after = [second.state(k / RATE)[0] for k in range(4)]
+        assert_inside_limits(robot, np.array(before + during + after))
+
+
+def test_transition_meets_the_next_clip_in_position_and_velocity(library: ActionLibrary) -> None:
+    planner = TransitionPlanner(library.robot)
+    look = library.clip("look_around", 3)  # a loop: its start moves
+    transition = planner.plan(library.clip("cry", 1).state(2.0), look.state(0.0))
+    end = transition.state(transition.duration)
+    for got, want in zip(end, look.state(0.0), strict=True):
+        assert np.allclose(got, want, atol=1e-6)
+    assert transition.duration == pytest.approx(round(transition.duration * 100) / 100)  # whole ticks
+    assert np.abs(look.state(0.0)[1]).max() > 0.05  # so the target velocity really is not zero
+
+
+def test_player_streams_any_sequence_of_decisions(library: ActionLibrary) -> None:
+    robot = library.robot
+    player = ActionPlayer(library, control_rate=RATE)
+    assert player.current_motion is None and not player.in_transition
+    first = player.step(0.0)
+    assert np.allclose(first.positions, robot.rest_pose) and first.names == robot.joint_names
+    schedule = {
+        0.1: ("small_bow", 3),
+        0.9: ("wave_hand_big", 5),
+        1.25: ("look_around", 1),
+        9.0: ("cross_arms", 3),
+    }
+    positions, flags = [], []
+    transition_end = 0.0
+    for k in range(round(14.0 * RATE)):
+        t = k / RATE
+        if round(t, 6) in schedule:
+            transition_end = t + player.play(t, *schedule[round(t, 6)])  # 0.9 and 1.25 land mid-transition
+            assert player.current_motion == schedule[round(t, 6)][0]
+        if t == 13.0:
+            transition_end = t + player.rest(t)
+            assert player.current_motion is None
+        command = player.step(t)
+        positions.append(command.positions)
+        flags.append((t, player.in_transition, transition_end))
+    assert_inside_limits(robot, np.array(positions))
+    assert all(inside == (t < end) for t, inside, end in flags)
+    assert np.allclose(player.step(20.0).positions, robot.rest_pose, atol=1e-9)
+
+
+def test_looping_clip_loops_and_others_hold(library: ActionLibrary) -> None:
+    player = ActionPlayer(library)
+    duration = player.play(0.0, "standstill", 3)
+    loop = library.clip("standstill", 3)
+    a = player.step(duration + 0.5).positions
+    b = player.step(duration + 0.5 + loop.duration).positions
+    assert np.allclose(a, b, atol=1e-9)
+    duration = player.play(30.0, "yawn", 3)
+    yawn = library.clip("yawn", 3)
+    held = player.step(30.0 + duration + yawn.duration + 3.0)
+    assert np.allclose(held.positions, yawn.keyframes[-1]) and not any(held.velocities)
