@@ -76,12 +76,12 @@ def _eye(draw: ImageDraw.ImageDraw, kind: str, centre: tuple[float, float]) -> N
     if kind == "open":
         draw.ellipse((x - 9, y - 11, x + 9, y + 11), fill=INK)
     elif kind == "wide":
-        draw.ellipse((x - 14, y - 15, x + 14, y + 15), outline=INK, width=4)
+        draw.ellipse((x - 14, y - 15, x + 14, y + 15), outline=INK, width=7)
         draw.ellipse((x - 5, y - 5, x + 5, y + 5), fill=INK)
     elif kind == "closed":
-        draw.line((x - 12, y + 2, x + 12, y + 2), fill=INK, width=4)
+        draw.line((x - 12, y + 2, x + 12, y + 2), fill=INK, width=7)
     elif kind == "happy":
-        draw.arc((x - 12, y - 8, x + 12, y + 12), start=200, end=340, fill=INK, width=5)
+        draw.arc((x - 12, y - 8, x + 12, y + 12), start=200, end=340, fill=INK, width=8)
     elif kind == "lowered":
         draw.chord((x - 11, y - 4, x + 11, y + 14), start=0, end=180, fill=INK)
 
@@ -90,33 +90,33 @@ def _brow(draw: ImageDraw.ImageDraw, kind: str, centre: tuple[float, float], sid
     x, y = centre
     inner, outer = x - side * 12, x + side * 12
     if kind == "angry":
-        draw.line((inner, y - 14, outer, y - 24), fill=INK, width=5)
+        draw.line((inner, y - 14, outer, y - 24), fill=INK, width=8)
     elif kind == "worried":
-        draw.line((inner, y - 24, outer, y - 16), fill=INK, width=4)
+        draw.line((inner, y - 24, outer, y - 16), fill=INK, width=7)
     elif kind == "tilted":
-        draw.line((x - 12, y - 20 - side * 4, x + 12, y - 20 + side * 4), fill=INK, width=4)
+        draw.line((x - 12, y - 20 - side * 4, x + 12, y - 20 + side * 4), fill=INK, width=7)
     elif kind == "raised":
-        draw.arc((x - 13, y - 30, x + 13, y - 14), start=200, end=340, fill=INK, width=4)
+        draw.arc((x - 13, y - 30, x + 13, y - 14), start=200, end=340, fill=INK, width=7)
 
 
 def _mouth(draw: ImageDraw.ImageDraw, kind: str, centre: tuple[float, float]) -> None:
     x, y = centre
     if kind == "flat":
-        draw.line((x - 18, y, x + 18, y), fill=INK, width=5)
+        draw.line((x - 18, y, x + 18, y), fill=INK, width=8)
     elif kind == "smile":
-        draw.arc((x - 26, y - 22, x + 26, y + 10), start=20, end=160, fill=INK, width=5)
+        draw.arc((x - 26, y - 22, x + 26, y + 10), start=20, end=160, fill=INK, width=8)
     elif kind == "grin":
         draw.chord((x - 28, y - 16, x + 28, y + 18), start=0, end=180, fill=INK)
     elif kind == "frown":
-        draw.arc((x - 22, y - 2, x + 22, y + 26), start=200, end=340, fill=INK, width=5)
+        draw.arc((x - 22, y - 2, x + 22, y + 26), start=200, end=340, fill=INK, width=8)
     elif kind == "open":
         draw.ellipse((x - 10, y - 10, x + 10, y + 14), fill=INK)
     elif kind == "yawn":
         draw.ellipse((x - 16, y - 16, x + 16, y + 18), fill=INK)
         draw.ellipse((x - 9, y - 8, x + 9, y + 10), fill=SCREEN)
     elif kind == "tongue":
-        draw.line((x - 22, y - 4, x + 22, y - 4), fill=INK, width=5)
+        draw.line((x - 22, y - 4, x + 22, y - 4), fill=INK, width=8)
         draw.chord((x - 4, y - 10, x + 16, y + 16), start=0, end=180, fill=TONGUE)
     elif kind == "wavy":
         points = [(x - 24 + 6 * i, y + (4 if i % 2 else -4)) for i in range(9)]
-        draw.line(points, fill=INK, width=4)
+        draw.line(points, fill=INK, width=7)

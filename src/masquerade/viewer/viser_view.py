@@ -157,8 +157,8 @@ class ViserViewer:
         scene = self._server.scene
         scene.set_up_direction("+z")
         scene.add_grid("/floor", width=8.0, height=8.0, position=(2.0, 0.0, 0.0))
-        self._server.initial_camera.position = (3.0, -2.0, 1.9)
-        self._server.initial_camera.look_at = (0.9, 0.0, 0.9)
+        self._server.initial_camera.position = (3.0, -1.3, 1.7)
+        self._server.initial_camera.look_at = (0.8, 0.2, 1.0)
         self._robot_root = scene.add_frame("/robot", show_axes=False)
         self.face_screen = scene.add_image("/robot/face", face_image("neutral"), 0.16, 0.12, visible=False)
         self.marker = scene.add_icosphere("/person_of_interest", radius=0.06, color=POI_COLOUR, visible=False)
