@@ -111,3 +111,9 @@ def test_decision_text_gives_the_transition_and_its_reason() -> None:
 def test_status_shows_an_alert_only_when_there_is_one() -> None:
     assert "⚠" not in model.status_markdown("Scrooge", "sim:cafe", "read_book", 1.0, None)
     assert "⚠ watchdog lost" in model.status_markdown("Scrooge", "sim:cafe", "idle", 1.0, "watchdog lost")
+
+
+def test_plot_axis_tops_at_one_or_the_largest_value_rounded_up() -> None:
+    assert model.plot_top([np.array([0.2, math.nan]), np.array([math.nan])]) == 1.0
+    assert model.plot_top([np.array([0.2, 1.3]), np.array([math.nan, 0.1])]) == 1.5
+    assert model.plot_top([]) == 1.0

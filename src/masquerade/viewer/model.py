@@ -153,6 +153,13 @@ class CuriosityHistory:
         return times, values
 
 
+def plot_top(series: Iterable[np.ndarray]) -> float:
+    """The top of the curiosity axis: 1, or the largest value rounded up to a half."""
+    finite = [v[np.isfinite(v)] for v in series]
+    largest = max((float(v.max()) for v in finite if v.size), default=0.0)
+    return max(1.0, math.ceil(largest * 2.0) / 2.0)
+
+
 def status_markdown(persona: str, source: str, state: str | None, t: float, alert: str | None) -> str:
     lines = [
         f"**Persona** {persona or '—'}  ·  **source** `{source or '—'}`",

@@ -120,7 +120,7 @@ class ViserViewer:
         self._screen: Screen | None = None
         self._configuration = np.zeros(0)
         self._pending_joints = False
-        self._plot_ids: tuple[str, ...] = ()
+        self._plot_shape: tuple[tuple[str, ...], float] = ((), 0.0)
         self._session: SessionStart | None = None
         self._state: str | None = None
         self._previous_state: str | None = None
@@ -165,7 +165,7 @@ class ViserViewer:
 
     def _build_panel(self) -> None:
         gui = self._server.gui
-        gui.configure_theme(control_width="large")
+        gui.configure_theme(control_width="large", show_share_button=False)
         with gui.add_folder("Robot", order=ROBOT_ORDER):
             self.status_text = gui.add_markdown(model.status_markdown("", "", None, 0.0, None))
             self.face_panel = gui.add_image(face_image("neutral"), label="face: neutral", format="png")
@@ -321,7 +321,9 @@ class ViserViewer:
         if len(times) < 2 or not ids:
             return
         data = (times, *(values[i] for i in ids))
-        if self.plot is not None and ids == self._plot_ids:
+        # uPlot cannot range an axis over the NaN that marks a person's absence: the y range is given.
+        top = model.plot_top(values.values())
+        if self.plot is not None and (ids, top) == self._plot_shape:
             self.plot.data = data
             return
         if self.plot is not None:
@@ -334,11 +336,11 @@ class ViserViewer:
             data,
             series,
             title="refined curiosity",
-            scales={"x": {"time": False}},
+            scales={"x": {"time": False}, "y": {"auto": False, "range": (0.0, top)}},
             aspect=1.6,
             order=PLOT_ORDER,
         )
-        self._plot_ids = ids
+        self._plot_shape = (ids, top)
 
     def _show_face(self, face: str) -> None:
         picture = face_image(face)
