@@ -8,11 +8,12 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 import pytest
-from viewer_synthetic import decision, face, frame, session_start
+from viewer_synthetic import decision, face, frame, joints, session_start
 
 from masquerade.events import Event, EventLog
 from masquerade.io import InputError
-from masquerade.viewer import Replay, RuntimeControls, replay_log
+from masquerade.viewer import Replay, RuntimeControls, open_viewer, replay_log
+from masquerade.viewer.viser_view import ViserViewer
 
 
 class FakeClock:
@@ -139,3 +140,28 @@ def test_replay_is_the_views_controls_but_cannot_switch_persona(log: Path) -> No
 def test_replay_log_of_a_missing_file_is_an_input_error(tmp_path: Path) -> None:
     with pytest.raises(InputError, match="no such file"):
         replay_log(tmp_path / "missing.jsonl", Recorder(FakeClock()))
+
+
+def test_a_replayed_log_shows_in_the_viewer_as_it_did_live(tmp_path: Path) -> None:
+    path = tmp_path / "live.jsonl"
+    event_log = EventLog(path)
+    for event in (
+        session_start(0.0),
+        frame(0.5, waving=True),
+        joints(0.5, lift=1.2),
+        decision(1.0, "read_book", "greet", "wave_hand_big", "smile"),
+        face(1.0, "smile"),
+        frame(1.5, waving=True),
+    ):
+        event_log.on_event(event)
+    event_log.close()
+    viewer = open_viewer(port=0)
+    try:
+        assert replay_log(path, viewer, speed=math.inf) == 6
+        assert isinstance(viewer, ViserViewer)
+        assert "**State** `greet`" in viewer.status_text.content
+        assert viewer.face_panel.label == "face: smile"
+        assert viewer.configuration["left_shoulder_pitch"] == pytest.approx(-1.2)
+        assert viewer.people["7"].label.text.startswith("★ 7")
+    finally:
+        viewer.close()

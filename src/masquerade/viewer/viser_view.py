@@ -34,9 +34,9 @@ from masquerade.viewer.face import HEIGHT, WIDTH, face_image
 if TYPE_CHECKING:
     from masquerade.viewer import RuntimeControls
 
-# Links searched, in order, for the robot's face screen; the face goes on the +x (forward, REP-103)
-# side of the link's first box visual.
-SCREEN_LINKS = ("screen", "face", "head")
+# Links searched, in order, for the robot's face screen (then any link named "...screen..."); the face
+# goes on the +x (forward, REP-103) side of the link's first box visual.
+SCREEN_LINKS = ("face_screen", "screen", "face", "head")
 # The image plane of viser shows its picture towards local -z with local -y up; this turns it to
 # face the link's +x with +z up.
 SCREEN_ROTATION = np.array([[0.0, 0.0, -1.0], [1.0, 0.0, 0.0], [0.0, -1.0, 0.0]])
@@ -62,7 +62,8 @@ class Screen:
 
 def find_screen(urdf: yourdfpy.URDF) -> Screen | None:
     """The robot's face screen, or None when no link is named like one."""
-    link = next((name for name in SCREEN_LINKS if name in urdf.link_map), None)
+    named_screen = (name for name in urdf.link_map if "screen" in name)
+    link = next((name for name in SCREEN_LINKS if name in urdf.link_map), next(named_screen, None))
     if link is None:
         return None
     boxes = [v for v in urdf.link_map[link].visuals if v.geometry is not None and v.geometry.box is not None]
