@@ -108,9 +108,12 @@ def test_decision_text_gives_the_transition_and_its_reason() -> None:
     assert model.decision_markdown(None) == "*No decision yet.*"
 
 
-def test_status_shows_an_alert_only_when_there_is_one() -> None:
-    assert "⚠" not in model.status_markdown("Scrooge", "sim:cafe", "read_book", 1.0, None)
-    assert "⚠ watchdog lost" in model.status_markdown("Scrooge", "sim:cafe", "idle", 1.0, "watchdog lost")
+def test_status_shows_each_alert_only_when_there_is_one() -> None:
+    quiet = model.status_markdown(model.Status("Scrooge", "sim:cafe", "read_book", "`read_book`", 1.0))
+    assert "⚠" not in quiet and "**State** `read_book`" in quiet
+    alerts = ("3.0 s: watchdog lost", "3.6 s: watchdog resumed")
+    loud = model.status_markdown(model.Status("Scrooge", "sim:cafe", "idle", None, 4.0, alerts))
+    assert loud.count("⚠") == 2 and "⚠ 3.0 s: watchdog lost" in loud
 
 
 def test_plot_axis_tops_at_one_or_the_largest_value_rounded_up() -> None:

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import sys
 from collections.abc import Iterator
 from dataclasses import dataclass, field
 
@@ -18,7 +19,7 @@ from viewer_synthetic import (
     standing_person,
 )
 
-from masquerade.events import FrameEvent, PersonFrame, WarningEvent, WatchdogEvent
+from masquerade.events import FrameEvent, PersonFrame, TransitionStart, WarningEvent, WatchdogEvent
 from masquerade.io import InputError
 from masquerade.viewer import RuntimeControls, Viewer, open_viewer
 from masquerade.viewer.face import face_image
@@ -139,6 +140,12 @@ def test_a_face_event_changes_the_screen_and_the_panel(viewer: ViserViewer) -> N
     assert viewer.face_panel.label == "face: angry"
 
 
+def test_a_transition_shows_the_motions_it_joins(viewer: ViserViewer) -> None:
+    viewer.on_event(session_start())
+    viewer.on_event(TransitionStart(2.0, "read_book", "wave_hand_big", 0.8, 0))
+    assert "**motion** `read_book` → `wave_hand_big` (0.8 s)" in viewer.status_text.content
+
+
 def test_watchdog_and_warnings_are_shown(viewer: ViserViewer) -> None:
     viewer.on_event(session_start())
     viewer.on_event(WatchdogEvent(3.0, "lost", "no frame for 0.5 s: robot to idle"))
@@ -181,3 +188,10 @@ def test_without_controls_the_panel_has_none() -> None:
         assert viewer.persona_control is None
     finally:
         viewer.close()
+
+
+def test_a_missing_viewer_dependency_names_the_extra(monkeypatch: pytest.MonkeyPatch) -> None:
+    monkeypatch.delitem(sys.modules, "masquerade.viewer.viser_view")
+    monkeypatch.setitem(sys.modules, "viser", None)
+    with pytest.raises(InputError, match=r"needs viser: install masquerade\[viewer\]"):
+        open_viewer(port=0)

@@ -10,6 +10,7 @@ from __future__ import annotations
 import math
 from collections import deque
 from collections.abc import Iterable, Mapping, Sequence
+from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
@@ -160,13 +161,24 @@ def plot_top(series: Iterable[np.ndarray]) -> float:
     return max(1.0, math.ceil(largest * 2.0) / 2.0)
 
 
-def status_markdown(persona: str, source: str, state: str | None, t: float, alert: str | None) -> str:
+@dataclass(frozen=True, slots=True)
+class Status:
+    """The panel's first lines: what runs, where the robot's behaviour is, what went wrong lately."""
+
+    persona: str = ""
+    source: str = ""
+    state: str | None = None
+    motion: str | None = None
+    t: float = 0.0
+    alerts: tuple[str, ...] = ()
+
+
+def status_markdown(status: Status) -> str:
     lines = [
-        f"**Persona** {persona or '—'}  ·  **source** `{source or '—'}`",
-        f"**State** `{state or '—'}`  ·  t = {t:.1f} s",
+        f"**Persona** {status.persona or '—'}  ·  **source** `{status.source or '—'}`",
+        f"**State** `{status.state or '—'}`  ·  **motion** {status.motion or '—'}  ·  t = {status.t:.1f} s",
+        *(f"⚠ {alert}" for alert in status.alerts),
     ]
-    if alert:
-        lines.append(f"⚠ {alert}")
     return "\n\n".join(lines)
 
 

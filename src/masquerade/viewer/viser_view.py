@@ -25,6 +25,7 @@ from masquerade.events import (
     FrameEvent,
     JointsEvent,
     SessionStart,
+    TransitionStart,
     WarningEvent,
     WatchdogEvent,
 )
@@ -125,7 +126,8 @@ class ViserViewer:
         self._session: SessionStart | None = None
         self._state: str | None = None
         self._previous_state: str | None = None
-        self._alerts: list[str] = []
+        self._alerts: tuple[str, ...] = ()
+        self._motion: str | None = None
         self._t = 0.0
         self._controls_personas: tuple[str, ...] = ()
         self.persona_control: viser.GuiDropdownHandle[str] | None = None
@@ -168,7 +170,7 @@ class ViserViewer:
         gui = self._server.gui
         gui.configure_theme(control_width="large", show_share_button=False)
         with gui.add_folder("Robot", order=ROBOT_ORDER):
-            self.status_text = gui.add_markdown(model.status_markdown("", "", None, 0.0, None))
+            self.status_text = gui.add_markdown(model.status_markdown(model.Status()))
             self.face_panel = gui.add_image(face_image("neutral"), label="face: neutral", format="png")
             self.decision_text = gui.add_markdown(model.decision_markdown(None))
         if self._controls is not None:
@@ -210,6 +212,9 @@ class ViserViewer:
             self._show_face(event.face)
         elif isinstance(event, DecisionEvent):
             self._show_decision(event)
+        elif isinstance(event, TransitionStart):
+            self._motion = f"`{event.from_motion}` → `{event.to_motion}` ({event.duration:.1f} s)"
+            self._refresh_text()
         elif isinstance(event, WatchdogEvent):
             self._alert(f"watchdog {event.status}: {event.message}")
         elif isinstance(event, WarningEvent):
@@ -355,17 +360,20 @@ class ViserViewer:
         self._refresh_text()
 
     def _alert(self, message: str) -> None:
-        self._alerts = [*self._alerts, f"{self._t:.1f} s: {message}"][-MAX_ALERTS:]
+        self._alerts = (*self._alerts, f"{self._t:.1f} s: {message}")[-MAX_ALERTS:]
         self._refresh_text()
 
     def _refresh_text(self) -> None:
         session = self._session
         self.status_text.content = model.status_markdown(
-            session.persona if session else "",
-            session.source if session else "",
-            self._state,
-            self._t,
-            " · ".join(self._alerts) if self._alerts else None,
+            model.Status(
+                persona=session.persona if session else "",
+                source=session.source if session else "",
+                state=self._state,
+                motion=self._motion,
+                t=self._t,
+                alerts=self._alerts,
+            )
         )
         if self._database:
             self.graph_text.content = model.graph_markdown(self._database, self._state, self._previous_state)
