@@ -195,3 +195,13 @@ def test_a_missing_viewer_dependency_names_the_extra(monkeypatch: pytest.MonkeyP
     monkeypatch.setitem(sys.modules, "viser", None)
     with pytest.raises(InputError, match=r"needs viser: install masquerade\[viewer\]"):
         open_viewer(port=0)
+
+
+def test_a_new_session_with_an_unreadable_robot_drops_the_old_one(viewer: ViserViewer, tmp_path) -> None:
+    viewer.on_event(session_start())
+    assert viewer.configuration
+    missing = tmp_path / "nowhere.urdf"
+    viewer.on_event(session_start(t=5.0, urdf=missing))
+    assert viewer.configuration == {}
+    assert not viewer.face_screen.visible
+    assert f"robot model {missing} could not be loaded" in viewer.status_text.content

@@ -7,6 +7,7 @@ clock (`model.RateLimiter`), so a runtime faster than real time does not flood t
 
 from __future__ import annotations
 
+import warnings
 from dataclasses import dataclass
 from functools import partial
 from pathlib import Path
@@ -121,6 +122,7 @@ class ViserViewer:
         self._urdf_view: ViserUrdf | None = None
         self._screen: Screen | None = None
         self._configuration = np.zeros(0)
+        self._joint_index: dict[str, int] = {}
         self._pending_joints = False
         self._plot_shape: tuple[tuple[str, ...], float] = ((), 0.0)
         self._session: SessionStart | None = None
@@ -141,10 +143,6 @@ class ViserViewer:
         return f"http://{self._host}:{self._server.get_port()}"
 
     @property
-    def server(self) -> viser.ViserServer:
-        return self._server
-
-    @property
     def configuration(self) -> dict[str, float]:
         """The joint positions last drawn, by actuated joint name."""
         if self._urdf is None:
@@ -162,7 +160,7 @@ class ViserViewer:
         scene.add_grid("/floor", width=8.0, height=8.0, position=(2.0, 0.0, 0.0))
         self._server.initial_camera.position = (3.0, -1.3, 1.7)
         self._server.initial_camera.look_at = (0.8, 0.2, 1.0)
-        self._robot_root = scene.add_frame("/robot", show_axes=False)
+        scene.add_frame("/robot", show_axes=False)
         self.face_screen = scene.add_image("/robot/face", face_image("neutral"), 0.16, 0.12, visible=False)
         self.marker = scene.add_icosphere("/person_of_interest", radius=0.06, color=POI_COLOUR, visible=False)
 
@@ -236,9 +234,12 @@ class ViserViewer:
 
     def _load_robot(self, path: str) -> None:
         if self._urdf_view is not None:
-            self._urdf_view.remove()
-            self._urdf_view = None
-            self.face_screen.visible = False
+            with warnings.catch_warnings():
+                # ViserUrdf.remove() removes each link after its parent took it along, and warns so.
+                warnings.simplefilter("ignore", UserWarning)
+                self._urdf_view.remove()
+        self._urdf, self._urdf_view, self._screen = None, None, None
+        self.face_screen.visible = False
         self._urdf_path = path
         try:
             urdf = yourdfpy.URDF.load(
