@@ -7,6 +7,7 @@ clock (`model.RateLimiter`), so a runtime faster than real time does not flood t
 
 from __future__ import annotations
 
+import warnings
 from dataclasses import dataclass
 from functools import partial
 from pathlib import Path
@@ -25,6 +26,7 @@ from masquerade.events import (
     FrameEvent,
     JointsEvent,
     SessionStart,
+    TransitionStart,
     WarningEvent,
     WatchdogEvent,
 )
@@ -34,9 +36,9 @@ from masquerade.viewer.face import HEIGHT, WIDTH, face_image
 if TYPE_CHECKING:
     from masquerade.viewer import RuntimeControls
 
-# Links searched, in order, for the robot's face screen; the face goes on the +x (forward, REP-103)
-# side of the link's first box visual.
-SCREEN_LINKS = ("screen", "face", "head")
+# Links searched, in order, for the robot's face screen (then any link named "...screen..."); the face
+# goes on the +x (forward, REP-103) side of the link's first box visual.
+SCREEN_LINKS = ("face_screen", "screen", "face", "head")
 # The image plane of viser shows its picture towards local -z with local -y up; this turns it to
 # face the link's +x with +z up.
 SCREEN_ROTATION = np.array([[0.0, 0.0, -1.0], [1.0, 0.0, 0.0], [0.0, -1.0, 0.0]])
@@ -62,7 +64,8 @@ class Screen:
 
 def find_screen(urdf: yourdfpy.URDF) -> Screen | None:
     """The robot's face screen, or None when no link is named like one."""
-    link = next((name for name in SCREEN_LINKS if name in urdf.link_map), None)
+    named_screen = (name for name in urdf.link_map if "screen" in name)
+    link = next((name for name in SCREEN_LINKS if name in urdf.link_map), next(named_screen, None))
     if link is None:
         return None
     boxes = [v for v in urdf.link_map[link].visuals if v.geometry is not None and v.geometry.box is not None]
@@ -119,12 +122,14 @@ class ViserViewer:
         self._urdf_view: ViserUrdf | None = None
         self._screen: Screen | None = None
         self._configuration = np.zeros(0)
+        self._joint_index: dict[str, int] = {}
         self._pending_joints = False
-        self._plot_ids: tuple[str, ...] = ()
+        self._plot_shape: tuple[tuple[str, ...], float] = ((), 0.0)
         self._session: SessionStart | None = None
         self._state: str | None = None
         self._previous_state: str | None = None
-        self._alerts: list[str] = []
+        self._alerts: tuple[str, ...] = ()
+        self._motion: str | None = None
         self._t = 0.0
         self._controls_personas: tuple[str, ...] = ()
         self.persona_control: viser.GuiDropdownHandle[str] | None = None
@@ -136,10 +141,6 @@ class ViserViewer:
     @property
     def url(self) -> str:
         return f"http://{self._host}:{self._server.get_port()}"
-
-    @property
-    def server(self) -> viser.ViserServer:
-        return self._server
 
     @property
     def configuration(self) -> dict[str, float]:
@@ -157,17 +158,17 @@ class ViserViewer:
         scene = self._server.scene
         scene.set_up_direction("+z")
         scene.add_grid("/floor", width=8.0, height=8.0, position=(2.0, 0.0, 0.0))
-        self._server.initial_camera.position = (3.0, -2.0, 1.9)
-        self._server.initial_camera.look_at = (0.9, 0.0, 0.9)
-        self._robot_root = scene.add_frame("/robot", show_axes=False)
+        self._server.initial_camera.position = (3.0, -1.3, 1.7)
+        self._server.initial_camera.look_at = (0.8, 0.2, 1.0)
+        scene.add_frame("/robot", show_axes=False)
         self.face_screen = scene.add_image("/robot/face", face_image("neutral"), 0.16, 0.12, visible=False)
         self.marker = scene.add_icosphere("/person_of_interest", radius=0.06, color=POI_COLOUR, visible=False)
 
     def _build_panel(self) -> None:
         gui = self._server.gui
-        gui.configure_theme(control_width="large")
+        gui.configure_theme(control_width="large", show_share_button=False)
         with gui.add_folder("Robot", order=ROBOT_ORDER):
-            self.status_text = gui.add_markdown(model.status_markdown("", "", None, 0.0, None))
+            self.status_text = gui.add_markdown(model.status_markdown(model.Status()))
             self.face_panel = gui.add_image(face_image("neutral"), label="face: neutral", format="png")
             self.decision_text = gui.add_markdown(model.decision_markdown(None))
         if self._controls is not None:
@@ -209,6 +210,9 @@ class ViserViewer:
             self._show_face(event.face)
         elif isinstance(event, DecisionEvent):
             self._show_decision(event)
+        elif isinstance(event, TransitionStart):
+            self._motion = f"`{event.from_motion}` → `{event.to_motion}` ({event.duration:.1f} s)"
+            self._refresh_text()
         elif isinstance(event, WatchdogEvent):
             self._alert(f"watchdog {event.status}: {event.message}")
         elif isinstance(event, WarningEvent):
@@ -230,9 +234,12 @@ class ViserViewer:
 
     def _load_robot(self, path: str) -> None:
         if self._urdf_view is not None:
-            self._urdf_view.remove()
-            self._urdf_view = None
-            self.face_screen.visible = False
+            with warnings.catch_warnings():
+                # ViserUrdf.remove() removes each link after its parent took it along, and warns so.
+                warnings.simplefilter("ignore", UserWarning)
+                self._urdf_view.remove()
+        self._urdf, self._urdf_view, self._screen = None, None, None
+        self.face_screen.visible = False
         self._urdf_path = path
         try:
             urdf = yourdfpy.URDF.load(
@@ -321,7 +328,9 @@ class ViserViewer:
         if len(times) < 2 or not ids:
             return
         data = (times, *(values[i] for i in ids))
-        if self.plot is not None and ids == self._plot_ids:
+        # uPlot cannot range an axis over the NaN that marks a person's absence: the y range is given.
+        top = model.plot_top(values.values())
+        if self.plot is not None and (ids, top) == self._plot_shape:
             self.plot.data = data
             return
         if self.plot is not None:
@@ -334,11 +343,11 @@ class ViserViewer:
             data,
             series,
             title="refined curiosity",
-            scales={"x": {"time": False}},
+            scales={"x": {"time": False}, "y": {"auto": False, "range": (0.0, top)}},
             aspect=1.6,
             order=PLOT_ORDER,
         )
-        self._plot_ids = ids
+        self._plot_shape = (ids, top)
 
     def _show_face(self, face: str) -> None:
         picture = face_image(face)
@@ -352,17 +361,20 @@ class ViserViewer:
         self._refresh_text()
 
     def _alert(self, message: str) -> None:
-        self._alerts = [*self._alerts, f"{self._t:.1f} s: {message}"][-MAX_ALERTS:]
+        self._alerts = (*self._alerts, f"{self._t:.1f} s: {message}")[-MAX_ALERTS:]
         self._refresh_text()
 
     def _refresh_text(self) -> None:
         session = self._session
         self.status_text.content = model.status_markdown(
-            session.persona if session else "",
-            session.source if session else "",
-            self._state,
-            self._t,
-            " · ".join(self._alerts) if self._alerts else None,
+            model.Status(
+                persona=session.persona if session else "",
+                source=session.source if session else "",
+                state=self._state,
+                motion=self._motion,
+                t=self._t,
+                alerts=self._alerts,
+            )
         )
         if self._database:
             self.graph_text.content = model.graph_markdown(self._database, self._state, self._previous_state)
