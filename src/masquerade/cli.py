@@ -11,6 +11,7 @@ from typing import Annotated
 import typer
 
 from masquerade.io import InputError
+from masquerade.persona.cli import infuse_command, personas_command
 
 app = typer.Typer(
     name="masquerade",
@@ -74,6 +75,10 @@ def schema(name: Annotated[str, typer.Argument(help=f"One of: {', '.join(SCHEMAS
     module, _, attribute = SCHEMAS[name].partition(":")
     model = getattr(importlib.import_module(module), attribute)
     echo_json(model.model_json_schema())
+
+
+app.command("infuse")(infuse_command)
+app.command("personas")(personas_command)
 
 
 def main(argv: list[str] | None = None) -> None:

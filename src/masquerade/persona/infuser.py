@@ -166,7 +166,9 @@ def infuse(
         summary = Summary(0, 0, 0, 0, 0, 0, seconds, tuple(s.name for s in database.states))
         return Infusion(database, summary, explanation)
     database, summary = _run(
-        infuse_async(persona, vocabulary, llm, options, cache or AnswerCache(None), on_progress)
+        infuse_async(
+            persona, vocabulary, llm, options, cache if cache is not None else AnswerCache(None), on_progress
+        )
     )
     seconds = clock() - started
     database.provenance.seconds = round(seconds, 3)
@@ -207,7 +209,8 @@ def _schema(properties: dict[str, Any]) -> dict[str, Any]:
 
 def _one_of(value: object, allowed: Sequence[str], what: str) -> str:
     if not isinstance(value, str) or value not in allowed:
-        raise InvalidAnswer(f"{what} {json.dumps(value)} is not one of: {', '.join(allowed)}")
+        shown = repr(value) if isinstance(value, str) else json.dumps(value)
+        raise InvalidAnswer(f"{what} {shown} is not one of: {', '.join(allowed)}")
     return value
 
 

@@ -41,7 +41,8 @@ from masquerade.persona.traits import Traits, estimate_traits
 from masquerade.vocabulary import Observation, Vocabulary
 
 AXES = ("valence", "arousal", "approach", "dominance")
-AXIS_WEIGHTS = (1.0, 1.0, 1.2, 0.8)  # approach/avoid is what a passer-by reads first
+AXIS_WEIGHTS = (1.0, 1.0, 1.2, 0.8)  # approach/avoid is what a passer-by reads first in a motion
+FACE_WEIGHTS = (1.3, 0.8, 0.8, 1.2)  # and pleasant/unpleasant in a face
 MIN_GAIN = 0.02  # stop adding motions once one improves the fit by less than this share
 MIN_PROBABILITY = 0.05  # a stochastic row drops next states less likely than this
 SITUATIONS = ("greeting", "approaching", "attending", "ignoring", "leaving", "crowding_in", "nobody")
@@ -54,12 +55,9 @@ class Affect:
     approach: float = 0.0
     dominance: float = 0.0
 
-    def distance(self, other: Affect) -> float:
+    def distance(self, other: Affect, weights: tuple[float, ...] = AXIS_WEIGHTS) -> float:
         return math.sqrt(
-            sum(
-                w * (getattr(self, a) - getattr(other, a)) ** 2
-                for a, w in zip(AXES, AXIS_WEIGHTS, strict=True)
-            )
+            sum(w * (getattr(self, a) - getattr(other, a)) ** 2 for a, w in zip(AXES, weights, strict=True))
         )
 
     def blend(self, other: Affect, share: float) -> Affect:
@@ -240,7 +238,7 @@ def build_offline(
     persona: Persona, vocabulary: Vocabulary, *, temperature: float = 0.0
 ) -> tuple[BehaviorDatabase, Explanation]:
     """Build the persona's behaviour database; deterministic for a given text and vocabulary."""
-    traits = estimate_traits(f"{persona.name}. {persona.description}")
+    traits = estimate_traits(persona.description or persona.name)
     cues = annotate(vocabulary)
     observations = [*vocabulary.observations, Observation(())]
     appraisals = [appraise(o) for o in observations]
@@ -251,7 +249,10 @@ def build_offline(
 
     mood = wanted_affect(traits, appraise(Observation(())))
     faces = {
-        m: min(cues.faces, key=lambda f: (cues.motions[m].blend(mood, 0.4).distance(cues.faces[f]), f))
+        m: min(
+            cues.faces,
+            key=lambda f: (cues.motions[m].blend(mood, 0.4).distance(cues.faces[f], FACE_WEIGHTS), f),
+        )
         for m in motions
     }
     states = [State(name=m, motion=m, face=faces[m]) for m in motions]

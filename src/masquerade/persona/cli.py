@@ -1,0 +1,150 @@
+"""`masquerade infuse` and `masquerade personas`; heavy imports stay inside the commands."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+from typing import Annotated
+
+import typer
+
+from masquerade.io import InputError
+
+SAMPLING_TEMPERATURE = 0.7  # the default when several samples are asked for and no temperature is
+
+
+def infuse_command(
+    persona: Annotated[
+        str, typer.Argument(help="A preset name (see `masquerade personas`) or a free-text persona.")
+    ],
+    output: Annotated[
+        Path, typer.Option("--output", "-o", help="Where to write the behaviour database (JSON).")
+    ],
+    backend: Annotated[
+        str | None,
+        typer.Option(help="offline | openai (default: openai when --model or --base-url is given)."),
+    ] = None,
+    model: Annotated[str | None, typer.Option(help="Model name on the server (openai backend).")] = None,
+    base_url: Annotated[
+        str | None, typer.Option(help="OpenAI-compatible server, e.g. http://localhost:11434/v1 (Ollama).")
+    ] = None,
+    api_key_env: Annotated[
+        str, typer.Option(help="Environment variable holding the API key.")
+    ] = "OPENAI_API_KEY",
+    mode: Annotated[
+        str, typer.Option(help="batched (|s|+3 calls) | paper (2+|s|+|s|·|O| calls).")
+    ] = "batched",
+    samples: Annotated[
+        int, typer.Option(help="Answers per (state, observation): >1 gives probability rows.")
+    ] = 1,
+    temperature: Annotated[
+        float | None,
+        typer.Option(help=f"Sampling temperature (default 0, or {SAMPLING_TEMPERATURE} with --samples > 1)."),
+    ] = None,
+    seed: Annotated[
+        int | None, typer.Option(help="Seed passed to the server (where it supports one).")
+    ] = None,
+    concurrency: Annotated[int, typer.Option(help="Calls in flight at once.")] = 4,
+    cache: Annotated[
+        Path | None, typer.Option(help="Folder of the answer cache (default: $XDG_CACHE_HOME/masquerade).")
+    ] = None,
+    no_cache: Annotated[bool, typer.Option("--no-cache", help="Keep answers in memory only.")] = False,
+    vocabulary: Annotated[Path | None, typer.Option(help="Vocabulary file (default: mask).")] = None,
+    as_json: Annotated[bool, typer.Option("--json", help="Print the summary as one JSON object.")] = False,
+    explain: Annotated[
+        bool, typer.Option(help="Print the traits and why each motion was chosen (offline).")
+    ] = False,
+) -> None:
+    """Build a persona's behaviour database with a language model, or offline."""
+    from rich.console import Console
+    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
+
+    from masquerade.behavior.database import find_problems, save_database
+    from masquerade.persona.cache import AnswerCache, default_cache_dir
+    from masquerade.persona.infuser import BACKENDS, InfuseOptions, infuse
+    from masquerade.persona.llm import create_llm
+    from masquerade.vocabulary import load_vocabulary
+
+    chosen = backend or ("openai" if model or base_url else "offline")
+    if chosen not in BACKENDS:
+        raise InputError(f"unknown backend {chosen!r}; one of: {', '.join(BACKENDS)}")
+    if temperature is None:
+        temperature = SAMPLING_TEMPERATURE if samples > 1 else 0.0
+    options = InfuseOptions(
+        mode=mode,  # type: ignore[arg-type]  # InfuseOptions checks it
+        samples=samples,
+        temperature=temperature,
+        seed=seed,
+        concurrency=concurrency,
+    )
+    vocab = load_vocabulary(vocabulary)
+    console = Console(stderr=True)
+    llm = None
+    answers = None
+    if chosen == "openai":
+        if not model:
+            raise InputError("the openai backend needs --model")
+        llm = create_llm("openai", model=model, base_url=base_url, api_key_env=api_key_env)
+        answers = AnswerCache(None if no_cache else (cache or default_cache_dir()))
+    with Progress(
+        TextColumn("{task.description}"),
+        BarColumn(),
+        MofNCompleteColumn(),
+        TimeElapsedColumn(),
+        console=console,
+        transient=True,
+        disable=llm is None,
+    ) as progress:
+        task = progress.add_task("infusing", total=None)
+
+        def on_progress(step: str, done: int, planned: int) -> None:
+            progress.update(task, description=step[:40], completed=done, total=planned)
+
+        try:
+            result = infuse(persona, vocab, llm=llm, options=options, cache=answers, on_progress=on_progress)
+        finally:
+            if answers is not None:
+                answers.close()
+    problems = find_problems(result.database, vocab)
+    if problems:  # the pipeline checks every answer, so this is a bug, not bad input
+        raise RuntimeError("infuser built an invalid database: " + "; ".join(map(str, problems[:5])))
+    save_database(result.database, output)
+    summary = result.summary.as_dict()
+    if as_json:
+        typer.echo(json.dumps(summary, ensure_ascii=False))
+    else:
+        console.print(
+            f"wrote {output}: {len(result.summary.states)} states ({', '.join(result.summary.states)}); "
+            f"{summary['calls']} calls, {summary['cached']} cached, {summary['retries']} retries, "
+            f"{summary['repairs']} repairs, {summary['tokens_in']} tokens in, {summary['tokens_out']} out, "
+            f"{summary['seconds']} s"
+        )
+    if explain:
+        if result.explanation is None:
+            console.print(
+                "--explain describes the offline backend's choices; a language model gives no reasons"
+            )
+        else:
+            console.print("\n".join(result.explanation.lines), markup=False, highlight=False)
+
+
+def personas_command(
+    as_json: Annotated[bool, typer.Option("--json", help="Print JSON instead of a table.")] = False,
+) -> None:
+    """List the preset personas (their databases ship with masquerade)."""
+    from masquerade.persona.presets import PRESETS
+
+    if as_json:
+        rows = [{"name": p.name, "title": p.title, "description": p.description} for p in PRESETS]
+        typer.echo(json.dumps(rows, indent=2, ensure_ascii=False))
+        return
+    from rich.console import Console
+    from rich.table import Table
+
+    table = Table(title=f"{len(PRESETS)} preset personas")
+    table.add_column("name")
+    table.add_column("persona")
+    table.add_column("description")
+    for p in PRESETS:
+        table.add_row(p.name, p.title, p.description)
+    Console().print(table)
