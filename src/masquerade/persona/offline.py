@@ -167,7 +167,10 @@ def wanted_affect(traits: Traits, appraisal: Appraisal) -> Affect:
 
 def inertia(traits: Traits, appraisal: Appraisal) -> float:
     """How much closer another motion must fit before the persona leaves its current one:
-    introverted and conscientious personas stay put, and strong signals overcome it."""
+    introverted and conscientious personas stay put, and strong signals overcome it. With nobody
+    there, nothing holds the robot in its reaction: it goes back to its resting behaviour."""
+    if appraisal.situation == "nobody":
+        return 0.0
     return (
         0.1
         + 0.2 * (1 - appraisal.intensity) * (1 - traits.extraversion) / 2
