@@ -205,3 +205,18 @@ def test_cli_reports_a_rejected_key_as_one_error_and_writes_nothing(tmp_path, mo
     err = capsys.readouterr().err
     assert "authentication failed (HTTP 401)" in err and "$OPENAI_API_KEY" in err and "sk-wrong" not in err
     assert not output.exists() and list(Path(tmp_path).iterdir()) == []
+
+
+def test_progress_counts_every_answer_up_to_the_plan(server, sleep, vocab):
+    seen: list[tuple[str, int, int]] = []
+    result = infuse(
+        "minion",
+        vocab,
+        llm=chat(server, sleep),
+        options=InfuseOptions(mode="paper", concurrency=8),
+        on_progress=lambda step, done, planned: seen.append((step, done, planned)),
+    )
+    planned = planned_calls("paper", len(result.database.states), OBSERVATIONS)
+    assert seen[0] == ("motions", 1, 1)
+    assert [done for _, done, _ in seen] == list(range(1, planned + 1))
+    assert seen[-1][2] == planned and any(step.startswith("face for ") for step, _, _ in seen)

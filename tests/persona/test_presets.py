@@ -50,4 +50,6 @@ def test_cli_rejects_bad_options_with_one_message(tmp_path, capsys):
     assert "unknown mode 'fast'; one of: paper, batched" in capsys.readouterr().err
     assert run_cli(["infuse", "spock", "-o", str(tmp_path / "x.json"), "--backend", "openai"]) == 1
     assert "needs --model" in capsys.readouterr().err
+    assert run_cli(["infuse", "spock", "-o", str(tmp_path / "x.json"), "--samples", "3"]) == 1
+    assert "--samples needs a language model" in capsys.readouterr().err
     assert not (tmp_path / "x.json").exists()

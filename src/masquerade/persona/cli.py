@@ -68,6 +68,8 @@ def infuse_command(
     chosen = backend or ("openai" if model or base_url else "offline")
     if chosen not in BACKENDS:
         raise InputError(f"unknown backend {chosen!r}; one of: {', '.join(BACKENDS)}")
+    if chosen == "offline" and samples > 1:
+        raise InputError("--samples needs a language model; offline, --temperature gives probability rows")
     if temperature is None:
         temperature = SAMPLING_TEMPERATURE if samples > 1 else 0.0
     options = InfuseOptions(
