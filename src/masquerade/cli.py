@@ -16,6 +16,7 @@ from masquerade.drivers.cli import app as drivers_app
 from masquerade.evaluation.cli import metrics, study_app
 from masquerade.io import InputError
 from masquerade.perception.cli import observe, record
+from masquerade.persona.cli import infuse_command, personas_command
 
 if TYPE_CHECKING:
     from masquerade.runtime import Runtime
@@ -239,6 +240,8 @@ app.command()(show)
 app.command()(observe)
 app.command()(record)
 app.command()(metrics)
+app.command("infuse")(infuse_command)
+app.command("personas")(personas_command)
 app.add_typer(actions_app, name="actions")
 app.add_typer(drivers_app, name="drivers")
 app.add_typer(study_app, name="study")
