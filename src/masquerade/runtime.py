@@ -345,12 +345,14 @@ def open_runtime(
     robot: str = "default",
     personas: Sequence[str] = (),
     bus: EventBus | None = None,
+    library: ActionLibrary | None = None,
 ) -> Runtime:
     """Build a runtime from names: a persona (preset or database file), a pose source spec
     (`sim:cafe`, `replay:FILE`, `camera:0`, ...), a driver spec (`sim`, `record:FILE`, ...).
 
     `personas` are further presets the viewer may switch to. The seed drives everything random:
-    the scenario's noise and the engine's stochastic rows.
+    the scenario's noise and the engine's stochastic rows. Pass a loaded `library` to run many
+    sessions without checking the robot's 91 motion variants again each time.
     """
     import numpy as np
 
@@ -366,7 +368,7 @@ def open_runtime(
     for name in personas:
         other = load_persona(name, vocab)
         choices.setdefault(other.persona.name, other)
-    library = load_library(robot, motion_names=vocab.motion_names)
+    library = library or load_library(robot, motion_names=vocab.motion_names)
     bus = bus or EventBus()
     robot_driver = open_driver(
         driver,
