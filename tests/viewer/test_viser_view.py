@@ -12,14 +12,13 @@ from viewer_synthetic import (
     JOINTS,
     WAVING,
     decision,
-    face,
     frame,
     joints,
     session_start,
     standing_person,
 )
 
-from masquerade.events import FrameEvent, PersonFrame, TransitionStart, WarningEvent, WatchdogEvent
+from masquerade.events import FaceEvent, FrameEvent, PersonFrame, TransitionStart, WarningEvent, WatchdogEvent
 from masquerade.io import InputError
 from masquerade.viewer import RuntimeControls, Viewer, open_viewer
 from masquerade.viewer.face import face_image
@@ -134,10 +133,10 @@ def test_a_decision_moves_the_highlight_and_shows_its_reason(viewer: ViserViewer
 
 def test_a_face_event_changes_the_screen_and_the_panel(viewer: ViserViewer) -> None:
     viewer.on_event(session_start())
-    viewer.on_event(face(2.0, "angry"))
+    viewer.on_event(FaceEvent(2.0, "angry", "😠"))
     assert np.array_equal(viewer.face_screen.image, face_image("angry"))
     assert np.array_equal(viewer.face_panel.image, face_image("angry"))
-    assert viewer.face_panel.label == "face: angry"
+    assert viewer.face_panel.label == "face: angry 😠"
 
 
 def test_a_transition_shows_the_motions_it_joins(viewer: ViserViewer) -> None:

@@ -207,7 +207,7 @@ class ViserViewer:
         elif isinstance(event, FrameEvent):
             self._show_people(event)
         elif isinstance(event, FaceEvent):
-            self._show_face(event.face)
+            self._show_face(event.face, event.emoji)
         elif isinstance(event, DecisionEvent):
             self._show_decision(event)
         elif isinstance(event, TransitionStart):
@@ -349,11 +349,11 @@ class ViserViewer:
         )
         self._plot_shape = (ids, top)
 
-    def _show_face(self, face: str) -> None:
+    def _show_face(self, face: str, emoji: str) -> None:
         picture = face_image(face)
         self.face_screen.image = picture
         self.face_panel.image = picture
-        self.face_panel.label = f"face: {face}"
+        self.face_panel.label = f"face: {face} {emoji}".rstrip()
 
     def _show_decision(self, event: DecisionEvent) -> None:
         self._previous_state, self._state = event.previous_state, event.state
