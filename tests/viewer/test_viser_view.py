@@ -12,14 +12,13 @@ from viewer_synthetic import (
     JOINTS,
     WAVING,
     decision,
-    face,
     frame,
     joints,
     session_start,
     standing_person,
 )
 
-from masquerade.events import FrameEvent, PersonFrame, TransitionStart, WarningEvent, WatchdogEvent
+from masquerade.events import FaceEvent, FrameEvent, PersonFrame, TransitionStart, WarningEvent, WatchdogEvent
 from masquerade.io import InputError
 from masquerade.viewer import RuntimeControls, Viewer, open_viewer
 from masquerade.viewer.face import face_image
@@ -134,10 +133,10 @@ def test_a_decision_moves_the_highlight_and_shows_its_reason(viewer: ViserViewer
 
 def test_a_face_event_changes_the_screen_and_the_panel(viewer: ViserViewer) -> None:
     viewer.on_event(session_start())
-    viewer.on_event(face(2.0, "angry"))
+    viewer.on_event(FaceEvent(2.0, "angry", "😠"))
     assert np.array_equal(viewer.face_screen.image, face_image("angry"))
     assert np.array_equal(viewer.face_panel.image, face_image("angry"))
-    assert viewer.face_panel.label == "face: angry"
+    assert viewer.face_panel.label == "face: angry 😠"
 
 
 def test_a_transition_shows_the_motions_it_joins(viewer: ViserViewer) -> None:
@@ -205,3 +204,15 @@ def test_a_new_session_with_an_unreadable_robot_drops_the_old_one(viewer: ViserV
     assert viewer.configuration == {}
     assert not viewer.face_screen.visible
     assert f"robot model {missing} could not be loaded" in viewer.status_text.content
+
+
+def test_a_person_with_few_keypoints_is_drawn_with_what_there_is(viewer: ViserViewer) -> None:
+    viewer.on_event(session_start())
+    viewer.on_event(FrameEvent(0.1, (PersonFrame("x", {}, "nobody", 0.0, 0.0, 0.0),), "x"))
+    assert viewer.people["x"].skeleton.points.shape == (0, 2, 3)
+    assert not viewer.people["x"].head.visible
+    viewer.on_event(
+        FrameEvent(0.2, (PersonFrame("x", {"nose": (1.0, 0.0, 1.6)}, WAVING, 0.1, 0.1, 0.0),), "x")
+    )
+    assert viewer.people["x"].head.visible
+    assert viewer.people["x"].head.position == pytest.approx([1.0, 0.0, 1.6])
