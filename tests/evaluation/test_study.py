@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 import math
+import sys
 from collections.abc import Callable, Sequence
 from pathlib import Path
 
@@ -105,12 +106,20 @@ def test_a_shown_persona_with_zero_total_fit_is_undefined(write_csv: CsvWriter) 
     assert result.matrix[minion][minion] == 1.0
 
 
-def test_names_match_without_case_or_extra_spaces(write_csv: CsvWriter) -> None:
-    rows = [HEADER, (1, "spock", " SCROOGE ", 50), (2, "cowardly  lion", "Cowardly Lion", 50)]
+def test_names_match_without_case_or_extra_spaces_and_by_alias(write_csv: CsvWriter) -> None:
+    rows = [
+        HEADER,
+        (1, "spock", " SCROOGE ", 50),
+        (2, "cowardly  lion", "The Cowardly Lion from The Wizard of OZ", 50),
+        (3, "Minions", "MM", 50),
+    ]
     result = study_confusion(write_csv(rows))
-    lion = CHARACTERS.index("Cowardly Lion")
+    lion, minion = CHARACTERS.index("Cowardly Lion"), CHARACTERS.index("Minion")
+    assert result.labels == CHARACTERS
     assert result.matrix[CHARACTERS.index("Scrooge")][CHARACTERS.index("Spock")] == 1.0
     assert result.matrix[lion][lion] == 1.0
+    assert result.matrix[minion][minion] == 1.0
+    assert result.accuracy == pytest.approx(2 / 3)
 
 
 def test_a_file_without_the_six_characters_uses_its_own_labels(write_csv: CsvWriter) -> None:
@@ -314,3 +323,12 @@ def test_bad_ratings_csv_is_an_input_error(case: str, write_csv: CsvWriter, run_
 def test_unknown_sum_of_squares_type_is_refused(write_csv: CsvWriter) -> None:
     with pytest.raises(InputError, match="sum of squares type 1"):
         study_anova(write_csv(ratings(np.random.default_rng(1), 3, e_effect=0, a_effect=0)), ss_type=1)
+
+
+def test_a_missing_extra_says_how_to_install_it(
+    monkeypatch: pytest.MonkeyPatch, write_csv: CsvWriter
+) -> None:
+    monkeypatch.setitem(sys.modules, "statsmodels", None)  # makes `import statsmodels` fail
+    path = write_csv(ratings(np.random.default_rng(1), 3, e_effect=0, a_effect=0))
+    with pytest.raises(InputError, match=r"statsmodels is not installed: install masquerade\[evaluation\]"):
+        study_anova(path)

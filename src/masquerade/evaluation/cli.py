@@ -98,7 +98,9 @@ def anova(
     groups = ", ".join(f"{name}: {count}" for name, count in result["groups"].items())
     univariate = Table(title=f"two-way ANOVA, sum of squares {result['sum_of_squares']} ({groups})")
     for column in ("score", "effect", "F(df, df residual)", "p", "partial η²"):
-        univariate.add_column(column, justify="left" if column in ("score", "effect") else "right")
+        univariate.add_column(
+            column, justify="left" if column in ("score", "effect") else "right", overflow="fold"
+        )
     for score, effects in result["anova"].items():
         for effect, test in effects.items():
             univariate.add_row(
@@ -111,7 +113,7 @@ def anova(
     manova = result["manova"]
     multivariate = Table(title=f"two-way MANOVA of {', '.join(manova['dependent'])}")
     for column in ("effect", "Pillai's trace", "Wilks' λ", "F(num df, den df)", "p"):
-        multivariate.add_column(column, justify="left" if column == "effect" else "right")
+        multivariate.add_column(column, justify="left" if column == "effect" else "right", overflow="fold")
     for effect, tests in manova["effects"].items():
         pillai = tests["pillai_trace"]
         multivariate.add_row(

@@ -33,8 +33,17 @@ from masquerade.io import InputError
 if TYPE_CHECKING:
     import pandas
 
-# The choices of question S5, in the order of the paper's list; the first four were shown.
+# The choices of question S5; Captain America and Sloth were never shown, only offered.
 CHARACTERS = ("Cowardly Lion", "Minion", "Scrooge", "Spock", "Captain America", "Sloth")
+# Other names a study sheet may use: the S5 option text and the two-letter codes of the paper's figure.
+CHARACTER_ALIASES = {
+    "Cowardly Lion": ("The Cowardly Lion from The Wizard of OZ", "The Cowardly Lion", "Lion", "LO"),
+    "Minion": ("A Minion from Despicable Me", "Minions", "MM"),
+    "Scrooge": ("Ebenezer Scrooge from A Christmas Carol", "Ebenezer Scrooge", "SC"),
+    "Spock": ("Spock from Star Trek", "SS"),
+    "Captain America": ("Captain America from The Avengers", "CA"),
+    "Sloth": ("Sloth from Zootopia", "SZ"),
+}
 CONFUSION_COLUMNS = ("participant", "shown", "chosen", "fit")
 RATING_COLUMNS = ("participant", "extroversion", "agreeableness", "e_score", "a_score", "satisfaction")
 FACTORS = ("extroversion", "agreeableness")
@@ -126,42 +135,45 @@ def _label_key(name: str) -> str:
     return " ".join(name.split()).casefold()
 
 
-def resolve_labels(path: Path, rows: Sequence[Row], labels: Sequence[str] | None) -> tuple[str, ...]:
-    """The personas of a recognition study, and a check that every `shown` and `chosen` is one of them.
+def resolve_labels(
+    path: Path, rows: Sequence[Row], labels: Sequence[str] | None
+) -> tuple[tuple[str, ...], dict[str, str]]:
+    """The personas of a recognition study, and each accepted spelling (as `_label_key`) → label.
 
     - `labels` given: exactly those, in that order;
-    - otherwise, when any answer names one of the six `CHARACTERS`, the study is the paper's and
-      its labels are the six (so a misspelt character is caught, not taken for a seventh);
+    - otherwise, when any answer names one of the six `CHARACTERS` (or an alias: the S5 option
+      text, the figure's two-letter code), the study is the paper's and its labels are the six,
+      so a misspelt character is caught, not taken for a seventh;
     - otherwise the labels are those in the file, sorted.
 
-    A name outside the labels is an unknown persona: an `InputError` naming its row.
+    A `shown` or `chosen` outside the labels is an unknown persona: an `InputError` naming its row.
     """
+    names = [values[column] for _, values in rows for column in ("shown", "chosen")]
+    paper = {_label_key(alias): label for label, aliases in CHARACTER_ALIASES.items() for alias in aliases}
+    paper |= {_label_key(label): label for label in CHARACTERS}
     if labels is not None:
         declared = tuple(" ".join(label.split()) for label in labels)
-        keys = [_label_key(label) for label in declared]
-        if not all(keys) or len(set(keys)) != len(keys):
+        canonical = {_label_key(label): label for label in declared}
+        if not all(canonical) or len(canonical) != len(declared):
             raise InputError(f"labels must be distinct and non-empty: {', '.join(labels)}")
         hint = "the labels given"
+    elif any(_label_key(name) in paper for name in names):
+        declared, canonical = CHARACTERS, paper
+        hint = "the paper's six characters (name other personas with --labels)"
     else:
-        names = [values[column] for _, values in rows for column in ("shown", "chosen")]
-        if {_label_key(name) for name in names} & {_label_key(name) for name in CHARACTERS}:
-            declared = CHARACTERS
-            hint = "the paper's six characters (name other personas with --labels)"
-        else:
-            spelling: dict[str, str] = {}
-            for name in names:
-                spelling.setdefault(_label_key(name), " ".join(name.split()))
-            declared = tuple(sorted(spelling.values()))
-            hint = "the labels in the file"
-    known = {_label_key(label) for label in declared}
+        canonical = {}
+        for name in names:
+            canonical.setdefault(_label_key(name), " ".join(name.split()))
+        declared = tuple(sorted(canonical.values()))
+        hint = "the labels in the file"
     for line, values in rows:
         for column in ("shown", "chosen"):
-            if _label_key(values[column]) not in known:
+            if _label_key(values[column]) not in canonical:
                 raise InputError(
                     f"{path}: row {line}: unknown persona {values[column]!r} in column {column}; "
                     f"known: {', '.join(declared)} ({hint})"
                 )
-    return declared
+    return declared, canonical
 
 
 @dataclass(frozen=True, slots=True)
@@ -201,8 +213,7 @@ def read_answers(path: Path, labels: Sequence[str] | None = None) -> tuple[list[
     """The answers of a recognition study, with names in the labels' spelling, and the labels."""
     path = Path(path)
     rows = read_table(path, CONFUSION_COLUMNS)
-    declared = resolve_labels(path, rows, labels)
-    canonical = {_label_key(label): label for label in declared}
+    declared, canonical = resolve_labels(path, rows, labels)
     answers = [
         Answer(
             participant=values["participant"],
