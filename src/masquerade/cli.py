@@ -66,6 +66,12 @@ def vocabulary(file: VocabularyOption = None, as_json: JsonFlag = False) -> None
     console.print(factors)
 
 
+from masquerade.evaluation.cli import metrics, study_app  # noqa: E402  (light: heavy imports are inside)
+
+app.add_typer(study_app, name="study")
+app.command()(metrics)
+
+
 @app.command()
 def schema(name: Annotated[str, typer.Argument(help=f"One of: {', '.join(SCHEMAS)}")]) -> None:
     """Print the JSON Schema of a file format."""
@@ -74,12 +80,6 @@ def schema(name: Annotated[str, typer.Argument(help=f"One of: {', '.join(SCHEMAS
     module, _, attribute = SCHEMAS[name].partition(":")
     model = getattr(importlib.import_module(module), attribute)
     echo_json(model.model_json_schema())
-
-
-from masquerade.evaluation.cli import metrics, study_app  # noqa: E402  (light: heavy imports are inside)
-
-app.add_typer(study_app, name="study")
-app.command()(metrics)
 
 
 def main(argv: list[str] | None = None) -> None:
