@@ -79,6 +79,8 @@ def vocabulary(file: VocabularyOption = None, as_json: JsonFlag = False) -> None
     console.print(factors)
 
 
+
+
 @app.command()
 def schema(name: Annotated[str, typer.Argument(help=f"One of: {', '.join(SCHEMAS)}")]) -> None:
     """Print the JSON Schema of a file format."""
