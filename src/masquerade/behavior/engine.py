@@ -29,7 +29,8 @@ IDLE = "idle"
 class EngineConfig:
     """When the engine decides.
 
-    min_dwell           seconds a motion plays before an observation change may replace it. A new
+    min_dwell           seconds a new motion plays before an observation change may replace it (a
+                        decision that kept the motion starts no dwell: there is nothing to protect). A new
                         person of interest is answered at once: turn-taking's minimum turn already
                         spaces those out, and a crowd needs a robot that reacts (section V).
     idle_timeout        seconds of an unchanged situation after which the table is asked again.
@@ -81,7 +82,7 @@ class BehaviorEngine:
         self.person_of_interest: str | None = None
         self.observation: Observation = NOBODY
         self.heading = 0.0
-        self._last_decision_t: float | None = None
+        self._last_change_t: float | None = None
         self._last_query_t = 0.0
         self._pending: str | None = INITIAL
         self._recent: deque[str] = deque(maxlen=max(1, self.config.repetition_window))
@@ -104,7 +105,7 @@ class BehaviorEngine:
         self.observation = observation
         if self._pending is None:
             return None
-        dwelling = self._last_decision_t is not None and t - self._last_decision_t < self.config.min_dwell
+        dwelling = self._last_change_t is not None and t - self._last_change_t < self.config.min_dwell
         if dwelling and self._pending != PERSON:
             return None
         return self._decide(t, self._pending)
@@ -121,9 +122,10 @@ class BehaviorEngine:
             reason = f"{_TRIGGER_TEXT[trigger]}: {who}, {self.observation.key} → {chosen.name}"
             if len(row) > 1:
                 reason += f" (p={row[chosen.name]:.2f})"
+        if chosen != previous or trigger == INITIAL:
+            self._last_change_t = t
         self.state = chosen
         self._pending = None
-        self._last_decision_t = t
         self._last_query_t = t
         self._recent.append(chosen.motion)
         return Decision(
