@@ -220,3 +220,11 @@ def test_progress_counts_every_answer_up_to_the_plan(server, sleep, vocab):
     assert seen[0] == ("motions", 1, 1)
     assert [done for _, done, _ in seen] == list(range(1, planned + 1))
     assert seen[-1][2] == planned and any(step.startswith("face for ") for step, _, _ in seen)
+
+
+def test_one_backend_serves_several_builds(server, sleep, vocab):
+    llm = chat(server, sleep)
+    first = infuse("spock", vocab, llm=llm)
+    second = infuse("sloth", vocab, llm=llm)
+    assert find_problems(first.database, vocab) == find_problems(second.database, vocab) == []
+    assert server.requests == first.summary.calls + second.summary.calls

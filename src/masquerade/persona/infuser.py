@@ -165,11 +165,15 @@ def infuse(
         database.provenance.seconds = round(seconds, 4)
         summary = Summary(0, 0, 0, 0, 0, 0, seconds, tuple(s.name for s in database.states))
         return Infusion(database, summary, explanation)
-    database, summary = _run(
-        infuse_async(
-            persona, vocabulary, llm, options, cache if cache is not None else AnswerCache(None), on_progress
-        )
-    )
+    answers = cache if cache is not None else AnswerCache(None)
+
+    async def build() -> tuple[BehaviorDatabase, Summary]:
+        try:
+            return await infuse_async(persona, vocabulary, llm, options, answers, on_progress)
+        finally:
+            await llm.aclose()  # this loop's connections; the backend opens new ones when reused
+
+    database, summary = _run(build())
     seconds = clock() - started
     database.provenance.seconds = round(seconds, 3)
     return Infusion(database, replace(summary, seconds=seconds))

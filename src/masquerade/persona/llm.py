@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import asyncio
 import hashlib
+import importlib.util
 import json
 import os
 import re
@@ -158,27 +159,37 @@ class OpenAIChat:
     structured: bool | None = None
     backend: str = "openai"
     retries: int = 0
-    _client: Any = field(init=False, repr=False)
-    _secret: str = field(init=False, repr=False)
+    _client: Any = field(init=False, repr=False, default=None)
+    _loop: asyncio.AbstractEventLoop | None = field(init=False, repr=False, default=None)
+    _secret: str = field(init=False, repr=False, default="")
 
     def __post_init__(self) -> None:
-        try:
-            import openai
-        except ImportError:
-            raise InputError("the openai backend needs the openai SDK: install masquerade[llm]") from None
+        if importlib.util.find_spec("openai") is None:
+            raise InputError("the openai backend needs the openai SDK: install masquerade[llm]")
         key = os.environ.get(self.api_key_env, "")
         if not key and self.base_url is None:
             raise InputError(
                 f"the openai backend needs an API key in ${self.api_key_env} (or give --base-url)"
             )
         self._secret = key
-        # Local servers (Ollama, llama.cpp, vLLM) accept any key; the SDK insists on one.
-        self._client = openai.AsyncOpenAI(
-            api_key=key or "unused", base_url=self.base_url, timeout=self.timeout, max_retries=0
-        )
+
+    def _client_here(self) -> Any:
+        """The SDK client of the running event loop (its connection pool cannot outlive a loop)."""
+        import openai
+
+        loop = asyncio.get_running_loop()
+        if self._client is None or self._loop is not loop:
+            # Local servers (Ollama, llama.cpp, vLLM) accept any key; the SDK insists on one.
+            self._client = openai.AsyncOpenAI(
+                api_key=self._secret or "unused", base_url=self.base_url, timeout=self.timeout, max_retries=0
+            )
+            self._loop = loop
+        return self._client
 
     async def aclose(self) -> None:
-        await self._client.close()
+        if self._client is not None:
+            await self._client.close()
+            self._client = self._loop = None
 
     async def complete(self, request: Request) -> Completion:
         import openai
@@ -238,7 +249,7 @@ class OpenAIChat:
             }
         if request.seed is not None:
             options["seed"] = request.seed + request.sample
-        response = await self._client.chat.completions.create(
+        response = await self._client_here().chat.completions.create(
             model=self.model,
             messages=messages,
             temperature=request.temperature,
