@@ -129,7 +129,11 @@ def appraise(observation: Observation) -> Appraisal:
     if hands and (waving or gaze):
         bid = 0.7 + 0.1 * (hands == 2) + 0.1 * waving + 0.1 * gaze
         return Appraisal(
-            "greeting", bid, 0.4 * close, 0.6 + 0.15 * (hands == 2) + 0.15 * waving + 0.1 * close
+            # from afar a greeting asks for a bigger answer
+            "greeting",
+            bid,
+            0.4 * close,
+            0.4 + 0.2 * (hands == 2) + 0.2 * waving + 0.2 * (not close),
         )
     if moving == "approach":
         return Appraisal("approaching", 0.5 + 0.2 * gaze + 0.1 * (hands > 0), 0.5, 0.5)
@@ -154,12 +158,12 @@ def wanted_affect(traits: Traits, appraisal: Appraisal) -> Affect:
     u, k = appraisal.intrusion, appraisal.intensity
     alone = 0.5 * e - 0.2
     valence = 0.5 * a + 0.2 * e - 0.3 * n + 0.3 * social * a - u * 0.3 * (fear + anger)
-    arousal = -0.3 + 0.4 * e + 0.25 * n - 0.2 * c + k * (0.3 + 0.3 * e) + u * 0.4 * anxious
+    arousal = -0.3 + 0.4 * e + 0.25 * n - 0.2 * c + k * (0.4 + 0.4 * e) + u * 0.4 * anxious
     approach = (
         (1 - social) * alone
         + social * (0.6 * a + 0.3 * e + 0.1)
         + going * (0.5 * e + 0.3 * a)
-        - u * (fear + 0.8 * anger)
+        - u * (0.4 + fear + 0.8 * anger)  # someone near needs no inviting closer
     )
     dominance = 0.4 * e + 0.2 * c + (0.3 + 0.35 * (u + social)) * (0.8 * anger - fear)
     return Affect(*(max(-1.0, min(1.0, value)) for value in (valence, arousal, approach, dominance)))
@@ -171,10 +175,9 @@ def inertia(traits: Traits, appraisal: Appraisal) -> float:
     there, nothing holds the robot in its reaction: it goes back to its resting behaviour."""
     if appraisal.situation == "nobody":
         return 0.0
-    return (
-        0.1
-        + 0.2 * (1 - appraisal.intensity) * (1 - traits.extraversion) / 2
-        + 0.1 * max(traits.conscientiousness, 0)
+    calm_signal = 1 - appraisal.intensity
+    return 0.25 * calm_signal * (1 - traits.extraversion) / 2 + 0.1 * calm_signal * max(
+        traits.conscientiousness, 0
     )
 
 
