@@ -56,6 +56,8 @@ def infuse_command(
     ] = False,
 ) -> None:
     """Build a persona's behaviour database with a language model, or offline."""
+    import time
+
     from rich.console import Console
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
 
@@ -103,7 +105,15 @@ def infuse_command(
             progress.update(task, description=step[:40], completed=done, total=planned)
 
         try:
-            result = infuse(persona, vocab, llm=llm, options=options, cache=answers, on_progress=on_progress)
+            result = infuse(
+                persona,
+                vocab,
+                llm=llm,
+                options=options,
+                cache=answers,
+                on_progress=on_progress,
+                clock=time.perf_counter,
+            )
         finally:
             if answers is not None:
                 answers.close()

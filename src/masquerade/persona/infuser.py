@@ -16,7 +16,6 @@ import asyncio
 import hashlib
 import json
 import math
-import time
 from collections import Counter
 from collections.abc import Callable, Coroutine, Sequence
 from dataclasses import dataclass, field, replace
@@ -38,7 +37,7 @@ from masquerade.persona.cache import AnswerCache
 from masquerade.persona.llm import LLM, Completion, LLMError, Request, parse_json_answer
 from masquerade.persona.offline import Explanation, build_offline, probability_row
 from masquerade.persona.presets import PRESETS, preset
-from masquerade.vocabulary import NOBODY_KEY, Observation, Vocabulary
+from masquerade.vocabulary import NOBODY_KEY, Vocabulary
 
 Mode = Literal["paper", "batched"]
 MODES: tuple[Mode, ...] = ("paper", "batched")
@@ -152,9 +151,14 @@ def infuse(
     options: InfuseOptions | None = None,
     cache: AnswerCache | None = None,
     on_progress: Progress | None = None,
-    clock: Callable[[], float] = time.perf_counter,
+    clock: Callable[[], float] | None = None,
 ) -> Infusion:
-    """Build a behaviour database; with no `llm`, offline. The clock only measures the build's seconds."""
+    """Build a behaviour database; with no `llm`, offline.
+
+    `clock` (e.g. `time.perf_counter`) only measures the build's seconds for the summary; without
+    one they are reported as 0, so the core never reads the wall clock by itself.
+    """
+    clock = clock or (lambda: 0.0)
     if isinstance(persona, str):
         persona = resolve_persona(persona)
     options = options or InfuseOptions()
@@ -225,7 +229,7 @@ def _field(answer: object, name: str) -> Any:
 
 
 def describe_observation(key: str) -> str:
-    return "nobody is there" if key == NOBODY_KEY else ", ".join(Observation.parse(key).key.split(";"))
+    return "nobody is there" if key == NOBODY_KEY else ", ".join(key.split(";"))
 
 
 @dataclass

@@ -44,7 +44,7 @@ class Request:
     temperature: float = 0.0
     seed: int | None = None
     sample: int = 0  # the k-th of several answers to the same question
-    max_tokens: int = 4096
+    max_tokens: int | None = None  # sent only when set: newer OpenAI models reject the parameter
 
     def cache_key(self, model: str) -> str:
         """Content address of the request: the same model, messages and parameters, the same key."""
@@ -249,11 +249,12 @@ class OpenAIChat:
             }
         if request.seed is not None:
             options["seed"] = request.seed + request.sample
+        if request.max_tokens is not None:
+            options["max_tokens"] = request.max_tokens
         response = await self._client_here().chat.completions.create(
             model=self.model,
             messages=messages,
             temperature=request.temperature,
-            max_tokens=request.max_tokens,
             **options,
         )
         if self.structured is None and structured:
