@@ -38,7 +38,7 @@ from masquerade.behavior.database import (
     VocabularyRef,
 )
 from masquerade.persona.traits import Traits, estimate_traits
-from masquerade.vocabulary import Observation, Vocabulary
+from masquerade.vocabulary import NOBODY, Observation, Vocabulary
 
 AXES = ("valence", "arousal", "approach", "dominance")
 AXIS_WEIGHTS = (1.0, 1.0, 1.2, 0.8)  # approach/avoid is what a passer-by reads first in a motion
@@ -246,14 +246,14 @@ def build_offline(
     """Build the persona's behaviour database; deterministic for a given text and vocabulary."""
     traits = estimate_traits(persona.description or persona.name)
     cues = annotate(vocabulary)
-    observations = [*vocabulary.observations, Observation(())]
+    observations = [*vocabulary.observations, NOBODY]
     appraisals = [appraise(o) for o in observations]
     wanted = [wanted_affect(traits, ap) for ap in appraisals]
     count = len(vocabulary.motion_names)
     lower, upper = math.ceil(0.25 * count), max(math.floor(0.5 * count), 1)
     motions = select_motions(wanted, cues, min(lower, upper), upper)
 
-    mood = wanted_affect(traits, appraise(Observation(())))
+    mood = wanted_affect(traits, appraise(NOBODY))
     faces = {
         m: min(
             cues.faces,
@@ -287,7 +287,7 @@ def build_offline(
             traits=traits.as_dict(),
         ),
     )
-    return database, _explain(traits, mood, cues, motions, faces, initial, observations, appraisals, wanted)
+    return database, _explain(traits, mood, cues, motions, faces, initial, appraisals, wanted)
 
 
 def _explain(
@@ -297,7 +297,6 @@ def _explain(
     motions: list[str],
     faces: dict[str, str],
     initial: str,
-    observations: list[Observation],
     appraisals: list[Appraisal],
     wanted: list[Affect],
 ) -> Explanation:
@@ -323,5 +322,4 @@ def _explain(
     lines.append("faces, nearest to the motion blended with the resting mood:")
     lines.extend(f"  {motion:<16} → {faces[motion]}" for motion in motions)
     lines.append(f"initial state: {initial} (nearest to the resting mood, as when nobody is there)")
-    del observations
     return Explanation(traits=traits, mood=mood, lines=tuple(lines))
