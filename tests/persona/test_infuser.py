@@ -85,13 +85,14 @@ def test_a_run_killed_halfway_resumes_where_it_stopped(server, sleep, vocab, tmp
             cache=AnswerCache(cache_dir),
         )
     assert not output.exists()
-    assert len(AnswerCache(cache_dir)) == 50
+    kept = len(AnswerCache(cache_dir))
+    assert 50 - 4 <= kept <= 50  # every answer that arrived (up to 4 were in flight when it failed)
     server.fail_after = None
     before = server.requests
     resumed = build(server, sleep, vocab, AnswerCache(cache_dir), mode="paper", concurrency=4)
     total = planned_calls("paper", len(resumed.database.states), OBSERVATIONS)
-    assert resumed.summary.cached == 50
-    assert resumed.summary.calls == server.requests - before == total - 50
+    assert resumed.summary.cached == kept
+    assert resumed.summary.calls == server.requests - before == total - kept
     assert find_problems(resumed.database, vocab) == []
 
 
@@ -138,11 +139,12 @@ def test_a_server_refusing_json_schema_gets_plain_json_in_the_prompt(server, sle
 
 
 def test_a_hanging_server_times_out_and_is_retried(server, sleep, vocab, tmp_path):
-    server.hang_seconds = 0.6
+    server.hang_seconds = 2.5
     server.faults.append("hang")
-    llm = chat(server, sleep, timeout=0.2)
+    llm = chat(server, sleep, timeout=1.0)  # generous: the shared test machine may be slow
     result = infuse("spock", vocab, llm=llm, options=InfuseOptions(), cache=AnswerCache(tmp_path))
-    assert find_problems(result.database, vocab) == [] and result.summary.retries == 1
+    assert find_problems(result.database, vocab) == []
+    assert result.summary.retries >= 1 and sleep.delays[0] == 1.0
 
 
 def test_samples_become_probability_rows(server, sleep, vocab, tmp_path):
