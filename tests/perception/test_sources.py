@@ -128,3 +128,17 @@ def test_hardware_sources_say_what_to_install(
         monkeypatch.setitem(sys.modules, "pyzed.sl", None)
     with pytest.raises(InputError, match=re.escape(advice)):
         open_source(spec)
+
+
+def test_a_faster_control_clock_gets_every_frame_once() -> None:
+    # The runtime reads at control-rate ticks (t = tick / 100) whenever a frame period has passed.
+    source = open_source("sim:greeting")
+    frames, next_frame_t = [], 0.0
+    for tick in range(1000):
+        t = tick / 100
+        if t >= next_frame_t - 1e-9:
+            next_frame_t += 1 / source.frame_rate
+            frame = source.read(t)
+            if frame is not None:
+                frames.append(frame.t)
+    assert len(frames) == len(set(frames)) >= 298  # ~30 fps for 10 s, none twice

@@ -30,7 +30,7 @@ class ReplaySource:
         self._next = 0  # index of the first frame not yet returned
 
     def read(self, t: float) -> Frame | None:
-        index = bisect.bisect_right(self._times, t + 1e-9) - 1
+        index = bisect.bisect_right(self._times, t + 1e-6) - 1
         if index < self._next:
             return None
         self._next = index + 1

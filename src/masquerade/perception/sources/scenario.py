@@ -313,7 +313,7 @@ class SimSource:
         return Frame(t, tuple(skeletons))
 
     def read(self, t: float) -> Frame | None:
-        index = math.floor(t * self.frame_rate + 1e-9)
+        index = math.floor(t * self.frame_rate + 1e-6)  # a clock a hair early still gets its frame
         if index <= self._last or (self.duration is not None and t >= self.duration):
             return None
         self._last = index
