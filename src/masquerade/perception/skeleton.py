@@ -12,8 +12,6 @@ from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
 from types import MappingProxyType
 
-import numpy as np
-
 Point = tuple[float, float, float]
 
 KEYPOINTS = (
@@ -71,14 +69,6 @@ class Skeleton:
             if all(name in kp for name in names):
                 return mean_point([kp[name] for name in names])
         return mean_point(list(kp.values())) if kp else None
-
-    def transformed(self, rotation: np.ndarray, translation: Iterable[float]) -> Skeleton:
-        """The same keypoints under p ↦ R p + t (e.g. camera frame → robot base frame)."""
-        if not self.keypoints:
-            return self
-        names = list(self.keypoints)
-        points = np.array([self.keypoints[n] for n in names]) @ np.asarray(rotation).T + np.asarray(translation)
-        return Skeleton.from_points(self.id, zip(names, points, strict=True))
 
     def as_json(self) -> dict[str, object]:
         """The person object of the JSONL recording format."""
