@@ -2,8 +2,6 @@
 
 from __future__ import annotations
 
-from typing import Any
-
 from masquerade.io import InputError
 from masquerade.perception.formats.camera import CameraPose
 from masquerade.perception.formats.zed import from_zed
@@ -61,5 +59,8 @@ class ZedSource:
         self._zed.close()
 
 
-def open_zed(argument: str, **options: Any) -> ZedSource:
-    return ZedSource(argument, **options)
+def open_zed(
+    argument: str, *, camera: CameraPose | None = None, min_confidence: float = 40.0, **_: object
+) -> ZedSource:
+    """`zed` (the live camera) or `zed:FILE.svo`; the ZED runs its own body tracker (no --pose-model)."""
+    return ZedSource(argument, camera=camera, min_confidence=min_confidence)
