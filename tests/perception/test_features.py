@@ -109,3 +109,14 @@ def test_missing_keypoints_keep_the_last_value_then_fall_back() -> None:
     assert not fallen.gaze and fallen.raised_hands == 0 and not fallen.waving and fallen.close
     empty = person.update(3.5, {})
     assert not empty.close and empty.approaching == "static" and math.isinf(empty.distance)
+
+
+def test_raising_a_hand_in_one_quick_stroke_is_not_a_wave() -> None:
+    person = PersonFeatures(PerceptionConfig())
+    for k in range(60):
+        t = k / 30
+        u = min(1.0, t / 0.3)  # the wrist flies from the hip to over the head in 0.3 s, then stays
+        wrist = (2.0, -0.22 - 0.2 * u, 0.88 + 0.82 * u)
+        features = person.update(t, standing(2.0, right_wrist=wrist))
+        assert not features.waving, t
+    assert features.raised_hands == 1

@@ -50,6 +50,15 @@ class PerceptionConfig(BaseModel):
     wave_speed: float = Field(
         0.25, gt=0, description="t_v (m/s): speed of a raised wrist relative to the torso that is 'waving'."
     )
+    wave_straightness: float = Field(
+        0.5,
+        gt=0,
+        le=1,
+        description=(
+            "A wave starts only while the hand's mean velocity is below this fraction of its mean speed: "
+            "to and fro, not the one stroke of raising or lowering a hand (which scores near 1)."
+        ),
+    )
     wave_band: float = Field(0.1, ge=0, description="Hysteresis band around t_v (m/s).")
     hand_smoothing: float = Field(0.08, gt=0, description="Time constant of the wrist position filter (s).")
     speed_smoothing: float = Field(0.3, gt=0, description="Time constant of the wrist speed filter (s).")

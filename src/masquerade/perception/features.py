@@ -7,6 +7,10 @@ The paper's features, with two things it leaves out and a person would expect:
 - missing keypoints: a factor that cannot be computed this frame keeps its last value for
   `hold_seconds`, then falls back to its default (0 hands, far, no_gaze, not_waving, static).
 
+A wave, as people read one: a raised hand (wrist near nose level and above the elbow) whose hand
+(fingertips, else the wrist) moves fast about the elbow and to and fro, so neither the arm swing of
+a walker, nor a bow, nor the single stroke of raising a hand counts.
+
 Everything is measured in the robot base frame (REP-103) and all time comes from the caller. Plain
 `math` on tuples instead of numpy: a person is a handful of 3-vectors, where numpy's call overhead
 would dominate the per-person budget.
@@ -119,6 +123,7 @@ class PersonFeatures:
         "_hand_filtered",
         "_hand_speed",
         "_hand_t",
+        "_hand_velocity",
         "_hand_waving",
         "_raised",
         "_seen",
@@ -135,6 +140,7 @@ class PersonFeatures:
         self._raised = [False, False]
         self._hand_filtered: list[Point | None] = [None, None]
         self._hand_speed = [0.0, 0.0]
+        self._hand_velocity: list[Point] = [(0.0, 0.0, 0.0), (0.0, 0.0, 0.0)]
         self._hand_t = [-math.inf, -math.inf]
         self._hand_waving = [False, False]
         self._approaching = "static"
@@ -179,7 +185,9 @@ class PersonFeatures:
                 seen[2 + i] = t
             reference = _wave_reference(kp, side)
             if reference is not None:
-                relative = (wrist[0] - reference[0], wrist[1] - reference[1], wrist[2] - reference[2])
+                # The hand when the source has it (a wave turns the hand about the wrist), else the wrist.
+                moving = kp.get(f"{side}_hand") or wrist
+                relative = (moving[0] - reference[0], moving[1] - reference[1], moving[2] - reference[2])
                 self._update_hand_speed(i, t, relative)
                 seen[4 + i] = t
 
@@ -224,10 +232,27 @@ class PersonFeatures:
         self._hand_filtered[i] = filtered
         # Only a raised hand's motion counts: the stroke that brings a hand up (to clasp them before a
         # bow, say) is not a wave, and neither is the arm swing of walking.
-        speed = math.dist(filtered, previous) / dt if self._raised[i] else 0.0
+        if self._raised[i]:
+            velocity = (
+                (filtered[0] - previous[0]) / dt,
+                (filtered[1] - previous[1]) / dt,
+                (filtered[2] - previous[2]) / dt,
+            )
+        else:
+            velocity = (0.0, 0.0, 0.0)
         beta = 1.0 - math.exp(-dt / c.speed_smoothing)
-        self._hand_speed[i] += beta * (speed - self._hand_speed[i])
-        self._hand_waving[i] = hysteresis(self._hand_speed[i], c.wave_speed, c.wave_band, self._hand_waving[i])
+        speed = self._hand_speed[i] = self._hand_speed[i] + beta * (math.hypot(*velocity) - self._hand_speed[i])
+        m = self._hand_velocity[i]
+        m = self._hand_velocity[i] = (
+            m[0] + beta * (velocity[0] - m[0]),
+            m[1] + beta * (velocity[1] - m[1]),
+            m[2] + beta * (velocity[2] - m[2]),
+        )
+        # A wave goes back and forth: its mean velocity stays small next to its mean speed, while the
+        # single stroke of raising or lowering a hand has both alike.
+        to_and_fro = math.hypot(*m) < c.wave_straightness * speed
+        fast = hysteresis(speed, c.wave_speed, c.wave_band, self._hand_waving[i])
+        self._hand_waving[i] = fast and (to_and_fro or self._hand_waving[i])
 
     def _update_approach(self, t: float, distance: float) -> None:
         c = self._config
@@ -267,6 +292,7 @@ class PersonFeatures:
             if seen[4 + i] < limit:
                 self._hand_filtered[i] = None
                 self._hand_speed[i] = 0.0
+                self._hand_velocity[i] = (0.0, 0.0, 0.0)
                 self._hand_waving[i] = False
         if seen[6] < limit:
             self._approaching, self._velocity = "static", 0.0

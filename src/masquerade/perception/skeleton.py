@@ -30,8 +30,14 @@ KEYPOINTS = (
     "right_hip",
     "neck",
     "pelvis",
+    "left_hand",
+    "right_hand",
 )
-"""The keypoint names of DESIGN.md; converters map their layouts onto these."""
+"""The keypoint names of DESIGN.md; converters map their layouts onto these.
+
+`left_hand`/`right_hand` (where the fingers are) extend DESIGN.md's list: a wave often turns the hand
+about a still wrist, so the hand shows it when the wrist does not. Sources without hands omit them.
+"""
 
 # Where a person "is" for tracking and heading: the first of these that the source gives.
 _ANCHORS = (("pelvis",), ("left_hip", "right_hip"), ("neck",), ("left_shoulder", "right_shoulder"), ("nose",))

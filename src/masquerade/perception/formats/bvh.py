@@ -295,6 +295,10 @@ FACE_GEOMETRY: dict[str, tuple[float, float, float]] = {
 }
 
 
+# Where the fingers are, along the hand bone from the wrist (m): rigs end the hand anywhere.
+HAND_LENGTH = 0.18
+
+
 def _normal_name(name: str) -> str:
     return "".join(ch for ch in name.rpartition(":")[2].lower() if ch.isalnum())
 
@@ -359,13 +363,24 @@ def place_bvh(
     points = {k: positions[:, j] for k, j in joints.items() if k in KEYPOINTS}
     if "head" in joints:
         head = joints["head"]
-        rotations = clip.world_rotations()[:, head]
+        rotations = clip.world_rotations()[:, head]  # (F, 3, 3)
         # The face's axes in the head joint's own frame, from frame 0.
         local = rotations[0].T @ np.stack([forward, left, upward]).T  # columns: forward, left, up
         face_axes = rotations @ local  # (F, 3, 3), columns in file axes
         for name, geometry in FACE_GEOMETRY.items():
             if name not in points:
                 points[name] = positions[:, head] + face_axes @ (np.asarray(geometry) / scale)
+    rotations_all = clip.world_rotations()
+    for side in ("left", "right"):
+        wrist = joints.get(f"{side}_wrist")
+        if wrist is None or f"{side}_hand" in points:
+            continue
+        children = [j for j, parent in enumerate(clip.parents) if parent == wrist]
+        bone = clip.offsets[children[0]] if children else clip.end_sites[wrist]
+        if bone is None or not np.linalg.norm(bone) > 0:
+            continue
+        along = np.asarray(bone) / np.linalg.norm(bone) * (HAND_LENGTH / scale)
+        points[f"{side}_hand"] = positions[:, wrist] + rotations_all[:, wrist] @ along
     names_out = list(points)
     stacked = np.stack([points[n] for n in names_out], axis=1)  # (F, K, 3)
     placed = ((stacked - origin) * scale) @ to_robot.T + offset

@@ -92,7 +92,13 @@ def _field(point: object, name: str, default: float | None = None) -> float:
 def _skeleton(optical: np.ndarray, visible: np.ndarray, camera: CameraPose, person_id: str | None) -> Skeleton:
     base = camera.optical_to_base(optical)
     points = [(name, base[i]) for name, i in _OURS.items() if visible[i]]
-    for name, (a, b) in (("pelvis", (_LEFT_HIP, _RIGHT_HIP)), ("neck", (_LEFT_SHOULDER, _RIGHT_SHOULDER))):
+    pairs = (
+        ("pelvis", (_LEFT_HIP, _RIGHT_HIP)),
+        ("neck", (_LEFT_SHOULDER, _RIGHT_SHOULDER)),
+        ("left_hand", (LANDMARKS.index("left_index"), LANDMARKS.index("left_pinky"))),
+        ("right_hand", (LANDMARKS.index("right_index"), LANDMARKS.index("right_pinky"))),
+    )
+    for name, (a, b) in pairs:
         if visible[a] and visible[b]:
             points.append((name, (base[a] + base[b]) / 2))
     return Skeleton.from_points(person_id, points)

@@ -43,6 +43,15 @@ COORDINATE_SYSTEMS = {
     "LEFT_HANDED_Z_UP": np.array([[1, 0, 0], [0, -1, 0], [0, 0, 1]]),  # x forward, y right, z up
     "RIGHT_HANDED_Z_UP_X_FWD": np.eye(3),  # x forward, y left, z up (ROS)
 }
+# Renamed to ours: the fingertips stand for `left_hand` / `right_hand` (BODY_34's hand centre steps aside).
+_RENAMES = {
+    "left_hand": "left_hand_centre",
+    "right_hand": "right_hand_centre",
+    "left_handtip": "left_hand",
+    "right_handtip": "right_hand",
+    "left_hand_middle_4": "left_hand",
+    "right_hand_middle_4": "right_hand",
+}
 UNITS = {"MILLIMETER": 0.001, "CENTIMETER": 0.01, "METER": 1.0, "INCH": 0.0254, "FOOT": 0.3048}
 
 
@@ -73,7 +82,7 @@ def from_zed(
     link = points * UNITS[unit] @ COORDINATE_SYSTEMS[coordinate_system].T
     base = (camera or CameraPose()).link_to_base(link)
     keep = np.ones(len(names), bool) if confidences is None else np.asarray(confidences) >= min_confidence
-    index = {name: i for i, name in enumerate(names)}
+    index = {_RENAMES.get(name, name): i for i, name in enumerate(names)}
     pairs = [(name, base[index[name]]) for name in KEYPOINTS if name in index and keep[index[name]]]
     if "pelvis" not in index and keep[index["left_hip"]] and keep[index["right_hip"]]:
         pairs.append(("pelvis", (base[index["left_hip"]] + base[index["right_hip"]]) / 2))

@@ -160,7 +160,8 @@ _SIDE_DISTANCE = 4.5
 _SIDE_HEADING = math.radians(70.0)
 _WALK_HZ = 0.9  # steps per second of each arm's swing
 _WAVE_HZ = 2.0
-_RAISE_SECONDS = 0.8  # to raise or lower a hand
+_RAISE_SECONDS = 0.8
+_HAND_LENGTH = 0.18  # wrist to fingertips (m)  # to raise or lower a hand
 
 
 @dataclass(frozen=True, slots=True)
@@ -263,6 +264,8 @@ class _Body:
                 wrist = _lerp(wrist, up_wrist, blend)
             local[f"{side}_elbow"] = elbow
             local[f"{side}_wrist"] = wrist
+            forearm = math.dist(elbow, wrist)
+            local[f"{side}_hand"] = _lerp(wrist, elbow, -_HAND_LENGTH / forearm)  # on along the forearm
         cos, sin = math.cos(yaw), math.sin(yaw)
         return {
             name: np.array((x + s * (cos * px - sin * py), y + s * (sin * px + cos * py), s * pz))
