@@ -27,6 +27,8 @@ def person(i: int, t: float) -> Skeleton:
         "right_elbow": (x, y - 0.4, 1.44),
         "left_wrist": (x, y + 0.22, 0.88),
         "right_wrist": (x, y - 0.4 + wave, 1.7),
+        "left_hand": (x + 0.02, y + 0.22, 0.72),
+        "right_hand": (x, y - 0.4 + 2 * wave, 1.88),
         "left_hip": (x, y + 0.09, 0.93),
         "right_hip": (x, y - 0.09, 0.93),
         "neck": (x, y, 1.45),
