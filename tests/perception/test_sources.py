@@ -142,3 +142,13 @@ def test_a_faster_control_clock_gets_every_frame_once() -> None:
             if frame is not None:
                 frames.append(frame.t)
     assert len(frames) == len(set(frames)) >= 298  # ~30 fps for 10 s, none twice
+
+
+def test_overlapping_walks_are_refused(tmp_path: Path) -> None:
+    path = tmp_path / "rush.yaml"
+    path.write_text(
+        "name: rush\nvisitors:\n  - timeline:\n"
+        "      - {at: 0, do: enter, duration: 3}\n      - {at: 2, do: walk_to, distance: 1}\n"
+    )
+    with pytest.raises(InputError, match="starts before the walk before it ends"):
+        open_source(f"sim:{path}")

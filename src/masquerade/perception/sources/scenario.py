@@ -111,6 +111,12 @@ class Visitor(BaseModel):
         leaves = [i for i, a in enumerate(self.timeline) if a.do == "leave"]
         if leaves and leaves[0] != len(self.timeline) - 1:
             raise ValueError("nothing can follow 'leave'")
+        walking_until = -math.inf
+        for action in self.timeline:
+            if isinstance(action, Enter | WalkTo | Leave):
+                if action.at < walking_until - 1e-9:
+                    raise ValueError(f"'{action.do}' at {action.at} s starts before the walk before it ends")
+                walking_until = action.at + action.duration
         return self
 
 
@@ -226,7 +232,7 @@ class _Body:
         else:
             last = max((w for w in self.walks if w.end <= t), key=lambda w: w.end)
             x, y = last.target
-            # Standing: face the robot, turned by the latest look/turn_away since they stopped walking.
+            # Standing: face the robot, turned by the latest look/turn_away since their last walk began.
             i = bisect_right(self.turn_times, t) - 1
             offset = self.turns[i][1] if i >= 0 and self.turns[i][0] >= last.start else 0.0
             yaw = math.atan2(-y, -x) + offset
