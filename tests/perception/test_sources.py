@@ -128,3 +128,57 @@ def test_hardware_sources_say_what_to_install(
         monkeypatch.setitem(sys.modules, "pyzed.sl", None)
     with pytest.raises(InputError, match=re.escape(advice)):
         open_source(spec)
+
+
+def test_a_faster_control_clock_gets_every_frame_once() -> None:
+    # The runtime reads at control-rate ticks (t = tick / 100) whenever a frame period has passed.
+    source = open_source("sim:greeting")
+    frames, next_frame_t = [], 0.0
+    for tick in range(1000):
+        t = tick / 100
+        if t >= next_frame_t - 1e-9:
+            next_frame_t += 1 / source.frame_rate
+            frame = source.read(t)
+            if frame is not None:
+                frames.append(frame.t)
+    assert len(frames) == len(set(frames)) >= 298  # ~30 fps for 10 s, none twice
+
+
+def test_overlapping_walks_are_refused(tmp_path: Path) -> None:
+    path = tmp_path / "rush.yaml"
+    path.write_text(
+        "name: rush\nvisitors:\n  - timeline:\n"
+        "      - {at: 0, do: enter, duration: 3}\n      - {at: 2, do: walk_to, distance: 1}\n"
+    )
+    with pytest.raises(InputError, match="starts before the walk before it ends"):
+        open_source(f"sim:{path}")
+
+
+def test_pose_model_is_given_or_downloaded_once_with_a_clear_offline_message(
+    monkeypatch: pytest.MonkeyPatch, tmp_path: Path
+) -> None:
+    from masquerade.perception.sources import camera
+
+    with pytest.raises(InputError, match="no such pose model"):
+        camera.pose_model_path(tmp_path / "missing.task")
+    given = tmp_path / "mine.task"
+    given.write_bytes(b"model")
+    assert camera.pose_model_path(given) == given
+
+    monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path / "cache"))
+
+    def offline(url: str, path: Path) -> None:
+        raise OSError("network is unreachable")
+
+    monkeypatch.setattr(camera.urllib.request, "urlretrieve", offline)
+    with pytest.raises(InputError, match="--pose-model"):
+        camera.pose_model_path(None)
+
+    def download(url: str, path: Path) -> None:
+        Path(path).write_bytes(b"model")
+
+    monkeypatch.setattr(camera.urllib.request, "urlretrieve", download)
+    cached = camera.pose_model_path(None)
+    assert cached.read_bytes() == b"model" and cached.parent == tmp_path / "cache" / "masquerade"
+    monkeypatch.setattr(camera.urllib.request, "urlretrieve", offline)
+    assert camera.pose_model_path(None) == cached  # once: no second download

@@ -12,8 +12,6 @@ from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
 from types import MappingProxyType
 
-import numpy as np
-
 Point = tuple[float, float, float]
 
 KEYPOINTS = (
@@ -32,8 +30,14 @@ KEYPOINTS = (
     "right_hip",
     "neck",
     "pelvis",
+    "left_hand",
+    "right_hand",
 )
-"""The keypoint names of DESIGN.md; converters map their layouts onto these."""
+"""The keypoint names of DESIGN.md; converters map their layouts onto these.
+
+`left_hand`/`right_hand` (where the fingers are) extend DESIGN.md's list: a wave often turns the hand
+about a still wrist, so the hand shows it when the wrist does not. Sources without hands omit them.
+"""
 
 # Where a person "is" for tracking and heading: the first of these that the source gives.
 _ANCHORS = (("pelvis",), ("left_hip", "right_hip"), ("neck",), ("left_shoulder", "right_shoulder"), ("nose",))
@@ -71,14 +75,6 @@ class Skeleton:
             if all(name in kp for name in names):
                 return mean_point([kp[name] for name in names])
         return mean_point(list(kp.values())) if kp else None
-
-    def transformed(self, rotation: np.ndarray, translation: Iterable[float]) -> Skeleton:
-        """The same keypoints under p ↦ R p + t (e.g. camera frame → robot base frame)."""
-        if not self.keypoints:
-            return self
-        names = list(self.keypoints)
-        points = np.array([self.keypoints[n] for n in names]) @ np.asarray(rotation).T + np.asarray(translation)
-        return Skeleton.from_points(self.id, zip(names, points, strict=True))
 
     def as_json(self) -> dict[str, object]:
         """The person object of the JSONL recording format."""

@@ -16,7 +16,6 @@ import asyncio
 import hashlib
 import json
 import math
-import time
 from collections import Counter
 from collections.abc import Callable, Coroutine, Sequence
 from dataclasses import dataclass, field, replace
@@ -38,7 +37,7 @@ from masquerade.persona.cache import AnswerCache
 from masquerade.persona.llm import LLM, Completion, LLMError, Request, parse_json_answer
 from masquerade.persona.offline import Explanation, build_offline, probability_row
 from masquerade.persona.presets import PRESETS, preset
-from masquerade.vocabulary import NOBODY_KEY, Observation, Vocabulary
+from masquerade.vocabulary import NOBODY_KEY, Vocabulary
 
 Mode = Literal["paper", "batched"]
 MODES: tuple[Mode, ...] = ("paper", "batched")
@@ -152,9 +151,14 @@ def infuse(
     options: InfuseOptions | None = None,
     cache: AnswerCache | None = None,
     on_progress: Progress | None = None,
-    clock: Callable[[], float] = time.perf_counter,
+    clock: Callable[[], float] | None = None,
 ) -> Infusion:
-    """Build a behaviour database; with no `llm`, offline. The clock only measures the build's seconds."""
+    """Build a behaviour database; with no `llm`, offline.
+
+    `clock` (e.g. `time.perf_counter`) only measures the build's seconds for the summary; without
+    one they are reported as 0, so the core never reads the wall clock by itself.
+    """
+    clock = clock or (lambda: 0.0)
     if isinstance(persona, str):
         persona = resolve_persona(persona)
     options = options or InfuseOptions()
@@ -165,11 +169,15 @@ def infuse(
         database.provenance.seconds = round(seconds, 4)
         summary = Summary(0, 0, 0, 0, 0, 0, seconds, tuple(s.name for s in database.states))
         return Infusion(database, summary, explanation)
-    database, summary = _run(
-        infuse_async(
-            persona, vocabulary, llm, options, cache if cache is not None else AnswerCache(None), on_progress
-        )
-    )
+    answers = cache if cache is not None else AnswerCache(None)
+
+    async def build() -> tuple[BehaviorDatabase, Summary]:
+        try:
+            return await infuse_async(persona, vocabulary, llm, options, answers, on_progress)
+        finally:
+            await llm.aclose()  # this loop's connections; the backend opens new ones when reused
+
+    database, summary = _run(build())
     seconds = clock() - started
     database.provenance.seconds = round(seconds, 3)
     return Infusion(database, replace(summary, seconds=seconds))
@@ -221,7 +229,7 @@ def _field(answer: object, name: str) -> Any:
 
 
 def describe_observation(key: str) -> str:
-    return "nobody is there" if key == NOBODY_KEY else ", ".join(Observation.parse(key).key.split(";"))
+    return "nobody is there" if key == NOBODY_KEY else ", ".join(key.split(";"))
 
 
 @dataclass

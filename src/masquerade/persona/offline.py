@@ -38,7 +38,7 @@ from masquerade.behavior.database import (
     VocabularyRef,
 )
 from masquerade.persona.traits import Traits, estimate_traits
-from masquerade.vocabulary import Observation, Vocabulary
+from masquerade.vocabulary import NOBODY, Observation, Vocabulary
 
 AXES = ("valence", "arousal", "approach", "dominance")
 AXIS_WEIGHTS = (1.0, 1.0, 1.2, 0.8)  # approach/avoid is what a passer-by reads first in a motion
@@ -129,7 +129,11 @@ def appraise(observation: Observation) -> Appraisal:
     if hands and (waving or gaze):
         bid = 0.7 + 0.1 * (hands == 2) + 0.1 * waving + 0.1 * gaze
         return Appraisal(
-            "greeting", bid, 0.4 * close, 0.6 + 0.15 * (hands == 2) + 0.15 * waving + 0.1 * close
+            # from afar a greeting asks for a bigger answer
+            "greeting",
+            bid,
+            0.4 * close,
+            0.4 + 0.2 * (hands == 2) + 0.2 * waving + 0.2 * (not close),
         )
     if moving == "approach":
         return Appraisal("approaching", 0.5 + 0.2 * gaze + 0.1 * (hands > 0), 0.5, 0.5)
@@ -154,12 +158,12 @@ def wanted_affect(traits: Traits, appraisal: Appraisal) -> Affect:
     u, k = appraisal.intrusion, appraisal.intensity
     alone = 0.5 * e - 0.2
     valence = 0.5 * a + 0.2 * e - 0.3 * n + 0.3 * social * a - u * 0.3 * (fear + anger)
-    arousal = -0.3 + 0.4 * e + 0.25 * n - 0.2 * c + k * (0.3 + 0.3 * e) + u * 0.4 * anxious
+    arousal = -0.3 + 0.4 * e + 0.25 * n - 0.2 * c + k * (0.4 + 0.4 * e) + u * 0.4 * anxious
     approach = (
         (1 - social) * alone
         + social * (0.6 * a + 0.3 * e + 0.1)
         + going * (0.5 * e + 0.3 * a)
-        - u * (fear + 0.8 * anger)
+        - u * (0.4 + fear + 0.8 * anger)  # someone near needs no inviting closer
     )
     dominance = 0.4 * e + 0.2 * c + (0.3 + 0.35 * (u + social)) * (0.8 * anger - fear)
     return Affect(*(max(-1.0, min(1.0, value)) for value in (valence, arousal, approach, dominance)))
@@ -171,10 +175,9 @@ def inertia(traits: Traits, appraisal: Appraisal) -> float:
     there, nothing holds the robot in its reaction: it goes back to its resting behaviour."""
     if appraisal.situation == "nobody":
         return 0.0
-    return (
-        0.1
-        + 0.2 * (1 - appraisal.intensity) * (1 - traits.extraversion) / 2
-        + 0.1 * max(traits.conscientiousness, 0)
+    calm_signal = 1 - appraisal.intensity
+    return 0.25 * calm_signal * (1 - traits.extraversion) / 2 + 0.1 * calm_signal * max(
+        traits.conscientiousness, 0
     )
 
 
@@ -243,14 +246,14 @@ def build_offline(
     """Build the persona's behaviour database; deterministic for a given text and vocabulary."""
     traits = estimate_traits(persona.description or persona.name)
     cues = annotate(vocabulary)
-    observations = [*vocabulary.observations, Observation(())]
+    observations = [*vocabulary.observations, NOBODY]
     appraisals = [appraise(o) for o in observations]
     wanted = [wanted_affect(traits, ap) for ap in appraisals]
     count = len(vocabulary.motion_names)
     lower, upper = math.ceil(0.25 * count), max(math.floor(0.5 * count), 1)
     motions = select_motions(wanted, cues, min(lower, upper), upper)
 
-    mood = wanted_affect(traits, appraise(Observation(())))
+    mood = wanted_affect(traits, appraise(NOBODY))
     faces = {
         m: min(
             cues.faces,
@@ -284,7 +287,7 @@ def build_offline(
             traits=traits.as_dict(),
         ),
     )
-    return database, _explain(traits, mood, cues, motions, faces, initial, observations, appraisals, wanted)
+    return database, _explain(traits, mood, cues, motions, faces, initial, appraisals, wanted)
 
 
 def _explain(
@@ -294,7 +297,6 @@ def _explain(
     motions: list[str],
     faces: dict[str, str],
     initial: str,
-    observations: list[Observation],
     appraisals: list[Appraisal],
     wanted: list[Affect],
 ) -> Explanation:
@@ -320,5 +322,4 @@ def _explain(
     lines.append("faces, nearest to the motion blended with the resting mood:")
     lines.extend(f"  {motion:<16} → {faces[motion]}" for motion in motions)
     lines.append(f"initial state: {initial} (nearest to the resting mood, as when nobody is there)")
-    del observations
     return Explanation(traits=traits, mood=mood, lines=tuple(lines))

@@ -111,6 +111,12 @@ class Visitor(BaseModel):
         leaves = [i for i, a in enumerate(self.timeline) if a.do == "leave"]
         if leaves and leaves[0] != len(self.timeline) - 1:
             raise ValueError("nothing can follow 'leave'")
+        walking_until = -math.inf
+        for action in self.timeline:
+            if isinstance(action, Enter | WalkTo | Leave):
+                if action.at < walking_until - 1e-9:
+                    raise ValueError(f"'{action.do}' at {action.at} s starts before the walk before it ends")
+                walking_until = action.at + action.duration
         return self
 
 
@@ -160,7 +166,8 @@ _SIDE_DISTANCE = 4.5
 _SIDE_HEADING = math.radians(70.0)
 _WALK_HZ = 0.9  # steps per second of each arm's swing
 _WAVE_HZ = 2.0
-_RAISE_SECONDS = 0.8  # to raise or lower a hand
+_RAISE_SECONDS = 0.8
+_HAND_LENGTH = 0.18  # wrist to fingertips (m)  # to raise or lower a hand
 
 
 @dataclass(frozen=True, slots=True)
@@ -225,7 +232,7 @@ class _Body:
         else:
             last = max((w for w in self.walks if w.end <= t), key=lambda w: w.end)
             x, y = last.target
-            # Standing: face the robot, turned by the latest look/turn_away since they stopped walking.
+            # Standing: face the robot, turned by the latest look/turn_away since their last walk began.
             i = bisect_right(self.turn_times, t) - 1
             offset = self.turns[i][1] if i >= 0 and self.turns[i][0] >= last.start else 0.0
             yaw = math.atan2(-y, -x) + offset
@@ -263,6 +270,8 @@ class _Body:
                 wrist = _lerp(wrist, up_wrist, blend)
             local[f"{side}_elbow"] = elbow
             local[f"{side}_wrist"] = wrist
+            forearm = math.dist(elbow, wrist)
+            local[f"{side}_hand"] = _lerp(wrist, elbow, -_HAND_LENGTH / forearm)  # on along the forearm
         cos, sin = math.cos(yaw), math.sin(yaw)
         return {
             name: np.array((x + s * (cos * px - sin * py), y + s * (sin * px + cos * py), s * pz))
@@ -313,7 +322,7 @@ class SimSource:
         return Frame(t, tuple(skeletons))
 
     def read(self, t: float) -> Frame | None:
-        index = math.floor(t * self.frame_rate + 1e-9)
+        index = math.floor(t * self.frame_rate + 1e-6)  # a clock a hair early still gets its frame
         if index <= self._last or (self.duration is not None and t >= self.duration):
             return None
         self._last = index
