@@ -1,6 +1,7 @@
-"""Calls and wall time against a local server with 200 ms latency per call, at concurrency 1 and 8.
+"""Calls and wall time against a local server with 50 ms latency per call, at concurrency 1 and 8.
 
-Slow (about 1.5 minutes); run with `pytest tests/persona/test_latency.py -s` to see the table.
+The ratios are what is tested (calls in flight overlap); `masquerade bench` reports the figures at
+the issue's 200 ms. Run with `pytest tests/persona/test_latency.py -s` to see the table.
 """
 
 from __future__ import annotations
@@ -16,7 +17,7 @@ from masquerade.persona.presets import PRESETS
 
 from .fake_llm import FakeLLMServer
 
-LATENCY = 0.2
+LATENCY = 0.05
 
 
 def measure(
