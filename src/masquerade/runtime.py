@@ -128,7 +128,9 @@ class Runtime:
         self.driver = driver
         self.bus = bus or EventBus()
         self.clock = clock or SimulatedClock()
-        self.perception = Perception(vocabulary, self.config.perception)
+        # gaze is measured from the robot's camera, whose place the robot config gives
+        camera = {"camera_position": library.robot.config.camera_position}
+        self.perception = Perception(vocabulary, self.config.perception.model_copy(update=camera))
         self.player = ActionPlayer(library, self.config.control_rate)
         self.database = database
         self.engine = self._engine(database)

@@ -45,6 +45,10 @@ class RobotConfig(BaseModel):
     head: str = Field(description="The head link.")
     face_screen: str = Field(description="The link of the screen that shows the face.")
     hands: dict[str, str] = Field(default_factory=dict, description="Hand links by side: left, right.")
+    camera_position: tuple[float, float, float] = Field(
+        (0.0, 0.0, 1.2),
+        description="Where the body-tracking camera sits in the base frame (m); gaze is measured from it.",
+    )
     joints: dict[str, JointLimits] = Field(description="Every actuated joint of the URDF.")
     rest_pose: dict[str, float] = Field(default_factory=dict, description="Joints not named rest at 0.")
     repair_joints: list[str] = Field(
