@@ -112,6 +112,11 @@ class LimitGuard:
                 self._reject(t, name, "time", t, previous[0])
                 return None
 
+        if self._inside(command):
+            for name, position in zip(command.names, command.positions, strict=True):
+                self._last[name] = (t, position)
+            return command
+
         violations: list[LimitViolation] = []
 
         def limited(name: str, kind: str, value: float, low: float, high: float) -> float:
@@ -149,6 +154,24 @@ class LimitGuard:
         for violation in violations:
             self._report(violation)
         return JointCommand(t, command.names, tuple(positions), tuple(velocities), tuple(accelerations))
+
+    def _inside(self, command: JointCommand) -> bool:
+        """True when no value needs clamping: the common case, checked in one tight loop."""
+        t = command.t
+        velocities = command.velocities or (0.0,) * len(command.names)
+        accelerations = command.accelerations or (0.0,) * len(command.names)
+        for name, p, v, a in zip(command.names, command.positions, velocities, accelerations, strict=True):
+            spec = self.joints[name]
+            if not (spec.lower <= p <= spec.upper and -spec.max_velocity <= v <= spec.max_velocity):
+                return False
+            if not -spec.max_acceleration <= a <= spec.max_acceleration:
+                return False
+            previous = self._last.get(name)
+            if previous is not None:
+                reach = spec.max_velocity * (t - previous[0]) * (1.0 + STEP_TOLERANCE) + 1e-9
+                if not -reach <= p - previous[1] <= reach:
+                    return False
+        return True
 
     def check_face(self, face: FaceCommand) -> FaceCommand | None:
         """The face command, or None when its time stamp is not a number."""
