@@ -1,0 +1,51 @@
+"""`masquerade simulate`: the headless run people script, reproducible for a seed."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pytest
+
+from masquerade.cli import main
+from masquerade.events import DecisionEvent, read_event_log
+
+
+def simulate(capsys, *args: str) -> dict:
+    with pytest.raises(SystemExit) as exit_info:
+        main(["simulate", *args, "--json"])
+    assert exit_info.value.code == 0
+    return json.loads(capsys.readouterr().out)
+
+
+def test_same_seed_same_summary_and_log(capsys, tmp_path: Path):
+    first = simulate(capsys, "--persona", "minion", "--scenario", "two_people", "--seed", "5", "--log", str(tmp_path / "a.jsonl"))
+    again = simulate(capsys, "--persona", "minion", "--scenario", "two_people", "--seed", "5", "--log", str(tmp_path / "b.jsonl"))
+    for summary in (first, again):
+        assert summary.pop("wall_seconds") > 0
+        summary.pop("speed")
+    assert first == again
+    assert (tmp_path / "a.jsonl").read_bytes() == (tmp_path / "b.jsonl").read_bytes()
+    assert set(first) >= {"reaction_latency_ms", "decisions", "states_visited", "sim_seconds"}
+    assert first["reaction_latency_ms"]["median"] <= 1000 / 30 + 10
+    assert len(first["decisions_per_person"]) >= 2, "both visitors get decisions"
+    logged = [e for e in read_event_log(tmp_path / "a.jsonl") if isinstance(e, DecisionEvent)]
+    assert len(logged) == first["decisions"]
+    assert first["states_visited"] == list(dict.fromkeys(e.state for e in logged))
+
+
+def test_seconds_cuts_the_run_short(capsys):
+    summary = simulate(capsys, "--persona", "scrooge", "--scenario", "cafe", "--seconds", "10")
+    assert 10.0 <= summary["sim_seconds"] < 13.0, "stops at 10 s, then the robot goes to rest"
+
+
+def test_unknown_persona_and_scenario_are_clear_errors(capsys):
+    with pytest.raises(SystemExit) as exit_info:
+        main(["simulate", "--persona", "napoleon", "--scenario", "greeting"])
+    assert exit_info.value.code == 1
+    assert "napoleon" in capsys.readouterr().err
+    with pytest.raises(SystemExit) as exit_info:
+        main(["simulate", "--persona", "minion", "--scenario", "circus"])
+    assert exit_info.value.code == 1
+    err = capsys.readouterr().err
+    assert "circus" in err and "greeting" in err
