@@ -71,10 +71,11 @@ def _yaw_variant(robot: RobotModel, clip: Clip, index: int, offset: float) -> tu
 def lift_arms_clear(robot: RobotModel, clip: Clip, index: int) -> tuple[Clip, list[Repair]]:
     """Raise each arm's repair joint over the keyframes around its collisions until none is left."""
     repairs: list[Repair] = []
+    touching = sampled_collisions(robot, clip)
     for joint in robot.repair_joints:
         links = robot.links_below(joint)
         column = robot.joint_names.index(joint)
-        hits = [t for t, a, b in sampled_collisions(robot, clip) if a in links or b in links]
+        hits = [t for t, a, b in touching if a in links or b in links]
         if not hits:
             continue
         first, last = min(hits) - REPAIR_PAD * clip.time_scale, max(hits) + REPAIR_PAD * clip.time_scale
@@ -90,11 +91,12 @@ def lift_arms_clear(robot: RobotModel, clip: Clip, index: int) -> tuple[Clip, li
                 keyframes[rows, column] + step * REPAIR_STEP, robot.upper[column]
             )
             candidate = clip.refit(keyframes, robot)
-            if not any(a in links or b in links for _, a, b in sampled_collisions(robot, candidate)):
+            remaining = sampled_collisions(robot, candidate)
+            if not any(a in links or b in links for _, a, b in remaining):
                 lift = step * REPAIR_STEP
                 detail = f"{joint} +{lift:.2f} rad on keyframes {lo}..{hi} ({first:.2f}-{last:.2f} s)"
                 repairs.append(Repair(clip.name, index, "arm_lifted", detail))
-                clip = candidate
+                clip, touching = candidate, remaining
                 break
         else:
             repairs.append(

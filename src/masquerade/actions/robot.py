@@ -180,7 +180,15 @@ class RobotModel:
                 if not adjacent and links not in allowed:
                     geometry.addCollisionPair(pinocchio.CollisionPair(i, k))
         index_q = np.array([model.joints[model.getJointId(name)].idx_q for name in self.joint_names])
-        return pinocchio, model, model.createData(), geometry, pinocchio.GeometryData(geometry), index_q
+        geometry_data = pinocchio.GeometryData(geometry)
+        for request in geometry_data.collisionRequests:
+            request.security_margin = self.config.collision_margin  # closer than this counts as touching
+        return pinocchio, model, model.createData(), geometry, geometry_data, index_q
+
+    @cached_property
+    def _neutral(self) -> np.ndarray:
+        pinocchio, model = self._pinocchio[:2]
+        return np.asarray(pinocchio.neutral(model))
 
     @staticmethod
     def _link_of(geometry_name: str) -> str:
@@ -188,8 +196,8 @@ class RobotModel:
         return geometry_name.rpartition("_")[0]
 
     def _configuration(self, q: np.ndarray) -> np.ndarray:
-        pinocchio, model, _, _, _, index_q = self._pinocchio
-        full = pinocchio.neutral(model)
+        index_q = self._pinocchio[5]
+        full = self._neutral.copy()
         full[index_q] = q
         return full
 
@@ -209,7 +217,10 @@ class RobotModel:
     def collisions(self, q: np.ndarray) -> list[tuple[str, str, float]]:
         """Link pairs closer than the collision margin, with their distance (m; negative = overlap)."""
         pinocchio, model, data, geometry, geometry_data, _ = self._pinocchio
-        pinocchio.computeDistances(model, data, geometry, geometry_data, self._configuration(np.asarray(q)))
+        configuration = self._configuration(np.asarray(q))
+        if not pinocchio.computeCollisions(model, data, geometry, geometry_data, configuration, False):
+            return []  # the common case, answered without measuring every distance
+        pinocchio.computeDistances(model, data, geometry, geometry_data, configuration)
         found = []
         for pair, result in zip(geometry.collisionPairs, geometry_data.distanceResults, strict=True):
             if result.min_distance < self.config.collision_margin:
