@@ -23,6 +23,8 @@ app = typer.Typer(
 SCHEMAS = {
     "vocabulary": "masquerade.vocabulary:Vocabulary",
     "behavior": "masquerade.behavior.database:BehaviorDatabase",
+    "robot": "masquerade.actions.robot:RobotConfig",
+    "clip": "masquerade.actions.clips:ClipFile",
 }
 
 VocabularyOption = Annotated[

@@ -41,7 +41,7 @@ def test_unknown_motion_or_yaw_is_an_error(library: ActionLibrary) -> None:
 
 
 def test_a_yaw_beyond_the_waist_limit_is_clamped_and_reported(pointer: RobotModel) -> None:
-    library = load_library(pointer, DATA / "pointer_motions", motion_names=("point", "sway"))
+    library = load_library(pointer, motion_names=("point", "sway"))  # its config names the clip folder
     clamped = [r for r in library.repairs if r.kind == "yaw_clamped"]
     assert {(r.motion, r.yaw_index) for r in clamped} == {
         ("point", 4),

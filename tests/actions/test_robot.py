@@ -87,3 +87,18 @@ def test_cli_robot_json(capsys: pytest.CaptureFixture[str]) -> None:
         "max_acceleration",
         "max_jerk",
     }
+
+
+def test_pinocchio_and_yourdfpy_agree_on_the_urdf(robot: RobotModel) -> None:
+    rng = np.random.default_rng(3)
+    for _ in range(5):
+        q = rng.uniform(robot.lower, robot.upper)
+        robot.urdf.update_cfg(dict(zip(robot.joint_names, q, strict=True)))
+        for link in (robot.head, robot.face_screen, *robot.hands.values()):
+            assert np.allclose(robot.urdf.get_transform(link), robot.link_pose(q, link), atol=1e-9)
+
+
+def test_schemas_are_published(capsys: pytest.CaptureFixture[str]) -> None:
+    for name, field in (("robot", "waist_yaw"), ("clip", "keyframes")):
+        assert run_cli(["schema", name]) == 0
+        assert field in json.loads(capsys.readouterr().out)["properties"]

@@ -102,3 +102,19 @@ def test_looping_clip_loops_and_others_hold(library: ActionLibrary) -> None:
     yawn = library.clip("yawn", 3)
     held = player.step(30.0 + duration + yawn.duration + 3.0)
     assert np.allclose(held.positions, yawn.keyframes[-1]) and not any(held.velocities)
+
+
+def test_the_check_catches_a_transition_that_would_leave_the_limits(pointer: RobotModel) -> None:
+    """Free ruckig ignores position limits: a state that cannot stop in time must be reported."""
+    from masquerade.actions.check import transition_problems
+
+    zeros = np.zeros(4)
+    rushing = pointer.rest_pose.copy()
+    rushing[1] = pointer.upper[1] - 0.01  # nod almost at its limit...
+    velocity = zeros.copy()
+    velocity[1] = 1.4  # ...and still moving toward it
+    transition = TransitionPlanner(pointer).plan(
+        (rushing, velocity, zeros), (pointer.rest_pose, zeros, zeros)
+    )
+    assert transition.position_range()[1][1] > pointer.upper[1]
+    assert "position nod" in transition_problems(pointer, transition, 100.0)

@@ -32,7 +32,6 @@ class CheckReport:
     violations: int
     collisions: int
     repairs: int
-    braked_transitions: int
     problems: tuple[str, ...] = field(default=())
 
     def to_summary(self) -> dict[str, Any]:
@@ -43,7 +42,6 @@ class CheckReport:
             "violations": self.violations,
             "collisions": self.collisions,
             "repairs": self.repairs,
-            "braked_transitions": self.braked_transitions,
             "problems": list(self.problems),
         }
 
@@ -72,12 +70,9 @@ def limit_problems(
 
 def transition_problems(robot: RobotModel, transition: Transition, rate: float) -> list[str]:
     """Limits a transition breaks: exact position extrema, then p, v, a at the rate and jerk between."""
-    problems = []
-    for _, trajectory in transition.segments:
-        low = np.array([e.min for e in trajectory.position_extrema])
-        high = np.array([e.max for e in trajectory.position_extrema])
-        bad = (low < robot.lower - TOLERANCE) | (high > robot.upper + TOLERANCE)
-        problems += [f"position {n}" for n, b in zip(robot.joint_names, bad, strict=True) if b]
+    low, high = transition.position_range()
+    bad = (low < robot.lower - TOLERANCE) | (high > robot.upper + TOLERANCE)
+    problems = [f"position {n}" for n, b in zip(robot.joint_names, bad, strict=True) if b]
     times = np.linspace(0.0, transition.duration, round(transition.duration * rate) + 1)
     states = [transition.state(t) for t in times]
     positions, velocities, accelerations = (np.array([s[k] for s in states]) for k in range(3))
@@ -89,7 +84,7 @@ def transition_problems(robot: RobotModel, transition: Transition, rate: float) 
 def check_library(library: ActionLibrary, control_rate: float = 100.0) -> CheckReport:
     robot = library.robot
     problems: list[str] = []
-    violations = collisions = transitions = braked = 0
+    violations = collisions = transitions = 0
     for (motion, index), clip in library.variants.items():
         found = limit_problems(robot, *clip.sample(clip.sample_times(control_rate)))
         touching = sampled_collisions(robot, clip)
@@ -109,7 +104,6 @@ def check_library(library: ActionLibrary, control_rate: float = 100.0) -> CheckR
                         continue
                     transition = planner.plan(start, library.clip(target, index).state(0.0))
                     transitions += 1
-                    braked += transition.braked
                     found = transition_problems(robot, transition, control_rate)
                     touching = _transition_collisions(robot, transition) if index == centre else []
                     violations += bool(found)
@@ -124,7 +118,6 @@ def check_library(library: ActionLibrary, control_rate: float = 100.0) -> CheckR
         violations=violations,
         collisions=collisions,
         repairs=len(library.repairs),
-        braked_transitions=braked,
         problems=tuple(problems),
     )
 

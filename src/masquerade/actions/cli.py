@@ -92,15 +92,7 @@ def check(
     if as_json:
         _echo_json(summary)
     else:
-        for key in (
-            "clips",
-            "variants",
-            "transitions",
-            "violations",
-            "collisions",
-            "repairs",
-            "braked_transitions",
-        ):
+        for key in ("clips", "variants", "transitions", "violations", "collisions", "repairs"):
             typer.echo(f"{key}: {summary[key]}")
         for line in summary["repair_list"] + summary["problems"]:
             typer.echo(f"  {line}")

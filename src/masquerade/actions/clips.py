@@ -205,8 +205,8 @@ def load_clip(path: Path, robot: RobotModel) -> Clip:
 
 
 def load_clips(robot: RobotModel, folder: Path | None = None) -> dict[str, Clip]:
-    """Every clip file (*.yaml) in a folder, by motion name."""
-    folder = folder or motions_folder() / robot.name
+    """Every clip file (*.yaml) in a folder (default: the robot config's, else the shipped ones)."""
+    folder = folder or robot.motions_path or motions_folder() / robot.name
     if not folder.is_dir():
         raise InputError(f"no motion clips for robot {robot.name!r}: {folder} is not a folder")
     clips = {}

@@ -50,6 +50,9 @@ class RobotConfig(BaseModel):
     repair_joints: list[str] = Field(
         default_factory=list, description="Raising one moves the links below it away from the body."
     )
+    motions: str | None = Field(
+        None, description="Folder of this robot's clips, relative to this config (default: the shipped ones)."
+    )
     collision_margin: float = Field(0.005, ge=0.0, description="Closer than this (m) counts as collision.")
     allowed_collisions: list[tuple[str, str]] = Field(
         default_factory=list, description="Link pairs never checked against each other."
@@ -87,13 +90,12 @@ class RobotModel:
         self.config_path = Path(config_path)
         self.name = config.name
         self.urdf_path = (self.config_path.parent / config.urdf).resolve()
+        self.motions_path = (self.config_path.parent / config.motions).resolve() if config.motions else None
         where = str(self.config_path)
         if not self.urdf_path.is_file():
             raise InputError(f"{where}: urdf: no such file {self.urdf_path}")
         try:
-            self.urdf: yourdfpy.URDF = yourdfpy.URDF.load(
-                str(self.urdf_path), build_scene_graph=False, load_meshes=False
-            )
+            self.urdf: yourdfpy.URDF = yourdfpy.URDF.load(str(self.urdf_path))
         except Exception as error:  # yourdfpy raises many kinds on a bad file
             raise InputError(f"{self.urdf_path}: not a valid URDF: {error}") from None
         self.joints = self._joint_specs(where)

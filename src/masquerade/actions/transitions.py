@@ -4,9 +4,10 @@ This is the paper's in-betweening problem (Park et al. 2024, §III-F, the commen
 from the current position and velocity (here also acceleration) to the next clip's start position
 and velocity, inside position, acceleration and jerk limits. ruckig solves it in closed form with
 all joints synchronised to arrive together; durations are whole control cycles so the next clip
-starts on a tick. The free ruckig build ignores position limits, so every solve is checked against
-them; where a synchronised joint would overshoot one, the robot first stops every joint as fast
-as it can (a braking solve) and then moves from rest.
+starts on a tick. The free ruckig build ignores position limits: a time-optimal profile brakes as
+hard as the limits allow, so from any state of a clip (which itself stops inside the limits) it stays
+inside them too. `actions check` verifies this from ruckig's exact position extrema for every
+transition the library defines, and the player clamps positions as a last guard.
 """
 
 from __future__ import annotations
@@ -24,35 +25,35 @@ State = tuple[np.ndarray, np.ndarray, np.ndarray]  # positions, velocities, acce
 
 @dataclass(frozen=True)
 class Transition:
-    """A transition as ruckig trajectories played one after the other; `state(t)` from its start.
+    """One ruckig trajectory; `state(t)` from its start.
 
     ruckig meets the target position to about 1e-8 rad; `correction` (target minus where ruckig
     ends) is blended in along a quintic smoothstep so the next clip takes over exactly, with no
     step that a differentiating controller would see as a jerk spike.
     """
 
-    segments: tuple[tuple[float, Any], ...]  # (start time, ruckig.Trajectory)
-    duration: float
+    trajectory: Any  # ruckig.Trajectory
     correction: np.ndarray
 
+    @property
+    def duration(self) -> float:
+        return float(self.trajectory.duration)
+
     def state(self, t: float) -> State:
-        start, trajectory = self.segments[0]
-        for segment in self.segments[1:]:
-            if t >= segment[0]:
-                start, trajectory = segment
-        local = min(max(t - start, 0.0), trajectory.duration)
-        position, velocity, acceleration = (np.array(x) for x in trajectory.at_time(local))
-        if self.duration > 0.0:
-            u = min(max(t / self.duration, 0.0), 1.0)
+        duration = self.duration
+        local = min(max(t, 0.0), duration)
+        position, velocity, acceleration = (np.array(x) for x in self.trajectory.at_time(local))
+        if duration > 0.0:
+            u = local / duration
             position += self.correction * (10 * u**3 - 15 * u**4 + 6 * u**5)
-            velocity += self.correction * (30 * u**2 - 60 * u**3 + 30 * u**4) / self.duration
-            acceleration += self.correction * (60 * u - 180 * u**2 + 120 * u**3) / self.duration**2
+            velocity += self.correction * (30 * u**2 - 60 * u**3 + 30 * u**4) / duration
+            acceleration += self.correction * (60 * u - 180 * u**2 + 120 * u**3) / duration**2
         return position, velocity, acceleration
 
-    @property
-    def braked(self) -> bool:
-        """True when the direct solve would have left the position limits and the robot stopped first."""
-        return len(self.segments) > 1
+    def position_range(self) -> tuple[np.ndarray, np.ndarray]:
+        """The exact lowest and highest position of every joint along the way (ruckig's extrema)."""
+        extrema = self.trajectory.position_extrema
+        return np.array([e.min for e in extrema]), np.array([e.max for e in extrema])
 
 
 class TransitionPlanner:
@@ -71,42 +72,18 @@ class TransitionPlanner:
         self._input.max_velocity = robot.max_velocity.tolist()
         self._input.max_acceleration = robot.max_acceleration.tolist()
         self._input.max_jerk = robot.max_jerk.tolist()
+        self._input.synchronization = ruckig.Synchronization.Time  # every joint arrives together
         self._input.duration_discretization = ruckig.DurationDiscretization.Discrete
         self._dofs = dofs
 
-    def _solve(self, start: State, target: State, interface: Any, synchronization: Any) -> Any:
+    def plan(self, start: State, target: State) -> Transition:
+        """The fastest move from `start` to `target` (both: positions, velocities, accelerations)."""
         inp = self._input
-        inp.control_interface = interface
-        inp.synchronization = synchronization
         inp.current_position, inp.current_velocity, inp.current_acceleration = (x.tolist() for x in start)
         inp.target_position, inp.target_velocity, inp.target_acceleration = (x.tolist() for x in target)
         trajectory = self._ruckig.Trajectory(self._dofs)
         result = self._solver.calculate(inp, trajectory)
         if result not in (self._ruckig.Result.Working, self._ruckig.Result.Finished):
             raise ValueError(f"ruckig could not plan the transition: {result}")
-        return trajectory
-
-    def _inside_limits(self, trajectory: Any) -> bool:
-        low = np.array([extremum.min for extremum in trajectory.position_extrema])
-        high = np.array([extremum.max for extremum in trajectory.position_extrema])
-        return bool(np.all(low >= self.robot.lower) and np.all(high <= self.robot.upper))
-
-    def plan(self, start: State, target: State) -> Transition:
-        """The fastest move from `start` to `target` (both: positions, velocities, accelerations)."""
-        rk = self._ruckig
-        direct = self._solve(start, target, rk.ControlInterface.Position, rk.Synchronization.Time)
-        if self._inside_limits(direct):
-            return Transition(((0.0, direct),), direct.duration, self._miss(direct, target))
-        zeros = np.zeros(self._dofs)
-        brake = self._solve(start, (zeros, zeros, zeros), rk.ControlInterface.Velocity, rk.Synchronization.No)
-        stopped = np.array(brake.at_time(brake.duration)[0])
-        move = self._solve(
-            (stopped, zeros, zeros), target, rk.ControlInterface.Position, rk.Synchronization.Time
-        )
-        return Transition(
-            ((0.0, brake), (brake.duration, move)), brake.duration + move.duration, self._miss(move, target)
-        )
-
-    @staticmethod
-    def _miss(trajectory: Any, target: State) -> np.ndarray:
-        return target[0] - np.array(trajectory.at_time(trajectory.duration)[0])
+        end = np.array(trajectory.at_time(trajectory.duration)[0])
+        return Transition(trajectory, target[0] - end)

@@ -11,3 +11,4 @@ joints:
   arm_lift: {max_acceleration: 5.0, max_jerk: 40.0}
   arm_bend: {max_acceleration: 5.0, max_jerk: 40.0, max_velocity: 1.5}
 rest_pose: {arm_bend: 0.2}
+motions: pointer_motions
