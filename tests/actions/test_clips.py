@@ -40,9 +40,12 @@ def test_non_looping_clip_holds_its_last_pose(robot: RobotModel) -> None:
 
 def test_too_fast_keyframes_are_time_scaled(pointer: RobotModel) -> None:
     clip = load_clip(DATA / "pointer_motions" / "point.yaml", pointer)
-    assert clip.time_scale > 2.0  # turning 1.4 rad in 0.3 s is far beyond 1 rad/s
+    spans = np.diff(clip.times)
+    assert spans[0] > 2.0  # turning 1.4 rad in 0.3 s is far beyond 1 rad/s: slowed where it is fast...
+    assert spans[-1] == pytest.approx(2.0, rel=0.05)  # ...while the slow nod back keeps (nearly) its own
     assert limit_problems(pointer, *clip.sample(clip.sample_times(1000))) == []
     assert clip.keyframes[1][0] == pytest.approx(1.4)  # the poses stay, only the timing changes
+    assert np.allclose(clip.authored, [0.0, 0.3, 0.6, 2.6])
 
 
 def test_keyframes_naming_unknown_joints_or_leaving_limits_are_errors(

@@ -5,7 +5,7 @@ keyframe names the joints that change, the others keep their previous value (the
 starts from the rest pose). Between keyframes each joint follows a quintic Hermite segment: the
 velocity at a keyframe is the central difference of its neighbours (zero beside a hold) and the
 acceleration the slope of those velocities, so the motion is C² and holds stay still. A clip that
-would break a velocity, acceleration or jerk limit is slowed down as a whole (time-scaled) to fit.
+would break a velocity, acceleration or jerk limit is slowed down (time-scaled) where it would.
 """
 
 from __future__ import annotations
@@ -27,7 +27,8 @@ if TYPE_CHECKING:
     from masquerade.actions.robot import RobotModel
 
 SAMPLES_PER_SECOND = 250  # limit checks sample this densely (a 4 ms grid)
-TIME_SCALE_MARGIN = 1.01  # slow a clip 1 % more than the sampled peaks demand
+TIME_SCALE_MARGIN = 1.01  # keep sampled peaks 1 % inside the limits
+MAX_SLOWING_PASSES = 12  # then whatever is left is slowed as a whole
 
 
 class ClipFile(BaseModel):
@@ -90,8 +91,8 @@ def _hermite(times: np.ndarray, positions: np.ndarray, loop: bool) -> BPoly:
 class Clip:
     """A motion as a smooth joint trajectory, sampled with `state(t)`; times in seconds from its start.
 
-    `keyframes` (K, N) are at `times` (already time-scaled); `time_scale` ≥ 1 says how much the
-    authored timing was slowed to stay inside the limits.
+    `keyframes` (K, N) are played at `times`, the `authored` times with the stretches that would
+    break a limit slowed down.
     """
 
     name: str
@@ -99,7 +100,7 @@ class Clip:
     times: np.ndarray
     keyframes: np.ndarray
     loop: bool
-    time_scale: float = 1.0
+    authored: np.ndarray  # the keyframe times as written, before any slowing down
     source: str = "keyframes"
     curve: BPoly = field(init=False, repr=False, compare=False)
 
@@ -116,30 +117,60 @@ class Clip:
         loop: bool = False,
         source: str = "keyframes",
     ) -> Clip:
-        """Build a clip, slowed down as a whole where its authored timing would break a limit; a curve
-        that leaves the position limits between keyframes is a ValueError."""
-        times = np.asarray(times, dtype=float)
+        """Build a clip, slowing down the stretches between keyframes that would break a limit; a
+        curve that leaves the position limits between keyframes is a ValueError."""
+        authored = np.asarray(times, dtype=float)
         keyframes = np.asarray(keyframes, dtype=float)
-        clip = cls(name, robot.joint_names, times, keyframes, loop, 1.0, source)
-        position, velocity, acceleration, jerk = clip.sample(clip.sample_times())
+        spans = np.diff(authored)
+        for _ in range(MAX_SLOWING_PASSES):
+            clip = cls(
+                name, robot.joint_names, np.r_[0.0, np.cumsum(spans)], keyframes, loop, authored, source
+            )
+            ratios = clip._span_ratios(robot) * TIME_SCALE_MARGIN  # room for peaks between samples
+            if ratios.max() <= 1.0:
+                break
+            # each offending stretch slows by what it needs; neighbours change a little, so repeat
+            spans = spans * np.maximum(ratios, 1.0)
+        else:
+            ratio = float(ratios.max())
+            clip = cls(name, robot.joint_names, clip.times * ratio, keyframes, loop, authored, source)
+        position = clip.sample(clip.sample_times())[0]
         outside = (position.min(axis=0) < robot.lower) | (position.max(axis=0) > robot.upper)
         if outside.any():
             joints = ", ".join(n for n, o in zip(robot.joint_names, outside, strict=True) if o)
             raise ValueError(f"the trajectory between keyframes leaves the limits of {joints}")
-        ratio = max(
-            1.0,
-            float(np.max(np.abs(velocity) / robot.max_velocity)),
-            float(np.max(np.abs(acceleration) / robot.max_acceleration)) ** 0.5,
-            float(np.max(np.abs(jerk) / robot.max_jerk)) ** (1.0 / 3.0),
+        return clip
+
+    def _span_ratios(self, robot: RobotModel) -> np.ndarray:
+        """For each stretch between keyframes: by how much it must slow to keep v, a and jerk inside."""
+        # each stretch sampled up to just before its end keyframe: jerk jumps at keyframes
+        counts = np.maximum(8, np.ceil(np.diff(self.times) * SAMPLES_PER_SECOND).astype(int) + 1)
+        span = np.repeat(np.arange(len(counts)), counts)
+        fraction = np.concatenate([np.linspace(0.0, 1.0 - 1e-9, n) for n in counts])
+        times = self.times[span] + fraction * np.diff(self.times)[span]
+        _, velocity, acceleration, jerk = self.sample(times)
+        need = np.max(
+            np.stack(
+                [
+                    np.abs(velocity) / robot.max_velocity,
+                    np.sqrt(np.abs(acceleration) / robot.max_acceleration),
+                    np.cbrt(np.abs(jerk) / robot.max_jerk),
+                ]
+            ),
+            axis=(0, 2),
         )
-        if ratio == 1.0:
-            return clip
-        scale = ratio * TIME_SCALE_MARGIN
-        return cls(name, robot.joint_names, times * scale, keyframes, loop, scale, source)
+        ratios = np.zeros(len(counts))
+        np.maximum.at(ratios, span, need)
+        return ratios
 
     def refit(self, keyframes: np.ndarray, robot: RobotModel) -> Clip:
-        """The same timing with other keyframe positions (a yaw variant, a repair), time-scaled again."""
-        return Clip.fit(self.name, self.times / self.time_scale, keyframes, robot, self.loop, self.source)
+        """The authored timing with other keyframe positions (a yaw variant, a repair), slowed again."""
+        return Clip.fit(self.name, self.authored, keyframes, robot, self.loop, self.source)
+
+    @property
+    def time_scale(self) -> float:
+        """How much longer the clip plays than authored (1 = as written)."""
+        return self.duration / float(self.authored[-1])
 
     @property
     def duration(self) -> float:
@@ -218,7 +249,7 @@ def load_clips(robot: RobotModel, folder: Path | None = None) -> dict[str, Clip]
 
 def clip_to_yaml(clip: Clip, robot_name: str) -> str:
     """A clip file with every joint in every keyframe (the output of retargeting)."""
-    times, rows = clip.times / clip.time_scale, clip.keyframes
+    times, rows = clip.authored, clip.keyframes
     if clip.loop:
         times, rows = times[:-1], rows[:-1]
     frames = [
@@ -230,7 +261,7 @@ def clip_to_yaml(clip: Clip, robot_name: str) -> str:
     ]
     spec = ClipFile(name=clip.name, robot=robot_name, loop=clip.loop, source=clip.source, keyframes=frames)
     if clip.loop:
-        spec = spec.model_copy(update={"duration": round(float(clip.times[-1] / clip.time_scale), 4)})
+        spec = spec.model_copy(update={"duration": round(float(clip.authored[-1]), 4)})
     data = spec.model_dump(exclude_none=True)
     return yaml.safe_dump(data, sort_keys=False, default_flow_style=None, width=200)
 

@@ -78,7 +78,7 @@ def lift_arms_clear(robot: RobotModel, clip: Clip, index: int) -> tuple[Clip, li
         hits = [t for t, a, b in touching if a in links or b in links]
         if not hits:
             continue
-        first, last = min(hits) - REPAIR_PAD * clip.time_scale, max(hits) + REPAIR_PAD * clip.time_scale
+        first, last = min(hits) - REPAIR_PAD, max(hits) + REPAIR_PAD
         # the keyframes bracketing the touching stretch, so every touching segment moves
         lo = max(int(np.searchsorted(clip.times, first, "right")) - 1, 0)
         hi = min(int(np.searchsorted(clip.times, last, "left")), len(clip.times) - 1)

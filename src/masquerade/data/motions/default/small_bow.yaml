@@ -5,7 +5,7 @@ loop: false
 source: retargeted from dataset-1_bow_normal_001.bvh
 keyframes:
 - {t: 0.0, waist_yaw: -0.0002, waist_pitch: -0.0, head_pan: 0.0001, head_tilt: -0.0006, left_shoulder_pitch: -0.1205, left_shoulder_roll: 0.1906, left_shoulder_yaw: 0.0506, left_elbow: 0.3208, right_shoulder_pitch: -0.1844,
-  right_shoulder_roll: 0.3301, right_shoulder_yaw: 0.1259, right_elbow: 0.4343}
+  right_shoulder_roll: 0.1801, right_shoulder_yaw: 0.1259, right_elbow: 0.4343}
 - {t: 0.2, waist_yaw: -0.0094, waist_pitch: 0.0527, head_pan: -0.0022, head_tilt: -0.1355, left_shoulder_pitch: -0.0962, left_shoulder_roll: 0.184, left_shoulder_yaw: 0.1657, left_elbow: 0.9511, right_shoulder_pitch: -0.0607,
   right_shoulder_roll: 0.4124, right_shoulder_yaw: -0.2296, right_elbow: 0.8679}
 - {t: 0.4, waist_yaw: -0.0086, waist_pitch: 0.0712, head_pan: -0.0064, head_tilt: -0.1407, left_shoulder_pitch: -0.0018, left_shoulder_roll: 0.5206, left_shoulder_yaw: -0.6235, left_elbow: 1.6106, right_shoulder_pitch: 0.2228,
