@@ -19,7 +19,7 @@ from typing import TYPE_CHECKING, Literal
 import numpy as np
 import yaml
 from pydantic import BaseModel, ConfigDict, Field, PositiveFloat, model_validator
-from scipy.interpolate import BPoly
+from scipy.interpolate import BPoly, PPoly
 
 from masquerade.io import InputError, atomic_write_text, load_model
 
@@ -70,7 +70,7 @@ def _velocities(times: np.ndarray, positions: np.ndarray) -> np.ndarray:
     return velocities
 
 
-def _hermite(times: np.ndarray, positions: np.ndarray, loop: bool) -> BPoly:
+def _hermite(times: np.ndarray, positions: np.ndarray, loop: bool) -> PPoly:
     """A C² piecewise quintic through the keyframes (for a loop the last keyframe equals the first)."""
     if loop:
         period = times[-1] - times[0]
@@ -84,7 +84,8 @@ def _hermite(times: np.ndarray, positions: np.ndarray, loop: bool) -> BPoly:
         velocities[[0, -1]] = 0.0
         accelerations = np.gradient(velocities, times, axis=0)
         accelerations[[0, -1]] = 0.0
-    return BPoly.from_derivatives(times, np.stack([positions, velocities, accelerations], axis=1))
+    curve = BPoly.from_derivatives(times, np.stack([positions, velocities, accelerations], axis=1))
+    return PPoly.from_bernstein_basis(curve)  # the same polynomials, ten times faster to evaluate
 
 
 @dataclass(frozen=True)
@@ -102,7 +103,7 @@ class Clip:
     loop: bool
     authored: np.ndarray  # the keyframe times as written, before any slowing down
     source: str = "keyframes"
-    curve: BPoly = field(init=False, repr=False, compare=False)
+    curve: PPoly = field(init=False, repr=False, compare=False)
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "curve", _hermite(self.times, self.keyframes, self.loop))
@@ -162,6 +163,11 @@ class Clip:
         ratios = np.zeros(len(counts))
         np.maximum.at(ratios, span, need)
         return ratios
+
+    def shifted(self, offsets: np.ndarray) -> Clip:
+        """The same motion with constant joint offsets (a yaw variant): timing and derivatives unchanged."""
+        keyframes = self.keyframes + offsets
+        return Clip(self.name, self.joint_names, self.times, keyframes, self.loop, self.authored, self.source)
 
     def refit(self, keyframes: np.ndarray, robot: RobotModel) -> Clip:
         """The authored timing with other keyframe positions (a yaw variant, a repair), slowed again."""

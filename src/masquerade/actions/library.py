@@ -63,9 +63,9 @@ def _yaw_variant(robot: RobotModel, clip: Clip, index: int, offset: float) -> tu
                 f"waist yaw offset {offset:+.3f} rad clamped to {applied:+.3f}",
             )
         )
-    keyframes = clip.keyframes.copy()
-    keyframes[:, column] += applied
-    return clip.refit(keyframes, robot), repairs
+    offsets = np.zeros(len(robot.joints))
+    offsets[column] = applied
+    return clip.shifted(offsets), repairs
 
 
 def lift_arms_clear(robot: RobotModel, clip: Clip, index: int) -> tuple[Clip, list[Repair]]:
