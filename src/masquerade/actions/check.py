@@ -3,9 +3,7 @@
 Variants are checked from their analytic derivatives at the control rate and for self-collision;
 transitions start at each whole second of each variant and go to the start of every other motion
 in the same yaw variant (as the paper's in-betweening does), checked from ruckig's position extrema,
-its states at the control rate and the jerk of successive accelerations. Self-collision along
-transitions is checked in the centre yaw variant: the waist yaw turns the whole upper body, so
-the other variants only differ by how the arms pass the fixed base.
+its states at the control rate and the jerk of successive accelerations, and for self-collision.
 """
 
 from __future__ import annotations
@@ -93,7 +91,6 @@ def check_library(library: ActionLibrary, control_rate: float = 100.0) -> CheckR
         problems += [f"{motion}[{index}]: {p}" for p in found]
         problems += [f"{motion}[{index}]: {a} touches {b} at {t:.2f} s" for t, a, b in touching[:1]]
     planner = TransitionPlanner(robot, control_rate)
-    centre = len(library.yaw_offsets) // 2
     for index in range(len(library.yaw_offsets)):
         for source in library.motion_names:
             clip = library.clip(source, index)
@@ -105,7 +102,7 @@ def check_library(library: ActionLibrary, control_rate: float = 100.0) -> CheckR
                     transition = planner.plan(start, library.clip(target, index).state(0.0))
                     transitions += 1
                     found = transition_problems(robot, transition, control_rate)
-                    touching = _transition_collisions(robot, transition) if index == centre else []
+                    touching = _transition_collisions(robot, transition)
                     violations += bool(found)
                     collisions += bool(touching)
                     name = f"{source}@{second}s->{target}[{index}]"
