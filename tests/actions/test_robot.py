@@ -102,3 +102,10 @@ def test_schemas_are_published(capsys: pytest.CaptureFixture[str]) -> None:
     for name, field in (("robot", "waist_yaw"), ("clip", "keyframes")):
         assert run_cli(["schema", name]) == 0
         assert field in json.loads(capsys.readouterr().out)["properties"]
+
+
+def test_a_missing_library_says_which_extra_to_install() -> None:
+    from masquerade.actions.robot import optional_import
+
+    with pytest.raises(InputError, match=r"install masquerade\[robot\]"):
+        optional_import("masquerade_no_such_library")

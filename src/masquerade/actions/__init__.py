@@ -1,1 +1,15 @@
-"""Action library: states → joint trajectories and faces, smooth transitions within limits."""
+"""Action library: states → joint trajectories and faces, smooth transitions within limits.
+
+- `robot`: `load_robot(name_or_path)` → `RobotModel` (URDF via yourdfpy + a `masquerade.robot/1`
+  config; forward kinematics and self-collision via pinocchio/coal).
+- `clips`: `Clip` (keyframes → C² quintic trajectory, slowed where it would break a limit),
+  `load_clips`, `masquerade.clip/1` files in `data/motions/<robot>/`.
+- `retarget`: BVH motion capture → a clip (`masquerade actions retarget`).
+- `library`: `load_library()` → `ActionLibrary` (13 clips × 7 waist-yaw variants, checked and
+  repaired; `nearest_variant(heading)`).
+- `transitions`: `TransitionPlanner.plan(start, target)` → `Transition` (one ruckig solve).
+- `player`: `ActionPlayer(library, control_rate)`: `play`, `rest`, `step` → `JointCommand`.
+- `check`: `check_library` (every variant and transition), `export_rows`.
+
+Heavy libraries (ruckig, yourdfpy, pinocchio) are the `robot` extra, imported on first use.
+"""

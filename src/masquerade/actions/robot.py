@@ -8,10 +8,11 @@ pinocchio (with coal) does forward kinematics and self-collision on the same fil
 
 from __future__ import annotations
 
+import importlib
 from functools import cached_property
 from importlib import resources
 from pathlib import Path
-from typing import TYPE_CHECKING, Any, Literal
+from typing import Any, Literal
 
 import numpy as np
 from pydantic import BaseModel, ConfigDict, Field, PositiveFloat
@@ -19,10 +20,15 @@ from pydantic import BaseModel, ConfigDict, Field, PositiveFloat
 from masquerade.actions.commands import JointSpec
 from masquerade.io import InputError, load_model
 
-if TYPE_CHECKING:
-    import yourdfpy
-
 DEFAULT_ROBOT = "default"
+
+
+def optional_import(module: str) -> Any:
+    """Import a library of the `robot` extra, or say how to install it."""
+    try:
+        return importlib.import_module(module)
+    except ImportError:
+        raise InputError(f"the action library needs {module}: install masquerade[robot]") from None
 
 
 class JointLimits(BaseModel):
@@ -84,8 +90,7 @@ class RobotModel:
     """
 
     def __init__(self, config: RobotConfig, config_path: Path) -> None:
-        import yourdfpy
-
+        yourdfpy = optional_import("yourdfpy")
         self.config = config
         self.config_path = Path(config_path)
         self.name = config.name
@@ -95,7 +100,7 @@ class RobotModel:
         if not self.urdf_path.is_file():
             raise InputError(f"{where}: urdf: no such file {self.urdf_path}")
         try:
-            self.urdf: yourdfpy.URDF = yourdfpy.URDF.load(str(self.urdf_path))
+            self.urdf = yourdfpy.URDF.load(str(self.urdf_path))
         except Exception as error:  # yourdfpy raises many kinds on a bad file
             raise InputError(f"{self.urdf_path}: not a valid URDF: {error}") from None
         self.joints = self._joint_specs(where)
@@ -167,8 +172,7 @@ class RobotModel:
 
     @cached_property
     def _pinocchio(self) -> tuple[Any, Any, Any, Any, Any, np.ndarray]:
-        import pinocchio
-
+        pinocchio = optional_import("pinocchio")
         model = pinocchio.buildModelFromUrdf(str(self.urdf_path))
         geometry = pinocchio.buildGeomFromUrdf(model, str(self.urdf_path), pinocchio.COLLISION)
         allowed = {frozenset(pair) for pair in self.config.allowed_collisions}

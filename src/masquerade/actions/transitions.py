@@ -60,8 +60,9 @@ class TransitionPlanner:
     """Plans transitions for one robot; reuses its ruckig objects (not thread-safe)."""
 
     def __init__(self, robot: RobotModel, control_rate: float = 100.0) -> None:
-        import ruckig
+        from masquerade.actions.robot import optional_import
 
+        ruckig = optional_import("ruckig")
         if control_rate <= 0:
             raise ValueError(f"control rate must be positive, got {control_rate}")
         self._ruckig = ruckig
