@@ -78,7 +78,9 @@ def test_player_streams_any_sequence_of_decisions(library: ActionLibrary) -> Non
     for k in range(round(14.0 * RATE)):
         t = k / RATE
         if round(t, 6) in schedule:
-            transition_end = t + player.play(t, *schedule[round(t, 6)])  # 0.9 and 1.25 land mid-transition
+            if round(t, 6) == 1.25:
+                assert player.in_transition  # this decision lands halfway through the last transition
+            transition_end = t + player.play(t, *schedule[round(t, 6)])
             assert player.current_motion == schedule[round(t, 6)][0]
         if t == 13.0:
             transition_end = t + player.rest(t)
