@@ -80,6 +80,7 @@ def transition_problems(robot: RobotModel, transition: Transition, rate: float) 
 
 
 def check_library(library: ActionLibrary, control_rate: float = 100.0) -> CheckReport:
+    """Every variant (limits at the control rate, self-collision) and every transition the paper defines."""
     robot = library.robot
     problems: list[str] = []
     violations = collisions = transitions = 0

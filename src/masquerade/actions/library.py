@@ -1,4 +1,4 @@
-"""The action library: every clip in 7 waist-yaw variants, checked and repaired, and its full check.
+"""The action library: every clip in 7 waist-yaw variants, each checked and, where needed, repaired.
 
 The paper (§III-F) turns the robot toward the person by offsetting the waist yaw of every motion
 by θ_w = -π/3 + π·i/9, i = 0..6, with collision handling, giving 13 × 7 = 91 motions; at run time
@@ -32,7 +32,7 @@ class Repair:
     """What was changed in one variant to keep it inside the limits and free of self-collision."""
 
     motion: str
-    yaw_index: int
+    yaw_index: int  # the variant; -1 for a clip being made (retargeting)
     kind: str  # "yaw_clamped" | "arm_lifted" | "unrepaired"
     detail: str
 
