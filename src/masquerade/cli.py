@@ -36,6 +36,8 @@ SCHEMAS = {
     "drivers": "masquerade.drivers.messages:DriverMessage",
     "scenario": "masquerade.perception.sources.scenario:Scenario",
     "perception": "masquerade.perception.config:PerceptionConfig",
+    "robot": "masquerade.actions.robot:RobotConfig",
+    "clip": "masquerade.actions.clips:ClipFile",
 }
 
 VocabularyOption = Annotated[

@@ -3,9 +3,7 @@
 Variants are checked from their analytic derivatives at the control rate and for self-collision;
 transitions start at each whole second of each variant and go to the start of every other motion
 in the same yaw variant (as the paper's in-betweening does), checked from ruckig's position extrema,
-its states at the control rate and the jerk of successive accelerations. Self-collision along
-transitions is checked in the centre yaw variant: the waist yaw turns the whole upper body, so
-the other variants only differ by how the arms pass the fixed base.
+its states at the control rate and the jerk of successive accelerations, and for self-collision.
 """
 
 from __future__ import annotations
@@ -32,7 +30,6 @@ class CheckReport:
     violations: int
     collisions: int
     repairs: int
-    braked_transitions: int
     problems: tuple[str, ...] = field(default=())
 
     def to_summary(self) -> dict[str, Any]:
@@ -43,7 +40,6 @@ class CheckReport:
             "violations": self.violations,
             "collisions": self.collisions,
             "repairs": self.repairs,
-            "braked_transitions": self.braked_transitions,
             "problems": list(self.problems),
         }
 
@@ -72,12 +68,9 @@ def limit_problems(
 
 def transition_problems(robot: RobotModel, transition: Transition, rate: float) -> list[str]:
     """Limits a transition breaks: exact position extrema, then p, v, a at the rate and jerk between."""
-    problems = []
-    for _, trajectory in transition.segments:
-        low = np.array([e.min for e in trajectory.position_extrema])
-        high = np.array([e.max for e in trajectory.position_extrema])
-        bad = (low < robot.lower - TOLERANCE) | (high > robot.upper + TOLERANCE)
-        problems += [f"position {n}" for n, b in zip(robot.joint_names, bad, strict=True) if b]
+    low, high = transition.position_range()
+    bad = (low < robot.lower - TOLERANCE) | (high > robot.upper + TOLERANCE)
+    problems = [f"position {n}" for n, b in zip(robot.joint_names, bad, strict=True) if b]
     times = np.linspace(0.0, transition.duration, round(transition.duration * rate) + 1)
     states = [transition.state(t) for t in times]
     positions, velocities, accelerations = (np.array([s[k] for s in states]) for k in range(3))
@@ -87,9 +80,10 @@ def transition_problems(robot: RobotModel, transition: Transition, rate: float) 
 
 
 def check_library(library: ActionLibrary, control_rate: float = 100.0) -> CheckReport:
+    """Every variant (limits at the control rate, self-collision) and every transition the paper defines."""
     robot = library.robot
     problems: list[str] = []
-    violations = collisions = transitions = braked = 0
+    violations = collisions = transitions = 0
     for (motion, index), clip in library.variants.items():
         found = limit_problems(robot, *clip.sample(clip.sample_times(control_rate)))
         touching = sampled_collisions(robot, clip)
@@ -98,7 +92,6 @@ def check_library(library: ActionLibrary, control_rate: float = 100.0) -> CheckR
         problems += [f"{motion}[{index}]: {p}" for p in found]
         problems += [f"{motion}[{index}]: {a} touches {b} at {t:.2f} s" for t, a, b in touching[:1]]
     planner = TransitionPlanner(robot, control_rate)
-    centre = len(library.yaw_offsets) // 2
     for index in range(len(library.yaw_offsets)):
         for source in library.motion_names:
             clip = library.clip(source, index)
@@ -109,9 +102,8 @@ def check_library(library: ActionLibrary, control_rate: float = 100.0) -> CheckR
                         continue
                     transition = planner.plan(start, library.clip(target, index).state(0.0))
                     transitions += 1
-                    braked += transition.braked
                     found = transition_problems(robot, transition, control_rate)
-                    touching = _transition_collisions(robot, transition) if index == centre else []
+                    touching = _transition_collisions(robot, transition)
                     violations += bool(found)
                     collisions += bool(touching)
                     name = f"{source}@{second}s->{target}[{index}]"
@@ -124,7 +116,6 @@ def check_library(library: ActionLibrary, control_rate: float = 100.0) -> CheckR
         violations=violations,
         collisions=collisions,
         repairs=len(library.repairs),
-        braked_transitions=braked,
         problems=tuple(problems),
     )
 

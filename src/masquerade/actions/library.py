@@ -1,4 +1,4 @@
-"""The action library: every clip in 7 waist-yaw variants, checked and repaired, and its full check.
+"""The action library: every clip in 7 waist-yaw variants, each checked and, where needed, repaired.
 
 The paper (§III-F) turns the robot toward the person by offsetting the waist yaw of every motion
 by θ_w = -π/3 + π·i/9, i = 0..6, with collision handling, giving 13 × 7 = 91 motions; at run time
@@ -32,7 +32,7 @@ class Repair:
     """What was changed in one variant to keep it inside the limits and free of self-collision."""
 
     motion: str
-    yaw_index: int
+    yaw_index: int  # the variant; -1 for a clip being made (retargeting)
     kind: str  # "yaw_clamped" | "arm_lifted" | "unrepaired"
     detail: str
 
@@ -63,21 +63,22 @@ def _yaw_variant(robot: RobotModel, clip: Clip, index: int, offset: float) -> tu
                 f"waist yaw offset {offset:+.3f} rad clamped to {applied:+.3f}",
             )
         )
-    keyframes = clip.keyframes.copy()
-    keyframes[:, column] += applied
-    return clip.refit(keyframes, robot), repairs
+    offsets = np.zeros(len(robot.joints))
+    offsets[column] = applied
+    return clip.shifted(offsets), repairs
 
 
 def lift_arms_clear(robot: RobotModel, clip: Clip, index: int) -> tuple[Clip, list[Repair]]:
     """Raise each arm's repair joint over the keyframes around its collisions until none is left."""
     repairs: list[Repair] = []
+    touching = sampled_collisions(robot, clip)
     for joint in robot.repair_joints:
         links = robot.links_below(joint)
         column = robot.joint_names.index(joint)
-        hits = [t for t, a, b in sampled_collisions(robot, clip) if a in links or b in links]
+        hits = [t for t, a, b in touching if a in links or b in links]
         if not hits:
             continue
-        first, last = min(hits) - REPAIR_PAD * clip.time_scale, max(hits) + REPAIR_PAD * clip.time_scale
+        first, last = min(hits) - REPAIR_PAD, max(hits) + REPAIR_PAD
         # the keyframes bracketing the touching stretch, so every touching segment moves
         lo = max(int(np.searchsorted(clip.times, first, "right")) - 1, 0)
         hi = min(int(np.searchsorted(clip.times, last, "left")), len(clip.times) - 1)
@@ -90,11 +91,12 @@ def lift_arms_clear(robot: RobotModel, clip: Clip, index: int) -> tuple[Clip, li
                 keyframes[rows, column] + step * REPAIR_STEP, robot.upper[column]
             )
             candidate = clip.refit(keyframes, robot)
-            if not any(a in links or b in links for _, a, b in sampled_collisions(robot, candidate)):
+            remaining = sampled_collisions(robot, candidate)
+            if not any(a in links or b in links for _, a, b in remaining):
                 lift = step * REPAIR_STEP
                 detail = f"{joint} +{lift:.2f} rad on keyframes {lo}..{hi} ({first:.2f}-{last:.2f} s)"
                 repairs.append(Repair(clip.name, index, "arm_lifted", detail))
-                clip = candidate
+                clip, touching = candidate, remaining
                 break
         else:
             repairs.append(

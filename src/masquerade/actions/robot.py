@@ -8,10 +8,11 @@ pinocchio (with coal) does forward kinematics and self-collision on the same fil
 
 from __future__ import annotations
 
+import importlib
 from functools import cached_property
 from importlib import resources
 from pathlib import Path
-from typing import TYPE_CHECKING, Any, Literal
+from typing import Any, Literal
 
 import numpy as np
 from pydantic import BaseModel, ConfigDict, Field, PositiveFloat
@@ -19,10 +20,15 @@ from pydantic import BaseModel, ConfigDict, Field, PositiveFloat
 from masquerade.actions.commands import JointSpec
 from masquerade.io import InputError, load_model
 
-if TYPE_CHECKING:
-    import yourdfpy
-
 DEFAULT_ROBOT = "default"
+
+
+def optional_import(module: str) -> Any:
+    """Import a library of the `robot` extra, or say how to install it."""
+    try:
+        return importlib.import_module(module)
+    except ImportError:
+        raise InputError(f"the action library needs {module}: install masquerade[robot]") from None
 
 
 class JointLimits(BaseModel):
@@ -53,6 +59,9 @@ class RobotConfig(BaseModel):
     rest_pose: dict[str, float] = Field(default_factory=dict, description="Joints not named rest at 0.")
     repair_joints: list[str] = Field(
         default_factory=list, description="Raising one moves the links below it away from the body."
+    )
+    motions: str | None = Field(
+        None, description="Folder of this robot's clips, relative to this config (default: the shipped ones)."
     )
     collision_margin: float = Field(0.005, ge=0.0, description="Closer than this (m) counts as collision.")
     allowed_collisions: list[tuple[str, str]] = Field(
@@ -85,19 +94,17 @@ class RobotModel:
     """
 
     def __init__(self, config: RobotConfig, config_path: Path) -> None:
-        import yourdfpy
-
+        yourdfpy = optional_import("yourdfpy")
         self.config = config
         self.config_path = Path(config_path)
         self.name = config.name
         self.urdf_path = (self.config_path.parent / config.urdf).resolve()
+        self.motions_path = (self.config_path.parent / config.motions).resolve() if config.motions else None
         where = str(self.config_path)
         if not self.urdf_path.is_file():
             raise InputError(f"{where}: urdf: no such file {self.urdf_path}")
         try:
-            self.urdf: yourdfpy.URDF = yourdfpy.URDF.load(
-                str(self.urdf_path), build_scene_graph=False, load_meshes=False
-            )
+            self.urdf = yourdfpy.URDF.load(str(self.urdf_path))
         except Exception as error:  # yourdfpy raises many kinds on a bad file
             raise InputError(f"{self.urdf_path}: not a valid URDF: {error}") from None
         self.joints = self._joint_specs(where)
@@ -169,8 +176,7 @@ class RobotModel:
 
     @cached_property
     def _pinocchio(self) -> tuple[Any, Any, Any, Any, Any, np.ndarray]:
-        import pinocchio
-
+        pinocchio = optional_import("pinocchio")
         model = pinocchio.buildModelFromUrdf(str(self.urdf_path))
         geometry = pinocchio.buildGeomFromUrdf(model, str(self.urdf_path), pinocchio.COLLISION)
         allowed = {frozenset(pair) for pair in self.config.allowed_collisions}
@@ -184,7 +190,15 @@ class RobotModel:
                 if not adjacent and links not in allowed:
                     geometry.addCollisionPair(pinocchio.CollisionPair(i, k))
         index_q = np.array([model.joints[model.getJointId(name)].idx_q for name in self.joint_names])
-        return pinocchio, model, model.createData(), geometry, pinocchio.GeometryData(geometry), index_q
+        geometry_data = pinocchio.GeometryData(geometry)
+        for request in geometry_data.collisionRequests:
+            request.security_margin = self.config.collision_margin  # closer than this counts as touching
+        return pinocchio, model, model.createData(), geometry, geometry_data, index_q
+
+    @cached_property
+    def _neutral(self) -> np.ndarray:
+        pinocchio, model = self._pinocchio[:2]
+        return np.asarray(pinocchio.neutral(model))
 
     @staticmethod
     def _link_of(geometry_name: str) -> str:
@@ -192,8 +206,8 @@ class RobotModel:
         return geometry_name.rpartition("_")[0]
 
     def _configuration(self, q: np.ndarray) -> np.ndarray:
-        pinocchio, model, _, _, _, index_q = self._pinocchio
-        full = pinocchio.neutral(model)
+        index_q = self._pinocchio[5]
+        full = self._neutral.copy()
         full[index_q] = q
         return full
 
@@ -213,7 +227,10 @@ class RobotModel:
     def collisions(self, q: np.ndarray) -> list[tuple[str, str, float]]:
         """Link pairs closer than the collision margin, with their distance (m; negative = overlap)."""
         pinocchio, model, data, geometry, geometry_data, _ = self._pinocchio
-        pinocchio.computeDistances(model, data, geometry, geometry_data, self._configuration(np.asarray(q)))
+        configuration = self._configuration(np.asarray(q))
+        if not pinocchio.computeCollisions(model, data, geometry, geometry_data, configuration, False):
+            return []  # the common case, answered without measuring every distance
+        pinocchio.computeDistances(model, data, geometry, geometry_data, configuration)
         found = []
         for pair, result in zip(geometry.collisionPairs, geometry_data.distanceResults, strict=True):
             if result.min_distance < self.config.collision_margin:
