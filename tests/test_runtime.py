@@ -118,7 +118,11 @@ def test_a_gap_in_the_frames_sends_the_robot_to_rest_and_back(library, tmp_path:
     assert [w.status for w in watchdog[:2]] == ["lost", "resumed"]
     lost, resumed = watchdog[0].t, watchdog[1].t
     last_frame = max(e.t for e in events if isinstance(e, FrameEvent) and e.t < lost)
-    assert last_frame + runtime.config.watchdog_timeout < lost <= last_frame + runtime.config.watchdog_timeout + 0.02
+    assert (
+        last_frame + runtime.config.watchdog_timeout
+        < lost
+        <= last_frame + runtime.config.watchdog_timeout + 0.02
+    )
     assert 8.0 <= resumed <= 8.1
     at_rest = [e for e in events if isinstance(e, JointsEvent) and lost + 2.5 <= e.t < resumed]
     assert at_rest, "the robot holds its rest pose until frames come back"

@@ -20,7 +20,9 @@ def test_default_vocabulary_is_the_papers():
 
 def test_observation_key_round_trip():
     vocab = default_vocabulary()
-    obs = vocab.observation(raised_hands=2, distance="close", gaze="gaze", hand_velocity="waving", approaching="leave")
+    obs = vocab.observation(
+        raised_hands=2, distance="close", gaze="gaze", hand_velocity="waving", approaching="leave"
+    )
     assert obs.key == "raised_hands=2;distance=close;gaze=gaze;hand_velocity=waving;approaching=leave"
     assert Observation.parse(obs.key) == obs
     assert obs.get("distance") == "close"
@@ -31,7 +33,9 @@ def test_observation_key_round_trip():
 def test_observation_rejects_values_outside_the_vocabulary():
     vocab = default_vocabulary()
     with pytest.raises(ValueError, match="distance='near' is not one of: close, far"):
-        vocab.observation(raised_hands=0, distance="near", gaze="gaze", hand_velocity="waving", approaching="static")
+        vocab.observation(
+            raised_hands=0, distance="near", gaze="gaze", hand_velocity="waving", approaching="static"
+        )
     with pytest.raises(ValueError, match="missing"):
         vocab.observation(raised_hands=0)
     with pytest.raises(ValueError, match="not name=value"):

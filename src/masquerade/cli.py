@@ -81,8 +81,6 @@ def vocabulary(file: VocabularyOption = None, as_json: JsonFlag = False) -> None
     console.print(factors)
 
 
-
-
 @app.command()
 def schema(name: Annotated[str, typer.Argument(help=f"One of: {', '.join(SCHEMAS)}")]) -> None:
     """Print the JSON Schema of a file format."""
@@ -93,8 +91,12 @@ def schema(name: Annotated[str, typer.Argument(help=f"One of: {', '.join(SCHEMAS
     echo_json(model.model_json_schema())
 
 
-PersonaOption = Annotated[str, typer.Option("--persona", "-p", help="A preset name or a behaviour database file.")]
-SeedOption = Annotated[int, typer.Option("--seed", help="Seeds the scenario's noise and the stochastic rows.")]
+PersonaOption = Annotated[
+    str, typer.Option("--persona", "-p", help="A preset name or a behaviour database file.")
+]
+SeedOption = Annotated[
+    int, typer.Option("--seed", help="Seeds the scenario's noise and the stochastic rows.")
+]
 LogOption = Annotated[Path | None, typer.Option("--log", help="Write every event to this JSONL file.")]
 SecondsOption = Annotated[float | None, typer.Option("--seconds", help="Stop after this many seconds.")]
 
@@ -122,7 +124,9 @@ def _serve(runtime: Runtime, seconds: float | None, log: Path | None) -> float:
 @app.command()
 def simulate(
     persona: PersonaOption,
-    scenario: Annotated[str, typer.Option("--scenario", "-s", help="Scenario file or shipped name (cafe, ...).")],
+    scenario: Annotated[
+        str, typer.Option("--scenario", "-s", help="Scenario file or shipped name (cafe, ...).")
+    ],
     seconds: SecondsOption = None,
     seed: SeedOption = 0,
     log: LogOption = None,
@@ -161,8 +165,12 @@ def simulate(
 @app.command()
 def run(
     persona: PersonaOption,
-    source: Annotated[str, typer.Option("--source", help="camera:N, video:F, realsense, zed, replay:F, sim:S")],
-    robot: Annotated[str, typer.Option("--robot", help="sim, record:FILE, stream:ws://HOST:PORT, ros2")] = "sim",
+    source: Annotated[
+        str, typer.Option("--source", help="camera:N, video:F, realsense, zed, replay:F, sim:S")
+    ],
+    robot: Annotated[
+        str, typer.Option("--robot", help="sim, record:FILE, stream:ws://HOST:PORT, ros2")
+    ] = "sim",
     viewer: Annotated[bool, typer.Option("--viewer", help="Serve the live web view.")] = False,
     port: Annotated[int, typer.Option("--port", help="Port of the web view.")] = 8080,
     log: LogOption = None,

@@ -281,7 +281,11 @@ class Runtime:
                 heading=decision.heading,
             )
         )
-        if decision.changed or decision.trigger in ("initial", "person") or self._off_target(decision.heading):
+        if (
+            decision.changed
+            or decision.trigger in ("initial", "person")
+            or self._off_target(decision.heading)
+        ):
             self._start_motion(t, decision.state.motion, decision.heading)
         self._set_face(t, decision.state.face)
 
@@ -417,7 +421,11 @@ def simulation_summary(
 
     reaction = report.latency.reaction
     return {
-        "reaction_latency_ms": {"median": ms(reaction.median), "p95": ms(reaction.p95), "max": ms(reaction.max)},
+        "reaction_latency_ms": {
+            "median": ms(reaction.median),
+            "p95": ms(reaction.p95),
+            "max": ms(reaction.max),
+        },
         "decisions": report.decisions,
         "decisions_per_person": dict(sorted(record.per_person.items())),
         "states_visited": record.states,

@@ -20,7 +20,9 @@ def test_engine_step(benchmark, example, n_guests):
     current = [rng.choice(observations) for _ in range(n_guests)]
     for _ in range(200):
         current = [o if rng.random() < 0.95 else rng.choice(observations) for o in current]
-        frames.append([Guest(str(i), o, rng.uniform(0.1, 2.0), rng.uniform(-1, 1)) for i, o in enumerate(current)])
+        frames.append(
+            [Guest(str(i), o, rng.uniform(0.1, 2.0), rng.uniform(-1, 1)) for i, o in enumerate(current)]
+        )
     engine = BehaviorEngine(example)
     clock = itertools.count()
 

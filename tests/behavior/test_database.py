@@ -52,13 +52,20 @@ def test_save_and_load_round_trip(example, vocabulary, tmp_path: Path):
             lambda d: d["transitions"]["small_bow"].pop(WAVING_FAR),
             f"state 'small_bow', observation '{WAVING_FAR}': missing",
         ),
-        (lambda d: d["transitions"]["small_bow"].__setitem__(WAVING_FAR, "dance"), "next state 'dance' does not exist"),
         (
-            lambda d: d["transitions"]["small_bow"].__setitem__(WAVING_FAR, {"read_book": 0.5, "hide_away": 0.2}),
+            lambda d: d["transitions"]["small_bow"].__setitem__(WAVING_FAR, "dance"),
+            "next state 'dance' does not exist",
+        ),
+        (
+            lambda d: d["transitions"]["small_bow"].__setitem__(
+                WAVING_FAR, {"read_book": 0.5, "hide_away": 0.2}
+            ),
             "probabilities sum to 0.7, not 1",
         ),
         (
-            lambda d: d["transitions"]["small_bow"].__setitem__(WAVING_FAR, {"read_book": 1.5, "hide_away": -0.5}),
+            lambda d: d["transitions"]["small_bow"].__setitem__(
+                WAVING_FAR, {"read_book": 1.5, "hide_away": -0.5}
+            ),
             "probabilities must be finite and >= 0",
         ),
         (lambda d: d["transitions"]["small_bow"].__setitem__(WAVING_FAR, {}), "empty probability row"),
@@ -67,12 +74,20 @@ def test_save_and_load_round_trip(example, vocabulary, tmp_path: Path):
             lambda d: d["states"][0].__setitem__("face", "grin"),
             "state 'read_book': face 'grin' is not in the vocabulary",
         ),
-        (lambda d: d["states"][1].__setitem__("motion", "moonwalk"), "motion 'moonwalk' is not in the vocabulary"),
+        (
+            lambda d: d["states"][1].__setitem__("motion", "moonwalk"),
+            "motion 'moonwalk' is not in the vocabulary",
+        ),
         (lambda d: d["transitions"].pop("hide_away"), "state 'hide_away': no transitions"),
-        (lambda d: d["transitions"]["hide_away"].__setitem__("raised_hands=3", "read_book"), "not in the vocabulary"),
+        (
+            lambda d: d["transitions"]["hide_away"].__setitem__("raised_hands=3", "read_book"),
+            "not in the vocabulary",
+        ),
     ],
 )
-def test_problems_name_state_and_observation(example_data, vocabulary, tmp_path: Path, mutate, expected, capsys):
+def test_problems_name_state_and_observation(
+    example_data, vocabulary, tmp_path: Path, mutate, expected, capsys
+):
     mutate(example_data)
     path = tmp_path / "bad.json"
     path.write_text(json.dumps(example_data))
@@ -148,7 +163,9 @@ def test_show_draws_every_state_and_edge(tmp_path: Path, example, vocabulary, dr
     if drawing == "dot":
         assert '"read_book" -> "hide_away"' in text
     if drawing == "html":
-        assert "<svg" in text and "<script" not in text and "http" not in text.replace("http://www.w3.org", "")
+        assert (
+            "<svg" in text and "<script" not in text and "http" not in text.replace("http://www.w3.org", "")
+        )
         assert text.count("<tr><td>") == 5 * len(vocabulary.observation_keys)
 
 

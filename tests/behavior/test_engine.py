@@ -12,7 +12,9 @@ VOCAB = default_vocabulary()
 
 
 def obs(hands=0, distance="far", gaze="no_gaze", waving="not_waving", moving="static"):
-    return VOCAB.observation(raised_hands=hands, distance=distance, gaze=gaze, hand_velocity=waving, approaching=moving)
+    return VOCAB.observation(
+        raised_hands=hands, distance=distance, gaze=gaze, hand_velocity=waving, approaching=moving
+    )
 
 
 def guest(gid, observation, curiosity=1.0, heading=0.0):
@@ -75,9 +77,15 @@ def test_dwell_time_holds_the_motion_and_the_latest_situation_decides(example):
 def test_a_new_person_of_interest_is_answered_during_the_dwell(example):
     engine = BehaviorEngine(example, config=EngineConfig(min_dwell=2.0))
     looking = obs(gaze="gaze")
-    timeline = [(0.0, [guest("a", looking)]), (0.5, [guest("a", looking), guest("b", obs(hands=2), curiosity=9.0)])]
+    timeline = [
+        (0.0, [guest("a", looking)]),
+        (0.5, [guest("a", looking), guest("b", obs(hands=2), curiosity=9.0)]),
+    ]
     decisions = simulate(engine, timeline, until=1.0)
-    assert [(round(d.t, 2), d.trigger, d.person) for d in decisions] == [(0.0, "initial", "a"), (0.5, "person", "b")]
+    assert [(round(d.t, 2), d.trigger, d.person) for d in decisions] == [
+        (0.0, "initial", "a"),
+        (0.5, "person", "b"),
+    ]
 
 
 def test_nobody_when_the_scene_empties(example):
@@ -91,14 +99,20 @@ def test_nobody_when_the_scene_empties(example):
 
 def test_heading_of_the_person_of_interest(example):
     engine = BehaviorEngine(example)
-    engine.step(0.0, [guest("a", obs(gaze="gaze"), heading=0.4), guest("b", obs(), curiosity=0.1, heading=-1.0)])
+    engine.step(
+        0.0, [guest("a", obs(gaze="gaze"), heading=0.4), guest("b", obs(), curiosity=0.1, heading=-1.0)]
+    )
     assert engine.heading == pytest.approx(0.4)
 
 
 def stochastic(example_data) -> BehaviorDatabase:
     looking = obs(gaze="gaze").key
     for state in example_data["transitions"]:
-        example_data["transitions"][state][looking] = {"small_bow": 0.5, "wave_hand_small": 0.3, "look_around": 0.2}
+        example_data["transitions"][state][looking] = {
+            "small_bow": 0.5,
+            "wave_hand_small": 0.3,
+            "look_around": 0.2,
+        }
     return BehaviorDatabase.model_validate(example_data)
 
 

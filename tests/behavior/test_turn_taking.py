@@ -12,7 +12,9 @@ def guest(gid: str, curiosity: float) -> Guest:
     return Guest(id=gid, observation=NOBODY, curiosity=curiosity, heading=0.0)
 
 
-def run(turns: TurnTaking, people: list[Guest], start: float, stop: float, dt: float = 0.1) -> list[str | None]:
+def run(
+    turns: TurnTaking, people: list[Guest], start: float, stop: float, dt: float = 0.1
+) -> list[str | None]:
     chosen = []
     for i in range(round((stop - start) / dt)):
         chosen.append(turns.update(start + i * dt, people))
@@ -81,7 +83,9 @@ def test_a_challenger_who_becomes_much_more_interesting_interrupts_at_once():
     run(turns, [guest("a", 1.0), guest("b", 0.5)], 0.0, 1.0)
     assert turns.person_of_interest == "a"
     assert turns.update(1.0, [guest("a", 1.0), guest("b", 0.5)]) == "a"
-    assert turns.update(1.1, [guest("a", 1.0), guest("b", 2.0)]) == "b", "b starts waving: no waiting for min_turn"
+    assert turns.update(1.1, [guest("a", 1.0), guest("b", 2.0)]) == "b", (
+        "b starts waving: no waiting for min_turn"
+    )
 
 
 def test_a_person_who_returns_soon_keeps_their_history():

@@ -92,7 +92,9 @@ def test_a_looping_replay_starts_a_fresh_guest_base() -> None:
 def test_a_vocabulary_with_factors_perception_cannot_measure_is_refused() -> None:
     vocabulary = default_vocabulary()
     extra = vocabulary.model_copy(
-        update={"factors": (*vocabulary.factors, vocabulary.factors[0].model_copy(update={"name": "smiling"}))}
+        update={
+            "factors": (*vocabulary.factors, vocabulary.factors[0].model_copy(update={"name": "smiling"}))
+        }
     )
     with pytest.raises(InputError, match="smiling"):
         Perception(extra)

@@ -70,7 +70,9 @@ def test_walking_back_is_leave(read_clip: Reader) -> None:
     assert not any(o.get("approaching") == "approach" for o in readings)
 
 
-@pytest.mark.parametrize("clip", ["bow_normal_001", "bye_normal_001", "byebye_normal_001", "respond_normal_001"])
+@pytest.mark.parametrize(
+    "clip", ["bow_normal_001", "bye_normal_001", "byebye_normal_001", "respond_normal_001"]
+)
 def test_gaze_when_facing_the_robot_and_not_when_turned_90_degrees(read_clip: Reader, clip: str) -> None:
     facing = read_clip(clip)
     assert sum(o.get("gaze") == "gaze" for o in facing) >= 0.9 * len(facing)

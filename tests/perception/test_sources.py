@@ -46,7 +46,11 @@ def test_greeting_reads_as_approach_then_a_wave_then_leave() -> None:
     for frame in drain(open_source("sim:greeting")):
         for guest in perception.update(frame):
             seen.add((guest.observation.get("hand_velocity"), guest.observation.get("approaching")))
-    assert ("waving", "static") in seen and ("not_waving", "approach") in seen and ("not_waving", "leave") in seen
+    assert (
+        ("waving", "static") in seen
+        and ("not_waving", "approach") in seen
+        and ("not_waving", "leave") in seen
+    )
 
 
 def test_shy_visitor_leaves_the_room_empty_for_a_minute() -> None:
@@ -105,7 +109,9 @@ def test_bad_recording_line_is_named(tmp_path: Path) -> None:
 
 def test_nan_in_a_recording_is_dropped(tmp_path: Path) -> None:
     path = tmp_path / "nan.jsonl"
-    path.write_text('{"t": 0, "people": [{"id": "1", "keypoints": {"nose": [NaN, 0, 1], "neck": [1, 0, 1.4]}}]}\n')
+    path.write_text(
+        '{"t": 0, "people": [{"id": "1", "keypoints": {"nose": [NaN, 0, 1], "neck": [1, 0, 1.4]}}]}\n'
+    )
     (frame,) = read_recording(path)
     assert dict(frame.skeletons[0].keypoints) == {"neck": (1.0, 0.0, 1.4)}
 

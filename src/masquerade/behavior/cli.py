@@ -20,7 +20,9 @@ class DrawingFormat(StrEnum):
 
 
 FileArgument = Annotated[Path, typer.Argument(help="Behaviour database (JSON).")]
-VocabularyOption = Annotated[Path | None, typer.Option("--vocabulary", help="Vocabulary file (default: mask).")]
+VocabularyOption = Annotated[
+    Path | None, typer.Option("--vocabulary", help="Vocabulary file (default: mask).")
+]
 
 
 def check(
@@ -47,7 +49,9 @@ def check(
     typer.echo(f"  stochastic rows: {stats.stochastic_rows}, mean entropy {stats.mean_entropy_bits:.2f} bits")
     typer.echo(f"  states never left: {', '.join(stats.never_left) or 'none'}")
     if not stats.vocabulary_matches:
-        typer.echo(f"  note: built for another version of vocabulary {database.vocabulary.name!r} (hash differs)")
+        typer.echo(
+            f"  note: built for another version of vocabulary {database.vocabulary.name!r} (hash differs)"
+        )
 
 
 def show(

@@ -140,7 +140,9 @@ def _entry_problems(entry: NextState, known: set[str], state: str, observation: 
     if not entry:
         return [Problem("empty probability row", state, observation)]
     problems = [
-        Problem(f"next state {target!r} does not exist", state, observation) for target in entry if target not in known
+        Problem(f"next state {target!r} does not exist", state, observation)
+        for target in entry
+        if target not in known
     ]
     if any(not math.isfinite(p) or p < 0 for p in entry.values()):
         problems.append(Problem("probabilities must be finite and >= 0", state, observation))

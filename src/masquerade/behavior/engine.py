@@ -118,7 +118,9 @@ class BehaviorEngine:
         else:
             row = self.database.distribution(previous.name, self.observation.key)
             chosen = self._states[self._sample(row)]
-            who = "nobody is there" if self.person_of_interest is None else f"person {self.person_of_interest}"
+            who = (
+                "nobody is there" if self.person_of_interest is None else f"person {self.person_of_interest}"
+            )
             reason = f"{_TRIGGER_TEXT[trigger]}: {who}, {self.observation.key} → {chosen.name}"
             if len(row) > 1:
                 reason += f" (p={row[chosen.name]:.2f})"
@@ -144,7 +146,8 @@ class BehaviorEngine:
             return next(iter(row))
         penalty = self.config.repetition_penalty
         weights = [
-            p * (1.0 - penalty) ** sum(m == self._states[name].motion for m in self._recent) for name, p in row.items()
+            p * (1.0 - penalty) ** sum(m == self._states[name].motion for m in self._recent)
+            for name, p in row.items()
         ]
         if sum(weights) <= 0.0:
             weights = list(row.values())

@@ -45,7 +45,9 @@ def to_dot(database: BehaviorDatabase, vocabulary: Vocabulary) -> str:
         label = f"{state.name}\\n{state.motion} + {state.face}"
         lines.append(f'  "{state.name}" [label="{label}", peripheries={peripheries}];')
     for (source, target), weight in edge_weights(database, vocabulary).items():
-        lines.append(f'  "{source}" -> "{target}" [label="{_weight(weight)}", penwidth={1 + math.log1p(weight):.2f}];')
+        lines.append(
+            f'  "{source}" -> "{target}" [label="{_weight(weight)}", penwidth={1 + math.log1p(weight):.2f}];'
+        )
     lines.append("}")
     return "\n".join(lines) + "\n"
 
@@ -85,7 +87,9 @@ def to_html(database: BehaviorDatabase, vocabulary: Vocabulary) -> str:
     for (source, target), weight in edges.items():
         (x1, y1), (x2, y2) = position[source], position[target]
         width = 0.5 + 5 * weight / heaviest
-        title = f"<title>{html.escape(source)} → {html.escape(target)}: {_weight(weight)} observations</title>"
+        title = (
+            f"<title>{html.escape(source)} → {html.escape(target)}: {_weight(weight)} observations</title>"
+        )
         if source == target:
             svg.append(
                 f'<circle cx="{x1:.1f}" cy="{y1 - 38:.1f}" r="16" fill="none" stroke="#999" '

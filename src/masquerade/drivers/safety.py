@@ -124,7 +124,9 @@ class LimitGuard:
             # an overshoot of floating-point size (a trajectory that ends exactly on a limit) is
             # clamped without a report: it is the limit, up to rounding
             if abs(safe - value) > ROUNDING * max(1.0, high - low):
-                violations.append(LimitViolation(t, name, kind, value, high if value > high else low, "clamped"))
+                violations.append(
+                    LimitViolation(t, name, kind, value, high if value > high else low, "clamped")
+                )
             return safe
 
         positions, velocities, accelerations = [], [], []

@@ -18,13 +18,18 @@ if TYPE_CHECKING:
     from masquerade.perception.skeleton import Frame
 
 SourceArgument = Annotated[
-    str, typer.Argument(help="sim:NAME|FILE.yaml, replay:FILE.jsonl|FILE.bvh, camera:N, video:FILE, realsense, zed")
+    str,
+    typer.Argument(
+        help="sim:NAME|FILE.yaml, replay:FILE.jsonl|FILE.bvh, camera:N, video:FILE, realsense, zed"
+    ),
 ]
 SecondsOption = Annotated[
-    float | None, typer.Option("--seconds", "-s", help="Stop after this many seconds (default: the source's end).")
+    float | None,
+    typer.Option("--seconds", "-s", help="Stop after this many seconds (default: the source's end)."),
 ]
 PoseModelOption = Annotated[
-    Path | None, typer.Option("--pose-model", help="MediaPipe .task model for camera/video/realsense sources.")
+    Path | None,
+    typer.Option("--pose-model", help="MediaPipe .task model for camera/video/realsense sources."),
 ]
 
 
@@ -64,7 +69,9 @@ def observe(
     for frame in _frames(source, seconds, pose_model):
         guests = perception.update(frame)
         interest = turns.update(frame.t, guests)
-        people = [{"id": g.id, "observation": g.observation.key, "curiosity": round(g.curiosity, 4)} for g in guests]
+        people = [
+            {"id": g.id, "observation": g.observation.key, "curiosity": round(g.curiosity, 4)} for g in guests
+        ]
         if as_json:
             typer.echo(json.dumps({"t": round(frame.t, 4), "people": people, "person_of_interest": interest}))
         else:

@@ -62,7 +62,9 @@ class PerceptionConfig(BaseModel):
     wave_band: float = Field(0.1, ge=0, description="Hysteresis band around t_v (m/s).")
     hand_smoothing: float = Field(0.08, gt=0, description="Time constant of the wrist position filter (s).")
     speed_smoothing: float = Field(0.3, gt=0, description="Time constant of the wrist speed filter (s).")
-    approach_window: float = Field(1.0, gt=0, description="L_v (s): the nose track over which approach is measured.")
+    approach_window: float = Field(
+        1.0, gt=0, description="L_v (s): the nose track over which approach is measured."
+    )
     approach_speed: float = Field(
         0.2,
         gt=0,
@@ -84,5 +86,7 @@ class PerceptionConfig(BaseModel):
     reentry_distance: float = Field(
         1.5, ge=0, description="...and within this distance of where they were last seen (m)."
     )
-    reentry_height: float = Field(0.15, ge=0, description="...and whose body height differs by no more than this (m).")
+    reentry_height: float = Field(
+        0.15, ge=0, description="...and whose body height differs by no more than this (m)."
+    )
     curiosity: CuriosityWeights = Field(default_factory=CuriosityWeights)

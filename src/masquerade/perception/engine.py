@@ -30,7 +30,9 @@ class Perception:
         known = {"raised_hands", "distance", "gaze", "hand_velocity", "approaching"}
         if not set(self._factors) <= known:
             unknown = ", ".join(sorted(set(self._factors) - known))
-            raise InputError(f"vocabulary {self.vocabulary.name!r} has factors perception cannot measure: {unknown}")
+            raise InputError(
+                f"vocabulary {self.vocabulary.name!r} has factors perception cannot measure: {unknown}"
+            )
         self._tracker = Tracker(self.config)
         self._people: dict[str, PersonFeatures] = {}
         self._features: dict[str, Features] = {}

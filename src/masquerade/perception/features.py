@@ -241,7 +241,9 @@ class PersonFeatures:
         else:
             velocity = (0.0, 0.0, 0.0)
         beta = 1.0 - math.exp(-dt / c.speed_smoothing)
-        speed = self._hand_speed[i] = self._hand_speed[i] + beta * (math.hypot(*velocity) - self._hand_speed[i])
+        speed = self._hand_speed[i] = self._hand_speed[i] + beta * (
+            math.hypot(*velocity) - self._hand_speed[i]
+        )
         m = self._hand_velocity[i]
         m = self._hand_velocity[i] = (
             m[0] + beta * (velocity[0] - m[0]),

@@ -126,7 +126,9 @@ class Tracker:
         # People without a usable source id: match to the guests not yet seen in this frame.
         candidates = [p for p in self._active.values() if p.id not in seen]
         unmatched = set(range(len(anonymous)))
-        for i, j in _pair([a for _, a in anonymous], [p.position for p in candidates], self._config.match_distance):
+        for i, j in _pair(
+            [a for _, a in anonymous], [p.position for p in candidates], self._config.match_distance
+        ):
             seen[candidates[j].id] = anonymous[i]
             unmatched.discard(i)
         newcomers = fresh_sources + [anonymous[i] for i in sorted(unmatched)]

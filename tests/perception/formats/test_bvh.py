@@ -111,7 +111,10 @@ def test_placement_puts_the_performer_ahead_facing_the_robot(mocap_clip: BvhClip
         assert math.hypot(*kp["nose"][:2]) < math.hypot(*kp["neck"][:2]) - 0.05
         # Facing the robot, their left hand is on the robot's right.
         to_robot = (-math.cos(heading), -math.sin(heading))
-        left = (kp["left_shoulder"][0] - kp["right_shoulder"][0], kp["left_shoulder"][1] - kp["right_shoulder"][1])
+        left = (
+            kp["left_shoulder"][0] - kp["right_shoulder"][0],
+            kp["left_shoulder"][1] - kp["right_shoulder"][1],
+        )
         assert to_robot[0] * left[1] - to_robot[1] * left[0] > 0.2  # left = up × forward
 
 

@@ -53,7 +53,11 @@ def test_given_depth_places_the_hips_there(outputs: dict) -> None:
     person = outputs["messi5.jpg"]
     camera = CameraPose(position=(0.1, 0.0, 1.0))
     kp = from_world_landmarks(
-        person["world_landmarks_m"], person["image_landmarks"], intrinsics("messi5.jpg"), camera=camera, depth=3.0
+        person["world_landmarks_m"],
+        person["image_landmarks"],
+        intrinsics("messi5.jpg"),
+        camera=camera,
+        depth=3.0,
     ).keypoints
     assert kp["pelvis"][0] == pytest.approx(3.1, abs=0.05)
 

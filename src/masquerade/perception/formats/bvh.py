@@ -67,7 +67,9 @@ class BvhClip:
         try:
             return self.joint_names.index(name)
         except ValueError:
-            raise KeyError(f"{self.path}: no joint {name!r}; joints are {', '.join(self.joint_names)}") from None
+            raise KeyError(
+                f"{self.path}: no joint {name!r}; joints are {', '.join(self.joint_names)}"
+            ) from None
 
     def local_transforms(self) -> tuple[np.ndarray, np.ndarray]:
         """Per joint and frame: local rotation (F, J, 3, 3) and local translation (F, J, 3)."""

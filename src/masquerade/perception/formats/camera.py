@@ -49,7 +49,9 @@ class Intrinsics:
         f = width / 2 / np.tan(horizontal_fov / 2)
         return cls(f, f, width / 2, height / 2, width, height)
 
-    def back_project(self, u: np.ndarray | float, v: np.ndarray | float, depth: np.ndarray | float) -> np.ndarray:
+    def back_project(
+        self, u: np.ndarray | float, v: np.ndarray | float, depth: np.ndarray | float
+    ) -> np.ndarray:
         """Pixels (u right, v down) at depth (m along the optical axis) → (N, 3) optical-frame points."""
         depth = np.asarray(depth, dtype=float)
         return np.stack([(u - self.cx) / self.fx * depth, (v - self.cy) / self.fy * depth, depth], axis=-1)

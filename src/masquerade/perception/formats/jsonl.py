@@ -38,7 +38,9 @@ def frame_from_json(line: str, where: str) -> Frame:
     skeletons = []
     for i, person in enumerate(people):
         if not isinstance(person, dict) or not isinstance(person.get("keypoints", {}), dict):
-            raise InputError(f"{where}: people[{i}]: expected {{'id': ..., 'keypoints': {{name: [x, y, z]}}}}")
+            raise InputError(
+                f"{where}: people[{i}]: expected {{'id': ..., 'keypoints': {{name: [x, y, z]}}}}"
+            )
         person_id = person.get("id")
         points = []
         for name, xyz in person.get("keypoints", {}).items():

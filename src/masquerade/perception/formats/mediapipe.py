@@ -75,7 +75,10 @@ def as_array(landmarks: Landmarks) -> np.ndarray:
         array = np.asarray(landmarks, dtype=float)
     else:
         array = np.array(
-            [[_field(p, "x"), _field(p, "y"), _field(p, "z"), _field(p, "visibility", 1.0)] for p in landmarks]
+            [
+                [_field(p, "x"), _field(p, "y"), _field(p, "z"), _field(p, "visibility", 1.0)]
+                for p in landmarks
+            ]
         )
     if array.shape[0] != len(LANDMARKS):
         raise ValueError(f"MediaPipe Pose has {len(LANDMARKS)} landmarks, got {array.shape[0]}")
@@ -89,7 +92,9 @@ def _field(point: object, name: str, default: float | None = None) -> float:
     return float("nan") if value is None else float(value)
 
 
-def _skeleton(optical: np.ndarray, visible: np.ndarray, camera: CameraPose, person_id: str | None) -> Skeleton:
+def _skeleton(
+    optical: np.ndarray, visible: np.ndarray, camera: CameraPose, person_id: str | None
+) -> Skeleton:
     base = camera.optical_to_base(optical)
     points = [(name, base[i]) for name, i in _OURS.items() if visible[i]]
     pairs = (

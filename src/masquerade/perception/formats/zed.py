@@ -74,7 +74,9 @@ def from_zed(
     if body_format not in BODY_FORMATS:
         raise ValueError(f"unknown ZED body format {body_format!r}; one of {', '.join(BODY_FORMATS)}")
     if coordinate_system not in COORDINATE_SYSTEMS:
-        raise ValueError(f"unknown coordinate system {coordinate_system!r}; one of {', '.join(COORDINATE_SYSTEMS)}")
+        raise ValueError(
+            f"unknown coordinate system {coordinate_system!r}; one of {', '.join(COORDINATE_SYSTEMS)}"
+        )
     names = BODY_FORMATS[body_format]
     points = np.asarray(keypoints, dtype=float).reshape(-1, 3)
     if len(points) != len(names):

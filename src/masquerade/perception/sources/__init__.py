@@ -58,7 +58,9 @@ def require(module: str, extra: str) -> Any:
         return importlib.import_module(module)
     except ImportError:
         if extra == "zed":  # pyzed is not on PyPI: it comes with the SDK
-            raise InputError(f"this source needs {module}: install the ZED SDK and its Python API (pyzed)") from None
+            raise InputError(
+                f"this source needs {module}: install the ZED SDK and its Python API (pyzed)"
+            ) from None
         raise InputError(f"this source needs {module}: install masquerade[{extra}]") from None
 
 

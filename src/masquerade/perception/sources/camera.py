@@ -34,7 +34,11 @@ def pose_model_path(pose_model: Path | str | None) -> Path:
         if not path.is_file():
             raise InputError(f"{path}: no such pose model (a MediaPipe .task file)")
         return path
-    cache = Path(os.environ.get("XDG_CACHE_HOME", Path.home() / ".cache")) / "masquerade" / "pose_landmarker_full.task"
+    cache = (
+        Path(os.environ.get("XDG_CACHE_HOME", Path.home() / ".cache"))
+        / "masquerade"
+        / "pose_landmarker_full.task"
+    )
     if not cache.is_file():
         cache.parent.mkdir(parents=True, exist_ok=True)
         partial = cache.with_suffix(".part")

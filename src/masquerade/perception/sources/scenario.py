@@ -147,8 +147,12 @@ class Scenario(BaseModel):
     name: str = Field(min_length=1)
     description: str = ""
     frame_rate: float = Field(30.0, gt=0, le=240)
-    duration: float | None = Field(None, gt=0, description="Seconds (default: a second after the last action).")
-    report_ids: bool = Field(True, description="Give track ids like a ZED camera; false tests id-less tracking.")
+    duration: float | None = Field(
+        None, gt=0, description="Seconds (default: a second after the last action)."
+    )
+    report_ids: bool = Field(
+        True, description="Give track ids like a ZED camera; false tests id-less tracking."
+    )
     seed: int = 0
     noise: Noise = Field(default_factory=Noise)
     gaps: tuple[Gap, ...] = ()
@@ -208,14 +212,18 @@ class _Body:
                 self.walks.append(_Walk(action.at, action.at + action.duration, position, target))
                 position = target
             elif isinstance(action, Leave):
-                self.walks.append(_Walk(action.at, action.at + action.duration, position, _side_point(action.side)))
+                self.walks.append(
+                    _Walk(action.at, action.at + action.duration, position, _side_point(action.side))
+                )
                 self.exit = action.at + action.duration
             elif isinstance(action, Look):
                 self.turns.append((action.at, 0.0))
             elif isinstance(action, TurnAway):
                 self.turns.append((action.at, math.radians(action.angle)))
             else:
-                self.arms.append(_Arms(action.at, action.at + action.duration, action.hand, isinstance(action, Wave)))
+                self.arms.append(
+                    _Arms(action.at, action.at + action.duration, action.hand, isinstance(action, Wave))
+                )
         self.turn_times = [time for time, _ in self.turns]
 
     def present(self, t: float) -> bool:
@@ -252,7 +260,9 @@ class _Body:
         }
         for side, sign in (("left", 1.0), ("right", -1.0)):
             shoulder = local[f"{side}_shoulder"]
-            swing = 0.35 * math.sin(2 * math.pi * _WALK_HZ * t + (0 if sign > 0 else math.pi)) if walk else 0.0
+            swing = (
+                0.35 * math.sin(2 * math.pi * _WALK_HZ * t + (0 if sign > 0 else math.pi)) if walk else 0.0
+            )
             elbow = (shoulder[0] + 0.28 * math.sin(swing), shoulder[1] + sign * 0.03, shoulder[2] - 0.28)
             wrist = (elbow[0] + 0.26 * math.sin(1.3 * swing) + 0.02, elbow[1], elbow[2] - 0.26)
             pose = next((a for a in self.arms if a.start <= t < a.end and a.hand in (side, "both")), None)
@@ -279,7 +289,9 @@ class _Body:
         }
 
 
-def _lerp(a: tuple[float, float, float], b: tuple[float, float, float], u: float) -> tuple[float, float, float]:
+def _lerp(
+    a: tuple[float, float, float], b: tuple[float, float, float], u: float
+) -> tuple[float, float, float]:
     return (a[0] + u * (b[0] - a[0]), a[1] + u * (b[1] - a[1]), a[2] + u * (b[2] - a[2]))
 
 
@@ -347,12 +359,16 @@ def load_scenario(argument: str) -> Scenario:
     if path.suffix in (".yaml", ".yml", ".json") or path.exists():
         return load_model(Scenario, path)
     if argument not in shipped_scenarios():
-        raise InputError(f"no scenario {argument!r}: give a YAML file or one of {', '.join(shipped_scenarios())}")
+        raise InputError(
+            f"no scenario {argument!r}: give a YAML file or one of {', '.join(shipped_scenarios())}"
+        )
     with resources.as_file(resources.files("masquerade") / "data" / "scenarios" / f"{argument}.yaml") as file:
         return load_model(Scenario, file)
 
 
 def open_scenario(argument: str, *, rng: np.random.Generator | None = None, **_: object) -> SimSource:
     if not argument:
-        raise InputError(f"sim needs a scenario: sim:FILE.yaml or sim:NAME ({', '.join(shipped_scenarios())})")
+        raise InputError(
+            f"sim needs a scenario: sim:FILE.yaml or sim:NAME ({', '.join(shipped_scenarios())})"
+        )
     return SimSource(load_scenario(argument), rng)

@@ -12,7 +12,9 @@ from masquerade.perception.sources import require
 class ZedSource:
     """Live bodies from the ZED SDK, asked for in ROS axes and metres; `argument` may be an .svo file."""
 
-    def __init__(self, svo: str = "", *, camera: CameraPose | None = None, min_confidence: float = 40.0) -> None:
+    def __init__(
+        self, svo: str = "", *, camera: CameraPose | None = None, min_confidence: float = 40.0
+    ) -> None:
         pyzed = require("pyzed.sl", "zed")
         self._sl = sl = pyzed
         init = sl.InitParameters()
