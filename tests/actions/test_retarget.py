@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from masquerade.actions.check import limit_problems
-from masquerade.actions.clips import Clip, load_clip, motions_folder
+from masquerade.actions.clips import Clip, load_clip, load_clips, motions_folder
 from masquerade.actions.library import sampled_collisions
 from masquerade.actions.retarget import arm_angles, retarget_bvh
 from masquerade.actions.robot import RobotModel
@@ -44,13 +44,15 @@ def assert_waves_right_hand(robot: RobotModel, clip: Clip) -> None:
 
 
 def test_shipped_bow_and_waves_are_ours_and_move_as_they_should(robot: RobotModel) -> None:
+    """Retargeted clips adapt the CC BY-NC mocap, so none ships; ours still read as a bow and waves."""
     folder = motions_folder() / robot.name
+    assert not [c.name for c in load_clips(robot, folder).values() if c.source.startswith("retargeted")]
     bow = load_clip(folder / "small_bow.yaml", robot)
-    assert bow.source.startswith("retargeted from dataset-1_bow")
+    assert bow.source == "hand-keyed"
     assert_bows(robot, bow)
     for name in ("wave_hand_small", "wave_hand_big"):
         wave = load_clip(folder / f"{name}.yaml", robot)
-        assert wave.source.startswith("retargeted from dataset-1_bye")
+        assert wave.source == "hand-keyed"
         assert_waves_right_hand(robot, wave)
     assert not list(folder.glob("*.bvh"))  # the mocap itself never ships
 
@@ -69,12 +71,7 @@ def test_retarget_from_mocap_keeps_limits_and_avoids_the_body(robot: RobotModel,
 def test_cli_retarget_writes_a_clip_that_loads(robot: RobotModel, shared_data: Path, tmp_path: Path) -> None:
     out = tmp_path / "bow.yaml"
     bvh = shared_data / MOCAP / "dataset-1_bow_happy_001.bvh"
-    assert (
-        run_cli(
-            ["actions", "retarget", str(bvh), "--robot", "default", "--name", "small_bow", "-o", str(out)]
-        )
-        == 0
-    )
+    assert run_cli(["actions", "retarget", str(bvh), "--robot", "default", "--name", "small_bow", "-o", str(out)]) == 0
     assert_bows(robot, load_clip(out, robot))
 
 

@@ -6,6 +6,10 @@ starts from the rest pose). Between keyframes each joint follows a quintic Hermi
 velocity at a keyframe is the central difference of its neighbours (zero beside a hold) and the
 acceleration the slope of those velocities, so the motion is C² and holds stay still. A clip that
 would break a velocity, acceleration or jerk limit is slowed down (time-scaled) where it would.
+
+The shipped clips are hand-keyed. Retargeted clips (`masquerade actions retarget`) are made on the
+user's machine from their own motion capture, because the test mocap is CC BY-NC and never ships,
+nor does anything retargeted from it.
 """
 
 from __future__ import annotations
@@ -39,9 +43,7 @@ class ClipFile(BaseModel):
     name: str = Field(pattern=r"^[A-Za-z0-9_\-]+$")
     robot: str = Field(description="The robot whose joints the keyframes name.")
     loop: bool = Field(False, description="Played again and again (looking around, breathing).")
-    duration: PositiveFloat | None = Field(
-        None, description="Loops only: when the clip is back at its first keyframe."
-    )
+    duration: PositiveFloat | None = Field(None, description="Loops only: when the clip is back at its first keyframe.")
     source: str = Field("keyframes", description="Where the motion comes from.")
     keyframes: list[dict[str, float]] = Field(min_length=2, description="{t: s, joint: rad, ...}")
 
@@ -124,9 +126,7 @@ class Clip:
         keyframes = np.asarray(keyframes, dtype=float)
         spans = np.diff(authored)
         for _ in range(MAX_SLOWING_PASSES):
-            clip = cls(
-                name, robot.joint_names, np.r_[0.0, np.cumsum(spans)], keyframes, loop, authored, source
-            )
+            clip = cls(name, robot.joint_names, np.r_[0.0, np.cumsum(spans)], keyframes, loop, authored, source)
             ratios = clip._span_ratios(robot) * TIME_SCALE_MARGIN  # room for peaks between samples
             if ratios.max() <= 1.0:
                 break
