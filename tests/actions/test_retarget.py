@@ -71,7 +71,12 @@ def test_retarget_from_mocap_keeps_limits_and_avoids_the_body(robot: RobotModel,
 def test_cli_retarget_writes_a_clip_that_loads(robot: RobotModel, shared_data: Path, tmp_path: Path) -> None:
     out = tmp_path / "bow.yaml"
     bvh = shared_data / MOCAP / "dataset-1_bow_happy_001.bvh"
-    assert run_cli(["actions", "retarget", str(bvh), "--robot", "default", "--name", "small_bow", "-o", str(out)]) == 0
+    assert (
+        run_cli(
+            ["actions", "retarget", str(bvh), "--robot", "default", "--name", "small_bow", "-o", str(out)]
+        )
+        == 0
+    )
     assert_bows(robot, load_clip(out, robot))
 
 

@@ -43,7 +43,9 @@ class ClipFile(BaseModel):
     name: str = Field(pattern=r"^[A-Za-z0-9_\-]+$")
     robot: str = Field(description="The robot whose joints the keyframes name.")
     loop: bool = Field(False, description="Played again and again (looking around, breathing).")
-    duration: PositiveFloat | None = Field(None, description="Loops only: when the clip is back at its first keyframe.")
+    duration: PositiveFloat | None = Field(
+        None, description="Loops only: when the clip is back at its first keyframe."
+    )
     source: str = Field("keyframes", description="Where the motion comes from.")
     keyframes: list[dict[str, float]] = Field(min_length=2, description="{t: s, joint: rad, ...}")
 
@@ -126,7 +128,9 @@ class Clip:
         keyframes = np.asarray(keyframes, dtype=float)
         spans = np.diff(authored)
         for _ in range(MAX_SLOWING_PASSES):
-            clip = cls(name, robot.joint_names, np.r_[0.0, np.cumsum(spans)], keyframes, loop, authored, source)
+            clip = cls(
+                name, robot.joint_names, np.r_[0.0, np.cumsum(spans)], keyframes, loop, authored, source
+            )
             ratios = clip._span_ratios(robot) * TIME_SCALE_MARGIN  # room for peaks between samples
             if ratios.max() <= 1.0:
                 break
