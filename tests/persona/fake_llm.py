@@ -54,6 +54,8 @@ class FakeLLMServer:
         self.hang_seconds = 1.0
         self.authorizations: set[str] = set()
         self.bodies: list[dict[str, Any]] = []
+        self.in_flight = 0
+        self.peak_in_flight = 0  # most requests being answered at once
         self._lock = threading.Lock()
         self._server = ThreadingHTTPServer(("127.0.0.1", 0), self._handler())
         self._server.daemon_threads = True
@@ -82,7 +84,12 @@ class FakeLLMServer:
             if self.fail_after is not None and index >= self.fail_after:
                 fault = "500"
         if self.latency:
+            with self._lock:
+                self.in_flight += 1
+                self.peak_in_flight = max(self.peak_in_flight, self.in_flight)
             time.sleep(self.latency)
+            with self._lock:
+                self.in_flight -= 1
         structured = (body.get("response_format") or {}).get("type") == "json_schema"
         if fault == "429":
             return 429, {"Retry-After": "2"}, {"error": {"message": "rate limited", "type": "rate_limit"}}

@@ -1,7 +1,8 @@
-"""Calls and wall time against a local server with 50 ms latency per call, at concurrency 1 and 8.
+"""Calls in flight against a local server with 50 ms latency per call, at concurrency 1 and 8.
 
-The ratios are what is tested (calls in flight overlap); `masquerade bench` reports the figures at
-the issue's 200 ms. Run with `pytest tests/persona/test_latency.py -s` to see the table.
+What is tested is how many calls the server answers at once (never more than asked, and the batched
+rows and the paper's pairs in parallel); wall times are printed, not asserted: `masquerade bench`
+reports them at the issue's 200 ms. Run with `pytest tests/persona/test_latency.py -s` for the table.
 """
 
 from __future__ import annotations
@@ -22,14 +23,15 @@ LATENCY = 0.05
 
 def measure(
     server: FakeLLMServer, persona: str, vocab, mode: str, concurrency: int
-) -> tuple[int, int, float]:
+) -> tuple[int, int, float, int]:
+    server.peak_in_flight = 0
     llm = OpenAIChat(model="fake-model", base_url=server.url)
     options = InfuseOptions(mode=mode, concurrency=concurrency)  # type: ignore[arg-type]
     started = time.perf_counter()
     result = infuse(persona, vocab, llm=llm, options=options, cache=AnswerCache(None))
     seconds = time.perf_counter() - started
     assert result.summary.calls == planned_calls(mode, len(result.database.states), 73)  # type: ignore[arg-type]
-    return result.summary.calls, len(result.database.states), seconds
+    return result.summary.calls, len(result.database.states), seconds, server.peak_in_flight
 
 
 @pytest.mark.slow
@@ -50,14 +52,13 @@ def test_latency_of_both_modes_at_concurrency_1_and_8(vocab):
             rows.append(
                 ("paper", "scrooge", concurrency, *measure(server, "scrooge", vocab, "paper", concurrency))
             )
-    print(f"\n{'mode':<8} {'persona':<26} {'conc':>4} {'states':>6} {'calls':>6} {'seconds':>8}")
-    for mode, persona, concurrency, calls, states, seconds in rows:
-        print(f"{mode:<8} {persona:<26} {concurrency:>4} {states:>6} {calls:>6} {seconds:>8.2f}")
-    paper = {row[2]: row for row in rows if row[0] == "paper"}
-    assert paper[1][3] == paper[8][3]
-    assert paper[1][5] >= paper[1][3] * LATENCY  # one call at a time
-    assert paper[8][5] < paper[1][5] / 4  # eight in flight
-    batched = {(row[1], row[2]): row[5] for row in rows if row[0] == "batched"}
-    for persona in {row[1] for row in rows if row[0] == "batched"}:
-        # motions, faces and the initial state come one after the other; the states' rows in parallel
-        assert batched[persona, 8] < batched[persona, 1]
+    print(f"\n{'mode':<8} {'persona':<26} {'conc':>4} {'states':>6} {'calls':>6} {'seconds':>8} {'peak':>4}")
+    for mode, persona, concurrency, calls, states, seconds, peak in rows:
+        print(f"{mode:<8} {persona:<26} {concurrency:>4} {states:>6} {calls:>6} {seconds:>8.2f} {peak:>4}")
+    for mode, _, concurrency, _, _, _, peak in rows:
+        assert peak <= concurrency, "never more calls in flight than asked for"
+        if concurrency == 8:
+            # batched: the states' rows overlap; paper: many (state, observation) pairs at once
+            assert peak >= (2 if mode == "batched" else 4)
+        else:
+            assert peak == 1
