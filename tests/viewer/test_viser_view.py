@@ -18,6 +18,7 @@ from viewer_synthetic import (
     standing_person,
 )
 
+from masquerade.actions.faces import BLEND_SECONDS, FaceTransition, face_shape
 from masquerade.events import FaceEvent, FrameEvent, PersonFrame, TransitionStart, WarningEvent, WatchdogEvent
 from masquerade.io import InputError
 from masquerade.viewer import RuntimeControls, Viewer, open_viewer
@@ -134,9 +135,25 @@ def test_a_decision_moves_the_highlight_and_shows_its_reason(viewer: ViserViewer
 def test_a_face_event_changes_the_screen_and_the_panel(viewer: ViserViewer) -> None:
     viewer.on_event(session_start())
     viewer.on_event(FaceEvent(2.0, "angry", "😠"))
-    assert np.array_equal(viewer.face_screen.image, face_image("angry"))
-    assert np.array_equal(viewer.face_panel.image, face_image("angry"))
+    assert np.array_equal(viewer.face_screen.image, face_image(face_shape("angry")))
+    assert np.array_equal(viewer.face_panel.image, face_image(face_shape("angry")))
     assert viewer.face_panel.label == "face: angry 😠"
+
+
+def test_the_next_face_blends_in_over_the_blend_time_of_the_events(viewer: ViserViewer) -> None:
+    viewer.on_event(session_start())
+    viewer.on_event(FaceEvent(2.0, "angry", "😠"))
+    angry, smile = face_image(face_shape("angry")), face_image(face_shape("smile"))
+    viewer.on_event(FaceEvent(3.0, "smile", "😊"))
+    assert viewer.face_panel.label == "face: smile 😊"
+    assert np.array_equal(viewer.face_screen.image, angry), "the blend starts from the face shown"
+    viewer.on_event(frame(3.0 + BLEND_SECONDS / 2, waving=False))
+    half = face_image(FaceTransition("angry", "smile", 3.0).shape(3.0 + BLEND_SECONDS / 2))
+    assert np.array_equal(viewer.face_screen.image, half)
+    assert not np.array_equal(half, angry) and not np.array_equal(half, smile)
+    viewer.on_event(frame(3.0 + BLEND_SECONDS, waving=False))
+    assert np.array_equal(viewer.face_screen.image, smile)
+    assert np.array_equal(viewer.face_panel.image, smile)
 
 
 def test_a_transition_shows_the_motions_it_joins(viewer: ViserViewer) -> None:
@@ -211,8 +228,6 @@ def test_a_person_with_few_keypoints_is_drawn_with_what_there_is(viewer: ViserVi
     viewer.on_event(FrameEvent(0.1, (PersonFrame("x", {}, "nobody", 0.0, 0.0, 0.0),), "x"))
     assert viewer.people["x"].skeleton.points.shape == (0, 2, 3)
     assert not viewer.people["x"].head.visible
-    viewer.on_event(
-        FrameEvent(0.2, (PersonFrame("x", {"nose": (1.0, 0.0, 1.6)}, WAVING, 0.1, 0.1, 0.0),), "x")
-    )
+    viewer.on_event(FrameEvent(0.2, (PersonFrame("x", {"nose": (1.0, 0.0, 1.6)}, WAVING, 0.1, 0.1, 0.0),), "x"))
     assert viewer.people["x"].head.visible
     assert viewer.people["x"].head.position == pytest.approx([1.0, 0.0, 1.6])

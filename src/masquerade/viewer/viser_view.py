@@ -1,8 +1,9 @@
 """The viser front end: the robot from its URDF, the people's skeletons, the face, the panel.
 
 It subscribes to the runtime's events and draws them; it never drives the runtime except through
-the `RuntimeControls` the panel's controls call. Joint updates are throttled on the events' own
-clock (`model.RateLimiter`), so a runtime faster than real time does not flood the browser.
+the `RuntimeControls` the panel's controls call. Joint and face updates are throttled on the events'
+own clock (`model.RateLimiter`), so a runtime faster than real time does not flood the browser, and a
+face change blends over its `FaceTransition` by event time, so a replay or a paused run blends alike.
 """
 
 from __future__ import annotations
@@ -19,6 +20,7 @@ import viser.transforms as vtf
 import yourdfpy
 from viser.extras import ViserUrdf
 
+from masquerade.actions.faces import FaceTransition, face_shape
 from masquerade.events import (
     DecisionEvent,
     Event,
@@ -105,6 +107,7 @@ class ViserViewer:
         port: int = 8080,
         controls: RuntimeControls | None = None,
         joint_rate: float = 30.0,
+        face_rate: float = 30.0,
         plot_rate: float = 4.0,
         plot_window: float = 60.0,
     ) -> None:
@@ -112,6 +115,9 @@ class ViserViewer:
         self._controls = controls
         self._server = viser.ViserServer(host=host, port=port, verbose=False)
         self._joint_limiter = model.RateLimiter(joint_rate)
+        self._face_limiter = model.RateLimiter(face_rate)
+        self._face: FaceTransition | None = None
+        self._face_shown = True
         self._plot_limiter = model.RateLimiter(plot_rate)
         self._history = model.CuriosityHistory(plot_window)
         self._colours = model.PersonColours()
@@ -161,7 +167,8 @@ class ViserViewer:
         self._server.initial_camera.position = (3.0, -1.3, 1.7)
         self._server.initial_camera.look_at = (0.8, 0.2, 1.0)
         scene.add_frame("/robot", show_axes=False)
-        self.face_screen = scene.add_image("/robot/face", face_image("neutral"), 0.16, 0.12, visible=False)
+        neutral = face_image(face_shape("neutral"))
+        self.face_screen = scene.add_image("/robot/face", neutral, 0.16, 0.12, visible=False)
         self.marker = scene.add_icosphere("/person_of_interest", radius=0.06, color=POI_COLOUR, visible=False)
 
     def _build_panel(self) -> None:
@@ -169,7 +176,8 @@ class ViserViewer:
         gui.configure_theme(control_width="large", show_share_button=False)
         with gui.add_folder("Robot", order=ROBOT_ORDER):
             self.status_text = gui.add_markdown(model.status_markdown(model.Status()))
-            self.face_panel = gui.add_image(face_image("neutral"), label="face: neutral", format="png")
+            neutral = face_image(face_shape("neutral"))
+            self.face_panel = gui.add_image(neutral, label="face: neutral", format="png")
             self.decision_text = gui.add_markdown(model.decision_markdown(None))
         if self._controls is not None:
             self._add_controls(self._controls)
@@ -207,7 +215,7 @@ class ViserViewer:
         elif isinstance(event, FrameEvent):
             self._show_people(event)
         elif isinstance(event, FaceEvent):
-            self._show_face(event.face, event.emoji)
+            self._change_face(event)
         elif isinstance(event, DecisionEvent):
             self._show_decision(event)
         elif isinstance(event, TransitionStart):
@@ -219,12 +227,14 @@ class ViserViewer:
             self._alert(event.message)
         if self._pending_joints and self._joint_limiter.due(event.t):
             self._render_joints()
+        self._render_face(event.t)
 
     def _start_session(self, event: SessionStart) -> None:
         self._session = event
         self._database = event.database
         self._state = event.database.get("initial_state")
         self._previous_state = None
+        self._face = None
         if event.robot_urdf != self._urdf_path:
             self._load_robot(event.robot_urdf)
         if self.persona_control is not None and event.persona in self._controls_personas:
@@ -349,11 +359,22 @@ class ViserViewer:
         )
         self._plot_shape = (ids, top)
 
-    def _show_face(self, face: str, emoji: str) -> None:
-        picture = face_image(face)
-        self.face_screen.image = picture
-        self.face_panel.image = picture
-        self.face_panel.label = f"face: {face} {emoji}".rstrip()
+    def _change_face(self, event: FaceEvent) -> None:
+        previous = self._face.face if self._face is not None else None
+        self._face = FaceTransition(previous, event.face, event.t)
+        self._face_shown = False
+        self.face_panel.label = f"face: {event.face} {event.emoji}".rstrip()
+
+    def _render_face(self, t: float) -> None:
+        """Draw the face's blend at t (throttled), and its end once when the blend is over."""
+        if self._face is None or self._face_shown:
+            return
+        done = self._face.done(t)
+        if done or self._face_limiter.due(t):
+            picture = face_image(self._face.shape(t))
+            self.face_screen.image = picture
+            self.face_panel.image = picture
+            self._face_shown = done
 
     def _show_decision(self, event: DecisionEvent) -> None:
         self._previous_state, self._state = event.previous_state, event.state
