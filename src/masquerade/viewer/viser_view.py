@@ -44,6 +44,12 @@ SCREEN_LINKS = ("face_screen", "screen", "face", "head")
 # The image plane of viser shows its picture towards local -z with local -y up; this turns it to
 # face the link's +x with +z up.
 SCREEN_ROTATION = np.array([[0.0, 0.0, -1.0], [1.0, 0.0, 0.0], [0.0, -1.0, 0.0]])
+# The first view: from the robot's front right and above, looking at the floor between the robot and
+# where visitors stand (1-3.5 m ahead, up to 2 m aside), so nobody stands between the camera and the
+# robot, its face screen faces the camera and people coming in from either side are seen.
+CAMERA_POSITION = (4.6, -3.4, 3.0)
+CAMERA_LOOK_AT = (1.3, 0.0, 0.8)
+CAMERA_FOV = np.radians(60.0)
 POI_COLOUR = (255, 200, 0)
 MAX_ALERTS = 4
 # Places of the panel's sections; the plot is made anew when people come and go and keeps its place.
@@ -164,8 +170,8 @@ class ViserViewer:
         scene = self._server.scene
         scene.set_up_direction("+z")
         scene.add_grid("/floor", width=8.0, height=8.0, position=(2.0, 0.0, 0.0))
-        self._server.initial_camera.position = (3.0, -1.3, 1.7)
-        self._server.initial_camera.look_at = (0.8, 0.2, 1.0)
+        camera = self._server.initial_camera
+        camera.position, camera.look_at, camera.fov = CAMERA_POSITION, CAMERA_LOOK_AT, CAMERA_FOV
         scene.add_frame("/robot", show_axes=False)
         neutral = face_image(face_shape("neutral"))
         self.face_screen = scene.add_image("/robot/face", neutral, 0.16, 0.12, visible=False)
