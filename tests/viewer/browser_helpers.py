@@ -57,8 +57,33 @@ def screen_box(rgb: np.ndarray) -> tuple[slice, slice] | None:
 
 def face_strokes(rgb: np.ndarray, box: tuple[slice, slice]) -> np.ndarray:
     """The face's strokes on the screen: the drawn face's near-white ink (lit, so a little dimmer) in the box."""
-    r, g, b = (rgb[box][..., i].astype(int) for i in range(3))
-    return (r > 120) & (g > 120) & (b - r < 40)
+    return ink(rgb[box])
+
+
+def ink(rgb: np.ndarray) -> np.ndarray:
+    """Pixels of the drawn face's ink: light and nearly grey (not the pink tongue or blush, nor the sky blue)."""
+    r, g, b = (rgb[..., i].astype(int) for i in range(3))
+    return (r > 110) & (g > 110) & (abs(b - r) < 40)
+
+
+def screen_strokes(rgb: np.ndarray) -> np.ndarray:
+    """The face's ink on the robot's screen seen at any angle: ink between a row's first and last screen pixel."""
+    r, g, b = (rgb[..., i].astype(int) for i in range(3))
+    dark = (r < 45) & (g < 50) & (b < 80) & (b > r + 8)
+    inside = np.zeros_like(dark)
+    for y in np.nonzero(dark.sum(axis=1) > 10)[0]:
+        xs = np.nonzero(dark[y])[0]
+        inside[y, xs.min() : xs.max() + 1] = True
+    return inside & ~dark & ink(rgb)
+
+
+def face_signature(strokes: np.ndarray, size: tuple[int, int] = (40, 24)) -> np.ndarray | None:
+    """The strokes' bounding box resampled to `size`: the same face compares alike at any place and scale."""
+    ys, xs = np.nonzero(strokes)
+    if len(xs) < 30:
+        return None
+    crop = strokes[ys.min() : ys.max() + 1, xs.min() : xs.max() + 1].astype(np.uint8) * 255
+    return np.asarray(Image.fromarray(crop).resize(size, Image.BILINEAR), dtype=float) / 255.0
 
 
 def close_up(url: str, target: tuple[float, float, float], distance: float = 0.6) -> str:

@@ -3,8 +3,8 @@
 The command runs as a subprocess of the installed CLI on the shipped café scene. The test opens the
 URL it prints, waits until the scene is drawn and reads the screenshots' pixels: the default robot
 (the colours of its URDF materials) and a visitor (the viewer's person colours) are in the first
-view, and, seen from close up, the robot's screen shows a different picture for each face the panel
-names as the café's visitors make the persona change faces. Ctrl-C then stops it cleanly (exit 0),
+view, and, seen from close up, the robot's screen shows the face the panel names (recognised among
+the vocabulary's drawn faces) as the café's visitors make the persona change faces. Ctrl-C then stops it cleanly (exit 0),
 and a short demo ends by itself after `--seconds`, exit 0.
 """
 
@@ -25,13 +25,16 @@ from pathlib import Path
 import numpy as np
 import pytest
 import yourdfpy
-from browser_helpers import DRAW_TIMEOUT, close_up, face_strokes, scene_shot, screen_box, wait_for
+from browser_helpers import DRAW_TIMEOUT, close_up, face_signature, ink, scene_shot, screen_strokes, wait_for
 from PIL import Image
 from playwright.sync_api import Page
 
+from masquerade.actions.faces import face_shape
 from masquerade.actions.robot import load_robot
+from masquerade.viewer.face import face_image
 from masquerade.viewer.model import PALETTE
 from masquerade.viewer.viser_view import find_screen
+from masquerade.vocabulary import default_vocabulary
 
 pytestmark = pytest.mark.slow
 
@@ -40,6 +43,8 @@ pytestmark = pytest.mark.slow
 # `--seconds` counts the simulated clock; the browser test stops the demo with Ctrl-C before its end.
 PERSONA, SECONDS, SPEED = "introverted-cooperative", 600, 1.0
 START_TIMEOUT = 60.0
+# How far (mean stroke difference, 0-1) a screen seen clearly is from the face it shows.
+CLEAR = 0.075
 URL = re.compile(r"live view is at (http://\S+)")
 # Chromium's notice that WebGL runs in software covers the top left of the scene in CI.
 HIDE_NOTICES = ".mantine-Notifications-root { display: none !important; }"
@@ -133,17 +138,17 @@ def person_pixels(rgb: np.ndarray) -> int:
     return int(found.sum())
 
 
-def face_picture(shot: np.ndarray) -> np.ndarray | None:
-    """The face's strokes on the robot's screen, resampled to 48 × 36 so a turned head compares alike."""
-    box = screen_box(shot)
-    if box is None or face_strokes(shot, box).sum() < 30:
+def recognise(shot: np.ndarray, templates: dict[str, np.ndarray]) -> tuple[str, float] | None:
+    """The vocabulary face the robot's screen shows most like, and how far from it (0 = the same)."""
+    signature = face_signature(screen_strokes(shot))
+    if signature is None:
         return None
-    strokes = Image.fromarray(face_strokes(shot, box).astype(np.uint8) * 255).resize((48, 36), Image.BILINEAR)
-    return np.asarray(strokes) > 127
+    return min(((name, float(np.abs(signature - t).mean())) for name, t in templates.items()), key=lambda x: x[1])
 
 
 def face_label(page: Page) -> str:
-    return page.get_by_text(re.compile(r"^face: ")).first.inner_text()
+    """The face the panel names: `face: NAME EMOJI`."""
+    return page.get_by_text(re.compile(r"^face: ")).first.inner_text().split()[1]
 
 
 def test_the_demo_shows_the_robot_a_visitor_and_changing_faces_then_ends(
@@ -157,24 +162,28 @@ def test_the_demo_shows_the_robot_a_visitor_and_changing_faces_then_ends(
     assert robot_pixels(scene, robot) > 1500, "the robot is not in the first view (see scene.png)"
     assert person_pixels(scene) > 1000, "no visitor in the first view (see scene.png)"
 
-    # From close up, a picture of the robot's screen for each face the panel names at the time.
+    # From close up, which face the robot's screen shows, each time the panel names a face before and
+    # after the screenshot and the screen is seen clearly (no arm in front, not turned far away).
+    templates = {}
+    for name in default_vocabulary().face_names:
+        template = face_signature(ink(face_image(face_shape(name))))
+        assert template is not None
+        templates[name] = template
     page.goto(close_up(demo.url, robot.screen))
     page.add_style_tag(content=HIDE_NOTICES)
-    pictures: dict[str, list[np.ndarray]] = {}
+    recognised: dict[str, list[str]] = {}
     deadline = time.monotonic() + DRAW_TIMEOUT
-    while len(pictures) < 2 or max(map(len, pictures.values())) < 2:
-        assert time.monotonic() < deadline, f"faces seen on the screen: {sorted(pictures)} (see face-*.png)"
-        before = face_label(page)
+    shots = 0
+    while len(recognised) < 2:
+        assert time.monotonic() < deadline, f"faces recognised on the screen: {recognised} (see face-*.png)"
+        named = face_label(page)
         time.sleep(0.4)  # the blend ends and the browser draws it
-        shot = scene_shot(page, tmp_path / f"face-{sum(map(len, pictures.values()))}.png")
-        picture = face_picture(shot)
-        if picture is not None and face_label(page) == before:
-            pictures.setdefault(before, []).append(picture)
-    (one, a), (other, b) = sorted(pictures.items(), key=lambda item: -len(item[1]))[:2]
-    different = min((x ^ y).mean() for x in a for y in b)
-    alike = (a[0] ^ a[1]).mean()
-    assert different > 0.03, f"{one!r} and {other!r} look the same on the robot's screen ({different:.3f})"
-    assert alike < different, f"one face drawn differently ({alike:.3f}) than two faces ({different:.3f})"
+        found = recognise(scene_shot(page, tmp_path / f"face-{shots}.png"), templates)
+        shots += 1
+        if found is not None and found[1] < CLEAR and face_label(page) == named:
+            recognised.setdefault(named, []).append(found[0])
+    for named, faces in recognised.items():
+        assert faces.count(named) > len(faces) / 2, f"the panel named {named}, the screen showed {faces}"
 
     demo.process.send_signal(signal.SIGINT)
     assert_clean_exit(demo, timeout=30.0)

@@ -46,9 +46,10 @@ SCREEN_LINKS = ("face_screen", "screen", "face", "head")
 SCREEN_ROTATION = np.array([[0.0, 0.0, -1.0], [1.0, 0.0, 0.0], [0.0, -1.0, 0.0]])
 # The first view: from the robot's front right and above, looking at the floor between the robot and
 # where visitors stand (1-3.5 m ahead, up to 2 m aside), so nobody stands between the camera and the
-# robot, its face screen faces the camera and people coming in from either side are seen.
-CAMERA_POSITION = (4.6, -3.4, 3.0)
-CAMERA_LOOK_AT = (1.3, 0.0, 0.8)
+# robot, its face screen faces the camera and people coming in from either side are seen. The point
+# looked at sits a little to the view's right of that floor, so the scene clears the panel on the right.
+CAMERA_POSITION = (4.2, -3.2, 2.8)
+CAMERA_LOOK_AT = (1.8, 0.5, 0.8)
 CAMERA_FOV = np.radians(60.0)
 POI_COLOUR = (255, 200, 0)
 MAX_ALERTS = 4
