@@ -8,7 +8,7 @@ from collections.abc import Iterator
 import pytest
 from viewer_synthetic import WAVING, frame, joints, session_start, standing_person
 
-from masquerade.events import FrameEvent, PersonFrame
+from masquerade.events import FaceEvent, FrameEvent, PersonFrame
 from masquerade.viewer import open_viewer
 from masquerade.viewer.viser_view import ViserViewer
 
@@ -38,3 +38,19 @@ def test_bench_one_second_of_a_three_person_scene(benchmark, viewer: ViserViewer
 
     benchmark(one_second)
     assert set(viewer.people) == {"7", "1", "2"}
+
+
+def test_bench_a_face_change_blended_over_its_frames(benchmark, viewer: ViserViewer) -> None:
+    """A face change and the 30 Hz frames of its blend: each picture rasterised anew (fresh times)."""
+    seconds = itertools.count()
+
+    def change_face() -> None:
+        i = next(seconds)
+        start = 1.0 + 1.01 * i  # blend weights never repeat, so no picture comes from the cache
+        face = ("smile", "angry")[i % 2]
+        viewer.on_event(FaceEvent(start, face, ""))
+        for k in range(1, 11):
+            viewer.on_event(frame(start + k / 30, waving=False))
+
+    benchmark(change_face)
+    assert viewer.face_panel.label.startswith("face: ")
