@@ -24,7 +24,9 @@ def viewer() -> Iterator[ViserViewer]:
 
 def test_bench_one_second_of_a_three_person_scene(benchmark, viewer: ViserViewer) -> None:
     """30 frames of three people and 100 joint commands: one second of a live runtime."""
-    crowd = [PersonFrame(str(i), standing_person(x=1.5 + i, y=0.5 * i), WAVING, 0.5, 0.4, 0.0) for i in (1, 2)]
+    crowd = [
+        PersonFrame(str(i), standing_person(x=1.5 + i, y=0.5 * i), WAVING, 0.5, 0.4, 0.0) for i in (1, 2)
+    ]
     seconds = itertools.count()
 
     def one_second() -> None:

@@ -75,7 +75,9 @@ def test_robot_and_person_are_drawn_and_the_face_changes(page: Page, viewer: Vis
     viewer.on_event(decision(4.0, "greet", "grumble", "cross_arms", "angry"))
     viewer.on_event(face(4.0, "angry"))
     viewer.on_event(frame(4.0 + BLEND_SECONDS, waving=True))  # the blend ends on the events' clock
-    second = wait_for(page, tmp_path / "angry.png", lambda shot: (face_strokes(shot, box) ^ smiling).sum() > 30)
+    second = wait_for(
+        page, tmp_path / "angry.png", lambda shot: (face_strokes(shot, box) ^ smiling).sum() > 30
+    )
     angry = face_strokes(second, box)
     assert (angry ^ smiling).sum() > 30, "the face on the robot's screen did not change (see angry.png)"
     assert angry.sum() > 30

@@ -97,7 +97,9 @@ def running_demo(tmp_path: Path, seconds: float, speed: float) -> Iterator[Demo]
     command += ["--seconds", str(seconds), "--speed", str(speed), "--port", str(free_port())]
     output = tmp_path / "demo.out"
     with output.open("wb") as out:
-        process = subprocess.Popen(command, stdout=out, stderr=subprocess.STDOUT, env={**os.environ, "NO_COLOR": "1"})
+        process = subprocess.Popen(
+            command, stdout=out, stderr=subprocess.STDOUT, env={**os.environ, "NO_COLOR": "1"}
+        )
     try:
         deadline = time.monotonic() + START_TIMEOUT
         while not (found := URL.search(output.read_text(errors="replace"))):
@@ -143,7 +145,9 @@ def recognise(shot: np.ndarray, templates: dict[str, np.ndarray]) -> tuple[str, 
     signature = face_signature(screen_strokes(shot))
     if signature is None:
         return None
-    return min(((name, float(np.abs(signature - t).mean())) for name, t in templates.items()), key=lambda x: x[1])
+    return min(
+        ((name, float(np.abs(signature - t).mean())) for name, t in templates.items()), key=lambda x: x[1]
+    )
 
 
 def face_label(page: Page) -> str:
@@ -157,7 +161,9 @@ def test_the_demo_shows_the_robot_a_visitor_and_changing_faces_then_ends(
     page.goto(demo.url)
     page.add_style_tag(content=HIDE_NOTICES)
     scene = wait_for(
-        page, tmp_path / "scene.png", lambda shot: robot_pixels(shot, robot) > 1500 and person_pixels(shot) > 1000
+        page,
+        tmp_path / "scene.png",
+        lambda shot: robot_pixels(shot, robot) > 1500 and person_pixels(shot) > 1000,
     )
     assert robot_pixels(scene, robot) > 1500, "the robot is not in the first view (see scene.png)"
     assert person_pixels(scene) > 1000, "no visitor in the first view (see scene.png)"

@@ -31,7 +31,9 @@ def test_the_picture_is_the_drawn_face_of_the_actions_on_the_screen_colour() -> 
     picture = face_image(face_shape("smile"))
     # The square face fills the height; the sides are the bare screen.
     side = (WIDTH - HEIGHT) // 2
-    assert (picture[:, : side - 1] == BACKGROUND).all() and (picture[:, WIDTH - side + 1 :] == BACKGROUND).all()
+    assert (picture[:, : side - 1] == BACKGROUND).all() and (
+        picture[:, WIDTH - side + 1 :] == BACKGROUND
+    ).all()
     assert ink_pixels(picture[:, side:-side]) == ink_pixels(picture)
     assert "<svg" in draw_face(face_shape("smile"))
 

@@ -228,6 +228,8 @@ def test_a_person_with_few_keypoints_is_drawn_with_what_there_is(viewer: ViserVi
     viewer.on_event(FrameEvent(0.1, (PersonFrame("x", {}, "nobody", 0.0, 0.0, 0.0),), "x"))
     assert viewer.people["x"].skeleton.points.shape == (0, 2, 3)
     assert not viewer.people["x"].head.visible
-    viewer.on_event(FrameEvent(0.2, (PersonFrame("x", {"nose": (1.0, 0.0, 1.6)}, WAVING, 0.1, 0.1, 0.0),), "x"))
+    viewer.on_event(
+        FrameEvent(0.2, (PersonFrame("x", {"nose": (1.0, 0.0, 1.6)}, WAVING, 0.1, 0.1, 0.0),), "x")
+    )
     assert viewer.people["x"].head.visible
     assert viewer.people["x"].head.position == pytest.approx([1.0, 0.0, 1.6])

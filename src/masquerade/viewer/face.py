@@ -30,7 +30,9 @@ def face_image(shape: FaceShape) -> np.ndarray:
 
 @lru_cache(maxsize=256)
 def _face_image(shape: FaceShape) -> np.ndarray:
-    png = resvg_py.svg_to_bytes(svg_string=draw_face(shape), height=HEIGHT, background=SCREEN, skip_system_fonts=True)
+    png = resvg_py.svg_to_bytes(
+        svg_string=draw_face(shape), height=HEIGHT, background=SCREEN, skip_system_fonts=True
+    )
     face = Image.open(io.BytesIO(bytes(png))).convert("RGBA")
     picture = Image.new("RGBA", (WIDTH, HEIGHT), BACKGROUND)
     picture.paste(face, ((WIDTH - face.width) // 2, (HEIGHT - face.height) // 2))

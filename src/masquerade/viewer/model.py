@@ -98,7 +98,9 @@ def head_position(keypoints: Mapping[str, Sequence[float]]) -> np.ndarray | None
     """Where the head is: the nose, else the middle of the eyes/ears/neck the source gave."""
     if "nose" in keypoints:
         return np.asarray(keypoints["nose"], dtype=float)
-    near_head = [keypoints[k] for k in ("left_eye", "right_eye", "left_ear", "right_ear", "neck") if k in keypoints]
+    near_head = [
+        keypoints[k] for k in ("left_eye", "right_eye", "left_ear", "right_ear", "neck") if k in keypoints
+    ]
     if near_head:
         return np.mean(np.asarray(near_head, dtype=float), axis=0)
     return None
@@ -146,7 +148,8 @@ class CuriosityHistory:
         times = np.asarray([t for t, _ in self._samples], dtype=float)
         ids = list(dict.fromkeys(person for _, values in self._samples for person in values))
         values = {
-            person: np.asarray([v.get(person, math.nan) for _, v in self._samples], dtype=float) for person in ids
+            person: np.asarray([v.get(person, math.nan) for _, v in self._samples], dtype=float)
+            for person in ids
         }
         return times, values
 
