@@ -71,9 +71,7 @@ def confusion(
     for label, row in zip(result.labels, result.matrix, strict=True):
         table.add_row(label, *(_number(value, 2) for value in row))
     weighted = "–" if result.weighted_accuracy is None else f"{result.weighted_accuracy:.1%}"
-    lines = [
-        f"accuracy {result.accuracy:.1%} (chance {1 / len(result.labels):.1%}), weighted accuracy {weighted}"
-    ]
+    lines = [f"accuracy {result.accuracy:.1%} (chance {1 / len(result.labels):.1%}), weighted accuracy {weighted}"]
     if png is not None:
         lines.append(f"heat map: {png}")
     _print(table, *lines)
@@ -138,9 +136,7 @@ def metrics(
         _echo_json({"log": str(log), **report.to_dict()})
         return
     latency, diversity, attention = report.latency, report.diversity, report.attention
-    table = Table(
-        title=f"{log}: {report.duration:.1f} s, {report.decisions} decisions, {report.people} people"
-    )
+    table = Table(title=f"{log}: {report.duration:.1f} s, {report.decisions} decisions, {report.people} people")
     table.add_column("metric")
     table.add_column("value", justify="right")
     for name, summary in (("reaction latency", latency.reaction), ("decision latency", latency.decision)):
@@ -162,3 +158,97 @@ def metrics(
     table.add_row("time to first engagement (s)", _number(report.time_to_first_engagement))
     table.add_row("watchdog lost / resumed", f"{report.watchdog['lost']} / {report.watchdog['resumed']}")
     _print(table)
+
+
+def _names(text: str | None) -> list[str] | None:
+    return None if text is None else [name.strip() for name in text.split(",") if name.strip()]
+
+
+def evaluate(
+    personas: Annotated[
+        str | None, typer.Option("--personas", help="Comma-separated presets (default: the six characters).")
+    ] = None,
+    scenarios: Annotated[
+        str | None,
+        typer.Option(
+            "--scenarios",
+            help="Comma-separated shipped scenarios or files; alternately train, test (default: all five).",
+        ),
+    ] = None,
+    seeds: Annotated[
+        int, typer.Option("--seeds", help="Seeds per scenario and random crowds per half of the suite.")
+    ] = 2,
+    observer: Annotated[str, typer.Option("--observer", help="behavior | llm")] = "behavior",
+    traits: Annotated[bool, typer.Option(help="Also run the trait check of the personality presets.")] = True,
+    model: Annotated[str | None, typer.Option(help="Model name on the server (llm observer).")] = None,
+    base_url: Annotated[str | None, typer.Option(help="OpenAI-compatible server (llm observer).")] = None,
+    api_key_env: Annotated[str, typer.Option(help="Environment variable holding the API key.")] = "OPENAI_API_KEY",
+    png: Annotated[Path | None, typer.Option("--png", help="Write the confusion matrix as a PNG.")] = None,
+    as_json: JsonFlag = False,
+) -> None:
+    """Can personas be told apart from behaviour alone? Accuracy, confusion matrix, trait check."""
+    from rich.console import Console
+    from rich.table import Table
+
+    from masquerade.evaluation.recognition import CHARACTER_PRESETS, SHIPPED
+    from masquerade.evaluation.recognition import evaluate as run_evaluation
+    from masquerade.evaluation.study import plot_confusion
+    from masquerade.persona.presets import preset
+
+    chosen = _names(personas) or list(CHARACTER_PRESETS)
+    for name in chosen:
+        preset(name)
+    llm = None
+    if observer == "llm":
+        from masquerade.persona.llm import create_llm
+
+        llm = create_llm("openai", model=model or "default", base_url=base_url, api_key_env=api_key_env)
+    console = Console(stderr=True)
+    with console.status("running the suite") as status:
+        result = run_evaluation(
+            chosen,
+            _names(scenarios) or SHIPPED,
+            seeds,
+            observer=observer,
+            llm=llm,
+            traits=traits,
+            progress=lambda text: status.update(f"running {text}"),
+        )
+    recognition = result.recognition
+    if png is not None and recognition is not None:
+        plot_confusion(recognition.confusion, png)
+    if as_json:
+        _echo_json(result.to_dict())
+        return
+    lines: list[Table | str] = []
+    if recognition is not None:
+        confusion = recognition.confusion
+        table = Table(title=f"{observer} observer: T(chosen, shown) on {recognition.test_runs} test runs")
+        table.add_column("chosen \\ shown")
+        for label in confusion.labels:
+            table.add_column(label, justify="right")
+        for label, row in zip(confusion.labels, confusion.matrix, strict=True):
+            table.add_row(label, *(_number(value, 2) for value in row))
+        lines += [
+            table,
+            f"accuracy {confusion.accuracy:.1%} (chance {1 / len(confusion.labels):.1%}), trained on "
+            f"{recognition.train_runs} runs, tested on {recognition.test_runs}",
+            *(f"unusable answer: {error}" for error in recognition.errors),
+        ]
+    if result.traits is not None:
+        check = Table(title="trait check (engagement with someone in view, mean over seeds)")
+        for column in ("scenario", "measure", "more", "less", "values", "passed"):
+            check.add_column(column)
+        for c in result.traits.comparisons:
+            check.add_row(
+                c["scenario"],
+                c["measure"],
+                c["more"],
+                c["less"],
+                f"{c['values'][0]:.2f} > {c['values'][1]:.2f}",
+                "yes" if c["passed"] else "NO",
+            )
+        lines += [check, f"trait check {'passed' if result.traits.passed else 'FAILED'}"]
+    if png is not None and recognition is not None:
+        lines.append(f"heat map: {png}")
+    _print(*lines)
