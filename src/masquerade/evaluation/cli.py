@@ -252,3 +252,41 @@ def evaluate(
     if png is not None and recognition is not None:
         lines.append(f"heat map: {png}")
     _print(*lines)
+
+
+def soak(
+    sim_hours: Annotated[float, typer.Option("--sim-hours", help="Simulated hours of random crowds.")] = 1.0,
+    seed: Annotated[int, typer.Option("--seed", help="Seeds the crowd, the noise and the stochastic rows.")] = 0,
+    persona: Annotated[str, typer.Option("--persona", "-p", help="A preset or a behaviour database file.")] = "minion",
+    max_people: Annotated[int, typer.Option("--max-people", help="People in view at once, at most.")] = 10,
+    as_json: JsonFlag = False,
+) -> None:
+    """Hours of random crowds on the simulated clock: no exception, flat memory, commands within limits,
+    valid decisions. Exit status 1 when a check fails."""
+    from masquerade.evaluation.soak import MEMORY_TOLERANCE
+    from masquerade.evaluation.soak import soak as run_soak
+
+    report = run_soak(sim_hours, seed, persona, max_people=max_people)
+    if as_json:
+        _echo_json(report.to_dict())
+    else:
+        mib = 1024 * 1024
+        lines = [
+            f"{report.persona}: {report.sim_seconds / 3600:.2f} simulated hours in {report.wall_seconds:.0f} s "
+            f"({report.speed:.1f}× real time), seed {report.seed}",
+            f"  {report.visitors} visitors, up to {report.max_people_at_once} at once; {report.frames} frames, "
+            f"{report.decisions} decisions, {report.joint_commands} joint commands",
+            f"  exception: {'none' if report.exception is None else report.exception}",
+            f"  invalid decisions: {report.invalid_decisions}; robot states outside limits: "
+            f"{report.limit_violations}; driver guard clamped {report.driver_guard['clamped']}, "
+            f"rejected {report.driver_guard['rejected']}",
+            f"  memory (tracemalloc): {report.memory_start_bytes / mib:.2f} MiB after warm-up → "
+            f"{report.memory_end_bytes / mib:.2f} MiB at the end, growth {report.memory_growth_bytes / 1024:.0f} KiB "
+            f"(flat below {MEMORY_TOLERANCE / mib:.0f} MiB), peak {report.memory_peak_bytes / mib:.2f} MiB",
+            f"  watchdog lost / resumed: {report.watchdog.get('lost', 0)} / {report.watchdog.get('resumed', 0)}",
+            *(f"  problem: {problem}" for problem in report.problems),
+            "soak passed" if report.passed else "soak FAILED",
+        ]
+        _print(*lines)
+    if not report.passed:
+        raise typer.Exit(1)
