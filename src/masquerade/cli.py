@@ -13,7 +13,7 @@ import typer
 from masquerade.actions.cli import actions_app
 from masquerade.behavior.cli import check, show
 from masquerade.drivers.cli import app as drivers_app
-from masquerade.evaluation.cli import evaluate, metrics, soak, study_app
+from masquerade.evaluation.cli import bench, evaluate, metrics, soak, study_app
 from masquerade.io import InputError
 from masquerade.perception.cli import observe, record
 from masquerade.persona.cli import infuse_command, personas_command
@@ -242,6 +242,7 @@ app.command()(record)
 app.command()(metrics)
 app.command()(evaluate)
 app.command()(soak)
+app.command()(bench)
 app.command("infuse")(infuse_command)
 app.command("personas")(personas_command)
 app.add_typer(actions_app, name="actions")

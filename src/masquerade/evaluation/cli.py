@@ -290,3 +290,47 @@ def soak(
         _print(*lines)
     if not report.passed:
         raise typer.Exit(1)
+
+
+def bench(
+    quick: Annotated[bool, typer.Option("--quick", help="Fewer repeats and personas: a smoke run.")] = False,
+    pose_model: Annotated[
+        Path | None, typer.Option("--pose-model", help="MediaPipe pose .task file (default: the cached one).")
+    ] = None,
+    as_json: JsonFlag = False,
+) -> None:
+    """How fast each stage runs here: medians over repeated runs, with the machine in the header."""
+    from rich.markup import escape
+    from rich.table import Table
+
+    from masquerade.evaluation.bench import BenchConfig, run_bench
+
+    figures = run_bench(BenchConfig.quick() if quick else BenchConfig(), pose_model)
+    if as_json:
+        _echo_json(figures)
+        return
+    info = figures["machine"]
+    table = Table(
+        title=f"{info['cpu']}, {info['cores']} cores, load {info['load_average']}, Python {info['python']}; "
+        f"medians of {figures['repeats']} runs"
+    )
+    table.add_column("figure")
+    table.add_column("value", justify="right")
+    for size, value in figures["engine_step_us_per_guest"].items():
+        table.add_row(f"engine step, {size} guests (µs per guest)", f"{value:.2f}")
+    for size, value in figures["perception_us_per_person"].items():
+        table.add_row(f"perception, {size} people (µs per person)", f"{value:.1f}")
+    table.add_row("full-robot transition solve (ms)", f"{figures['transition_solve_ms']:.3f}")
+    for size, value in figures["simulation_speed_x_real_time"].items():
+        table.add_row(f"simulation, {size} visitors (× real time)", f"{value:.1f}")
+    for mode, row in figures["infusion"].items():
+        table.add_row(
+            f"infusion, {mode} mode, local server (calls / s per persona)",
+            f"{row['median_calls']:g} / {row['median_seconds']:.2f}",
+        )
+    mediapipe = figures["mediapipe"]
+    table.add_row(
+        "MediaPipe pose (frames per second)",
+        f"{mediapipe['fps']:.1f}" if mediapipe["available"] else escape(f"unavailable: {mediapipe['reason']}"),
+    )
+    _print(table, f"bench took {figures['bench_seconds']:.0f} s")

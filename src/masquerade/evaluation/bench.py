@@ -1,0 +1,379 @@
+"""`masquerade bench`: how fast each stage runs on this machine, as medians over repeated runs.
+
+Figures: behaviour engine step per guest (1, 10, 100 guests), perception per person (1, 10, 100
+people), one full-robot transition solve, simulation speed (× real time) with 1 and 10 visitors,
+persona infusion calls and seconds against a local OpenAI-compatible server (both modes), and
+MediaPipe pose frames per second when mediapipe and its pose model are installed (the model is
+never downloaded here; otherwise the figure is reported unavailable, with the reason).
+
+Each figure is timed with `time.perf_counter` over a batch of calls, `repeats` times; the median
+batch gives the figure. The machine is shared, so the header gives its load average too.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import itertools
+import json
+import math
+import os
+import platform
+import random
+import statistics
+import tempfile
+import threading
+import time
+from collections.abc import Callable, Iterator
+from dataclasses import dataclass
+from http.server import BaseHTTPRequestHandler, ThreadingHTTPServer
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+
+@dataclass(frozen=True, slots=True)
+class BenchConfig:
+    """`quick` trims repeats and personas, for a smoke run; the full run stays under 3 minutes."""
+
+    repeats: int = 5
+    sim_seconds: float = 30.0
+    infusion_personas: int = 10
+    paper_personas: int = 4
+
+    @classmethod
+    def quick(cls) -> BenchConfig:
+        return cls(repeats=3, sim_seconds=10.0, infusion_personas=2, paper_personas=1)
+
+
+def median_seconds(call: Callable[[], object], batch: int, repeats: int) -> float:
+    """Median over `repeats` batches of the seconds per call (one warm-up call first)."""
+    call()
+    times = []
+    for _ in range(repeats):
+        started = time.perf_counter()
+        for _ in range(batch):
+            call()
+        times.append((time.perf_counter() - started) / batch)
+    return statistics.median(times)
+
+
+def machine() -> dict[str, Any]:
+    cpu = platform.processor() or platform.machine()
+    try:
+        for line in Path("/proc/cpuinfo").read_text().splitlines():
+            if line.startswith("model name"):
+                cpu = line.split(":", 1)[1].strip()
+                break
+    except OSError:
+        pass
+    return {
+        "cpu": cpu,
+        "cores": os.cpu_count(),
+        "load_average": [round(x, 2) for x in os.getloadavg()] if hasattr(os, "getloadavg") else None,
+        "python": platform.python_version(),
+        "numpy": np.__version__,
+        "system": f"{platform.system()} {platform.release()}",
+    }
+
+
+# ---------------------------------------------------------------- stages
+
+
+def bench_engine(config: BenchConfig) -> dict[str, float]:
+    """µs per guest of one engine step (turn-taking + FSM) in a scene where observations change now and then."""
+    from masquerade.behavior.engine import BehaviorEngine
+    from masquerade.perception.guest import Guest
+    from masquerade.persona.presets import load_persona
+    from masquerade.vocabulary import default_vocabulary
+
+    vocabulary = default_vocabulary()
+    database = load_persona("minion", vocabulary)
+    observations = vocabulary.observations
+    result = {}
+    for guests in (1, 10, 100):
+        rng = random.Random(guests)
+        current = [rng.choice(observations) for _ in range(guests)]
+        frames = []
+        for _ in range(200):
+            current = [o if rng.random() < 0.95 else rng.choice(observations) for o in current]
+            frames.append([Guest(str(i), o, rng.uniform(0.1, 2.0), rng.uniform(-1, 1)) for i, o in enumerate(current)])
+        engine = BehaviorEngine(database, rng=random.Random(0))
+        clock = itertools.count()
+
+        def step(
+            engine: BehaviorEngine = engine, frames: list[list[Guest]] = frames, clock: Iterator[int] = clock
+        ) -> None:
+            i = next(clock)
+            engine.step(i / 30.0, frames[i % len(frames)])
+
+        result[str(guests)] = median_seconds(step, 200, config.repeats) / guests * 1e6
+    return result
+
+
+def _standing(i: int, t: float) -> Any:
+    """A full skeleton on a grid, swaying, waving its right hand."""
+    from masquerade.perception.skeleton import Skeleton
+
+    x, y = 1.0 + 0.8 * (i % 10), -4.0 + 0.8 * (i // 10) + 0.05 * math.sin(t)
+    wave = 0.1 * math.sin(12 * t + i)
+    points = {
+        "nose": (x - 0.1, y, 1.58),
+        "left_eye": (x - 0.08, y + 0.03, 1.62),
+        "right_eye": (x - 0.08, y - 0.03, 1.62),
+        "left_ear": (x, y + 0.07, 1.6),
+        "right_ear": (x, y - 0.07, 1.6),
+        "left_shoulder": (x, y + 0.19, 1.42),
+        "right_shoulder": (x, y - 0.19, 1.42),
+        "left_elbow": (x, y + 0.22, 1.14),
+        "right_elbow": (x, y - 0.4, 1.44),
+        "left_wrist": (x, y + 0.22, 0.88),
+        "right_wrist": (x, y - 0.4 + wave, 1.7),
+        "left_hip": (x, y + 0.09, 0.93),
+        "right_hip": (x, y - 0.09, 0.93),
+        "neck": (x, y, 1.45),
+        "pelvis": (x, y, 0.95),
+    }
+    return Skeleton.from_points(None, points.items())
+
+
+def bench_perception(config: BenchConfig) -> dict[str, float]:
+    """µs per person of one perception update (tracking, features, curiosity), skeletons built beforehand."""
+    from masquerade.perception.engine import Perception
+    from masquerade.perception.skeleton import Frame
+
+    result = {}
+    for people in (1, 10, 100):
+        skeletons = [tuple(_standing(i, k / 30) for i in range(people)) for k in range(30)]
+        perception = Perception()
+        for k in range(30):
+            perception.update(Frame(k / 30, skeletons[k]))
+        clock = itertools.count(30)
+
+        def step(
+            perception: Perception = perception, skeletons: list[Any] = skeletons, clock: Iterator[int] = clock
+        ) -> None:
+            k = next(clock)
+            perception.update(Frame(k / 30, skeletons[k % 30]))
+
+        batch = max(5, 300 // people)
+        result[str(people)] = median_seconds(step, batch, config.repeats) / people * 1e6
+    return result
+
+
+def bench_transition(config: BenchConfig, library: Any) -> float:
+    """ms of one full-robot jerk-limited solve from mid-motion to the start of another clip."""
+    from masquerade.actions.transitions import TransitionPlanner
+
+    planner = TransitionPlanner(library.robot)
+    start = library.clip("wave_hand_big", 2).state(3.0)
+    target = library.clip("cross_arms", 4).state(0.0)
+    return median_seconds(lambda: planner.plan(start, target), 20, config.repeats) * 1e3
+
+
+def bench_simulation(config: BenchConfig, library: Any) -> dict[str, float]:
+    """× real time of the whole runtime (100 Hz control, 30 fps source) with 1 and 10 visitors."""
+    from masquerade.evaluation.recognition import write_scenario
+    from masquerade.perception.sources.scenario import Enter, Look, Scenario, Visitor, Wave
+    from masquerade.runtime import open_runtime
+
+    seconds = config.sim_seconds
+    speeds = {}
+    with tempfile.TemporaryDirectory(prefix="masquerade-bench-") as folder:
+        rng = np.random.default_rng(1)
+        visitors = [
+            Visitor(
+                id=f"v{i}",
+                timeline=(
+                    Enter(do="enter", at=0.1 * i, distance=float(rng.uniform(1, 3.5)), heading=float(-45 + 10 * i)),
+                    Look(do="look", at=4.0),
+                    Wave(do="wave", at=5.0 + i, duration=seconds / 3),
+                ),
+            )
+            for i in range(10)
+        ]
+        for count in (1, 10):
+            scenario = Scenario(
+                name=f"bench-{count}",
+                duration=seconds,
+                noise={"sigma": 0.005, "dropout": 0.01},
+                visitors=visitors[:count],
+            )
+            path = write_scenario(scenario, Path(folder))
+            runs = []
+            for repeat in range(config.repeats):
+                runtime = open_runtime("minion", f"sim:{path}", seed=repeat, library=library)
+                started = time.perf_counter()
+                end = runtime.run()
+                runs.append(end / (time.perf_counter() - started))
+            speeds[str(count)] = statistics.median(runs)
+    return speeds
+
+
+# ---------------------------------------------------------------- a local OpenAI-compatible server
+
+
+def _fill(schema: dict[str, Any], rng: random.Random) -> Any:
+    """A valid instance of the JSON-schema subset the infuser asks for (objects, enum arrays, enums)."""
+    kind = schema.get("type")
+    if kind == "object":
+        return {name: _fill(sub, rng) for name, sub in schema["properties"].items()}
+    if kind == "array":
+        options = list(schema["items"]["enum"])
+        return rng.sample(options, rng.randint(schema.get("minItems", 1), schema.get("maxItems", len(options))))
+    return rng.choice(schema["enum"])
+
+
+class LocalChatServer:
+    """A chat-completions server on 127.0.0.1 that answers every structured request at once with
+    a valid, deterministic instance of its JSON schema: the infuser's own cost, without a model.
+
+    Written on the standard library's HTTP server: the benchmark must run without test helpers or
+    extra services. The persona tests have a richer one with fault injection (tests/persona).
+    """
+
+    def __init__(self) -> None:
+        self.requests = 0
+        self._lock = threading.Lock()
+        self._server = ThreadingHTTPServer(("127.0.0.1", 0), self._handler())
+        self._server.daemon_threads = True
+        self._thread = threading.Thread(target=self._server.serve_forever, daemon=True)
+
+    @property
+    def url(self) -> str:
+        host, port = self._server.server_address[:2]
+        return f"http://{host!s}:{port}/v1"
+
+    def __enter__(self) -> LocalChatServer:
+        self._thread.start()
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self._server.shutdown()
+        self._server.server_close()
+
+    def answer(self, body: dict[str, Any]) -> dict[str, Any]:
+        with self._lock:
+            self.requests += 1
+        messages = body["messages"]
+        format_ = body.get("response_format") or {}
+        if format_.get("type") == "json_schema":
+            schema = format_["json_schema"]["schema"]
+        else:
+            schema = json.loads(messages[-1]["content"].rsplit("JSON schema:\n", 1)[1])
+        digest = hashlib.sha256(json.dumps(messages).encode()).hexdigest()
+        content = json.dumps(_fill(schema, random.Random(digest)))
+        return {
+            "id": f"chatcmpl-{self.requests}",
+            "object": "chat.completion",
+            "created": 0,
+            "model": body["model"],
+            "choices": [{"index": 0, "message": {"role": "assistant", "content": content}, "finish_reason": "stop"}],
+            "usage": {"prompt_tokens": 0, "completion_tokens": 0, "total_tokens": 0},
+        }
+
+    def _handler(self) -> type[BaseHTTPRequestHandler]:
+        server = self
+
+        class Handler(BaseHTTPRequestHandler):
+            protocol_version = "HTTP/1.1"
+
+            def log_message(self, format: str, *args: object) -> None:
+                pass
+
+            def do_POST(self) -> None:
+                body = json.loads(self.rfile.read(int(self.headers.get("Content-Length", "0"))))
+                status, payload = (
+                    (200, server.answer(body))
+                    if self.path == "/v1/chat/completions"
+                    else (404, {"error": {"message": f"no route {self.path}"}})
+                )
+                data = json.dumps(payload).encode()
+                self.send_response(status)
+                self.send_header("Content-Type", "application/json")
+                self.send_header("Content-Length", str(len(data)))
+                self.end_headers()
+                self.wfile.write(data)
+
+        return Handler
+
+
+async def _infuse_once(name: str, mode: str, url: str, vocabulary: Any) -> dict[str, Any]:
+    """One build from scratch (no cache), timed; the client is closed in the loop that opened it."""
+    from masquerade.persona.cache import AnswerCache
+    from masquerade.persona.infuser import InfuseOptions, infuse_async, resolve_persona
+    from masquerade.persona.llm import OpenAIChat
+
+    llm = OpenAIChat(model="bench", base_url=url)
+    started = time.perf_counter()
+    try:
+        options = InfuseOptions(mode=mode)  # type: ignore[arg-type]
+        database, summary = await infuse_async(resolve_persona(name), vocabulary, llm, options, AnswerCache(None))
+    finally:
+        await llm.aclose()
+    seconds = time.perf_counter() - started
+    return {"persona": name, "calls": summary.calls, "seconds": seconds, "states": len(database.states)}
+
+
+def bench_infusion(config: BenchConfig) -> dict[str, Any]:
+    """Calls and seconds per persona build against the local server, in batched and paper modes
+    (the infuser's default concurrency of 4 calls in flight)."""
+    import asyncio
+
+    from masquerade.persona.presets import PRESETS
+    from masquerade.vocabulary import default_vocabulary
+
+    vocabulary = default_vocabulary()
+    result: dict[str, Any] = {}
+    with LocalChatServer() as server:
+        for mode, count in (("batched", config.infusion_personas), ("paper", config.paper_personas)):
+            rows = [asyncio.run(_infuse_once(p.name, mode, server.url, vocabulary)) for p in PRESETS[:count]]
+            result[mode] = {
+                "personas": rows,
+                "median_calls": statistics.median(r["calls"] for r in rows),
+                "median_seconds": statistics.median(r["seconds"] for r in rows),
+            }
+    return result
+
+
+def bench_mediapipe(config: BenchConfig, pose_model: Path | None) -> dict[str, Any]:
+    """Pose frames per second on a 640×480 image, or why it cannot be measured here."""
+    import importlib.util
+
+    if importlib.util.find_spec("mediapipe") is None:
+        return {"available": False, "reason": "mediapipe is not installed (install masquerade[camera])"}
+    cache = Path(os.environ.get("XDG_CACHE_HOME", Path.home() / ".cache")) / "masquerade" / "pose_landmarker_full.task"
+    model = pose_model or cache
+    if not model.is_file():
+        return {"available": False, "reason": f"no pose model at {model} (give --pose-model FILE.task)"}
+    from masquerade.perception.sources.camera import PoseLandmarker
+
+    landmarker = PoseLandmarker(model)
+    image = np.random.default_rng(0).integers(0, 255, (480, 640, 3), dtype=np.uint8)
+    clock = itertools.count()
+    try:
+        seconds = median_seconds(lambda: landmarker.detect(image, next(clock) / 30), 10, config.repeats)
+    finally:
+        landmarker.close()
+    return {"available": True, "model": str(model), "fps": 1.0 / seconds}
+
+
+def run_bench(config: BenchConfig | None = None, pose_model: Path | None = None) -> dict[str, Any]:
+    """Every figure, with the machine it was measured on."""
+    from masquerade.actions.library import load_library
+
+    config = config or BenchConfig()
+    started = time.perf_counter()
+    library = load_library("default")
+    figures: dict[str, Any] = {
+        "machine": machine(),
+        "repeats": config.repeats,
+        "engine_step_us_per_guest": bench_engine(config),
+        "perception_us_per_person": bench_perception(config),
+        "transition_solve_ms": bench_transition(config, library),
+        "simulation_speed_x_real_time": bench_simulation(config, library),
+        "infusion": bench_infusion(config),
+        "mediapipe": bench_mediapipe(config, pose_model),
+    }
+    figures["bench_seconds"] = time.perf_counter() - started
+    return figures
