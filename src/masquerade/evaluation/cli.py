@@ -8,6 +8,8 @@ from typing import TYPE_CHECKING, Annotated, Any
 
 import typer
 
+from masquerade.io import InputError
+
 if TYPE_CHECKING:
     from rich.table import Table
 
@@ -178,6 +180,9 @@ def evaluate(
     seeds: Annotated[
         int, typer.Option("--seeds", help="Seeds per scenario and random crowds per half of the suite.")
     ] = 2,
+    crowds: Annotated[
+        int | None, typer.Option("--crowds", help="Random crowds per half of the suite (default: --seeds).")
+    ] = None,
     observer: Annotated[str, typer.Option("--observer", help="behavior | llm")] = "behavior",
     traits: Annotated[bool, typer.Option(help="Also run the trait check of the personality presets.")] = True,
     model: Annotated[str | None, typer.Option(help="Model name on the server (llm observer).")] = None,
@@ -199,8 +204,13 @@ def evaluate(
     for name in chosen:
         preset(name)
     llm = None
+    if observer not in ("behavior", "llm"):
+        raise InputError(f"unknown observer {observer!r}; one of: behavior, llm")
     if observer == "llm":
         from masquerade.persona.llm import create_llm
+
+        if model is None and base_url is None:
+            raise InputError("the llm observer needs a language model: give --model and/or --base-url")
 
         llm = create_llm("openai", model=model or "default", base_url=base_url, api_key_env=api_key_env)
     console = Console(stderr=True)
@@ -209,6 +219,7 @@ def evaluate(
             chosen,
             _names(scenarios) or SHIPPED,
             seeds,
+            crowds=crowds,
             observer=observer,
             llm=llm,
             traits=traits,

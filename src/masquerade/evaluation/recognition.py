@@ -672,8 +672,9 @@ class Evaluation:
 def evaluate(
     personas: Sequence[str] = tuple(CHARACTER_PRESETS),
     scenarios: Sequence[str] = SHIPPED,
-    seeds: int = 3,
+    seeds: int = 2,
     *,
+    crowds: int | None = None,
     observer: str = "behavior",
     llm: LLM | None = None,
     traits: bool = True,
@@ -692,7 +693,7 @@ def evaluate(
     vocab = vocabulary or default_vocabulary()
     library = library or load_library("default", motion_names=vocab.motion_names)
     with tempfile.TemporaryDirectory(prefix="masquerade-suite-") as folder:
-        cases = suite(scenarios, seeds, Path(folder))
+        cases = suite(scenarios, seeds, Path(folder), crowds)
         traces = run_suite(personas, cases, library, vocab, progress) if personas else []
         recognition = None
         if traces:
