@@ -62,7 +62,7 @@ from masquerade.vocabulary import NOBODY_KEY, Observation, Vocabulary
 
 if TYPE_CHECKING:
     from masquerade.actions.library import ActionLibrary
-    from masquerade.persona.llm import LLM
+    from masquerade.persona.llm import LLM, Request
 
 CHARACTER_PRESETS: dict[str, str] = {
     "cowardly-lion": "Cowardly Lion",
@@ -173,9 +173,11 @@ def random_crowd(
             if len(leaving) >= max_people:
                 continue
             stay = float(rng.exponential(mean_stay)) + 5.0
-            leave_at = t + stay if t + stay + 5.0 < duration else None
-            visitors.append(random_visitor(rng, t, leave_at, duration, f"p{len(visitors) + 1}"))
-            leaving.append(leave_at + 5.0 if leave_at is not None else math.inf)
+            leave_at = t + stay if t + stay + 10.0 < duration else None
+            visitor = random_visitor(rng, t, leave_at, duration, f"p{len(visitors) + 1}")
+            last = visitor.timeline[-1]
+            visitors.append(visitor)
+            leaving.append(last.at + last.duration if isinstance(last, Leave) else math.inf)
         t = block_end
     hiccups: list[dict[str, float]] = []
     if gaps:
@@ -419,10 +421,9 @@ def _run_name(trace: Trace) -> str:
 
 
 def _labels(traces: Sequence[Trace]) -> tuple[str, ...]:
-    shown = {label_of(t.persona) for t in traces}
-    if shown <= set(CHARACTERS):
-        return CHARACTERS
-    return tuple(dict.fromkeys(label_of(t.persona) for t in traces))
+    """The six characters when only they were shown, else the personas shown."""
+    shown = tuple(dict.fromkeys(label_of(t.persona) for t in traces))
+    return CHARACTERS if set(shown) <= set(CHARACTERS) else shown
 
 
 def behavior_observer(traces: Sequence[Trace], vocabulary: Vocabulary) -> Recognition:
@@ -511,7 +512,7 @@ def tell(trace: Trace, vocabulary: Vocabulary) -> str:
     return head + "\n" + ("\n".join(lines) if lines else "- the robot never changed what it did")
 
 
-def llm_request(trace: Trace, vocabulary: Vocabulary) -> Any:
+def llm_request(trace: Trace, vocabulary: Vocabulary) -> Request:
     from masquerade.persona.llm import Request
 
     choices = "\n".join(f"- {name}: {_CHARACTER_TEXT[name]}" for name in CHARACTERS)
@@ -545,10 +546,10 @@ def parse_guess(text: str) -> tuple[str, float]:
     return character, fit
 
 
-async def _ask_all(llm: LLM, requests: Sequence[Any], concurrency: int) -> list[Any]:
+async def _ask_all(llm: LLM, requests: Sequence[Request], concurrency: int) -> list[Any]:
     limit = asyncio.Semaphore(concurrency)
 
-    async def ask(request: Any) -> Any:
+    async def ask(request: Request) -> Any:
         async with limit:
             return await llm.complete(request)
 
@@ -576,7 +577,8 @@ def llm_observer(traces: Sequence[Trace], vocabulary: Vocabulary, llm: LLM, conc
         answers.append(Answer(_run_name(trace), label_of(trace.persona), chosen, fit))
     if not answers:
         raise InputError(f"the model gave no usable answer; first problem: {errors[0]}")
-    labels = CHARACTERS if {a.shown for a in answers} <= set(CHARACTERS) else _labels(test)
+    # the model chooses among the six; personas shown that are not among them get their own columns
+    labels = tuple(dict.fromkeys([*CHARACTERS, *(a.shown for a in answers)]))
     return Recognition("llm", tuple(answers), confusion_matrix(answers, labels), 0, len(test), tuple(errors))
 
 
