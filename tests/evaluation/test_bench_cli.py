@@ -74,7 +74,13 @@ def test_bench_trace_features(benchmark):
     rng = random.Random(0)
     keys = vocabulary.observation_keys
     choices = tuple(
-        Choice(i * 0.5, rng.choice(keys), "p", rng.choice(vocabulary.motion_names), rng.choice(vocabulary.face_names))
+        Choice(
+            i * 0.5,
+            rng.choice(keys),
+            "p",
+            rng.choice(vocabulary.motion_names),
+            rng.choice(vocabulary.face_names),
+        )
         for i in range(500)
     )
     trace = Trace("minion", Case("x", "x", 0, "test"), choices, {"motion:teasing": 5.0}, {}, 10.0, 0.0)

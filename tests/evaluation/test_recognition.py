@@ -103,7 +103,10 @@ def test_features_separate_what_answers_which_observation():
 
 def test_engagement_and_trait_check_need_strictly_more():
     def personality(name: str, addressing: float, welcoming_motion: float) -> Trace:
-        shown = {"motion:wave_hand_small": welcoming_motion, "motion:push_away": addressing - welcoming_motion}
+        shown = {
+            "motion:wave_hand_small": welcoming_motion,
+            "motion:push_away": addressing - welcoming_motion,
+        }
         return trace(name, shown=shown, seconds=10.0)
 
     traces = [
@@ -136,7 +139,10 @@ def test_the_story_tells_changes_with_the_vocabulary_words():
 
 
 def test_parse_guess_accepts_the_study_names_only():
-    assert parse_guess('{"character": "captain america from The Avengers", "fit": 80}') == ("Captain America", 80.0)
+    assert parse_guess('{"character": "captain america from The Avengers", "fit": 80}') == (
+        "Captain America",
+        80.0,
+    )
     with pytest.raises(ValueError, match="not one of"):
         parse_guess('{"character": "Batman", "fit": 80}')
     with pytest.raises(ValueError, match="outside"):

@@ -55,7 +55,9 @@ def test_soak_watch_flags_invalid_decisions():
     database = load_persona("scrooge", vocabulary)
     state = database.states[0]
     watch = SoakWatch(database, vocabulary)
-    good = DecisionEvent(1.0, state.name, state.name, state.motion, state.face, "observation", "p", OBSERVATION, "", 0)
+    good = DecisionEvent(
+        1.0, state.name, state.name, state.motion, state.face, "observation", "p", OBSERVATION, "", 0
+    )
     watch.on_event(FrameEvent(0.0, (), None))
     watch.on_event(good)
     watch.on_event(replace(good, state="dance"))

@@ -97,7 +97,9 @@ def bench_engine(config: BenchConfig) -> dict[str, float]:
         frames = []
         for _ in range(200):
             current = [o if rng.random() < 0.95 else rng.choice(observations) for o in current]
-            frames.append([Guest(str(i), o, rng.uniform(0.1, 2.0), rng.uniform(-1, 1)) for i, o in enumerate(current)])
+            frames.append(
+                [Guest(str(i), o, rng.uniform(0.1, 2.0), rng.uniform(-1, 1)) for i, o in enumerate(current)]
+            )
         engine = BehaviorEngine(database, rng=random.Random(0))
         clock = itertools.count()
 
@@ -151,7 +153,9 @@ def bench_perception(config: BenchConfig) -> dict[str, float]:
         clock = itertools.count(30)
 
         def step(
-            perception: Perception = perception, skeletons: list[Any] = skeletons, clock: Iterator[int] = clock
+            perception: Perception = perception,
+            skeletons: list[Any] = skeletons,
+            clock: Iterator[int] = clock,
         ) -> None:
             k = next(clock)
             perception.update(Frame(k / 30, skeletons[k % 30]))
@@ -185,7 +189,12 @@ def bench_simulation(config: BenchConfig, library: Any) -> dict[str, float]:
             Visitor(
                 id=f"v{i}",
                 timeline=(
-                    Enter(do="enter", at=0.1 * i, distance=float(rng.uniform(1, 3.5)), heading=float(-45 + 10 * i)),
+                    Enter(
+                        do="enter",
+                        at=0.1 * i,
+                        distance=float(rng.uniform(1, 3.5)),
+                        heading=float(-45 + 10 * i),
+                    ),
                     Look(do="look", at=4.0),
                     Wave(do="wave", at=5.0 + i, duration=seconds / 3),
                 ),
@@ -220,7 +229,9 @@ def _fill(schema: dict[str, Any], rng: random.Random) -> Any:
         return {name: _fill(sub, rng) for name, sub in schema["properties"].items()}
     if kind == "array":
         options = list(schema["items"]["enum"])
-        return rng.sample(options, rng.randint(schema.get("minItems", 1), schema.get("maxItems", len(options))))
+        return rng.sample(
+            options, rng.randint(schema.get("minItems", 1), schema.get("maxItems", len(options)))
+        )
     return rng.choice(schema["enum"])
 
 
@@ -268,7 +279,9 @@ class LocalChatServer:
             "object": "chat.completion",
             "created": 0,
             "model": body["model"],
-            "choices": [{"index": 0, "message": {"role": "assistant", "content": content}, "finish_reason": "stop"}],
+            "choices": [
+                {"index": 0, "message": {"role": "assistant", "content": content}, "finish_reason": "stop"}
+            ],
             "usage": {"prompt_tokens": 0, "completion_tokens": 0, "total_tokens": 0},
         }
 
@@ -308,7 +321,9 @@ async def _infuse_once(name: str, mode: str, url: str, vocabulary: Any) -> dict[
     started = time.perf_counter()
     try:
         options = InfuseOptions(mode=mode)  # type: ignore[arg-type]
-        database, summary = await infuse_async(resolve_persona(name), vocabulary, llm, options, AnswerCache(None))
+        database, summary = await infuse_async(
+            resolve_persona(name), vocabulary, llm, options, AnswerCache(None)
+        )
     finally:
         await llm.aclose()
     seconds = time.perf_counter() - started
@@ -342,7 +357,11 @@ def bench_mediapipe(config: BenchConfig, pose_model: Path | None) -> dict[str, A
 
     if importlib.util.find_spec("mediapipe") is None:
         return {"available": False, "reason": "mediapipe is not installed (install masquerade[camera])"}
-    cache = Path(os.environ.get("XDG_CACHE_HOME", Path.home() / ".cache")) / "masquerade" / "pose_landmarker_full.task"
+    cache = (
+        Path(os.environ.get("XDG_CACHE_HOME", Path.home() / ".cache"))
+        / "masquerade"
+        / "pose_landmarker_full.task"
+    )
     model = pose_model or cache
     if not model.is_file():
         return {"available": False, "reason": f"no pose model at {model} (give --pose-model FILE.task)"}

@@ -73,7 +73,9 @@ def confusion(
     for label, row in zip(result.labels, result.matrix, strict=True):
         table.add_row(label, *(_number(value, 2) for value in row))
     weighted = "–" if result.weighted_accuracy is None else f"{result.weighted_accuracy:.1%}"
-    lines = [f"accuracy {result.accuracy:.1%} (chance {1 / len(result.labels):.1%}), weighted accuracy {weighted}"]
+    lines = [
+        f"accuracy {result.accuracy:.1%} (chance {1 / len(result.labels):.1%}), weighted accuracy {weighted}"
+    ]
     if png is not None:
         lines.append(f"heat map: {png}")
     _print(table, *lines)
@@ -138,7 +140,9 @@ def metrics(
         _echo_json({"log": str(log), **report.to_dict()})
         return
     latency, diversity, attention = report.latency, report.diversity, report.attention
-    table = Table(title=f"{log}: {report.duration:.1f} s, {report.decisions} decisions, {report.people} people")
+    table = Table(
+        title=f"{log}: {report.duration:.1f} s, {report.decisions} decisions, {report.people} people"
+    )
     table.add_column("metric")
     table.add_column("value", justify="right")
     for name, summary in (("reaction latency", latency.reaction), ("decision latency", latency.decision)):
@@ -187,7 +191,9 @@ def evaluate(
     traits: Annotated[bool, typer.Option(help="Also run the trait check of the personality presets.")] = True,
     model: Annotated[str | None, typer.Option(help="Model name on the server (llm observer).")] = None,
     base_url: Annotated[str | None, typer.Option(help="OpenAI-compatible server (llm observer).")] = None,
-    api_key_env: Annotated[str, typer.Option(help="Environment variable holding the API key.")] = "OPENAI_API_KEY",
+    api_key_env: Annotated[
+        str, typer.Option(help="Environment variable holding the API key.")
+    ] = "OPENAI_API_KEY",
     png: Annotated[Path | None, typer.Option("--png", help="Write the confusion matrix as a PNG.")] = None,
     as_json: JsonFlag = False,
 ) -> None:
@@ -267,8 +273,12 @@ def evaluate(
 
 def soak(
     sim_hours: Annotated[float, typer.Option("--sim-hours", help="Simulated hours of random crowds.")] = 1.0,
-    seed: Annotated[int, typer.Option("--seed", help="Seeds the crowd, the noise and the stochastic rows.")] = 0,
-    persona: Annotated[str, typer.Option("--persona", "-p", help="A preset or a behaviour database file.")] = "minion",
+    seed: Annotated[
+        int, typer.Option("--seed", help="Seeds the crowd, the noise and the stochastic rows.")
+    ] = 0,
+    persona: Annotated[
+        str, typer.Option("--persona", "-p", help="A preset or a behaviour database file.")
+    ] = "minion",
     max_people: Annotated[int, typer.Option("--max-people", help="People in view at once, at most.")] = 10,
     as_json: JsonFlag = False,
 ) -> None:
@@ -342,6 +352,8 @@ def bench(
     mediapipe = figures["mediapipe"]
     table.add_row(
         "MediaPipe pose (frames per second)",
-        f"{mediapipe['fps']:.1f}" if mediapipe["available"] else escape(f"unavailable: {mediapipe['reason']}"),
+        f"{mediapipe['fps']:.1f}"
+        if mediapipe["available"]
+        else escape(f"unavailable: {mediapipe['reason']}"),
     )
     _print(table, f"bench took {figures['bench_seconds']:.0f} s")

@@ -244,7 +244,8 @@ class BehaviorMetrics:
         answered = [
             s
             for s in self._pending
-            if s.person == decision.person and (s.observation is None or s.observation == decision.observation)
+            if s.person == decision.person
+            and (s.observation is None or s.observation == decision.observation)
         ]
         if answered:
             self._pending = [s for s in self._pending if s not in answered]
@@ -298,7 +299,9 @@ class BehaviorMetrics:
         )
 
 
-def state_segments(decisions: Sequence[DecisionEvent], start: float, end: float) -> list[tuple[str, float, float]]:
+def state_segments(
+    decisions: Sequence[DecisionEvent], start: float, end: float
+) -> list[tuple[str, float, float]]:
     """(state, from, to) for the whole session; the state before the first decision is its previous."""
     if not decisions:
         return []

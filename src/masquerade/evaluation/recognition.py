@@ -116,12 +116,16 @@ def random_visitor(
 
     enter = float(rng.uniform(2.0, 4.0))
     timeline: list[Any] = [
-        Enter(do="enter", at=enter_at, side="left" if rng.random() < 0.5 else "right", duration=enter, **spot())
+        Enter(
+            do="enter", at=enter_at, side="left" if rng.random() < 0.5 else "right", duration=enter, **spot()
+        )
     ]
     t = enter_at + enter + float(rng.uniform(0.2, 2.0))
     stop = (leave_at if leave_at is not None else end) - 0.5
     while True:
-        kind = rng.choice(["look", "turn_away", "wave", "raise_hand", "walk_to"], p=[0.3, 0.2, 0.2, 0.15, 0.15])
+        kind = rng.choice(
+            ["look", "turn_away", "wave", "raise_hand", "walk_to"], p=[0.3, 0.2, 0.2, 0.15, 0.15]
+        )
         duration = float(rng.uniform(1.5, 4.0))
         if t + duration >= stop:
             break
@@ -129,7 +133,9 @@ def random_visitor(
         if kind == "look":
             timeline.append(Look(do="look", at=t))
         elif kind == "turn_away":
-            timeline.append(TurnAway(do="turn_away", at=t, angle=float(rng.choice([-1, 1]) * rng.uniform(60, 180))))
+            timeline.append(
+                TurnAway(do="turn_away", at=t, angle=float(rng.choice([-1, 1]) * rng.uniform(60, 180)))
+            )
         elif kind == "wave":
             timeline.append(Wave(do="wave", at=t, hand=hand, duration=duration))
         elif kind == "raise_hand":
@@ -139,7 +145,9 @@ def random_visitor(
         t += duration + float(rng.uniform(0.3, 3.0))
     if leave_at is not None:
         side = "left" if rng.random() < 0.5 else "right"
-        timeline.append(Leave(do="leave", at=max(leave_at, t), side=side, duration=float(rng.uniform(2.0, 4.0))))
+        timeline.append(
+            Leave(do="leave", at=max(leave_at, t), side=side, duration=float(rng.uniform(2.0, 4.0)))
+        )
     return Visitor(id=person_id, height=float(rng.uniform(1.2, 1.95)), timeline=tuple(timeline))
 
 
@@ -303,7 +311,9 @@ def run_trace(persona: str, case: Case, library: ActionLibrary, vocabulary: Voca
     """Run one persona through one case on the simulated clock."""
     from masquerade.runtime import open_runtime
 
-    runtime = open_runtime(persona, f"sim:{case.scenario}", seed=case.seed, library=library, vocabulary=vocabulary)
+    runtime = open_runtime(
+        persona, f"sim:{case.scenario}", seed=case.seed, library=library, vocabulary=vocabulary
+    )
     recorder = TraceRecorder()
     runtime.bus.subscribe(recorder)
     try:
@@ -356,7 +366,9 @@ def trace_features(trace: Trace, vocabulary: Vocabulary) -> np.ndarray:
             motion_counts, face_counts = by_value.setdefault(key, (Counter(), Counter()))
             motion_counts[choice.motion] += 1
             face_counts[choice.face] += 1
-    values = [f"{factor}={value}" for factor, options in vocabulary.factor_values.items() for value in options]
+    values = [
+        f"{factor}={value}" for factor, options in vocabulary.factor_values.items() for value in options
+    ]
     parts = []
     for key in [*values, NOBODY_KEY]:
         motion_counts, face_counts = by_value.get(key, (overall_motions, overall_faces))
@@ -410,7 +422,8 @@ class Recognition:
             "chance": 1 / len(self.confusion.labels),
             **self.confusion.to_dict(),
             "answers": [
-                {"run": a.participant, "shown": a.shown, "chosen": a.chosen, "fit": a.fit} for a in self.answers
+                {"run": a.participant, "shown": a.shown, "chosen": a.chosen, "fit": a.fit}
+                for a in self.answers
             ],
             "errors": list(self.errors),
         }
@@ -437,7 +450,8 @@ def behavior_observer(traces: Sequence[Trace], vocabulary: Vocabulary) -> Recogn
     )
     predicted = model.predict(np.stack([trace_features(t, vocabulary) for t in test]))
     answers = tuple(
-        Answer(_run_name(t), label_of(t.persona), chosen, 100.0) for t, chosen in zip(test, predicted, strict=True)
+        Answer(_run_name(t), label_of(t.persona), chosen, 100.0)
+        for t, chosen in zip(test, predicted, strict=True)
     )
     return Recognition("behavior", answers, confusion_matrix(answers, _labels(traces)), len(train), len(test))
 
@@ -498,7 +512,11 @@ def tell(trace: Trace, vocabulary: Vocabulary) -> str:
         if now == last:
             continue
         last = now
-        who = "nobody is in view" if choice.person is None else f"a person {_describe_person(choice.observation)}"
+        who = (
+            "nobody is in view"
+            if choice.person is None
+            else f"a person {_describe_person(choice.observation)}"
+        )
         lines.append(
             f'- at {choice.t:.0f} s, {who}: the robot does "{motions.get(choice.motion, choice.motion)}" '
             f'with the face "{faces.get(choice.face, choice.face)}"'
@@ -506,9 +524,7 @@ def tell(trace: Trace, vocabulary: Vocabulary) -> str:
     if len(lines) > _MAX_LINES:
         lines = [*lines[: _MAX_LINES - 1], f"- ... and {len(lines) - _MAX_LINES + 1} more changes like these"]
     people = {c.person for c in trace.choices if c.person is not None}
-    head = (
-        f"The scene lasted about {trace.seconds_with_people + trace.seconds_alone:.0f} s; {len(people)} people came by."
-    )
+    head = f"The scene lasted about {trace.seconds_with_people + trace.seconds_alone:.0f} s; {len(people)} people came by."
     return head + "\n" + ("\n".join(lines) if lines else "- the robot never changed what it did")
 
 
@@ -559,7 +575,9 @@ async def _ask_all(llm: LLM, requests: Sequence[Request], concurrency: int) -> l
         await llm.aclose()
 
 
-def llm_observer(traces: Sequence[Trace], vocabulary: Vocabulary, llm: LLM, concurrency: int = 4) -> Recognition:
+def llm_observer(
+    traces: Sequence[Trace], vocabulary: Vocabulary, llm: LLM, concurrency: int = 4
+) -> Recognition:
     """Ask the model about every test run; an unusable answer is reported and left out of the matrix."""
     test = [t for t in traces if t.case.split == "test"]
     if not test:
@@ -627,7 +645,9 @@ def trait_check(traces: Sequence[Trace]) -> TraitCheck:
         scenario = "random crowds" if trace.case.name.startswith("random-") else trace.case.name
         for measure, value in engagement(trace).items():
             if value is not None:
-                grouped.setdefault(scenario, {}).setdefault(trace.persona, {}).setdefault(measure, []).append(value)
+                grouped.setdefault(scenario, {}).setdefault(trace.persona, {}).setdefault(measure, []).append(
+                    value
+                )
     measures = {
         scenario: {
             persona: {measure: float(np.mean(values)) for measure, values in by_measure.items()}
@@ -700,7 +720,9 @@ def evaluate(
         recognition = None
         if traces:
             recognition = (
-                behavior_observer(traces, vocab) if observer == "behavior" else llm_observer(traces, vocab, llm)  # type: ignore[arg-type]
+                behavior_observer(traces, vocab)
+                if observer == "behavior"
+                else llm_observer(traces, vocab, llm)  # type: ignore[arg-type]
             )
         check = None
         if traits:

@@ -75,7 +75,9 @@ def read_table(path: Path, columns: Sequence[str]) -> list[Row]:
                 if not any(cell.strip() for cell in record):
                     continue
                 if len(record) != len(header):
-                    raise InputError(f"{path}: row {line}: {len(record)} values, the header has {len(header)}")
+                    raise InputError(
+                        f"{path}: row {line}: {len(record)} values, the header has {len(header)}"
+                    )
                 values = {column: record[i].strip() for column, i in index.items()}
                 empty = [column for column, value in values.items() if not value]
                 if empty:
@@ -104,7 +106,9 @@ def read_table(path: Path, columns: Sequence[str]) -> list[Row]:
     return rows
 
 
-def parse_number(path: Path, line: int, column: str, text: str, limits: tuple[float, float] | None = None) -> float:
+def parse_number(
+    path: Path, line: int, column: str, text: str, limits: tuple[float, float] | None = None
+) -> float:
     """A finite number from a cell, optionally within inclusive limits."""
     try:
         value = float(text)
@@ -340,7 +344,9 @@ def _term(name: str) -> str:
 _DESIGN = " * ".join(f"C({factor}, Sum)" for factor in FACTORS)
 
 
-def two_way_anova(frame: pandas.DataFrame, score: str, ss_type: int = 3) -> dict[str, dict[str, float | None]]:
+def two_way_anova(
+    frame: pandas.DataFrame, score: str, ss_type: int = 3
+) -> dict[str, dict[str, float | None]]:
     """F, p and partial η² of each factor and their interaction on one score.
 
     Sum of squares type III by default, with sum-to-zero contrasts: each main effect is tested
@@ -416,7 +422,9 @@ def study_anova(path: Path, ss_type: int = 3) -> dict[str, Any]:
     try:
         manova = two_way_manova(frame)
     except np.linalg.LinAlgError as error:
-        raise InputError(f"{path}: the MANOVA of {', '.join(MANOVA_SCORES)} cannot be computed: {error}") from None
+        raise InputError(
+            f"{path}: the MANOVA of {', '.join(MANOVA_SCORES)} cannot be computed: {error}"
+        ) from None
     groups = frame.groupby(list(FACTORS)).size()
     return {
         "participants": len(frame),
