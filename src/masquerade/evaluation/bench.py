@@ -81,7 +81,7 @@ def machine() -> dict[str, Any]:
 
 
 def bench_engine(config: BenchConfig) -> dict[str, float]:
-    """µs per guest of one engine step (turn-taking + FSM) in a scene where observations change now and then."""
+    """µs per guest of one engine step (turn-taking + FSM); each guest's observation changes now and then."""
     from masquerade.behavior.engine import BehaviorEngine
     from masquerade.perception.guest import Guest
     from masquerade.persona.presets import load_persona

@@ -292,19 +292,22 @@ def soak(
         _echo_json(report.to_dict())
     else:
         mib = 1024 * 1024
+        hours, guard, watchdog = report.sim_seconds / 3600, report.driver_guard, report.watchdog
         lines = [
-            f"{report.persona}: {report.sim_seconds / 3600:.2f} simulated hours in {report.wall_seconds:.0f} s "
+            f"{report.persona}: {hours:.2f} simulated hours in {report.wall_seconds:.0f} s "
             f"({report.speed:.1f}× real time), seed {report.seed}",
-            f"  {report.visitors} visitors, up to {report.max_people_at_once} at once; {report.frames} frames, "
-            f"{report.decisions} decisions, {report.joint_commands} joint commands",
+            f"  {report.visitors} visitors, up to {report.max_people_at_once} at once; "
+            f"{report.frames} frames, {report.decisions} decisions, {report.joint_commands} joint commands",
             f"  exception: {'none' if report.exception is None else report.exception}",
             f"  invalid decisions: {report.invalid_decisions}; robot states outside limits: "
-            f"{report.limit_violations}; driver guard clamped {report.driver_guard['clamped']}, "
-            f"rejected {report.driver_guard['rejected']}",
+            f"{report.limit_violations}; driver guard clamped {guard['clamped']}, "
+            f"rejected {guard['rejected']}",
             f"  memory (tracemalloc): {report.memory_start_bytes / mib:.2f} MiB after warm-up → "
-            f"{report.memory_end_bytes / mib:.2f} MiB at the end, growth {report.memory_growth_bytes / 1024:.0f} KiB "
-            f"(flat below {MEMORY_TOLERANCE / mib:.0f} MiB), peak {report.memory_peak_bytes / mib:.2f} MiB",
-            f"  watchdog lost / resumed: {report.watchdog.get('lost', 0)} / {report.watchdog.get('resumed', 0)}",
+            f"{report.memory_end_bytes / mib:.2f} MiB at the end, "
+            f"growth {report.memory_growth_bytes / 1024:.0f} KiB "
+            f"(flat below {MEMORY_TOLERANCE / mib:.0f} MiB), "
+            f"peak {report.memory_peak_bytes / mib:.2f} MiB",
+            f"  watchdog lost / resumed: {watchdog.get('lost', 0)} / {watchdog.get('resumed', 0)}",
             *(f"  problem: {problem}" for problem in report.problems),
             "soak passed" if report.passed else "soak FAILED",
         ]

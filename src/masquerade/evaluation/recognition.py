@@ -459,7 +459,7 @@ def behavior_observer(traces: Sequence[Trace], vocabulary: Vocabulary) -> Recogn
 # ---------------------------------------------------------------- the LLM observer
 
 _CHARACTER_TEXT = {
-    "Cowardly Lion": "The Cowardly Lion from The Wizard of Oz: timid, fearful, hides or cries, kind at heart.",
+    "Cowardly Lion": "The Cowardly Lion from The Wizard of Oz: timid, fearful, hides or cries, kind.",
     "Minion": "A Minion from Despicable Me: playful, mischievous, excited, teases people.",
     "Scrooge": "Ebenezer Scrooge from A Christmas Carol: grumpy, cold, irritable, wants people gone.",
     "Captain America": "Captain America from The Avengers: brave, confident, warm, greets everyone.",
@@ -524,7 +524,8 @@ def tell(trace: Trace, vocabulary: Vocabulary) -> str:
     if len(lines) > _MAX_LINES:
         lines = [*lines[: _MAX_LINES - 1], f"- ... and {len(lines) - _MAX_LINES + 1} more changes like these"]
     people = {c.person for c in trace.choices if c.person is not None}
-    head = f"The scene lasted about {trace.seconds_with_people + trace.seconds_alone:.0f} s; {len(people)} people came by."
+    seconds = trace.seconds_with_people + trace.seconds_alone
+    head = f"The scene lasted about {seconds:.0f} s; {len(people)} people came by."
     return head + "\n" + ("\n".join(lines) if lines else "- the robot never changed what it did")
 
 
