@@ -253,19 +253,26 @@ def evaluate(
             *(f"unusable answer: {error}" for error in recognition.errors),
         ]
     if result.traits is not None:
-        check = Table(title="trait check (engagement with someone in view, mean over seeds)")
-        for column in ("scenario", "measure", "more", "less", "values", "passed"):
+
+        def short(name: str) -> str:  # extroverted-cooperative → EC
+            return "".join(word[0].upper() for word in name.split("-"))
+
+        check = Table(title="trait check: engagement with someone in view, mean over seeds")
+        for column in ("scenario", "measure", "comparison", "values", "passed"):
             check.add_column(column)
         for c in result.traits.comparisons:
             check.add_row(
                 c["scenario"],
                 c["measure"],
-                c["more"],
-                c["less"],
+                f"{short(c['more'])} > {short(c['less'])}",
                 f"{c['values'][0]:.2f} > {c['values'][1]:.2f}",
                 "yes" if c["passed"] else "NO",
             )
-        lines += [check, f"trait check {'passed' if result.traits.passed else 'FAILED'}"]
+        lines += [
+            check,
+            "E/I: extroverted/introverted, C/U: cooperative/uncooperative; "
+            f"trait check {'passed' if result.traits.passed else 'FAILED'}",
+        ]
     if png is not None and recognition is not None:
         lines.append(f"heat map: {png}")
     _print(*lines)
