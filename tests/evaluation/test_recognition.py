@@ -273,3 +273,32 @@ def test_evaluate_command_rejects_unknown_personas_and_a_missing_model(run_cli):
     assert code == 1 and "--model" in err
     code, _, err = run_cli(["evaluate", "--observer", "people"])
     assert code == 1 and "unknown observer" in err
+
+
+@pytest.mark.slow
+def test_evaluate_command_with_the_llm_observer(run_cli, server_judge: KeywordJudge):
+    argv = [
+        "evaluate",
+        "--observer",
+        "llm",
+        "--base-url",
+        server_judge.url,
+        "--model",
+        "judge",
+        "--personas",
+        "cowardly-lion,scrooge",
+        "--scenarios",
+        "greeting,two_people",
+        "--seeds",
+        "1",
+        "--crowds",
+        "0",
+        "--no-traits",
+        "--json",
+    ]
+    code, out, err = run_cli(argv)
+    assert code == 0, err
+    recognition = json.loads(out)["recognition"]
+    assert recognition["observer"] == "llm" and server_judge.requests == 2  # the two test runs only
+    assert {a["shown"]: a["chosen"] for a in recognition["answers"]}["Cowardly Lion"] == "Cowardly Lion"
+    assert all(a["fit"] in (40.0, 60.0, 90.0) for a in recognition["answers"])
