@@ -8,6 +8,8 @@ from typing import TYPE_CHECKING, Annotated, Any
 
 import typer
 
+from masquerade.io import InputError
+
 if TYPE_CHECKING:
     from rich.table import Table
 
@@ -164,3 +166,206 @@ def metrics(
     table.add_row("time to first engagement (s)", _number(report.time_to_first_engagement))
     table.add_row("watchdog lost / resumed", f"{report.watchdog['lost']} / {report.watchdog['resumed']}")
     _print(table)
+
+
+def _names(text: str | None) -> list[str] | None:
+    return None if text is None else [name.strip() for name in text.split(",") if name.strip()]
+
+
+def evaluate(
+    personas: Annotated[
+        str | None, typer.Option("--personas", help="Comma-separated presets (default: the six characters).")
+    ] = None,
+    scenarios: Annotated[
+        str | None,
+        typer.Option(
+            "--scenarios",
+            help="Comma-separated shipped scenarios or files; alternately train, test (default: all five).",
+        ),
+    ] = None,
+    seeds: Annotated[
+        int, typer.Option("--seeds", help="Seeds per scenario and random crowds per half of the suite.")
+    ] = 2,
+    crowds: Annotated[
+        int | None, typer.Option("--crowds", help="Random crowds per half of the suite (default: --seeds).")
+    ] = None,
+    observer: Annotated[str, typer.Option("--observer", help="behavior | llm")] = "behavior",
+    traits: Annotated[bool, typer.Option(help="Also run the trait check of the personality presets.")] = True,
+    model: Annotated[str | None, typer.Option(help="Model name on the server (llm observer).")] = None,
+    base_url: Annotated[str | None, typer.Option(help="OpenAI-compatible server (llm observer).")] = None,
+    api_key_env: Annotated[
+        str, typer.Option(help="Environment variable holding the API key.")
+    ] = "OPENAI_API_KEY",
+    png: Annotated[Path | None, typer.Option("--png", help="Write the confusion matrix as a PNG.")] = None,
+    as_json: JsonFlag = False,
+) -> None:
+    """Can personas be told apart from behaviour alone? Accuracy, confusion matrix, trait check."""
+    from rich.console import Console
+    from rich.table import Table
+
+    from masquerade.evaluation.recognition import CHARACTER_PRESETS, SHIPPED
+    from masquerade.evaluation.recognition import evaluate as run_evaluation
+    from masquerade.evaluation.study import plot_confusion
+    from masquerade.persona.presets import preset
+
+    chosen = _names(personas) or list(CHARACTER_PRESETS)
+    for name in chosen:
+        preset(name)
+    llm = None
+    if observer not in ("behavior", "llm"):
+        raise InputError(f"unknown observer {observer!r}; one of: behavior, llm")
+    if observer == "llm":
+        from masquerade.persona.llm import create_llm
+
+        if model is None and base_url is None:
+            raise InputError("the llm observer needs a language model: give --model and/or --base-url")
+
+        llm = create_llm("openai", model=model or "default", base_url=base_url, api_key_env=api_key_env)
+    console = Console(stderr=True)
+    with console.status("running the suite") as status:
+        result = run_evaluation(
+            chosen,
+            _names(scenarios) or SHIPPED,
+            seeds,
+            crowds=crowds,
+            observer=observer,
+            llm=llm,
+            traits=traits,
+            progress=lambda text: status.update(f"running {text}"),
+        )
+    recognition = result.recognition
+    if png is not None and recognition is not None:
+        plot_confusion(recognition.confusion, png)
+    if as_json:
+        _echo_json(result.to_dict())
+        return
+    lines: list[Table | str] = []
+    if recognition is not None:
+        confusion = recognition.confusion
+        table = Table(title=f"{observer} observer: T(chosen, shown) on {recognition.test_runs} test runs")
+        table.add_column("chosen \\ shown")
+        for label in confusion.labels:
+            table.add_column(label, justify="right")
+        for label, row in zip(confusion.labels, confusion.matrix, strict=True):
+            table.add_row(label, *(_number(value, 2) for value in row))
+        lines += [
+            table,
+            f"accuracy {confusion.accuracy:.1%} (chance {1 / len(confusion.labels):.1%}), trained on "
+            f"{recognition.train_runs} runs, tested on {recognition.test_runs}",
+            *(f"unusable answer: {error}" for error in recognition.errors),
+        ]
+    if result.traits is not None:
+
+        def short(name: str) -> str:  # extroverted-cooperative → EC
+            return "".join(word[0].upper() for word in name.split("-"))
+
+        check = Table(title="trait check: engagement with someone in view, mean over seeds")
+        for column in ("scenario", "measure", "comparison", "values", "passed"):
+            check.add_column(column)
+        for c in result.traits.comparisons:
+            check.add_row(
+                c["scenario"],
+                c["measure"],
+                f"{short(c['more'])} > {short(c['less'])}",
+                f"{c['values'][0]:.2f} > {c['values'][1]:.2f}",
+                "yes" if c["passed"] else "NO",
+            )
+        lines += [
+            check,
+            "E/I: extroverted/introverted, C/U: cooperative/uncooperative; "
+            f"trait check {'passed' if result.traits.passed else 'FAILED'}",
+        ]
+    if png is not None and recognition is not None:
+        lines.append(f"heat map: {png}")
+    _print(*lines)
+
+
+def soak(
+    sim_hours: Annotated[float, typer.Option("--sim-hours", help="Simulated hours of random crowds.")] = 1.0,
+    seed: Annotated[
+        int, typer.Option("--seed", help="Seeds the crowd, the noise and the stochastic rows.")
+    ] = 0,
+    persona: Annotated[
+        str, typer.Option("--persona", "-p", help="A preset or a behaviour database file.")
+    ] = "minion",
+    max_people: Annotated[int, typer.Option("--max-people", help="People in view at once, at most.")] = 10,
+    as_json: JsonFlag = False,
+) -> None:
+    """Hours of random crowds on the simulated clock: no exception, flat memory, commands within limits,
+    valid decisions. Exit status 1 when a check fails."""
+    from masquerade.evaluation.soak import MEMORY_TOLERANCE
+    from masquerade.evaluation.soak import soak as run_soak
+
+    report = run_soak(sim_hours, seed, persona, max_people=max_people)
+    if as_json:
+        _echo_json(report.to_dict())
+    else:
+        mib = 1024 * 1024
+        hours, guard, watchdog = report.sim_seconds / 3600, report.driver_guard, report.watchdog
+        lines = [
+            f"{report.persona}: {hours:.2f} simulated hours in {report.wall_seconds:.0f} s "
+            f"({report.speed:.1f}× real time), seed {report.seed}",
+            f"  {report.visitors} visitors, up to {report.max_people_at_once} at once; "
+            f"{report.frames} frames, {report.decisions} decisions, {report.joint_commands} joint commands",
+            f"  exception: {'none' if report.exception is None else report.exception}",
+            f"  invalid decisions: {report.invalid_decisions}; robot states outside limits: "
+            f"{report.limit_violations}; driver guard clamped {guard['clamped']}, "
+            f"rejected {guard['rejected']}",
+            f"  memory (tracemalloc): {report.memory_start_bytes / mib:.2f} MiB after warm-up → "
+            f"{report.memory_end_bytes / mib:.2f} MiB at the end, "
+            f"growth {report.memory_growth_bytes / 1024:.0f} KiB "
+            f"(flat below {MEMORY_TOLERANCE / mib:.0f} MiB), "
+            f"peak {report.memory_peak_bytes / mib:.2f} MiB",
+            f"  watchdog lost / resumed: {watchdog.get('lost', 0)} / {watchdog.get('resumed', 0)}",
+            *(f"  problem: {problem}" for problem in report.problems),
+            "soak passed" if report.passed else "soak FAILED",
+        ]
+        _print(*lines)
+    if not report.passed:
+        raise typer.Exit(1)
+
+
+def bench(
+    quick: Annotated[bool, typer.Option("--quick", help="Fewer repeats and personas: a smoke run.")] = False,
+    pose_model: Annotated[
+        Path | None, typer.Option("--pose-model", help="MediaPipe pose .task file (default: the cached one).")
+    ] = None,
+    as_json: JsonFlag = False,
+) -> None:
+    """How fast each stage runs here: medians over repeated runs, with the machine in the header."""
+    from rich.markup import escape
+    from rich.table import Table
+
+    from masquerade.evaluation.bench import BenchConfig, run_bench
+
+    figures = run_bench(BenchConfig.quick() if quick else BenchConfig(), pose_model)
+    if as_json:
+        _echo_json(figures)
+        return
+    info = figures["machine"]
+    table = Table(
+        title=f"{info['cpu']}, {info['cores']} cores, load {info['load_average']}, Python {info['python']}; "
+        f"medians of {figures['repeats']} runs"
+    )
+    table.add_column("figure")
+    table.add_column("value", justify="right")
+    for size, value in figures["engine_step_us_per_guest"].items():
+        table.add_row(f"engine step, {size} guests (µs per guest)", f"{value:.2f}")
+    for size, value in figures["perception_us_per_person"].items():
+        table.add_row(f"perception, {size} people (µs per person)", f"{value:.1f}")
+    table.add_row("full-robot transition solve (ms)", f"{figures['transition_solve_ms']:.3f}")
+    for size, value in figures["simulation_speed_x_real_time"].items():
+        table.add_row(f"simulation, {size} visitors (× real time)", f"{value:.1f}")
+    for mode, row in figures["infusion"].items():
+        table.add_row(
+            f"infusion, {mode} mode, local server (calls / s per persona)",
+            f"{row['median_calls']:g} / {row['median_seconds']:.2f}",
+        )
+    mediapipe = figures["mediapipe"]
+    table.add_row(
+        "MediaPipe pose (frames per second)",
+        f"{mediapipe['fps']:.1f}"
+        if mediapipe["available"]
+        else escape(f"unavailable: {mediapipe['reason']}"),
+    )
+    _print(table, f"bench took {figures['bench_seconds']:.0f} s")
