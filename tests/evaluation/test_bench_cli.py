@@ -61,6 +61,10 @@ def test_bench_json_gives_every_figure(run_cli):
     assert all(
         row["calls"] == 2 + row["states"] * 74 for row in paper["personas"]
     )  # 2 + |s| + |s|·|O|, |O| = 73 with nobody
+    slow = figures["infusion"]["latency_200ms"]
+    assert set(slow["batched"]) == {"1", "8"} and set(slow["paper"]) == {"8"}
+    one_at_a_time = slow["batched"]["1"]
+    assert one_at_a_time["median_seconds"] >= 0.2 * one_at_a_time["median_calls"]  # each answer takes 200 ms
     mediapipe = figures["mediapipe"]
     if mediapipe["available"]:
         assert mediapipe["fps"] > 0

@@ -243,7 +243,8 @@ class LocalChatServer:
     extra services. The persona tests have a richer one with fault injection (tests/persona).
     """
 
-    def __init__(self) -> None:
+    def __init__(self, latency: float = 0.0) -> None:
+        self.latency = latency  # seconds each answer takes, as a hosted model's would
         self.requests = 0
         self._lock = threading.Lock()
         self._server = ThreadingHTTPServer(("127.0.0.1", 0), self._handler())
@@ -296,6 +297,7 @@ class LocalChatServer:
 
             def do_POST(self) -> None:
                 body = json.loads(self.rfile.read(int(self.headers.get("Content-Length", "0"))))
+                time.sleep(server.latency)
                 status, payload = (
                     (200, server.answer(body))
                     if self.path == "/v1/chat/completions"
@@ -311,7 +313,9 @@ class LocalChatServer:
         return Handler
 
 
-async def _infuse_once(name: str, mode: str, url: str, vocabulary: Any) -> dict[str, Any]:
+async def _infuse_once(
+    name: str, mode: str, url: str, vocabulary: Any, concurrency: int = 4
+) -> dict[str, Any]:
     """One build from scratch (no cache), timed; the client is closed in the loop that opened it."""
     from masquerade.persona.cache import AnswerCache
     from masquerade.persona.infuser import InfuseOptions, infuse_async, resolve_persona
@@ -320,7 +324,7 @@ async def _infuse_once(name: str, mode: str, url: str, vocabulary: Any) -> dict[
     llm = OpenAIChat(model="bench", base_url=url)
     started = time.perf_counter()
     try:
-        options = InfuseOptions(mode=mode)  # type: ignore[arg-type]
+        options = InfuseOptions(mode=mode, concurrency=concurrency)  # type: ignore[arg-type]
         database, summary = await infuse_async(
             resolve_persona(name), vocabulary, llm, options, AnswerCache(None)
         )
@@ -331,8 +335,10 @@ async def _infuse_once(name: str, mode: str, url: str, vocabulary: Any) -> dict[
 
 
 def bench_infusion(config: BenchConfig) -> dict[str, Any]:
-    """Calls and seconds per persona build against the local server, in batched and paper modes
-    (the infuser's default concurrency of 4 calls in flight)."""
+    """Calls and seconds per persona build against the local server, in batched and paper modes:
+    at once (the infuser's own cost, default concurrency 4), then with 200 ms per answer at
+    concurrency 1 and 8 (what a hosted model costs; paper mode only at 8, as one persona one call at
+    a time would take over a minute)."""
     import asyncio
 
     from masquerade.persona.presets import PRESETS
@@ -340,14 +346,34 @@ def bench_infusion(config: BenchConfig) -> dict[str, Any]:
 
     vocabulary = default_vocabulary()
     result: dict[str, Any] = {}
+
+    def summary(rows: list[dict[str, Any]]) -> dict[str, Any]:
+        return {
+            "personas": rows,
+            "median_calls": statistics.median(r["calls"] for r in rows),
+            "median_seconds": statistics.median(r["seconds"] for r in rows),
+        }
+
     with LocalChatServer() as server:
         for mode, count in (("batched", config.infusion_personas), ("paper", config.paper_personas)):
             rows = [asyncio.run(_infuse_once(p.name, mode, server.url, vocabulary)) for p in PRESETS[:count]]
-            result[mode] = {
-                "personas": rows,
-                "median_calls": statistics.median(r["calls"] for r in rows),
-                "median_seconds": statistics.median(r["seconds"] for r in rows),
+            result[mode] = summary(rows)
+    slow: dict[str, Any] = {}
+    with LocalChatServer(latency=0.2) as server:
+        for mode, count, levels in (
+            ("batched", config.infusion_personas, (1, 8)),
+            ("paper", min(1, config.paper_personas), (8,)),
+        ):
+            slow[mode] = {
+                str(level): summary(
+                    [
+                        asyncio.run(_infuse_once(p.name, mode, server.url, vocabulary, level))
+                        for p in PRESETS[:count]
+                    ]
+                )
+                for level in levels
             }
+    result["latency_200ms"] = slow
     return result
 
 
