@@ -3,7 +3,7 @@ from pathlib import Path
 
 import pytest
 
-from masquerade.io import atomic_write_text
+from masquerade.io import atomic_write_bytes, atomic_write_text
 
 
 def test_atomic_write_replaces_whole_file_and_leaves_no_temporary(tmp_path: Path):
@@ -20,6 +20,6 @@ def test_failed_write_keeps_the_old_file(tmp_path: Path):
     atomic_write_text(target, "old")
 
     with pytest.raises(TypeError):
-        atomic_write_text(target, 42)  # type: ignore[arg-type]
+        atomic_write_bytes(target, "not bytes")  # type: ignore[arg-type]  # fails inside the write
     assert target.read_text() == "old"
     assert os.listdir(tmp_path) == ["out.json"]

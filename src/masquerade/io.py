@@ -31,14 +31,19 @@ def format_validation_error(error: ValidationError, source: str) -> str:
     return "\n".join(lines)
 
 
-def read_data(path: Path) -> Any:
-    """Parse a JSON or YAML file (chosen by suffix; YAML is a superset, so unknown suffixes use it)."""
+def read_text(path: Path) -> str:
+    """A UTF-8 file's text; a missing or unreadable file is an `InputError` naming it."""
     try:
-        text = path.read_text(encoding="utf-8")
+        return path.read_text(encoding="utf-8")
     except FileNotFoundError:
         raise InputError(f"{path}: no such file") from None
     except (OSError, UnicodeDecodeError) as error:
         raise InputError(f"{path}: cannot read: {error}") from None
+
+
+def read_data(path: Path) -> Any:
+    """Parse a JSON or YAML file (chosen by suffix; YAML is a superset, so unknown suffixes use it)."""
+    text = read_text(path)
     try:
         if path.suffix == ".json":
             return json.loads(text)
@@ -61,13 +66,18 @@ def load_model(model: type[ModelT], path: Path) -> ModelT:
 
 def atomic_write_text(path: Path, text: str) -> None:
     """Write through a temporary file in the same folder and rename, so a reader never sees half a file."""
+    atomic_write_bytes(path, text.encode("utf-8"))
+
+
+def atomic_write_bytes(path: Path, data: bytes) -> None:
+    """`atomic_write_text` for binary files (a PNG, say)."""
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     handle, temporary = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
     try:
         os.chmod(temporary, path.stat().st_mode & 0o777 if path.exists() else 0o644)
-        with os.fdopen(handle, "w", encoding="utf-8") as file:
-            file.write(text)
+        with os.fdopen(handle, "wb") as file:
+            file.write(data)
             file.flush()
             os.fsync(file.fileno())
         os.replace(temporary, path)

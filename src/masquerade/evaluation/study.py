@@ -18,8 +18,6 @@ from __future__ import annotations
 import csv
 import io
 import math
-import os
-import tempfile
 from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
@@ -28,7 +26,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from masquerade.evaluation import import_extra
-from masquerade.io import InputError
+from masquerade.io import InputError, atomic_write_bytes
 
 if TYPE_CHECKING:
     import pandas
@@ -259,22 +257,6 @@ def study_confusion(path: Path, labels: Sequence[str] | None = None) -> Confusio
     return confusion_matrix(answers, declared)
 
 
-def _write_bytes_atomically(path: Path, data: bytes) -> None:
-    """The bytes twin of `masquerade.io.atomic_write_text`: a reader never sees half a PNG."""
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    handle, temporary = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
-    try:
-        with os.fdopen(handle, "wb") as file:
-            file.write(data)
-            file.flush()
-            os.fsync(file.fileno())
-        os.replace(temporary, path)
-    except BaseException:
-        Path(temporary).unlink(missing_ok=True)
-        raise
-
-
 def plot_confusion(result: ConfusionMatrix, path: Path) -> None:
     """Write the confusion matrix as a PNG heat map (matplotlib's Agg canvas: no display needed)."""
     import_extra("matplotlib")
@@ -308,7 +290,7 @@ def plot_confusion(result: ConfusionMatrix, path: Path) -> None:
     figure.tight_layout()
     buffer = io.BytesIO()
     figure.savefig(buffer, format="png", dpi=150)
-    _write_bytes_atomically(path, buffer.getvalue())
+    atomic_write_bytes(path, buffer.getvalue())
 
 
 def read_ratings(path: Path) -> pandas.DataFrame:

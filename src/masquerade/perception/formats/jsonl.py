@@ -11,7 +11,7 @@ import math
 from collections.abc import Iterable
 from pathlib import Path
 
-from masquerade.io import InputError, atomic_write_text
+from masquerade.io import InputError, atomic_write_text, read_text
 from masquerade.perception.skeleton import Frame, Skeleton
 
 
@@ -58,12 +58,7 @@ def _is_number(value: object) -> bool:
 def read_recording(path: Path | str) -> tuple[Frame, ...]:
     """All frames of a recording, in file order; errors name the file and line."""
     path = Path(path)
-    try:
-        text = path.read_text(encoding="utf-8")
-    except FileNotFoundError:
-        raise InputError(f"{path}: no such file") from None
-    except (OSError, UnicodeDecodeError) as error:
-        raise InputError(f"{path}: cannot read: {error}") from None
+    text = read_text(path)
     frames = []
     for number, line in enumerate(text.splitlines(), start=1):
         if line.strip():
