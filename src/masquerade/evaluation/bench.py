@@ -113,8 +113,9 @@ def bench_engine(config: BenchConfig) -> dict[str, float]:
     return result
 
 
-def _standing(i: int, t: float) -> Any:
-    """A full skeleton on a grid, swaying, waving its right hand."""
+def standing_person(i: int, t: float) -> Any:
+    """A full skeleton standing on a grid, swaying a little, with a waving right hand (the scene of
+    the perception benchmark, here and in tests/perception)."""
     from masquerade.perception.skeleton import Skeleton
 
     x, y = 1.0 + 0.8 * (i % 10), -4.0 + 0.8 * (i // 10) + 0.05 * math.sin(t)
@@ -131,6 +132,8 @@ def _standing(i: int, t: float) -> Any:
         "right_elbow": (x, y - 0.4, 1.44),
         "left_wrist": (x, y + 0.22, 0.88),
         "right_wrist": (x, y - 0.4 + wave, 1.7),
+        "left_hand": (x + 0.02, y + 0.22, 0.72),
+        "right_hand": (x, y - 0.4 + 2 * wave, 1.88),
         "left_hip": (x, y + 0.09, 0.93),
         "right_hip": (x, y - 0.09, 0.93),
         "neck": (x, y, 1.45),
@@ -146,7 +149,7 @@ def bench_perception(config: BenchConfig) -> dict[str, float]:
 
     result = {}
     for people in (1, 10, 100):
-        skeletons = [tuple(_standing(i, k / 30) for i in range(people)) for k in range(30)]
+        skeletons = [tuple(standing_person(i, k / 30) for i in range(people)) for k in range(30)]
         perception = Perception()
         for k in range(30):
             perception.update(Frame(k / 30, skeletons[k]))
