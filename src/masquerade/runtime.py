@@ -300,7 +300,11 @@ class Runtime:
         start = t + 1.0 / self.config.control_rate
         previous = self.player.current_motion or "rest"
         yaw = self.library.nearest_variant(heading)
-        duration = self.player.play(start, motion, yaw)
+        try:
+            duration = self.player.play(start, motion, yaw)
+        except ValueError as error:  # no transition could be planned: keep the motion that plays
+            self.bus.publish(WarningEvent(t, f"{previous} → {motion} not played: {error}"))
+            return
         self.bus.publish(TransitionStart(start, previous, motion, duration, yaw))
 
     def _set_face(self, t: float, face: str) -> None:

@@ -120,3 +120,24 @@ def test_the_check_catches_a_transition_that_would_leave_the_limits(pointer: Rob
     )
     assert transition.position_range()[1][1] > pointer.upper[1]
     assert "position nod" in transition_problems(pointer, transition, 100.0)
+
+
+def test_a_state_where_ruckigs_discrete_synchronisation_fails_is_still_planned(robot: RobotModel) -> None:
+    # found by a random search: half-way through a transition toward a turned rest pose, ruckig's
+    # step 2 fails for whole-tick durations (it stopped `masquerade evaluate` once)
+    start = (
+        np.array([0.3490721243856537, -5.019189430218243e-06, -1.882196036331928e-05, -1.8821960363318846e-05,
+                  3.764392072664029e-05, 0.12003764392072663, -5.019189430217376e-05, 0.30005019189430215,
+                  3.764392072664896e-05, 0.12003764392072663, -5.019189430216683e-05, 0.30005019189430215]),
+        np.array([-0.0020689813340658844, 0.0016551850672529844, 0.006206944002198679, 0.006206944002198664,
+                  -0.012413888004397742, -0.012413888004397106, 0.01655185067252868, -0.01655185067252868,
+                  -0.01241388800439874, -0.012413888004397258, 0.016551850672527794, -0.01655185067252868]),
+        np.array([0.4548605647960963, -0.3638884518368779, -1.3645816943882947, -1.3645816943882805,
+                  2.729163388776587, 2.7291633887765427, -3.6388845183687835, 3.6388845183687835,
+                  2.729163388776587, 2.7291633887765627, -3.6388845183687843, 3.6388845183687835]),
+    )  # fmt: skip
+    target = (robot.rest_pose.copy(), np.zeros(12), np.zeros(12))
+    target[0][robot.waist_yaw_index] = -0.34906585039886584
+    transition = TransitionPlanner(robot, 100.0).plan(start, target)
+    np.testing.assert_allclose(transition.state(transition.duration)[0], target[0], atol=1e-9)
+    np.testing.assert_allclose(transition.state(0.0)[0], start[0], atol=1e-9)

@@ -74,17 +74,33 @@ class TransitionPlanner:
         self._input.max_acceleration = robot.max_acceleration.tolist()
         self._input.max_jerk = robot.max_jerk.tolist()
         self._input.synchronization = ruckig.Synchronization.Time  # every joint arrives together
-        self._input.duration_discretization = ruckig.DurationDiscretization.Discrete
         self._dofs = dofs
+
+    def _solve(self, discretization: Any) -> Any:
+        """One ruckig solve of the current input; any failure is a ValueError."""
+        self._input.duration_discretization = discretization
+        trajectory = self._ruckig.Trajectory(self._dofs)
+        try:
+            result = self._solver.calculate(self._input, trajectory)
+        except self._ruckig.RuckigError as error:  # a numerical failure inside ruckig
+            reason = next((line for line in str(error).splitlines() if line.strip()), "RuckigError")
+            raise ValueError(f"ruckig could not plan the transition: {reason}") from None
+        if result not in (self._ruckig.Result.Working, self._ruckig.Result.Finished):
+            raise ValueError(f"ruckig could not plan the transition: {result}")
+        return trajectory
 
     def plan(self, start: State, target: State) -> Transition:
         """The fastest move from `start` to `target` (both: positions, velocities, accelerations)."""
         inp = self._input
         inp.current_position, inp.current_velocity, inp.current_acceleration = (x.tolist() for x in start)
         inp.target_position, inp.target_velocity, inp.target_acceleration = (x.tolist() for x in target)
-        trajectory = self._ruckig.Trajectory(self._dofs)
-        result = self._solver.calculate(inp, trajectory)
-        if result not in (self._ruckig.Result.Working, self._ruckig.Result.Finished):
-            raise ValueError(f"ruckig could not plan the transition: {result}")
+        discretization = self._ruckig.DurationDiscretization
+        try:
+            trajectory = self._solve(discretization.Discrete)
+        except ValueError:
+            # ruckig's step 2 (time synchronisation) fails on rare states when the duration must be a
+            # whole number of ticks; the continuous solve of the same move succeeds, and the end blend
+            # below absorbs the sub-tick difference at the hand-over
+            trajectory = self._solve(discretization.Continuous)
         end = np.array(trajectory.at_time(trajectory.duration)[0])
         return Transition(trajectory, target[0] - end)
