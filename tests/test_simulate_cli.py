@@ -69,3 +69,13 @@ def test_unknown_persona_and_scenario_are_clear_errors(capsys):
     assert exit_info.value.code == 1
     err = capsys.readouterr().err
     assert "circus" in err and "greeting" in err
+
+
+def test_a_log_replays_in_the_view(capsys, tmp_path: Path):
+    log = tmp_path / "run.jsonl"
+    simulate(capsys, "--persona", "spock", "--scenario", "greeting", "--seconds", "4", "--log", str(log))
+    with pytest.raises(SystemExit) as exit_info:
+        main(["replay", str(log), "--exit", "--speed", "1000", "--port", "0"])
+    assert exit_info.value.code == 0
+    lines = sum(1 for line in log.read_text().splitlines() if line.strip())
+    assert f"{lines} events played" in capsys.readouterr().out

@@ -222,15 +222,25 @@ def replay(
     log: Annotated[Path, typer.Argument(help="An event log written with --log.")],
     port: Annotated[int, typer.Option("--port", help="Port of the web view.")] = 8080,
     speed: Annotated[float, typer.Option("--speed", help="Replay speed, × real time.")] = 1.0,
+    stay: Annotated[
+        bool, typer.Option("--stay/--exit", help="Keep the view open after the log ends.")
+    ] = True,
 ) -> None:
     """Replay an event log in the live web view."""
+    import time
+
     from masquerade.viewer import Replay, open_viewer
 
     session = Replay(log, speed)
     view = open_viewer("viser", port=port, controls=session)
     typer.echo(f"masquerade replay: open {view.url}")
     try:
-        session.run(view)
+        events = session.run(view)
+        typer.echo(
+            f"masquerade replay: {events} events played" + ("; Ctrl-C to close the view" if stay else "")
+        )
+        while stay:
+            time.sleep(1.0)
     except KeyboardInterrupt:
         pass
     finally:
