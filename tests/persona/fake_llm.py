@@ -13,11 +13,12 @@ import hashlib
 import json
 import random
 import socket
-import threading
 import time
 from collections import deque
-from http.server import BaseHTTPRequestHandler, ThreadingHTTPServer
+from http.server import BaseHTTPRequestHandler
 from typing import Any
+
+from masquerade.evaluation.bench import LocalChatServer
 
 FAULTS = ("ok", "429", "500", "drop", "hang", "garbage", "oov", "truncate", "fenced")
 
@@ -44,10 +45,10 @@ def spoil(value: Any) -> Any:
     return "dance"
 
 
-class FakeLLMServer:
+class FakeLLMServer(LocalChatServer):
+    """The benchmark's loopback server, with faults to inject and every request kept."""
+
     def __init__(self, latency: float = 0.0) -> None:
-        self.latency = latency
-        self.requests = 0
         self.faults: deque[str] = deque()
         self.fail_after: int | None = None  # every request after this many answers 500
         self.refuse_schema = False  # answer 400 to JSON-schema structured output, like some servers
@@ -56,23 +57,11 @@ class FakeLLMServer:
         self.bodies: list[dict[str, Any]] = []
         self.in_flight = 0
         self.peak_in_flight = 0  # most requests being answered at once
-        self._lock = threading.Lock()
-        self._server = ThreadingHTTPServer(("127.0.0.1", 0), self._handler())
-        self._server.daemon_threads = True
-        self._thread = threading.Thread(target=self._server.serve_forever, daemon=True)
-
-    @property
-    def url(self) -> str:
-        host, port = self._server.server_address[:2]
-        return f"http://{host}:{port}/v1"
+        super().__init__(latency)
 
     def __enter__(self) -> FakeLLMServer:
-        self._thread.start()
+        super().__enter__()
         return self
-
-    def __exit__(self, *exc: object) -> None:
-        self._server.shutdown()
-        self._server.server_close()
 
     def answer(self, body: dict[str, Any]) -> tuple[int, dict[str, str], Any]:
         """(status, headers, payload) for one request; the payload is a dict or raw text."""
