@@ -19,28 +19,8 @@ def simulate(capsys, *args: str) -> dict:
 
 
 def test_same_seed_same_summary_and_log(capsys, tmp_path: Path):
-    first = simulate(
-        capsys,
-        "--persona",
-        "minion",
-        "--scenario",
-        "two_people",
-        "--seed",
-        "5",
-        "--log",
-        str(tmp_path / "a.jsonl"),
-    )
-    again = simulate(
-        capsys,
-        "--persona",
-        "minion",
-        "--scenario",
-        "two_people",
-        "--seed",
-        "5",
-        "--log",
-        str(tmp_path / "b.jsonl"),
-    )
+    args = ("--persona", "minion", "--scenario", "two_people", "--seed", "5", "--log")
+    first, again = (simulate(capsys, *args, str(tmp_path / name)) for name in ("a.jsonl", "b.jsonl"))
     for summary in (first, again):
         assert summary.pop("wall_seconds") > 0
         summary.pop("speed")
