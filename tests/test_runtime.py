@@ -50,7 +50,12 @@ def make_runtime(library, source: str, seed: int = 0) -> tuple[Runtime, list]:
         database=load_database(EXAMPLE, VOCABULARY),
         vocabulary=VOCABULARY,
         library=library,
-        driver=open_driver("sim", library.robot.joints, lambda v: bus.publish(WarningEvent(v.t, str(v)))),
+        driver=open_driver(
+            "sim",
+            library.robot.joints,
+            lambda v: bus.publish(WarningEvent(v.t, str(v))),
+            rest=library.robot.rest_pose.tolist(),
+        ),
         bus=bus,
     )
     return runtime, events

@@ -384,6 +384,7 @@ def open_runtime(
         driver,
         library.robot.joints,
         on_violation=lambda violation: bus.publish(WarningEvent(violation.t, str(violation))),
+        rest=library.robot.rest_pose.tolist(),
     )
     pose_source = open_source(source, rng=np.random.default_rng(seed))
     return Runtime(

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import pytest
+from driver_clock import ManualClock
 
 from masquerade.actions.commands import JointSpec
 
@@ -14,3 +15,8 @@ def joints() -> tuple[JointSpec, ...]:
         JointSpec("head_pan", -0.5, 0.5, max_velocity=3.0, max_acceleration=10.0, max_jerk=80.0),
         JointSpec("r_shoulder", -2.0, 0.5, max_velocity=1.5, max_acceleration=6.0, max_jerk=40.0),
     )
+
+
+@pytest.fixture
+def clock() -> ManualClock:
+    return ManualClock()

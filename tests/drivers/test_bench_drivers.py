@@ -30,7 +30,7 @@ def test_bench_limit_check_16_joints(benchmark) -> None:  # type: ignore[no-unty
     stream = commands(1000)
 
     def check_all() -> int:
-        guard = LimitGuard(JOINTS)
+        guard = LimitGuard(JOINTS, start=stream[0].positions)
         return sum(guard.check(c) is not None for c in stream)
 
     assert benchmark(check_all) == 1000

@@ -25,21 +25,21 @@ def session() -> list[JointCommand | FaceCommand]:
             JointCommand(
                 t,
                 NAMES,
-                (0.4 * math.sin(t), 0.1 * t, -1.0 + 0.3 * t),
-                (0.4 * math.cos(t), 0.1, 0.3),
-                (-0.4 * math.sin(t), 0.0, 0.0),
+                (0.4 * (1.0 - math.cos(t)), 0.05 * t * t, -1.0 + 0.3 * t * t),
+                (0.4 * math.sin(t), 0.1 * t, 0.6 * t),
+                (0.4 * math.cos(t), 0.1, 0.6),
             )
         )
         if k == 25:
             items.append(face_command(t, "tongue_out"))
-    items.append(JointCommand(0.5, ("head_pan",), (0.045,), (), ()))
+    items.append(JointCommand(0.5, ("head_pan",), (0.0125,), (), ()))
     return items
 
 
 def test_a_recording_reads_back_exactly(joints: tuple[JointSpec, ...], tmp_path: Path) -> None:
     path = tmp_path / "run" / "robot.jsonl"
     items = session()
-    with open_driver(f"record:{path}", joints) as driver:
+    with open_driver(f"record:{path}", joints, rest=(0.0, 0.0, -1.0)) as driver:
         for item in items:
             if isinstance(item, JointCommand):
                 driver.send(item)
@@ -54,7 +54,7 @@ def test_a_recording_reads_back_exactly(joints: tuple[JointSpec, ...], tmp_path:
 
 def test_the_line_format_is_the_documented_one(joints: tuple[JointSpec, ...], tmp_path: Path) -> None:
     path = tmp_path / "robot.jsonl"
-    with open_driver(f"record:{path}", joints) as driver:
+    with open_driver(f"record:{path}", joints, rest=(0.1, 0.2, 0.3)) as driver:
         driver.show_face(face_command(0.0, "smile"))
         driver.send(JointCommand(0.01, NAMES, (0.1, 0.2, 0.3), (0.0, 0.0, 0.0), (0.0, 0.0, 0.0)))
     hello, face, joint = (json.loads(line) for line in path.read_text(encoding="utf-8").splitlines())
@@ -83,9 +83,10 @@ def test_only_checked_commands_are_recorded(joints: tuple[JointSpec, ...], tmp_p
     with open_driver(f"record:{path}", joints) as driver:
         driver.send(JointCommand(0.0, NAMES, (9.0, -9.0, 0.0), (0.0, 0.0, 0.0), (0.0, 0.0, 0.0)))
         driver.send(JointCommand(0.1, NAMES, (math.nan, 0.0, 0.0), (0.0, 0.0, 0.0), (0.0, 0.0, 0.0)))
+        driver.send(JointCommand(0.2, NAMES, (0.0, 0.0, 0.0), (0.0, 0.0, 0.0), (0.0, 0.0, 0.0)))
     (only,) = read_recording(path).joint_commands
-    assert only.positions == (1.0, -0.5, 0.0)
-    assert "NaN" not in path.read_text(encoding="utf-8")
+    assert (only.t, only.positions) == (0.2, (0.0, 0.0, 0.0))
+    assert "NaN" not in path.read_text(encoding="utf-8") and "9.0" not in path.read_text(encoding="utf-8")
 
 
 @pytest.mark.parametrize(

@@ -11,6 +11,7 @@ import time
 from pathlib import Path
 
 import pytest
+from driver_clock import ManualClock
 
 from masquerade.actions.commands import JointCommand, JointSpec
 from masquerade.actions.faces import face_command
@@ -30,7 +31,7 @@ def test_ros_names_follow_ros2_on_dds() -> None:
 
 
 def test_a_subscriber_in_another_process_receives_trajectories_and_the_face(
-    joints: tuple[JointSpec, ...], monkeypatch: pytest.MonkeyPatch
+    joints: tuple[JointSpec, ...], monkeypatch: pytest.MonkeyPatch, clock: ManualClock
 ) -> None:
     domain = 100 + os.getpid() % 100  # apart from other test runs on this machine
     monkeypatch.setenv("ROS_DOMAIN_ID", str(domain))
@@ -56,7 +57,7 @@ def test_a_subscriber_in_another_process_receives_trajectories_and_the_face(
     try:
         assert listener.stdout is not None
         assert listener.stdout.readline().strip() == "ready"
-        with open_driver(f"ros2:{namespace}", joints) as driver:
+        with open_driver(f"ros2:{namespace}", joints, rest=(0.0, 0.0, -0.5), clock=clock) as driver:
             assert isinstance(driver, Ros2Driver)
             deadline = time.monotonic() + 15.0
             while driver.subscribers < 1:
@@ -65,8 +66,15 @@ def test_a_subscriber_in_another_process_receives_trajectories_and_the_face(
             driver.show_face(face_command(0.5, "scared"))
             for k in range(count - 1):
                 t = 0.5 + 0.01 * k
-                driver.send(JointCommand(t, NAMES, (0.01 * k, 0.0, -0.5), (1.0, 0.0, 0.0), (0.0, 0.5, 0.0)))
-            driver.send(JointCommand(2.0, NAMES, (0.05, 4.0, math.pi), (0.0, 9.0, 0.0), (0.0, 0.0, 0.0)))
+                clock.now += 0.01
+                driver.send(
+                    JointCommand(t, NAMES, (0.0005 * k, 0.0, -0.5), (0.05, 0.0, 0.0), (0.0, 0.5, 0.0))
+                )
+            driver.send(
+                JointCommand(2.0, NAMES, (0.05, 4.0, math.pi), (0.0, 9.0, 0.0), (0.0, 0.0, 0.0))
+            )  # refused
+            clock.now += 0.01
+            driver.send(JointCommand(0.55, NAMES, (0.0025, 0.4, 0.4), (0.0, 0.0, 0.0), (0.0, 0.0, 0.0)))
             out, err = listener.communicate(timeout=30)
     finally:
         listener.kill()
@@ -81,13 +89,13 @@ def test_a_subscriber_in_another_process_receives_trajectories_and_the_face(
     assert first["joint_names"] == list(NAMES)
     assert first["stamp"] == [0, 500_000_000]
     assert first["positions"] == [0.0, 0.0, -0.5]
-    assert first["velocities"] == [1.0, 0.0, 0.0]
+    assert first["velocities"] == [0.05, 0.0, 0.0]
     assert first["accelerations"] == [0.0, 0.5, 0.0]
     assert first["time_from_start"] == [0, 0]
-    assert trajectories[3]["positions"] == [0.03, 0.0, -0.5]
-    clamped = trajectories[-1]
-    assert clamped["positions"] == [0.05, 0.5, 0.5]  # head_pan and r_shoulder at their upper limits
-    assert clamped["velocities"] == [0.0, 3.0, 0.0]
+    assert trajectories[3]["positions"] == [0.0015, 0.0, -0.5]
+    limited = trajectories[-1]  # the jump of head_pan and r_shoulder, as a limit-respecting move
+    assert limited["positions"][0] == 0.0025 and 0.0 < limited["positions"][1] < 0.01
+    assert -0.5 < limited["positions"][2] < -0.49
 
 
 def test_a_bad_namespace_is_refused(joints: tuple[JointSpec, ...]) -> None:

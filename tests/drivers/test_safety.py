@@ -1,18 +1,30 @@
-"""The limit check at the driver boundary: out-of-limit values are clamped and reported, NaN rejected."""
+"""The limit check at the driver boundary, judged as the robot executes commands.
+
+Invalid targets (out of range, NaN, bad time stamps) are refused; moves the robot cannot make in
+the time it gets are replaced by the limit-respecting move toward them; each case is reported.
+"""
 
 from __future__ import annotations
 
 import math
 
 import pytest
+from driver_clock import ManualClock
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from masquerade.actions.commands import FaceCommand, JointCommand, JointSpec
-from masquerade.drivers import LimitGuard, LimitViolation, open_driver
+from masquerade.drivers import LimitGuard, LimitViolation, RobotState, open_driver
+from masquerade.drivers.monitor import Arrival, speed_ratio
+from masquerade.drivers.safety import HOLD
 from masquerade.drivers.sim import SimDriver
 
 NAMES = ("waist_yaw", "head_pan", "r_shoulder")
+
+
+def seen(state: RobotState) -> JointCommand:
+    """What the robot holds: its state as a command."""
+    return JointCommand(state.t, state.names, state.positions, (), ())
 
 
 def command(
@@ -22,84 +34,149 @@ def command(
 
 
 def test_a_command_inside_the_limits_passes_unchanged(joints: tuple[JointSpec, ...]) -> None:
-    guard = LimitGuard(joints)
-    inside = command(0.0, (0.5, -0.2, -1.0), (1.0, -2.0, 0.5))
-    assert guard.check(inside) is inside
-    assert guard.clamped == guard.rejected == 0 and not guard.counts
-
-
-def test_positions_and_velocities_past_the_limits_are_clamped_and_reported(
-    joints: tuple[JointSpec, ...],
-) -> None:
-    reports: list[LimitViolation] = []
-    guard = LimitGuard(joints, reports.append)
-    safe = guard.check(JointCommand(0.0, NAMES, (3.0, -0.9, 0.2), (-5.0, 1.0, 9.0), (0.0, 20.0, -7.0)))
-    assert safe is not None
-    assert safe.positions == (1.0, -0.5, 0.2)
-    assert safe.velocities == (-2.0, 1.0, 1.5)
-    assert safe.accelerations == (0.0, 10.0, -6.0)
-    assert guard.clamped == 1
-    assert guard.counts == {"position": 2, "velocity": 2, "acceleration": 2}
-    first = reports[0]
-    assert (first.joint, first.kind, first.value, first.limit, first.action) == (
-        "waist_yaw",
-        "position",
-        3.0,
-        1.0,
-        "clamped",
-    )
-    assert "waist_yaw" in str(first) and "clamped" in str(first)
+    guard = LimitGuard(joints, start=(0.5, -0.2, -1.0))
+    first = command(0.0, (0.5, -0.2, -1.0), (0.0, 0.0, 0.0))
+    step = command(0.01, (0.5005, -0.2, -1.0), (0.05, 0.0, 0.0))
+    assert guard.check(first) is first and guard.check(step) is step
+    assert guard.limited == guard.rejected == 0 and not guard.counts
 
 
 @pytest.mark.parametrize(
-    "bad",
+    ("bad", "kind"),
     [
-        JointCommand(1.0, NAMES, (0.1, math.nan, 0.0), (0.0, 0.0, 0.0), (0.0, 0.0, 0.0)),
-        JointCommand(1.0, NAMES, (0.1, 0.0, 0.0), (math.inf, 0.0, 0.0), (0.0, 0.0, 0.0)),
-        JointCommand(1.0, NAMES, (0.1, 0.0, 0.0), (0.0, 0.0, 0.0), (0.0, 0.0, -math.nan)),
-        JointCommand(math.nan, NAMES, (0.1, 0.0, 0.0), (0.0, 0.0, 0.0), (0.0, 0.0, 0.0)),
+        (command(0.01, (1000.0, 0.0, 0.0)), "position"),
+        (command(0.01, (0.0, -0.51, 0.0)), "position"),
+        (command(0.01, (0.0, 0.0, 0.0), (0.0, 3.5, 0.0)), "velocity"),
+        (JointCommand(0.01, NAMES, (0.0, 0.0, 0.0), (), (0.0, 0.0, -7.0)), "acceleration"),
+        (command(0.01, (0.1, math.nan, 0.0)), "not_finite"),
+        (command(0.01, (0.1, 0.0, 0.0), (math.inf, 0.0, 0.0)), "not_finite"),
+        (command(math.nan, (0.1, 0.0, 0.0)), "not_finite"),
     ],
 )
-def test_nan_or_infinite_values_reject_the_whole_command(
-    joints: tuple[JointSpec, ...], bad: JointCommand
+def test_a_target_outside_the_limits_is_refused_whole_never_clamped(
+    joints: tuple[JointSpec, ...], bad: JointCommand, kind: str
 ) -> None:
     reports: list[LimitViolation] = []
     sim = SimDriver(joints, reports.append)
-    sim.send(command(0.0, (0.3, 0.1, -0.4)))
+    sim.send(command(0.0, (0.0, 0.0, 0.0)))
     sim.send(bad)
-    assert sim.state().positions == (0.3, 0.1, -0.4)  # the robot keeps its last safe command
-    assert sim.state().t == 0.0
-    assert sim.guard.rejected == 1 and sim.guard.counts == {"not_finite": 1}
-    assert [r.action for r in reports] == ["rejected"]
-    assert "not a finite number" in str(reports[0])
+    assert sim.state().positions == (0.0, 0.0, 0.0) and sim.state().t == 0.0  # keeps its last command
+    assert sim.guard.rejected == 1 and sim.guard.counts == {kind: 1}
+    assert [r.action for r in reports] == ["rejected"] and "rejected" in str(reports[0])
+    sim.send(command(0.02, (0.0, 0.0, 0.0)))
+    assert sim.state().t == 0.02  # and takes the next good one
 
 
-def test_unknown_joints_mismatched_lengths_and_time_going_back_are_rejected(
-    joints: tuple[JointSpec, ...],
-) -> None:
+def test_unknown_joints_and_mismatched_lengths_are_rejected(joints: tuple[JointSpec, ...]) -> None:
     guard = LimitGuard(joints)
     assert guard.check(JointCommand(0.0, ("elbow",), (0.0,), (0.0,), (0.0,))) is None
     assert guard.check(JointCommand(0.0, NAMES, (0.0, 0.0), (), ())) is None
     assert guard.check(JointCommand(0.0, ("head_pan", "head_pan"), (0.0, 0.0), (), ())) is None
-    assert guard.check(command(1.0, (0.0, 0.0, 0.0))) is not None
-    assert guard.check(command(1.0, (0.0, 0.0, 0.0))) is None
-    assert guard.counts == {"unknown_joint": 1, "malformed": 2, "time": 1}
+    assert guard.counts == {"unknown_joint": 1, "malformed": 2}
 
 
-def test_a_jump_faster_than_max_velocity_is_limited_to_a_reachable_step(
-    joints: tuple[JointSpec, ...],
+def test_a_time_stamp_leaping_ahead_or_going_back_is_refused_without_locking_the_robot_out(
+    joints: tuple[JointSpec, ...], clock: ManualClock
 ) -> None:
-    guard = LimitGuard(joints)
+    guard = LimitGuard(joints, clock=clock)
+    start = clock.now
+    assert guard.check(command(0.0, (0.0, 0.0, 0.0))) is not None
+    clock.now = start + 0.01
+    assert guard.check(command(1e9, (0.0, 0.0, 0.0))) is None  # leaps ahead of the wall clock
+    clock.now = start + 0.02
+    assert guard.check(command(0.02, (0.0, 0.0, 0.0))) is not None
+    clock.now = start + 0.03
+    assert guard.check(command(0.01, (0.0, 0.0, 0.0))) is None  # goes back
+    clock.now = start + 0.04
+    assert guard.check(command(0.015, (0.0, 0.0, 0.0))) is not None  # a restarted clock is followed
+    assert guard.counts == {"leap": 1, "time": 1}
+
+
+def test_the_first_command_is_judged_from_the_robots_known_state(
+    joints: tuple[JointSpec, ...], clock: ManualClock
+) -> None:
+    reports: list[LimitViolation] = []
+    guard = LimitGuard(joints, reports.append, clock=clock)
+    first = guard.check(command(0.0, (1.0, 0.0, 0.0)))  # rest → the upper limit, at once
+    assert first is not None and first.positions[0] == 0.0
+    clock.now += 0.01
+    second = guard.check(command(0.01, (1.0, 0.0, 0.0)))
+    assert second is not None and 0.0 < second.positions[0] <= 8.0 * 0.01 * 0.01 + 1e-12
+    assert [(r.kind, r.action) for r in reports] == [("velocity", "limited")] * 2
+
+
+def test_acceleration_between_commands_is_limited(joints: tuple[JointSpec, ...], clock: ManualClock) -> None:
+    guard = LimitGuard(joints, clock=clock)
     guard.check(command(0.0, (0.0, 0.0, 0.0)))
-    jump = guard.check(command(0.01, (0.9, 0.0, 0.0)))  # 90 rad/s asked, 2 rad/s allowed
-    assert jump is not None
-    assert jump.positions[0] == pytest.approx(2.0 * 0.01 * 1.02, abs=1e-8)
-    assert guard.counts == {"step": 1}
-    # A trajectory sampled at exactly max velocity is not touched.
-    ramp = [
-        guard.check(command(0.01 * k, (jump.positions[0] + 0.02 * (k - 1), 0.0, 0.0))) for k in range(2, 30)
-    ]
-    assert all(r is not None for r in ramp) and guard.counts == {"step": 1}
+    clock.now += 0.01
+    # 1.2 rad/s after 10 ms at rest: 120 rad/s² for a joint allowed 8
+    limited = guard.check(command(0.01, (0.012, 0.0, 0.0), (1.2, 0.0, 0.0)))
+    assert limited is not None
+    assert limited.positions[0] == pytest.approx(8.0 * 0.01 * 0.01)
+    assert abs(limited.velocities[0]) <= 8.0 * 0.01 + 1e-9 and abs(limited.accelerations[0]) <= 8.0
+    assert guard.counts == {"acceleration": 1}
+
+
+def ramp(joints: tuple[JointSpec, ...], t: float) -> JointCommand:
+    """waist_yaw from rest to max velocity at max acceleration, then on at max velocity."""
+    spec = joints[0]
+    t_ramp = spec.max_velocity / spec.max_acceleration
+    if t <= t_ramp:
+        x, v = 0.5 * spec.max_acceleration * t * t - 0.9, spec.max_acceleration * t
+    else:
+        x, v = (
+            0.5 * spec.max_acceleration * t_ramp**2 - 0.9 + spec.max_velocity * (t - t_ramp),
+            spec.max_velocity,
+        )
+    return JointCommand(t, NAMES, (min(x, 1.0), 0.0, 0.0), (v, 0.0, 0.0), (0.0, 0.0, 0.0))
+
+
+def test_a_trajectory_at_the_limits_passes_on_a_jittery_clock(
+    joints: tuple[JointSpec, ...], clock: ManualClock
+) -> None:
+    guard = LimitGuard(joints, clock=clock, start=(-0.9, 0.0, 0.0))
+    start = clock.now
+    for k in range(60):
+        clock.now = start + 0.01 * k + (0.004 if k % 3 == 1 else 0.0)  # every third tick 4 ms late
+        given = ramp(joints, 0.01 * k)
+        assert guard.check(given) is given
+    assert not guard.counts
+
+
+def test_a_burst_after_a_freeze_is_not_caught_up(joints: tuple[JointSpec, ...], clock: ManualClock) -> None:
+    sim_like = SimDriver(joints)
+    sim_like.start((-0.9, 0.0, 0.0), clock)
+    start = clock.now
+    arrivals = []
+    for k in range(30):
+        clock.now = start + 0.01 * k
+        sim_like.send(ramp(joints, 0.01 * k))
+        arrivals.append(Arrival(clock.now, seen(sim_like.state())))
+    clock.now += 3.0  # frozen: the commands for those 3 s come at once
+    assert sim_like.state().velocities == (0.0, 0.0, 0.0)  # a silent robot is taken to stand still
+    for k in range(30, 330):
+        clock.now += 1e-5
+        sim_like.send(ramp(joints, 0.01 * k))
+        arrivals.append(Arrival(clock.now, seen(sim_like.state())))
+    for k in range(330, 400):
+        clock.now += 0.01
+        sim_like.send(ramp(joints, 0.01 * k))
+        arrivals.append(Arrival(clock.now, seen(sim_like.state())))
+    assert sim_like.guard.limited > 300
+    assert speed_ratio(arrivals, joints) <= 1.1
+
+
+def test_a_robot_silent_past_hold_reports_a_standstill(
+    joints: tuple[JointSpec, ...], clock: ManualClock
+) -> None:
+    sim = SimDriver(joints)
+    sim.start(None, clock)
+    sim.send(command(0.0, (0.0, 0.0, 0.0)))
+    clock.now += 0.01
+    sim.send(command(0.01, (0.0005, 0.0, 0.0), (0.05, 0.0, 0.0)))
+    assert sim.state().velocities[0] == 0.05
+    clock.now += HOLD * 1.5
+    assert sim.state().velocities == (0.0, 0.0, 0.0) and sim.state().positions[0] == 0.0005
 
 
 def test_limits_must_be_finite_and_ordered() -> None:
@@ -118,37 +195,38 @@ finite_or_not = st.floats(allow_nan=True, allow_infinity=True, width=64)
 @given(
     steps=st.lists(
         st.tuples(
-            st.floats(min_value=1e-4, max_value=0.5),
+            st.sampled_from([0.0, 1e-4, 0.003, 0.01, 0.01, 0.01, 0.05, 0.3, 2.0]),  # wall-clock step
+            st.floats(min_value=-0.5, max_value=0.5),  # stamp step
             st.tuples(finite_or_not, finite_or_not, finite_or_not),
             st.tuples(finite_or_not, finite_or_not, finite_or_not),
         ),
         min_size=1,
-        max_size=20,
+        max_size=60,
     )
 )
-def test_nothing_outside_the_limits_ever_leaves_the_guard(
-    steps: list[tuple[float, tuple[float, ...], tuple[float, ...]]],
+def test_nothing_outside_the_limits_ever_reaches_the_robot_on_the_wall_clock(
+    steps: list[tuple[float, float, tuple[float, ...], tuple[float, ...]]],
 ) -> None:
     specs = (
         JointSpec("waist_yaw", -1.0, 1.0, 2.0, 8.0, 50.0),
         JointSpec("head_pan", -0.5, 0.5, 3.0, 10.0, 80.0),
         JointSpec("r_shoulder", -2.0, 0.5, 1.5, 6.0, 40.0),
     )
-    guard = LimitGuard(specs)
+    clock = ManualClock()
+    sim = SimDriver(specs)
+    sim.start(None, clock)
     t = 0.0
-    previous: tuple[float, float] | None = None
-    for dt, positions, velocities in steps:
-        t += dt
-        safe = guard.check(command(t, positions, velocities))
-        if safe is None:
-            assert not all(math.isfinite(x) for x in positions + velocities)
-            continue
-        for spec, p, v in zip(specs, safe.positions, safe.velocities, strict=True):
+    arrivals = [Arrival(clock.now, seen(sim.state()))]
+    for wall, stamp, positions, velocities in steps:
+        clock.now += wall
+        t += stamp
+        sim.send(command(t, positions, velocities))
+        state = sim.state()
+        for spec, p, v in zip(specs, state.positions, state.velocities, strict=True):
             assert spec.lower <= p <= spec.upper
             assert abs(v) <= spec.max_velocity
-        if previous is not None:
-            assert abs(safe.positions[0] - previous[1]) <= 2.0 * (safe.t - previous[0]) * 1.02 + 2e-9
-        previous = (safe.t, safe.positions[0])
+        arrivals.append(Arrival(clock.now, seen(state)))
+    assert speed_ratio(arrivals, specs) <= 1.1
 
 
 @pytest.mark.parametrize("spec", ["sim", "record:{tmp}/r.jsonl", "stream:ws://127.0.0.1:0", "ros2"])
@@ -160,7 +238,12 @@ def test_every_driver_checks_its_commands(
     with open_driver(spec.format(tmp=tmp_path), joints, reports.append) as driver:
         driver.send(command(0.0, (5.0, 0.0, 0.0)))
         driver.send(command(0.1, (math.nan, 0.0, 0.0)))
+        driver.send(command(0.2, (0.5, 0.0, 0.0)))
         driver.show_face(FaceCommand(0.1, "smile", "😊"))
         state = driver.state()
-    assert state.positions == (1.0, 0.0, 0.0) and state.face == "smile"
-    assert [(r.kind, r.action) for r in reports] == [("position", "clamped"), ("not_finite", "rejected")]
+    assert state.positions[0] < 0.5 and state.face == "smile"
+    assert [(r.kind, r.action) for r in reports] == [
+        ("position", "rejected"),
+        ("not_finite", "rejected"),
+        ("velocity", "limited"),
+    ]

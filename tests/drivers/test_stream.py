@@ -9,6 +9,7 @@ import time
 import xml.etree.ElementTree as ET
 
 import pytest
+from driver_clock import ManualClock
 from websockets.sync.client import connect
 
 from masquerade.actions.commands import JointCommand, JointSpec
@@ -32,8 +33,8 @@ def wait_for_subscribers(driver: StreamDriver, count: int) -> None:
         time.sleep(0.01)
 
 
-def test_a_client_receives_hello_face_and_joints(joints: tuple[JointSpec, ...]) -> None:
-    driver = open_driver("stream:ws://127.0.0.1:0", joints)
+def test_a_client_receives_hello_face_and_joints(joints: tuple[JointSpec, ...], clock: ManualClock) -> None:
+    driver = open_driver("stream:ws://127.0.0.1:0", joints, clock=clock)
     assert isinstance(driver, StreamDriver)
     assert driver.url.startswith("ws://127.0.0.1:")
     try:
@@ -45,9 +46,13 @@ def test_a_client_receives_hello_face_and_joints(joints: tuple[JointSpec, ...]) 
             wait_for_subscribers(driver, 1)
 
             driver.show_face(face_command(0.0, "excited"))
+            start = clock.now
             for k in range(20):
-                driver.send(joint_command(0.01 * k, 0.001 * k))
-            driver.send(joint_command(0.2, 7.0))  # out of range: arrives clamped (and step-limited)
+                clock.now = start + 0.01 * k
+                driver.send(joint_command(0.01 * k, 0.0005 * k))
+            clock.now = start + 0.2
+            driver.send(joint_command(0.2, 7.0))  # out of range: refused
+            driver.send(joint_command(0.21, 0.9))  # too far for 10 ms: arrives as a limited move
 
             face = decode(client.recv(timeout=5))
             assert isinstance(face, FaceMessage)
@@ -56,8 +61,8 @@ def test_a_client_receives_hello_face_and_joints(joints: tuple[JointSpec, ...]) 
             received = [decode(client.recv(timeout=5)) for _ in range(21)]
             assert all(isinstance(m, JointsMessage) for m in received)
             commands = [m.command() for m in received if isinstance(m, JointsMessage)]
-            assert [c.t for c in commands] == [0.01 * k for k in range(20)] + [0.2]
-            assert commands[5] == joint_command(0.05, 0.005)
+            assert [c.t for c in commands] == [0.01 * k for k in range(20)] + [0.21]
+            assert commands[5] == joint_command(0.05, 0.0025)
             last = commands[-1]
             for spec, position in zip(joints, last.positions, strict=True):
                 assert spec.lower <= position <= spec.upper
@@ -67,7 +72,7 @@ def test_a_client_receives_hello_face_and_joints(joints: tuple[JointSpec, ...]) 
 
 
 def test_a_late_subscriber_gets_the_current_face_and_state(joints: tuple[JointSpec, ...]) -> None:
-    with open_driver("stream:ws://127.0.0.1:0", joints) as driver:
+    with open_driver("stream:ws://127.0.0.1:0", joints, rest=(0.3, -0.15, -0.3)) as driver:
         assert isinstance(driver, StreamDriver)
         driver.show_face(face_command(1.0, "cry"))
         driver.send(joint_command(1.0, 0.3))

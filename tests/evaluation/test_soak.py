@@ -79,7 +79,7 @@ def test_a_short_soak_passes(run_cli):
     assert report["visitors"] >= 3 and report["max_people_at_once"] >= 2
     assert report["decisions"] > 10 and report["invalid_decisions"] == 0
     assert report["joint_commands"] >= 100 * 72 and report["limit_violations"] == 0
-    assert report["driver_guard"] == {"clamped": 0, "rejected": 0}
+    assert report["driver_guard"] == {"limited": 0, "rejected": 0}
     assert len(report["memory_samples"]) >= 2 and report["memory_flat"]
 
 

@@ -8,7 +8,7 @@ from types import TracebackType
 from typing import Protocol, runtime_checkable
 
 from masquerade.actions.commands import FaceCommand, JointCommand, JointSpec
-from masquerade.drivers.safety import LimitGuard, ViolationCallback
+from masquerade.drivers.safety import Clock, LimitGuard, ViolationCallback
 
 
 @dataclass(frozen=True, slots=True)
@@ -23,11 +23,17 @@ class RobotState:
     face: str | None = None
 
     @classmethod
-    def at_rest(cls, joints: Sequence[JointSpec]) -> RobotState:
-        """Every joint still at zero, or at its nearest limit when zero is outside its range."""
-        positions = tuple(min(max(0.0, spec.lower), spec.upper) for spec in joints)
+    def at_rest(cls, joints: Sequence[JointSpec], pose: Sequence[float] | None = None) -> RobotState:
+        """Every joint still at `pose` (default: zero, or its nearest limit when zero is outside its range)."""
+        if pose is None:
+            pose = [min(max(0.0, spec.lower), spec.upper) for spec in joints]
         zeros = tuple(0.0 for _ in joints)
-        return cls(0.0, tuple(spec.name for spec in joints), positions, zeros, zeros)
+        return cls(0.0, tuple(spec.name for spec in joints), tuple(float(p) for p in pose), zeros, zeros)
+
+    def at_standstill(self) -> RobotState:
+        """This state holding still: where a position-controlled robot stays when commands stop."""
+        zeros = tuple(0.0 for _ in self.names)
+        return replace(self, velocities=zeros, accelerations=zeros)
 
     def position(self, name: str) -> float:
         return self.positions[self.names.index(name)]
@@ -61,13 +67,14 @@ class RobotDriver(Protocol):
     guard: LimitGuard
 
     def send(self, command: JointCommand) -> None:
-        """Forward a joint command, clamped to the limits (or dropped when it cannot be made safe)."""
+        """Forward a joint command, or the limit-respecting move toward it, or nothing (see `LimitGuard`)."""
         ...
 
     def show_face(self, face: FaceCommand) -> None: ...
 
     def state(self) -> RobotState:
-        """The robot's last known state: what it was last commanded (the sim follows exactly)."""
+        """The robot's last known state: what it was last commanded (the sim follows exactly), at a
+        standstill once a real robot has had no command for a while (`LimitGuard.holding`)."""
         ...
 
     def close(self) -> None: ...
@@ -84,6 +91,14 @@ class Driver:
         self.guard = LimitGuard(self.joints, on_violation)
         self._state = RobotState.at_rest(self.joints)
         self._closed = False
+
+    def start(self, pose: Sequence[float] | None, clock: Clock | None) -> None:
+        """Before the first command: where the robot is (its rest pose), and the wall clock a real
+        robot is judged on (None: the commands' own time, for the simulator)."""
+        self._state = RobotState.at_rest(self.joints, pose)
+        self.guard = LimitGuard(
+            self.joints, self.guard.on_violation, clock=clock, start=self._state.positions
+        )
 
     def send(self, command: JointCommand) -> None:
         self._require_open()
@@ -102,7 +117,7 @@ class Driver:
         self._show(safe)
 
     def state(self) -> RobotState:
-        return self._state
+        return self._state.at_standstill() if self.guard.holding() else self._state
 
     def close(self) -> None:
         if not self._closed:

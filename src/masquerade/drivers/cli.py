@@ -10,6 +10,8 @@ import typer
 
 from masquerade.io import InputError
 
+SHOWN_WARNINGS = 20
+
 app = typer.Typer(help="Robot drivers: sim, record:FILE, stream:ws://HOST:PORT, ros2.", no_args_is_help=True)
 
 SPECS = {
@@ -34,12 +36,20 @@ def list_drivers(as_json: Annotated[bool, typer.Option("--json", help="Print JSO
 def replay(
     recording: Annotated[Path, typer.Argument(help="A file written by the record driver.")],
     driver: Annotated[str, typer.Option("--driver", "-d", help="Where to send it, e.g. ros2.")] = "sim",
+    robot: Annotated[
+        str, typer.Option("--robot", help="This robot's config (name or file): its limits apply.")
+    ] = "default",
     speed: Annotated[float, typer.Option(help="Playback speed; 0 sends as fast as possible.")] = 1.0,
 ) -> None:
-    """Send a recorded session to a driver at its recorded pace, through the same limit check."""
+    """Send a recorded session to a driver at its recorded pace, through the same limit check.
+
+    The limits are this machine's robot config, never the recording's own hello line: a file
+    claiming wider limits than the robot has cannot widen them.
+    """
     import time
 
     from masquerade.actions.commands import JointCommand
+    from masquerade.actions.robot import load_robot
     from masquerade.drivers.record import read_recording
     from masquerade.drivers.registry import open_driver
 
@@ -48,18 +58,25 @@ def replay(
     session = read_recording(recording)
     if not session.commands:
         raise InputError(f"{recording}: no commands to replay")
+    model = load_robot(robot)
+    if set(session.joints) != set(model.joints):
+        typer.echo(f"warning: {recording}: its joint limits are not this robot's; {robot}'s apply", err=True)
     warnings: list[str] = []
-    with open_driver(driver, session.joints, lambda v: warnings.append(str(v))) as robot:
+    with open_driver(
+        driver, model.joints, lambda v: warnings.append(str(v)), rest=model.rest_pose.tolist()
+    ) as target:
         start, t0 = time.monotonic(), session.commands[0].t
         for item in session.commands:
             if speed > 0:  # pacing against the wall clock is what a replay is for
                 time.sleep(max(0.0, (item.t - t0) / speed - (time.monotonic() - start)))
             if isinstance(item, JointCommand):
-                robot.send(item)
+                target.send(item)
             else:
-                robot.show_face(item)
-    for warning in warnings:
+                target.show_face(item)
+    for warning in warnings[:SHOWN_WARNINGS]:
         typer.echo(f"warning: {warning}", err=True)
+    if len(warnings) > SHOWN_WARNINGS:
+        typer.echo(f"warning: … and {len(warnings) - SHOWN_WARNINGS} more", err=True)
     typer.echo(f"replayed {len(session.commands)} commands to {driver}; {len(warnings)} limit warnings")
 
 

@@ -1,17 +1,22 @@
 """Open a robot driver from a spec string, importing a backend's library only when it is used.
 
 Specs: `sim`, `record:FILE`, `stream` or `stream:ws://HOST:PORT` (default ws://127.0.0.1:8765;
-port 0 picks a free one), `ros2` or `ros2:/NAMESPACE` (default /masquerade).
+port 0 picks a free one), `ros2` or `ros2:/NAMESPACE` (default /masquerade). The stream driver
+listens on loopback unless given another address, and then warns. `stream` and `ros2` are real
+robots: their limits are judged on the wall clock.
 """
 
 from __future__ import annotations
 
+import ipaddress
+import sys
+import time
 from collections.abc import Callable, Sequence
 from urllib.parse import urlsplit
 
 from masquerade.actions.commands import JointSpec
 from masquerade.drivers.base import Driver
-from masquerade.drivers.safety import ViolationCallback
+from masquerade.drivers.safety import Clock, ViolationCallback
 from masquerade.io import InputError
 
 Opener = Callable[[str, Sequence[JointSpec], ViolationCallback | None], Driver]
@@ -53,6 +58,7 @@ def _stream(argument: str, joints: Sequence[JointSpec], on_violation: ViolationC
         raise InputError(f"driver stream: bad port in {argument!r}") from None
     if url.scheme != "ws" or not url.hostname or url.path not in ("", "/"):
         raise InputError(f"driver stream wants ws://HOST:PORT, got {argument!r}")
+    warn_if_exposed("the stream driver", url.hostname)
     try:
         return StreamDriver(joints, url.hostname, port, on_violation)
     except OSError as error:
@@ -76,22 +82,46 @@ def _ros2(argument: str, joints: Sequence[JointSpec], on_violation: ViolationCal
         raise InputError(f"driver ros2: Cyclone DDS refused: {error}") from None
 
 
+def warn_if_exposed(what: str, host: str) -> None:
+    """One line on stderr when a server is given an address other than loopback."""
+    try:
+        loopback = host == "localhost" or ipaddress.ip_address(host).is_loopback
+    except ValueError:  # a host name: it may resolve to anything
+        loopback = False
+    if not loopback:
+        print(
+            f"warning: {what} listens on {host}, reachable from other machines; "
+            "use 127.0.0.1 unless the robot is elsewhere on a trusted network",
+            file=sys.stderr,
+        )
+
+
 DRIVERS: dict[str, Opener] = {"sim": _sim, "record": _record, "stream": _stream, "ros2": _ros2}
+REAL_ROBOTS = frozenset({"stream", "ros2"})
+"""Drivers whose robot executes commands as they arrive: their limits are judged on the wall clock."""
 
 
 def open_driver(
-    spec: str, joints: Sequence[JointSpec], on_violation: ViolationCallback | None = None
+    spec: str,
+    joints: Sequence[JointSpec],
+    on_violation: ViolationCallback | None = None,
+    *,
+    rest: Sequence[float] | None = None,
+    clock: Clock = time.monotonic,
 ) -> Driver:
     """The driver a spec names (`sim`, `record:FILE`, `stream:ws://HOST:PORT`, `ros2[:/NAMESPACE]`).
 
-    `on_violation` is called with every `LimitViolation` (clamped or rejected command); the
-    driver's `guard` counts them either way.
+    `on_violation` is called with every `LimitViolation` (limited or rejected command); the
+    driver's `guard` counts them either way. `rest` is where the robot stands before the first
+    command (default: zero); `clock` is the wall clock a real robot is judged on.
     """
     name, _, argument = spec.partition(":")
     opener = DRIVERS.get(name)
     if opener is None:
         raise InputError(f"unknown driver {spec!r}; one of: sim, record:FILE, stream:ws://HOST:PORT, ros2")
     try:
-        return opener(argument, joints, on_violation)
+        driver = opener(argument, joints, on_violation)
+        driver.start(rest, clock if name in REAL_ROBOTS else None)
     except ValueError as error:
         raise InputError(f"driver {name}: {error}") from None
+    return driver

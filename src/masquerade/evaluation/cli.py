@@ -309,7 +309,7 @@ def soak(
             f"{report.frames} frames, {report.decisions} decisions, {report.joint_commands} joint commands",
             f"  exception: {'none' if report.exception is None else report.exception}",
             f"  invalid decisions: {report.invalid_decisions}; robot states outside limits: "
-            f"{report.limit_violations}; driver guard clamped {guard['clamped']}, "
+            f"{report.limit_violations}; driver guard limited {guard['limited']}, "
             f"rejected {guard['rejected']}",
             f"  memory (tracemalloc): {report.memory_start_bytes / mib:.2f} MiB after warm-up → "
             f"{report.memory_end_bytes / mib:.2f} MiB at the end, "

@@ -236,7 +236,7 @@ def soak(
         invalid_decisions=watch.invalid,
         joint_commands=checked.commands,
         limit_violations=checked.violations,
-        driver_guard={"clamped": checked.guard.clamped, "rejected": checked.guard.rejected},
+        driver_guard={"limited": checked.guard.limited, "rejected": checked.guard.rejected},
         watchdog=watch.watchdog,
         memory_start_bytes=warm,
         memory_end_bytes=current,
