@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import importlib
-import json
 import sys
 from pathlib import Path
 from typing import TYPE_CHECKING, Annotated
@@ -11,11 +10,12 @@ from typing import TYPE_CHECKING, Annotated
 import typer
 
 from masquerade.actions.cli import actions_app
-from masquerade.behavior.cli import check, show
+from masquerade.behavior.cli import check, observe, show
+from masquerade.cli_support import JsonFlag, echo_json
 from masquerade.drivers.cli import app as drivers_app
+from masquerade.errors import InputError, MasqueradeError
 from masquerade.evaluation.cli import bench, evaluate, metrics, soak, study_app
-from masquerade.io import InputError
-from masquerade.perception.cli import observe, record
+from masquerade.perception.cli import record
 from masquerade.persona.cli import infuse_command, personas_command
 
 if TYPE_CHECKING:
@@ -43,13 +43,6 @@ SCHEMAS = {
 VocabularyOption = Annotated[
     Path | None, typer.Option("--vocabulary", "--file", "-f", help="Vocabulary file (default: mask).")
 ]
-
-
-def echo_json(data: object) -> None:
-    typer.echo(json.dumps(data, indent=2, ensure_ascii=False))
-
-
-JsonFlag = Annotated[bool, typer.Option("--json", help="Print JSON instead of tables.")]
 
 
 @app.command()
@@ -273,9 +266,10 @@ app.add_typer(study_app, name="study")
 
 
 def main(argv: list[str] | None = None) -> None:
-    """Entry point: bad input ends with its message on stderr and exit status 1, never a traceback."""
+    """Entry point: bad input or a failing model ends with its message on stderr and exit status 1,
+    never a traceback."""
     try:
         app(args=argv, prog_name="masquerade")
-    except InputError as error:
+    except MasqueradeError as error:
         print(f"error: {error}", file=sys.stderr)
         raise SystemExit(1) from None

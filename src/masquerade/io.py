@@ -15,11 +15,19 @@ from typing import Any, TypeVar
 import yaml
 from pydantic import BaseModel, ValidationError
 
+from masquerade.errors import InputError
+
 ModelT = TypeVar("ModelT", bound=BaseModel)
 
-
-class InputError(Exception):
-    """Bad input from a user or a file: the CLI prints the message and exits with status 1."""
+__all__ = [
+    "InputError",
+    "atomic_write_bytes",
+    "atomic_write_text",
+    "format_validation_error",
+    "load_model",
+    "read_data",
+    "read_text",
+]
 
 
 def format_validation_error(error: ValidationError, source: str) -> str:

@@ -24,6 +24,7 @@ from masquerade.behavior.database import BehaviorDatabase
 from masquerade.behavior.engine import BehaviorEngine, Decision, EngineConfig
 from masquerade.behavior.turn_taking import TurnTaking, TurnTakingConfig
 from masquerade.drivers.base import RobotDriver
+from masquerade.errors import PlanningError
 from masquerade.events import (
     DecisionEvent,
     Event,
@@ -41,10 +42,9 @@ from masquerade.events import (
 )
 from masquerade.perception.config import PerceptionConfig
 from masquerade.perception.engine import Perception
-from masquerade.perception.guest import Guest
 from masquerade.perception.skeleton import Frame
 from masquerade.perception.sources import PoseSource
-from masquerade.vocabulary import Vocabulary
+from masquerade.vocabulary import Guest, Vocabulary
 
 if TYPE_CHECKING:
     from masquerade.evaluation.metrics import MetricsReport
@@ -302,7 +302,7 @@ class Runtime:
         yaw = self.library.nearest_variant(heading)
         try:
             duration = self.player.play(start, motion, yaw)
-        except ValueError as error:  # no transition could be planned: keep the motion that plays
+        except PlanningError as error:  # no transition could be planned: keep the motion that plays
             self.bus.publish(WarningEvent(t, f"{previous} → {motion} not played: {error}"))
             return
         self.bus.publish(TransitionStart(start, previous, motion, duration, yaw))

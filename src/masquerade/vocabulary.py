@@ -1,7 +1,7 @@
 """The robot's cues as data: motions, facial expressions and the observation factors of a person.
 
-This is the ground floor: perception produces `Observation`s and behaviour consumes them, and both
-only know this module. The default vocabulary is the paper's (13 motions, 12 faces, 72
+This is the ground floor: perception produces `Observation`s and `Guest`s and behaviour consumes
+them, and both only know this module. The default vocabulary is the paper's (13 motions, 12 faces, 72
 observations, Table I), plus `nobody` for an empty scene.
 """
 
@@ -63,6 +63,22 @@ class Observation:
 
 
 NOBODY = Observation(())
+
+
+@dataclass(frozen=True, slots=True)
+class Guest:
+    """One tracked person at one instant, as perception gives them to the behaviour engine.
+
+    `curiosity` is the raw Φ(p) of equation (5), habituation included; turn-taking refines it.
+    `heading` is atan2(y, x) of the person in the robot base frame (REP-103: 0 straight ahead,
+    positive to the robot's left), the direction the robot turns its waist to face them.
+    """
+
+    id: str
+    observation: Observation
+    curiosity: float
+    heading: float
+    position: tuple[float, float, float] = (0.0, 0.0, 0.0)
 
 
 class Cue(BaseModel):

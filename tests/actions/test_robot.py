@@ -105,7 +105,7 @@ def test_schemas_are_published(capsys: pytest.CaptureFixture[str]) -> None:
 
 
 def test_a_missing_library_says_which_extra_to_install() -> None:
-    from masquerade.actions.robot import optional_import
+    from masquerade.errors import require_extra
 
     with pytest.raises(InputError, match=r"install masquerade\[robot\]"):
-        optional_import("masquerade_no_such_library")
+        require_extra("masquerade_no_such_library", "robot")

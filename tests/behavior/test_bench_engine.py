@@ -6,8 +6,7 @@ import random
 import pytest
 
 from masquerade.behavior.engine import BehaviorEngine
-from masquerade.perception.guest import Guest
-from masquerade.vocabulary import default_vocabulary
+from masquerade.vocabulary import Guest, default_vocabulary
 
 
 @pytest.mark.benchmark(group="engine step")

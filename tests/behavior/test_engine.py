@@ -5,8 +5,7 @@ import pytest
 
 from masquerade.behavior.database import BehaviorDatabase
 from masquerade.behavior.engine import BehaviorEngine, EngineConfig
-from masquerade.perception.guest import Guest
-from masquerade.vocabulary import NOBODY, default_vocabulary
+from masquerade.vocabulary import NOBODY, Guest, default_vocabulary
 
 VOCAB = default_vocabulary()
 

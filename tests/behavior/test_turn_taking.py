@@ -4,8 +4,7 @@ import math
 import pytest
 
 from masquerade.behavior.turn_taking import TurnTaking, TurnTakingConfig
-from masquerade.perception.guest import Guest
-from masquerade.vocabulary import NOBODY
+from masquerade.vocabulary import NOBODY, Guest
 
 
 def guest(gid: str, curiosity: float) -> Guest:

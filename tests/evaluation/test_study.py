@@ -330,5 +330,5 @@ def test_a_missing_extra_says_how_to_install_it(
 ) -> None:
     monkeypatch.setitem(sys.modules, "statsmodels", None)  # makes `import statsmodels` fail
     path = write_csv(ratings(np.random.default_rng(1), 3, e_effect=0, a_effect=0))
-    with pytest.raises(InputError, match=r"statsmodels is not installed: install masquerade\[evaluation\]"):
+    with pytest.raises(InputError, match=r"needs statsmodels: install masquerade\[evaluation\]"):
         study_anova(path)

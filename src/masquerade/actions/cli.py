@@ -2,12 +2,12 @@
 
 from __future__ import annotations
 
-import json
 from pathlib import Path
 from typing import Annotated
 
 import typer
 
+from masquerade.cli_support import JsonFlag, echo_json
 from masquerade.io import InputError, atomic_write_text
 
 actions_app = typer.Typer(
@@ -15,11 +15,6 @@ actions_app = typer.Typer(
 )
 
 RobotOption = Annotated[str, typer.Option("--robot", help="A shipped robot name or a robot config file.")]
-JsonFlag = Annotated[bool, typer.Option("--json", help="Print JSON instead of tables.")]
-
-
-def _echo_json(data: object) -> None:
-    typer.echo(json.dumps(data, indent=2))
 
 
 @actions_app.command()
@@ -29,7 +24,7 @@ def robot(robot: RobotOption = "default", as_json: JsonFlag = False) -> None:
 
     model = load_robot(robot)
     if as_json:
-        _echo_json(model.to_summary())
+        echo_json(model.to_summary())
         return
     from rich.console import Console
     from rich.table import Table
@@ -62,7 +57,7 @@ def list_clips(robot: RobotOption = "default", as_json: JsonFlag = False) -> Non
         for c in clips.values()
     ]
     if as_json:
-        _echo_json(rows)
+        echo_json(rows)
         return
     from rich.console import Console
     from rich.table import Table
@@ -90,7 +85,7 @@ def check(
     summary = report.to_summary()
     summary["repair_list"] = [f"{r.motion}[{r.yaw_index}] {r.kind}: {r.detail}" for r in library.repairs]
     if as_json:
-        _echo_json(summary)
+        echo_json(summary)
     else:
         for key in ("clips", "variants", "transitions", "violations", "collisions", "repairs"):
             typer.echo(f"{key}: {summary[key]}")

@@ -8,7 +8,6 @@ pinocchio (with coal) does forward kinematics and self-collision on the same fil
 
 from __future__ import annotations
 
-import importlib
 from functools import cached_property
 from importlib import resources
 from pathlib import Path
@@ -18,17 +17,10 @@ import numpy as np
 from pydantic import BaseModel, ConfigDict, Field, PositiveFloat
 
 from masquerade.actions.commands import JointSpec
+from masquerade.errors import require_extra
 from masquerade.io import InputError, load_model
 
 DEFAULT_ROBOT = "default"
-
-
-def optional_import(module: str) -> Any:
-    """Import a library of the `robot` extra, or say how to install it."""
-    try:
-        return importlib.import_module(module)
-    except ImportError:
-        raise InputError(f"the action library needs {module}: install masquerade[robot]") from None
 
 
 class JointLimits(BaseModel):
@@ -94,7 +86,7 @@ class RobotModel:
     """
 
     def __init__(self, config: RobotConfig, config_path: Path) -> None:
-        yourdfpy = optional_import("yourdfpy")
+        yourdfpy = require_extra("yourdfpy", "robot", "the action library")
         self.config = config
         self.config_path = Path(config_path)
         self.name = config.name
@@ -176,7 +168,7 @@ class RobotModel:
 
     @cached_property
     def _pinocchio(self) -> tuple[Any, Any, Any, Any, Any, np.ndarray]:
-        pinocchio = optional_import("pinocchio")
+        pinocchio = require_extra("pinocchio", "robot", "the action library")
         model = pinocchio.buildModelFromUrdf(str(self.urdf_path))
         geometry = pinocchio.buildGeomFromUrdf(model, str(self.urdf_path), pinocchio.COLLISION)
         allowed = {frozenset(pair) for pair in self.config.allowed_collisions}

@@ -17,6 +17,8 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
+from masquerade.errors import PlanningError, require_extra
+
 if TYPE_CHECKING:
     from masquerade.actions.robot import RobotModel
 
@@ -60,9 +62,7 @@ class TransitionPlanner:
     """Plans transitions for one robot; reuses its ruckig objects (not thread-safe)."""
 
     def __init__(self, robot: RobotModel, control_rate: float = 100.0) -> None:
-        from masquerade.actions.robot import optional_import
-
-        ruckig = optional_import("ruckig")
+        ruckig = require_extra("ruckig", "robot", "the action library")
         if control_rate <= 0:
             raise ValueError(f"control rate must be positive, got {control_rate}")
         self._ruckig = ruckig
@@ -77,16 +77,16 @@ class TransitionPlanner:
         self._dofs = dofs
 
     def _solve(self, discretization: Any) -> Any:
-        """One ruckig solve of the current input; any failure is a ValueError."""
+        """One ruckig solve of the current input; any failure is a `PlanningError`."""
         self._input.duration_discretization = discretization
         trajectory = self._ruckig.Trajectory(self._dofs)
         try:
             result = self._solver.calculate(self._input, trajectory)
         except self._ruckig.RuckigError as error:  # a numerical failure inside ruckig
             reason = next((line for line in str(error).splitlines() if line.strip()), "RuckigError")
-            raise ValueError(f"ruckig could not plan the transition: {reason}") from None
+            raise PlanningError(f"ruckig could not plan the transition: {reason}") from None
         if result not in (self._ruckig.Result.Working, self._ruckig.Result.Finished):
-            raise ValueError(f"ruckig could not plan the transition: {result}")
+            raise PlanningError(f"ruckig could not plan the transition: {result}")
         return trajectory
 
     def plan(self, start: State, target: State) -> Transition:
@@ -97,7 +97,7 @@ class TransitionPlanner:
         discretization = self._ruckig.DurationDiscretization
         try:
             trajectory = self._solve(discretization.Discrete)
-        except ValueError:
+        except PlanningError:
             # ruckig's step 2 (time synchronisation) fails on rare states when the duration must be a
             # whole number of ticks; the continuous solve of the same move succeeds, and the end blend
             # below absorbs the sub-tick difference at the hand-over

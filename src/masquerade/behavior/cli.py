@@ -1,4 +1,5 @@
-"""`masquerade check` and `masquerade show`: validate and draw a behaviour database."""
+"""`masquerade check` and `masquerade show` (validate and draw a behaviour database), and
+`masquerade observe` (perception and turn-taking on a source, without a persona)."""
 
 from __future__ import annotations
 
@@ -9,7 +10,9 @@ from typing import Annotated
 
 import typer
 
+from masquerade.cli_support import echo_json
 from masquerade.io import InputError, atomic_write_text
+from masquerade.perception.cli import PoseModelOption, SecondsOption, SourceArgument, source_frames
 
 
 class DrawingFormat(StrEnum):
@@ -38,7 +41,7 @@ def check(
     database = load_database(file, vocab)
     stats = statistics(database, vocab)
     if as_json:
-        typer.echo(json.dumps({"valid": True, **stats.as_dict()}, indent=2))
+        echo_json({"valid": True, **stats.as_dict()})
         return
     typer.echo(f"{file}: valid behaviour database for {database.persona.name!r}")
     typer.echo(f"  states: {stats.states} ({', '.join(s.name for s in database.states)})")
@@ -87,3 +90,31 @@ def show(
     else:
         atomic_write_text(output, text)
         typer.echo(f"wrote {output}")
+
+
+def observe(
+    source: SourceArgument,
+    as_json: Annotated[bool, typer.Option("--json", help="One JSON object per frame.")] = False,
+    seconds: SecondsOption = None,
+    pose_model: PoseModelOption = None,
+) -> None:
+    """Print, per frame and person, the observation, the curiosity and the person of interest."""
+    from masquerade.behavior.turn_taking import TurnTaking
+    from masquerade.perception.engine import Perception
+
+    perception = Perception()
+    turns = TurnTaking()
+    for frame in source_frames(source, seconds, pose_model):
+        guests = perception.update(frame)
+        interest = turns.update(frame.t, guests)
+        people = [
+            {"id": g.id, "observation": g.observation.key, "curiosity": round(g.curiosity, 4)} for g in guests
+        ]
+        if as_json:
+            typer.echo(json.dumps({"t": round(frame.t, 4), "people": people, "person_of_interest": interest}))
+        else:
+            line = "  ".join(
+                f"{'*' if p['id'] == interest else ' '}{p['id']} Φ={p['curiosity']:.2f} {p['observation']}"
+                for p in people
+            )
+            typer.echo(f"{frame.t:8.3f}  {line or 'nobody'}")

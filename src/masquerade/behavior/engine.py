@@ -16,8 +16,7 @@ from dataclasses import dataclass
 
 from masquerade.behavior.database import BehaviorDatabase, State
 from masquerade.behavior.turn_taking import TurnTaking
-from masquerade.perception.guest import Guest
-from masquerade.vocabulary import NOBODY, Observation
+from masquerade.vocabulary import NOBODY, Guest, Observation
 
 INITIAL = "initial"
 OBSERVATION = "observation"

@@ -24,7 +24,7 @@ import math
 from collections.abc import Sequence
 from dataclasses import dataclass
 
-from masquerade.perception.guest import Guest
+from masquerade.vocabulary import Guest
 
 
 @dataclass(frozen=True, slots=True)

@@ -2,12 +2,12 @@
 
 from __future__ import annotations
 
-import json
 from pathlib import Path
 from typing import Annotated
 
 import typer
 
+from masquerade.cli_support import echo_json
 from masquerade.io import InputError
 
 app = typer.Typer(help="Robot drivers: sim, record:FILE, stream:ws://HOST:PORT, ros2.", no_args_is_help=True)
@@ -24,7 +24,7 @@ SPECS = {
 def list_drivers(as_json: Annotated[bool, typer.Option("--json", help="Print JSON.")] = False) -> None:
     """Print the driver specs that --driver accepts."""
     if as_json:
-        typer.echo(json.dumps(SPECS, indent=2))
+        echo_json(SPECS)
         return
     for spec, description in SPECS.items():
         typer.echo(f"{spec:24} {description}")

@@ -12,14 +12,9 @@ from urllib.parse import urlsplit
 from masquerade.actions.commands import JointSpec
 from masquerade.drivers.base import Driver
 from masquerade.drivers.safety import ViolationCallback
-from masquerade.io import InputError
+from masquerade.errors import InputError, require_extra
 
 Opener = Callable[[str, Sequence[JointSpec], ViolationCallback | None], Driver]
-
-
-def _missing(extra: str, error: ImportError) -> InputError:
-    package = (error.name or extra).partition(".")[0]
-    return InputError(f"the {extra} driver needs {package}: install masquerade[{extra}]")
 
 
 def _sim(argument: str, joints: Sequence[JointSpec], on_violation: ViolationCallback | None) -> Driver:
@@ -42,36 +37,33 @@ def _record(argument: str, joints: Sequence[JointSpec], on_violation: ViolationC
 
 
 def _stream(argument: str, joints: Sequence[JointSpec], on_violation: ViolationCallback | None) -> Driver:
+    stream = require_extra("masquerade.drivers.stream", "stream", "the stream driver")
+    default_port = stream.DEFAULT_PORT
+    url = urlsplit(argument or f"ws://127.0.0.1:{default_port}")
     try:
-        from masquerade.drivers.stream import DEFAULT_PORT, StreamDriver
-    except ImportError as error:
-        raise _missing("stream", error) from None
-    url = urlsplit(argument or f"ws://127.0.0.1:{DEFAULT_PORT}")
-    try:
-        port = url.port if url.port is not None else DEFAULT_PORT
+        port = url.port if url.port is not None else default_port
     except ValueError:
         raise InputError(f"driver stream: bad port in {argument!r}") from None
     if url.scheme != "ws" or not url.hostname or url.path not in ("", "/"):
         raise InputError(f"driver stream wants ws://HOST:PORT, got {argument!r}")
     try:
-        return StreamDriver(joints, url.hostname, port, on_violation)
+        driver: Driver = stream.StreamDriver(joints, url.hostname, port, on_violation)
+        return driver
     except OSError as error:
         raise InputError(str(error)) from None
 
 
 def _ros2(argument: str, joints: Sequence[JointSpec], on_violation: ViolationCallback | None) -> Driver:
-    try:
-        from cyclonedds.core import DDSException
+    ros2 = require_extra("masquerade.drivers.ros2", "ros2", "the ros2 driver")
+    from cyclonedds.core import DDSException
 
-        from masquerade.drivers.ros2 import DEFAULT_NAMESPACE, Ros2Driver
-    except ImportError as error:
-        raise _missing("ros2", error) from None
-    namespace = argument or DEFAULT_NAMESPACE
+    namespace = argument or ros2.DEFAULT_NAMESPACE
     parts = [part for part in namespace.split("/") if part]
     if not namespace.startswith("/") or not all(part.isidentifier() for part in parts):
         raise InputError(f"driver ros2 wants a ROS namespace such as /masquerade, got {argument!r}")
     try:
-        return Ros2Driver(joints, namespace, on_violation=on_violation)
+        driver: Driver = ros2.Ros2Driver(joints, namespace, on_violation=on_violation)
+        return driver
     except DDSException as error:
         raise InputError(f"driver ros2: Cyclone DDS refused: {error}") from None
 

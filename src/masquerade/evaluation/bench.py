@@ -83,9 +83,8 @@ def machine() -> dict[str, Any]:
 def bench_engine(config: BenchConfig) -> dict[str, float]:
     """µs per guest of one engine step (turn-taking + FSM); each guest's observation changes now and then."""
     from masquerade.behavior.engine import BehaviorEngine
-    from masquerade.perception.guest import Guest
     from masquerade.persona.presets import load_persona
-    from masquerade.vocabulary import default_vocabulary
+    from masquerade.vocabulary import Guest, default_vocabulary
 
     vocabulary = default_vocabulary()
     database = load_persona("minion", vocabulary)

@@ -2,12 +2,12 @@
 
 from __future__ import annotations
 
-import json
 from pathlib import Path
-from typing import TYPE_CHECKING, Annotated, Any
+from typing import TYPE_CHECKING, Annotated
 
 import typer
 
+from masquerade.cli_support import JsonFlag, echo_json
 from masquerade.io import InputError
 
 if TYPE_CHECKING:
@@ -18,11 +18,6 @@ study_app = typer.Typer(
 )
 
 CsvArgument = Annotated[Path, typer.Argument(help="CSV file, one row per participant.")]
-JsonFlag = Annotated[bool, typer.Option("--json", help="Print JSON instead of tables.")]
-
-
-def _echo_json(data: Any) -> None:
-    typer.echo(json.dumps(data, indent=2, ensure_ascii=False, allow_nan=False))
 
 
 def _number(value: float | None, digits: int = 3) -> str:
@@ -64,7 +59,7 @@ def confusion(
     if png is not None:
         plot_confusion(result, png)
     if as_json:
-        _echo_json(result.to_dict())
+        echo_json(result.to_dict())
         return
     table = Table(title=f"fit-weighted T(chosen, shown), {result.participants} participants")
     table.add_column("chosen \\ shown")
@@ -95,7 +90,7 @@ def anova(
 
     result = study_anova(file, ss_type)
     if as_json:
-        _echo_json(result)
+        echo_json(result)
         return
     groups = ", ".join(f"{name}: {count}" for name, count in result["groups"].items())
     univariate = Table(title=f"two-way ANOVA, sum of squares {result['sum_of_squares']} ({groups})")
@@ -139,7 +134,7 @@ def metrics(
 
     report = metrics_from_log(log)
     if as_json:
-        _echo_json({"log": str(log), **report.to_dict()})
+        echo_json({"log": str(log), **report.to_dict()})
         return
     latency, diversity, attention = report.latency, report.diversity, report.attention
     table = Table(
@@ -237,7 +232,7 @@ def evaluate(
     if png is not None and recognition is not None:
         plot_confusion(recognition.confusion, png)
     if as_json:
-        _echo_json(result.to_dict())
+        echo_json(result.to_dict())
         return
     lines: list[Table | str] = []
     if recognition is not None:
@@ -298,7 +293,7 @@ def soak(
 
     report = run_soak(sim_hours, seed, persona, max_people=max_people)
     if as_json:
-        _echo_json(report.to_dict())
+        echo_json(report.to_dict())
     else:
         mib = 1024 * 1024
         hours, guard, watchdog = report.sim_seconds / 3600, report.driver_guard, report.watchdog
@@ -340,7 +335,7 @@ def bench(
 
     figures = run_bench(BenchConfig.quick() if quick else BenchConfig(), pose_model)
     if as_json:
-        _echo_json(figures)
+        echo_json(figures)
         return
     info = figures["machine"]
     table = Table(

@@ -25,7 +25,7 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from masquerade.evaluation import import_extra
+from masquerade.errors import require_extra
 from masquerade.io import InputError, atomic_write_bytes
 
 if TYPE_CHECKING:
@@ -259,7 +259,7 @@ def study_confusion(path: Path, labels: Sequence[str] | None = None) -> Confusio
 
 def plot_confusion(result: ConfusionMatrix, path: Path) -> None:
     """Write the confusion matrix as a PNG heat map (matplotlib's Agg canvas: no display needed)."""
-    import_extra("matplotlib")
+    require_extra("matplotlib", "evaluation", "the study")
     from matplotlib import colormaps
     from matplotlib.backends.backend_agg import FigureCanvasAgg
     from matplotlib.figure import Figure
@@ -295,7 +295,7 @@ def plot_confusion(result: ConfusionMatrix, path: Path) -> None:
 
 def read_ratings(path: Path) -> pandas.DataFrame:
     """A personality study CSV as a DataFrame, checked to be a complete two-way design."""
-    pandas = import_extra("pandas")
+    pandas = require_extra("pandas", "evaluation", "the study")
     path = Path(path)
     rows = read_table(path, RATING_COLUMNS)
     records = [
@@ -351,7 +351,7 @@ def two_way_anova(
     """
     if ss_type not in SS_TYPES:
         raise InputError(f"sum of squares type {ss_type} is not one of {', '.join(map(str, SS_TYPES))}")
-    import_extra("statsmodels")
+    require_extra("statsmodels", "evaluation", "the study")
     from statsmodels.formula.api import ols
     from statsmodels.stats.anova import anova_lm
 
@@ -385,7 +385,7 @@ def two_way_manova(
     statsmodels tests each term given all the others (with the sum-to-zero contrasts used here,
     the multivariate analogue of type III).
     """
-    import_extra("statsmodels")
+    require_extra("statsmodels", "evaluation", "the study")
     from statsmodels.multivariate.manova import MANOVA
 
     tests = MANOVA.from_formula(f"{' + '.join(scores)} ~ {_DESIGN}", data=frame).mv_test()

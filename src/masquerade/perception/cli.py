@@ -1,4 +1,4 @@
-"""`masquerade observe SOURCE` and `masquerade record SOURCE -o FILE.jsonl`.
+"""`masquerade record SOURCE -o FILE.jsonl`, and the frames of a source for `observe`.
 
 Both drive the source on a simulated clock at its frame rate (live sources block in `read`), so a
 scenario or a replay runs as fast as the machine allows and prints the same lines every time.
@@ -7,7 +7,6 @@ scenario or a replay runs as fast as the machine allows and prints the same line
 from __future__ import annotations
 
 import contextlib
-import json
 from collections.abc import Iterator
 from pathlib import Path
 from typing import TYPE_CHECKING, Annotated
@@ -33,7 +32,7 @@ PoseModelOption = Annotated[
 ]
 
 
-def _frames(source: str, seconds: float | None, pose_model: Path | None) -> Iterator[Frame]:
+def source_frames(source: str, seconds: float | None, pose_model: Path | None) -> Iterator[Frame]:
     """The source's frames on a simulated clock stepping at its frame rate."""
     from masquerade.perception.sources import open_source
 
@@ -54,34 +53,6 @@ def _frames(source: str, seconds: float | None, pose_model: Path | None) -> Iter
         stream.close()
 
 
-def observe(
-    source: SourceArgument,
-    as_json: Annotated[bool, typer.Option("--json", help="One JSON object per frame.")] = False,
-    seconds: SecondsOption = None,
-    pose_model: PoseModelOption = None,
-) -> None:
-    """Print, per frame and person, the observation, the curiosity and the person of interest."""
-    from masquerade.behavior.turn_taking import TurnTaking
-    from masquerade.perception.engine import Perception
-
-    perception = Perception()
-    turns = TurnTaking()
-    for frame in _frames(source, seconds, pose_model):
-        guests = perception.update(frame)
-        interest = turns.update(frame.t, guests)
-        people = [
-            {"id": g.id, "observation": g.observation.key, "curiosity": round(g.curiosity, 4)} for g in guests
-        ]
-        if as_json:
-            typer.echo(json.dumps({"t": round(frame.t, 4), "people": people, "person_of_interest": interest}))
-        else:
-            line = "  ".join(
-                f"{'*' if p['id'] == interest else ' '}{p['id']} Φ={p['curiosity']:.2f} {p['observation']}"
-                for p in people
-            )
-            typer.echo(f"{frame.t:8.3f}  {line or 'nobody'}")
-
-
 def record(
     source: SourceArgument,
     output: Annotated[Path, typer.Option("--output", "-o", help="The JSONL recording to write.")],
@@ -93,6 +64,6 @@ def record(
 
     frames: list[Frame] = []
     with contextlib.suppress(KeyboardInterrupt):  # a live source runs until stopped: keep what was recorded
-        frames.extend(_frames(source, seconds, pose_model))
+        frames.extend(source_frames(source, seconds, pose_model))
     write_recording(output, frames)
     typer.echo(f"{output}: {len(frames)} frames")

@@ -12,10 +12,9 @@ from masquerade.io import InputError
 from masquerade.perception.config import PerceptionConfig
 from masquerade.perception.curiosity import curiosity
 from masquerade.perception.features import Features, PersonFeatures
-from masquerade.perception.guest import Guest
 from masquerade.perception.skeleton import Frame, Skeleton
 from masquerade.perception.tracking import Tracker
-from masquerade.vocabulary import Observation, Vocabulary, default_vocabulary
+from masquerade.vocabulary import Guest, Observation, Vocabulary, default_vocabulary
 
 _EMPTY: dict[str, tuple[float, float, float]] = {}
 

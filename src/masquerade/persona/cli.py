@@ -8,6 +8,7 @@ from typing import Annotated
 
 import typer
 
+from masquerade.cli_support import echo_json
 from masquerade.io import InputError
 
 SAMPLING_TEMPERATURE = 0.7  # the default when several samples are asked for and no temperature is
@@ -148,7 +149,7 @@ def personas_command(
 
     if as_json:
         rows = [{"name": p.name, "title": p.title, "description": p.description} for p in PRESETS]
-        typer.echo(json.dumps(rows, indent=2, ensure_ascii=False))
+        echo_json(rows)
         return
     from rich.console import Console
     from rich.table import Table

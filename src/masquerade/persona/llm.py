@@ -21,17 +21,13 @@ from dataclasses import dataclass, field
 from email.utils import parsedate_to_datetime
 from typing import Any, Protocol
 
-from masquerade.io import InputError
+from masquerade.errors import InputError, LLMError
 
 Sleep = Callable[[float], Awaitable[None]]
 DEFAULT_KEY_VARIABLE = "OPENAI_API_KEY"
 JSON_INSTRUCTION = (
     "Answer with one JSON object only, with no other text. It must match this JSON schema:\n{schema}"
 )
-
-
-class LLMError(InputError):
-    """A language-model step failed for good; the message names the step and the reason."""
 
 
 @dataclass(frozen=True, slots=True)

@@ -10,8 +10,8 @@ from __future__ import annotations
 from collections.abc import Callable, Sequence
 from typing import Protocol, runtime_checkable
 
+from masquerade.errors import InputError, require_extra
 from masquerade.events import Event
-from masquerade.io import InputError
 from masquerade.viewer.replay import Replay, replay_log
 
 
@@ -44,11 +44,9 @@ class Viewer(Protocol):
 
 
 def _open_viser(host: str, port: int, controls: RuntimeControls | None) -> Viewer:
-    try:
-        from masquerade.viewer.viser_view import ViserViewer
-    except ImportError as error:
-        raise InputError(f"the viser viewer needs {error.name}: install masquerade[viewer]") from None
-    return ViserViewer(host=host, port=port, controls=controls)
+    viser_view = require_extra("masquerade.viewer.viser_view", "viewer", "the viser viewer")
+    viewer: Viewer = viser_view.ViserViewer(host=host, port=port, controls=controls)
+    return viewer
 
 
 VIEWERS: dict[str, Callable[[str, int, RuntimeControls | None], Viewer]] = {"viser": _open_viser}

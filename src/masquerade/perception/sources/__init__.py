@@ -12,7 +12,7 @@ import importlib
 from collections.abc import Callable
 from typing import Any, Protocol, runtime_checkable
 
-from masquerade.io import InputError
+from masquerade.errors import InputError, require_extra
 from masquerade.perception.skeleton import Frame
 
 
@@ -53,15 +53,8 @@ def open_source(spec: str, **options: Any) -> PoseSource:
 
 
 def require(module: str, extra: str) -> Any:
-    """Import an optional library, or fail with the extra that provides it."""
-    try:
-        return importlib.import_module(module)
-    except ImportError:
-        if extra == "zed":  # pyzed is not on PyPI: it comes with the SDK
-            raise InputError(
-                f"this source needs {module}: install the ZED SDK and its Python API (pyzed)"
-            ) from None
-        raise InputError(f"this source needs {module}: install masquerade[{extra}]") from None
+    """Import an optional library of a source, or fail with the extra that provides it."""
+    return require_extra(module, extra, "this source")
 
 
 __all__ = ["SOURCES", "Frame", "PoseSource", "open_source", "require"]
