@@ -8,7 +8,8 @@ import random
 
 import pytest
 
-from masquerade.evaluation.bench import LocalChatServer, median_seconds
+from masquerade.evaluation.bench import median_seconds
+from masquerade.evaluation.loopback_llm import LoopbackChatServer
 from masquerade.evaluation.recognition import Case, Choice, Trace, trace_features
 from masquerade.persona.llm import OpenAIChat, Request
 from masquerade.vocabulary import default_vocabulary
@@ -36,7 +37,7 @@ def test_local_server_answers_a_valid_instance_of_the_schema():
         finally:
             await llm.aclose()
 
-    with LocalChatServer() as server:
+    with LoopbackChatServer() as server:
         answer = json.loads(asyncio.run(ask(server.url)))
         again = json.loads(asyncio.run(ask(server.url)))
         assert server.requests == 2

@@ -12,20 +12,16 @@ batch gives the figure. The machine is shared, so the header gives its load aver
 
 from __future__ import annotations
 
-import hashlib
 import itertools
-import json
 import math
 import os
 import platform
 import random
 import statistics
 import tempfile
-import threading
 import time
 from collections.abc import Callable, Iterator
 from dataclasses import dataclass
-from http.server import BaseHTTPRequestHandler, ThreadingHTTPServer
 from pathlib import Path
 from typing import Any
 
@@ -221,100 +217,6 @@ def bench_simulation(config: BenchConfig, library: Any) -> dict[str, float]:
     return speeds
 
 
-# ---------------------------------------------------------------- a local OpenAI-compatible server
-
-
-def _fill(schema: dict[str, Any], rng: random.Random) -> Any:
-    """A valid instance of the JSON-schema subset the infuser asks for (objects, enum arrays, enums)."""
-    kind = schema.get("type")
-    if kind == "object":
-        return {name: _fill(sub, rng) for name, sub in schema["properties"].items()}
-    if kind == "array":
-        options = list(schema["items"]["enum"])
-        return rng.sample(
-            options, rng.randint(schema.get("minItems", 1), schema.get("maxItems", len(options)))
-        )
-    return rng.choice(schema["enum"])
-
-
-class LocalChatServer:
-    """A chat-completions server on 127.0.0.1 that answers every structured request at once with
-    a valid, deterministic instance of its JSON schema: the infuser's own cost, without a model.
-
-    Written on the standard library's HTTP server: the benchmark must run without test helpers or
-    extra services. The persona tests have a richer one with fault injection (tests/persona).
-    """
-
-    def __init__(self, latency: float = 0.0) -> None:
-        self.latency = latency  # seconds each answer takes, as a hosted model's would
-        self.requests = 0
-        self._lock = threading.Lock()
-        self._server = ThreadingHTTPServer(("127.0.0.1", 0), self._handler())
-        self._server.daemon_threads = True
-        self._thread = threading.Thread(target=self._server.serve_forever, daemon=True)
-
-    @property
-    def url(self) -> str:
-        host, port = self._server.server_address[:2]
-        return f"http://{host!s}:{port}/v1"
-
-    def __enter__(self) -> LocalChatServer:
-        self._thread.start()
-        return self
-
-    def __exit__(self, *exc: object) -> None:
-        self._server.shutdown()
-        self._server.server_close()
-
-    def answer(self, body: dict[str, Any]) -> dict[str, Any]:
-        with self._lock:
-            self.requests += 1
-        messages = body["messages"]
-        format_ = body.get("response_format") or {}
-        if format_.get("type") == "json_schema":
-            schema = format_["json_schema"]["schema"]
-        else:
-            schema = json.loads(messages[-1]["content"].rsplit("JSON schema:\n", 1)[1])
-        digest = hashlib.sha256(json.dumps(messages).encode()).hexdigest()
-        content = json.dumps(_fill(schema, random.Random(digest)))
-        return {
-            "id": f"chatcmpl-{self.requests}",
-            "object": "chat.completion",
-            "created": 0,
-            "model": body["model"],
-            "choices": [
-                {"index": 0, "message": {"role": "assistant", "content": content}, "finish_reason": "stop"}
-            ],
-            "usage": {"prompt_tokens": 0, "completion_tokens": 0, "total_tokens": 0},
-        }
-
-    def _handler(self) -> type[BaseHTTPRequestHandler]:
-        server = self
-
-        class Handler(BaseHTTPRequestHandler):
-            protocol_version = "HTTP/1.1"
-
-            def log_message(self, format: str, *args: object) -> None:
-                pass
-
-            def do_POST(self) -> None:
-                body = json.loads(self.rfile.read(int(self.headers.get("Content-Length", "0"))))
-                time.sleep(server.latency)
-                status, payload = (
-                    (200, server.answer(body))
-                    if self.path == "/v1/chat/completions"
-                    else (404, {"error": {"message": f"no route {self.path}"}})
-                )
-                data = json.dumps(payload).encode()
-                self.send_response(status)
-                self.send_header("Content-Type", "application/json")
-                self.send_header("Content-Length", str(len(data)))
-                self.end_headers()
-                self.wfile.write(data)
-
-        return Handler
-
-
 async def _infuse_once(
     name: str, mode: str, url: str, vocabulary: Any, concurrency: int = 4
 ) -> dict[str, Any]:
@@ -343,6 +245,7 @@ def bench_infusion(config: BenchConfig) -> dict[str, Any]:
     a time would take over a minute)."""
     import asyncio
 
+    from masquerade.evaluation.loopback_llm import LoopbackChatServer
     from masquerade.persona.presets import PRESETS
     from masquerade.vocabulary import default_vocabulary
 
@@ -356,12 +259,12 @@ def bench_infusion(config: BenchConfig) -> dict[str, Any]:
             "median_seconds": statistics.median(r["seconds"] for r in rows),
         }
 
-    with LocalChatServer() as server:
+    with LoopbackChatServer() as server:
         for mode, count in (("batched", config.infusion_personas), ("paper", config.paper_personas)):
             rows = [asyncio.run(_infuse_once(p.name, mode, server.url, vocabulary)) for p in PRESETS[:count]]
             result[mode] = summary(rows)
     slow: dict[str, Any] = {}
-    with LocalChatServer(latency=0.2) as server:
+    with LoopbackChatServer(latency=0.2) as server:
         for mode, count, levels in (
             ("batched", config.infusion_personas, (1, 8)),
             ("paper", min(1, config.paper_personas), (8,)),
