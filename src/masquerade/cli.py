@@ -5,7 +5,7 @@ from __future__ import annotations
 import importlib
 import sys
 from pathlib import Path
-from typing import TYPE_CHECKING, Annotated
+from typing import TYPE_CHECKING, Annotated, Any
 
 import typer
 
@@ -15,10 +15,12 @@ from masquerade.cli_support import JsonFlag, echo_json
 from masquerade.drivers.cli import app as drivers_app
 from masquerade.errors import InputError, MasqueradeError
 from masquerade.evaluation.cli import bench, evaluate, metrics, soak, study_app
+from masquerade.events import DecisionEvent, Event
 from masquerade.perception.cli import record
 from masquerade.persona.cli import infuse_command, personas_command
 
 if TYPE_CHECKING:
+    from masquerade.evaluation.metrics import MetricsReport
     from masquerade.runtime import Runtime
     from masquerade.viewer import Viewer
 
@@ -114,6 +116,46 @@ def _serve(runtime: Runtime, seconds: float | None, log: Path | None) -> float:
             event_log.close()
 
 
+class DecisionRecord:
+    """A subscriber keeping what `masquerade simulate` reports: who got decisions, which states ran."""
+
+    def __init__(self) -> None:
+        self.per_person: dict[str, int] = {}
+        self.states: list[str] = []
+
+    def on_event(self, event: Event) -> None:
+        if isinstance(event, DecisionEvent):
+            person = event.person or "nobody"
+            self.per_person[person] = self.per_person.get(person, 0) + 1
+            if event.state not in self.states:
+                self.states.append(event.state)
+
+
+def simulation_summary(
+    report: MetricsReport, record: DecisionRecord, sim_seconds: float, wall_seconds: float
+) -> dict[str, Any]:
+    """The `simulate --json` object: everything but `wall_seconds` and `speed` is the same for a seed."""
+
+    def ms(value: float | None) -> float | None:
+        return None if value is None else round(value * 1000.0, 3)
+
+    reaction = report.latency.reaction
+    return {
+        "reaction_latency_ms": {
+            "median": ms(reaction.median),
+            "p95": ms(reaction.p95),
+            "max": ms(reaction.max),
+        },
+        "decisions": report.decisions,
+        "decisions_per_person": dict(sorted(record.per_person.items())),
+        "states_visited": record.states,
+        "sim_seconds": sim_seconds,
+        "wall_seconds": wall_seconds,
+        "speed": sim_seconds / wall_seconds if wall_seconds > 0 else None,
+        "metrics": report.to_dict(),
+    }
+
+
 @app.command()
 def simulate(
     persona: PersonaOption,
@@ -129,7 +171,7 @@ def simulate(
     import time
 
     from masquerade.evaluation.metrics import BehaviorMetrics
-    from masquerade.runtime import DecisionRecord, open_runtime, simulation_summary
+    from masquerade.session import open_runtime
 
     runtime = open_runtime(persona, f"sim:{scenario}", "sim", seed=seed)
     metrics, record = BehaviorMetrics(), DecisionRecord()
@@ -171,7 +213,8 @@ def run(
     seed: SeedOption = 0,
 ) -> None:
     """The real thing: a pose source, a persona and a robot driver on the wall clock."""
-    from masquerade.runtime import RealTimeClock, open_runtime
+    from masquerade.runtime import RealTimeClock
+    from masquerade.session import open_runtime
 
     runtime = open_runtime(persona, source, robot, seed=seed, clock=RealTimeClock())
     view = _open_view(runtime, port) if viewer else None
@@ -193,7 +236,8 @@ def demo(
 ) -> None:
     """The main job on the embedded default: a café of scripted visitors, a persona, the robot in the browser."""
     from masquerade.persona.presets import PRESETS
-    from masquerade.runtime import RealTimeClock, open_runtime
+    from masquerade.runtime import RealTimeClock
+    from masquerade.session import open_runtime
 
     runtime = open_runtime(
         persona,

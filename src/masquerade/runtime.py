@@ -14,8 +14,8 @@ import math
 import random
 import time
 from collections.abc import Sequence
-from dataclasses import dataclass, field, replace
-from typing import TYPE_CHECKING, Any, Protocol
+from dataclasses import dataclass, field
+from typing import Protocol
 
 from masquerade.actions.faces import face_command
 from masquerade.actions.library import ActionLibrary
@@ -27,7 +27,6 @@ from masquerade.drivers.base import RobotDriver
 from masquerade.errors import PlanningError
 from masquerade.events import (
     DecisionEvent,
-    Event,
     EventBus,
     FaceEvent,
     FrameEvent,
@@ -45,9 +44,6 @@ from masquerade.perception.engine import Perception
 from masquerade.perception.skeleton import Frame
 from masquerade.perception.sources import PoseSource
 from masquerade.vocabulary import Guest, Vocabulary
-
-if TYPE_CHECKING:
-    from masquerade.evaluation.metrics import MetricsReport
 
 
 class Clock(Protocol):
@@ -341,100 +337,3 @@ class Runtime:
         self.engine = self._engine(self.database)
         self.bus.publish(WarningEvent(t, f"persona changed to {name}"))
         self._publish_start(t)
-
-
-def open_runtime(
-    persona: str,
-    source: str,
-    driver: str = "sim",
-    *,
-    seed: int = 0,
-    clock: Clock | None = None,
-    config: RuntimeConfig | None = None,
-    vocabulary: Vocabulary | None = None,
-    robot: str = "default",
-    personas: Sequence[str] = (),
-    bus: EventBus | None = None,
-    library: ActionLibrary | None = None,
-) -> Runtime:
-    """Build a runtime from names: a persona (preset or database file), a pose source spec
-    (`sim:cafe`, `replay:FILE`, `camera:0`, ...), a driver spec (`sim`, `record:FILE`, ...).
-
-    `personas` are further presets the viewer may switch to. The seed drives everything random:
-    the scenario's noise and the engine's stochastic rows. Pass a loaded `library` to run many
-    sessions without checking the robot's 91 motion variants again each time.
-    """
-    import numpy as np
-
-    from masquerade.actions.library import load_library
-    from masquerade.drivers.registry import open_driver
-    from masquerade.perception.sources import open_source
-    from masquerade.persona.presets import load_persona
-    from masquerade.vocabulary import default_vocabulary
-
-    vocab = vocabulary or default_vocabulary()
-    database = load_persona(persona, vocab)
-    choices = {database.persona.name: database}
-    for name in personas:
-        other = load_persona(name, vocab)
-        choices.setdefault(other.persona.name, other)
-    library = library or load_library(robot, motion_names=vocab.motion_names)
-    bus = bus or EventBus()
-    robot_driver = open_driver(
-        driver,
-        library.robot.joints,
-        on_violation=lambda violation: bus.publish(WarningEvent(violation.t, str(violation))),
-    )
-    pose_source = open_source(source, rng=np.random.default_rng(seed))
-    return Runtime(
-        source=pose_source,
-        source_name=source,
-        database=database,
-        vocabulary=vocab,
-        library=library,
-        driver=robot_driver,
-        bus=bus,
-        clock=clock,
-        config=replace(config or RuntimeConfig(), seed=seed),
-        personas=choices,
-    )
-
-
-class DecisionRecord:
-    """A subscriber keeping what `masquerade simulate` reports: who got decisions, which states ran."""
-
-    def __init__(self) -> None:
-        self.per_person: dict[str, int] = {}
-        self.states: list[str] = []
-
-    def on_event(self, event: Event) -> None:
-        if isinstance(event, DecisionEvent):
-            person = event.person or "nobody"
-            self.per_person[person] = self.per_person.get(person, 0) + 1
-            if event.state not in self.states:
-                self.states.append(event.state)
-
-
-def simulation_summary(
-    report: MetricsReport, record: DecisionRecord, sim_seconds: float, wall_seconds: float
-) -> dict[str, Any]:
-    """The `simulate --json` object: everything but `wall_seconds` and `speed` is the same for a seed."""
-
-    def ms(value: float | None) -> float | None:
-        return None if value is None else round(value * 1000.0, 3)
-
-    reaction = report.latency.reaction
-    return {
-        "reaction_latency_ms": {
-            "median": ms(reaction.median),
-            "p95": ms(reaction.p95),
-            "max": ms(reaction.max),
-        },
-        "decisions": report.decisions,
-        "decisions_per_person": dict(sorted(record.per_person.items())),
-        "states_visited": record.states,
-        "sim_seconds": sim_seconds,
-        "wall_seconds": wall_seconds,
-        "speed": sim_seconds / wall_seconds if wall_seconds > 0 else None,
-        "metrics": report.to_dict(),
-    }

@@ -71,15 +71,15 @@ def test_random_crowd_is_seeded_and_never_exceeds_its_size():
 
 
 def test_suite_keeps_train_and_test_apart_in_scenarios_and_seeds(tmp_path: Path):
-    cases = suite(["greeting", "two_people", "crowd"], 2, tmp_path, crowds=1)
+    cases = suite(["greeting", "two_people", "crowd"], 2, crowds=1)
     train = [c for c in cases if c.split == "train"]
     test = [c for c in cases if c.split == "test"]
     assert {c.name for c in train} == {"greeting", "crowd", "random-0"}
     assert {c.name for c in test} == {"two_people", "random-1"}
     assert {c.seed for c in train}.isdisjoint({c.seed for c in test})
-    assert Path(next(c.scenario for c in cases if c.name == "random-1")).is_file()
+    assert isinstance(next(c.scenario for c in cases if c.name == "random-1"), Scenario)
     with pytest.raises(InputError, match="seeds"):
-        suite(["greeting"], 0, tmp_path)
+        suite(["greeting"], 0)
 
 
 def test_nearest_centroid_assigns_the_nearest_mean():
@@ -224,7 +224,7 @@ def server_judge():
 
 @pytest.mark.slow
 def test_behavior_observer_tells_distinct_presets_apart(tmp_path: Path, library):
-    cases = suite(["greeting", "two_people"], 1, tmp_path, crowds=0)
+    cases = suite(["greeting", "two_people"], 1, crowds=0)
     traces = run_suite(["cowardly-lion", "minion", "scrooge"], cases, library, VOCAB)
     result = behavior_observer(traces, VOCAB)
     assert (result.train_runs, result.test_runs) == (3, 3)

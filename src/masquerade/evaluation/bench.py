@@ -18,7 +18,6 @@ import os
 import platform
 import random
 import statistics
-import tempfile
 import time
 from collections.abc import Callable, Iterator
 from dataclasses import dataclass
@@ -175,45 +174,45 @@ def bench_transition(config: BenchConfig, library: Any) -> float:
 
 def bench_simulation(config: BenchConfig, library: Any) -> dict[str, float]:
     """× real time of the whole runtime (100 Hz control, 30 fps source) with 1 and 10 visitors."""
-    from masquerade.evaluation.recognition import write_scenario
-    from masquerade.perception.sources.scenario import Enter, Look, Scenario, Visitor, Wave
-    from masquerade.runtime import open_runtime
+    from masquerade.perception.sources.scenario import Enter, Look, Scenario, SimSource, Visitor, Wave
+    from masquerade.session import open_runtime
 
     seconds = config.sim_seconds
     speeds = {}
-    with tempfile.TemporaryDirectory(prefix="masquerade-bench-") as folder:
-        rng = np.random.default_rng(1)
-        visitors = [
-            Visitor(
-                id=f"v{i}",
-                timeline=(
-                    Enter(
-                        do="enter",
-                        at=0.1 * i,
-                        distance=float(rng.uniform(1, 3.5)),
-                        heading=float(-45 + 10 * i),
-                    ),
-                    Look(do="look", at=4.0),
-                    Wave(do="wave", at=5.0 + i, duration=seconds / 3),
+    rng = np.random.default_rng(1)
+    visitors = [
+        Visitor(
+            id=f"v{i}",
+            timeline=(
+                Enter(
+                    do="enter",
+                    at=0.1 * i,
+                    distance=float(rng.uniform(1, 3.5)),
+                    heading=float(-45 + 10 * i),
                 ),
+                Look(do="look", at=4.0),
+                Wave(do="wave", at=5.0 + i, duration=seconds / 3),
+            ),
+        )
+        for i in range(10)
+    ]
+    for count in (1, 10):
+        scenario = Scenario(
+            name=f"bench-{count}",
+            duration=seconds,
+            noise={"sigma": 0.005, "dropout": 0.01},
+            visitors=visitors[:count],
+        )
+        runs = []
+        for repeat in range(config.repeats):
+            source = SimSource(scenario, np.random.default_rng(repeat))
+            runtime = open_runtime(
+                "minion", source, seed=repeat, library=library, source_name=f"sim:{scenario.name}"
             )
-            for i in range(10)
-        ]
-        for count in (1, 10):
-            scenario = Scenario(
-                name=f"bench-{count}",
-                duration=seconds,
-                noise={"sigma": 0.005, "dropout": 0.01},
-                visitors=visitors[:count],
-            )
-            path = write_scenario(scenario, Path(folder))
-            runs = []
-            for repeat in range(config.repeats):
-                runtime = open_runtime("minion", f"sim:{path}", seed=repeat, library=library)
-                started = time.perf_counter()
-                end = runtime.run()
-                runs.append(end / (time.perf_counter() - started))
-            speeds[str(count)] = statistics.median(runs)
+            started = time.perf_counter()
+            end = runtime.run()
+            runs.append(end / (time.perf_counter() - started))
+        speeds[str(count)] = statistics.median(runs)
     return speeds
 
 

@@ -33,7 +33,6 @@ from __future__ import annotations
 
 import asyncio
 import math
-import tempfile
 from collections import Counter, defaultdict
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
@@ -41,7 +40,6 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
-import yaml
 
 from masquerade.evaluation.study import CHARACTERS, Answer, ConfusionMatrix, confusion_matrix
 from masquerade.events import DecisionEvent, Event, FaceEvent, FrameEvent
@@ -53,10 +51,12 @@ from masquerade.perception.sources.scenario import (
     Noise,
     RaiseHand,
     Scenario,
+    SimSource,
     TurnAway,
     Visitor,
     WalkTo,
     Wave,
+    load_scenario,
 )
 from masquerade.vocabulary import NOBODY_KEY, Observation, Vocabulary
 
@@ -203,39 +203,33 @@ def random_crowd(
     )
 
 
-def write_scenario(scenario: Scenario, folder: Path) -> Path:
-    """The scenario as YAML in `folder`, for the `sim:FILE.yaml` source."""
-    path = Path(folder) / f"{scenario.name}.yaml"
-    path.write_text(yaml.safe_dump(scenario.model_dump(mode="json", exclude_none=True)), encoding="utf-8")
-    return path
-
-
 @dataclass(frozen=True, slots=True)
 class Case:
-    """One run of the suite: a scenario (`sim:` argument), the seed, and the half it belongs to."""
+    """One run of the suite: a scenario, its name, the seed, and the half it belongs to."""
 
-    scenario: str
+    scenario: Scenario
     name: str
     seed: int
     split: str  # "train" | "test"
 
 
-def suite(scenarios: Sequence[str], seeds: int, folder: Path, crowds: int | None = None) -> list[Case]:
+def suite(scenarios: Sequence[str], seeds: int, crowds: int | None = None) -> list[Case]:
     """The shipped scenarios split alternately (1st, 3rd, ... train; 2nd, 4th, ... test), each run
     with `seeds` seeds (even for training, odd for testing), and `crowds` random crowds per half
     (default `seeds`; a crowd's layout comes from its seed)."""
     if seeds < 1:
         raise InputError(f"--seeds must be at least 1, not {seeds}")
     cases = []
-    for i, scenario in enumerate(scenarios):
+    for i, argument in enumerate(scenarios):
         split = "train" if i % 2 == 0 else "test"
         offset = 0 if split == "train" else 1
-        name = Path(scenario).stem if scenario.endswith((".yaml", ".yml", ".json")) else scenario
+        name = Path(argument).stem if argument.endswith((".yaml", ".yml", ".json")) else argument
+        scenario = load_scenario(argument)
         cases += [Case(scenario, name, 2 * k + offset, split) for k in range(seeds)]
     for k in range(seeds if crowds is None else crowds):
         for split, seed in (("train", 2 * k), ("test", 2 * k + 1)):
             crowd = random_crowd(np.random.default_rng([7, seed]), name=f"random-{seed}")
-            cases.append(Case(str(write_scenario(crowd, folder)), crowd.name, seed, split))
+            cases.append(Case(crowd, crowd.name, seed, split))
     return cases
 
 
@@ -309,10 +303,16 @@ class TraceRecorder:
 
 def run_trace(persona: str, case: Case, library: ActionLibrary, vocabulary: Vocabulary) -> Trace:
     """Run one persona through one case on the simulated clock."""
-    from masquerade.runtime import open_runtime
+    from masquerade.session import open_runtime
 
+    source = SimSource(case.scenario, np.random.default_rng(case.seed))
     runtime = open_runtime(
-        persona, f"sim:{case.scenario}", seed=case.seed, library=library, vocabulary=vocabulary
+        persona,
+        source,
+        seed=case.seed,
+        library=library,
+        vocabulary=vocabulary,
+        source_name=f"sim:{case.name}",
     )
     recorder = TraceRecorder()
     runtime.bus.subscribe(recorder)
@@ -715,18 +715,15 @@ def evaluate(
         raise InputError("the llm observer needs a language model: give --model and/or --base-url")
     vocab = vocabulary or default_vocabulary()
     library = library or load_library("default", motion_names=vocab.motion_names)
-    with tempfile.TemporaryDirectory(prefix="masquerade-suite-") as folder:
-        cases = suite(scenarios, seeds, Path(folder), crowds)
-        traces = run_suite(personas, cases, library, vocab, progress) if personas else []
-        recognition = None
-        if traces:
-            recognition = (
-                behavior_observer(traces, vocab)
-                if observer == "behavior"
-                else llm_observer(traces, vocab, llm)  # type: ignore[arg-type]
-            )
-        check = None
-        if traits:
-            extra = [p for p in PERSONALITY_PRESETS if p not in personas]
-            check = trait_check([*traces, *run_suite(extra, cases, library, vocab, progress)])
+    cases = suite(scenarios, seeds, crowds)
+    traces = run_suite(personas, cases, library, vocab, progress) if personas else []
+    recognition = None
+    if traces:
+        recognition = (
+            behavior_observer(traces, vocab) if observer == "behavior" else llm_observer(traces, vocab, llm)  # type: ignore[arg-type]
+        )
+    check = None
+    if traits:
+        extra = [p for p in PERSONALITY_PRESETS if p not in personas]
+        check = trait_check([*traces, *run_suite(extra, cases, library, vocab, progress)])
     return Evaluation(recognition, check, tuple(cases))

@@ -16,19 +16,17 @@ and dropouts, a few camera gaps) runs for H simulated hours through one runtime.
 
 from __future__ import annotations
 
-import tempfile
 import time
 import traceback
 import tracemalloc
 from dataclasses import asdict, dataclass
-from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
 from masquerade.actions.commands import FaceCommand, JointCommand, JointSpec
 from masquerade.drivers.base import RobotDriver, RobotState
-from masquerade.evaluation.recognition import random_crowd, write_scenario
+from masquerade.evaluation.recognition import random_crowd
 from masquerade.events import DecisionEvent, Event, FrameEvent, WarningEvent, WatchdogEvent
 from masquerade.io import InputError
 
@@ -182,7 +180,8 @@ def soak(
     library: ActionLibrary | None = None,
 ) -> SoakReport:
     """Run one persona through `sim_hours` of random crowds seeded by `seed` and check everything."""
-    from masquerade.runtime import open_runtime
+    from masquerade.perception.sources.scenario import SimSource
+    from masquerade.session import open_runtime
 
     if not sim_hours > 0:
         raise InputError(f"--sim-hours must be positive, not {sim_hours}")
@@ -195,9 +194,8 @@ def soak(
         mean_stay=60.0,
         gaps=True,
     )
-    with tempfile.TemporaryDirectory(prefix="masquerade-soak-") as folder:
-        path = write_scenario(crowd, Path(folder))
-        runtime = open_runtime(persona, f"sim:{path}", seed=seed, library=library)
+    source = SimSource(crowd, np.random.default_rng(seed))
+    runtime = open_runtime(persona, source, seed=seed, library=library, source_name=f"sim:{crowd.name}")
     checked = CheckedDriver(runtime.driver, runtime.library.robot.joints)
     runtime.driver = checked
     watch = SoakWatch(runtime.database, runtime.vocabulary)
