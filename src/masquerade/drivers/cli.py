@@ -2,12 +2,12 @@
 
 from __future__ import annotations
 
-import json
 from pathlib import Path
 from typing import Annotated
 
 import typer
 
+from masquerade.cli_support import echo_json
 from masquerade.io import InputError
 
 SHOWN_WARNINGS = 20
@@ -26,7 +26,7 @@ SPECS = {
 def list_drivers(as_json: Annotated[bool, typer.Option("--json", help="Print JSON.")] = False) -> None:
     """Print the driver specs that --driver accepts."""
     if as_json:
-        typer.echo(json.dumps(SPECS, indent=2))
+        echo_json(SPECS)
         return
     for spec, description in SPECS.items():
         typer.echo(f"{spec:24} {description}")
