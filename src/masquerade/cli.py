@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import importlib
+import signal
 import sys
 from pathlib import Path
 from typing import TYPE_CHECKING, Annotated, Any
@@ -96,24 +97,37 @@ LogOption = Annotated[Path | None, typer.Option("--log", help="Write every event
 SecondsOption = Annotated[float | None, typer.Option("--seconds", help="Stop after this many seconds.")]
 
 
-def _serve(runtime: Runtime, seconds: float | None, log: Path | None) -> float:
-    """Run with Ctrl-C as a clean stop: the first one sends the robot to rest, then files close."""
-    import signal
+STOP_SIGNALS = (signal.SIGINT, signal.SIGTERM, signal.SIGHUP)
+"""The signals that end a run cleanly."""
 
+
+def _serve(runtime: Runtime, seconds: float | None, log: Path | None) -> float:
+    """Run with SIGINT, SIGTERM and SIGHUP as a clean stop: the robot goes to rest within its
+    limits, files close, and the command exits with 128 + the signal's number, as shells expect."""
     from masquerade.events import EventLog
 
     event_log = EventLog(log) if log is not None else None
     if event_log is not None:
         runtime.bus.subscribe(event_log)
-    previous = signal.signal(signal.SIGINT, lambda *_: runtime.stop())
+    received: list[int] = []
+
+    def stop(signum: int, _: object) -> None:
+        received.append(signum)
+        runtime.stop()
+
+    previous = {number: signal.signal(number, stop) for number in STOP_SIGNALS}
     try:
-        return runtime.run(seconds)
+        end = runtime.run(seconds)
     finally:
-        signal.signal(signal.SIGINT, previous)
+        for number, handler in previous.items():
+            signal.signal(number, handler)
         runtime.driver.close()
         runtime.source.close()
         if event_log is not None:
             event_log.close()
+    if received:
+        raise typer.Exit(128 + received[0])
+    return end
 
 
 class DecisionRecord:

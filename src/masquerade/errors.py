@@ -27,6 +27,10 @@ class PlanningError(MasqueradeError):
     """No trajectory could be planned between two states."""
 
 
+class SourceError(MasqueradeError):
+    """A pose source failed while running; the runtime raises it once the robot is at rest."""
+
+
 # libraries that no extra can install: what to do instead
 NOT_ON_PYPI = {"pyzed": "install the ZED SDK and its Python API (pyzed)"}
 

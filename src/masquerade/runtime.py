@@ -13,9 +13,12 @@ from __future__ import annotations
 import math
 import random
 import time
-from collections.abc import Sequence
+from collections import deque
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from typing import Protocol
+
+import numpy as np
 
 from masquerade.actions.faces import face_command
 from masquerade.actions.library import ActionLibrary
@@ -24,7 +27,8 @@ from masquerade.behavior.database import BehaviorDatabase
 from masquerade.behavior.engine import BehaviorEngine, Decision, EngineConfig
 from masquerade.behavior.turn_taking import TurnTaking, TurnTakingConfig
 from masquerade.drivers.base import RobotDriver
-from masquerade.errors import PlanningError
+from masquerade.drivers.safety import JITTER
+from masquerade.errors import PlanningError, SourceError
 from masquerade.events import (
     DecisionEvent,
     EventBus,
@@ -47,39 +51,58 @@ from masquerade.vocabulary import Guest, Vocabulary
 
 
 class Clock(Protocol):
-    """Paces the loop: `wait_until(t)` returns when runtime time t may be processed."""
+    """Paces the loop: `wait_until(t)` returns when runtime time t may be processed, with the wall
+    seconds it skipped because t was reached too late (0.0 when on time)."""
 
-    def wait_until(self, t: float) -> None: ...
+    def wait_until(self, t: float) -> float: ...
 
 
 class SimulatedClock:
     """No waiting: simulated time runs as fast as the machine allows."""
 
-    def wait_until(self, t: float) -> None:
-        return None
+    def wait_until(self, t: float) -> float:
+        return 0.0
 
 
 class RealTimeClock:
-    """Runtime time follows the wall clock × `speed`; `paused` holds it."""
+    """Runtime time follows the wall clock × `speed`; `paused` holds it.
 
-    def __init__(self, speed: float = 1.0) -> None:
+    The wall clock is read here, at the pacing layer (`wall` and `sleep` are injected for tests).
+    A tick reached more than `max_lag` seconds late (a frozen process, a blocked read, a loaded
+    machine) is not caught up: the clock re-anchors at it and reports the time skipped, so the
+    runtime re-plans from the robot's state instead of sending what it missed at once.
+    """
+
+    def __init__(
+        self,
+        speed: float = 1.0,
+        max_lag: float = JITTER,
+        wall: Callable[[], float] = time.monotonic,
+        sleep: Callable[[float], None] = time.sleep,
+    ) -> None:
         self.speed = speed
         self.paused = False
-        self._origin_wall = time.monotonic()
+        self.max_lag = max_lag
+        self._wall, self._sleep = wall, sleep
+        self._origin_wall = wall()
         self._origin_t = 0.0
 
     def set_speed(self, speed: float, now_t: float) -> None:
         """Change speed without a jump: re-anchor at the current runtime time."""
-        self._origin_wall, self._origin_t = time.monotonic(), now_t
+        self._origin_wall, self._origin_t = self._wall(), now_t
         self.speed = max(speed, 1e-3)
 
-    def wait_until(self, t: float) -> None:
+    def wait_until(self, t: float) -> float:
         while self.paused:
-            time.sleep(0.05)
-            self._origin_wall, self._origin_t = time.monotonic(), t
-        delay = (t - self._origin_t) / self.speed - (time.monotonic() - self._origin_wall)
+            self._sleep(0.05)
+            self._origin_wall, self._origin_t = self._wall(), t
+        delay = (t - self._origin_t) / self.speed - (self._wall() - self._origin_wall)
         if delay > 0:
-            time.sleep(delay)
+            self._sleep(delay)
+        elif -delay > self.max_lag:
+            self._origin_wall, self._origin_t = self._wall(), t
+            return -delay
+        return 0.0
 
 
 @dataclass(frozen=True, slots=True)
@@ -138,6 +161,8 @@ class Runtime:
         self._last_frame_t = 0.0
         self._lost = False
         self._stopping = False
+        self._failure: SourceError | None = None
+        self._notices: deque[str] = deque()
         self.t = 0.0
 
     def _engine(self, database: BehaviorDatabase) -> BehaviorEngine:
@@ -153,13 +178,29 @@ class Runtime:
     def personas(self) -> Sequence[str]:
         return tuple(self._personas)
 
+    @property
+    def clock_adjustable(self) -> bool:
+        """Pause and speed exist only for a simulated robot: a real robot's clock is the wall clock,
+        and nothing from the view may make it move faster."""
+        return isinstance(self.clock, RealTimeClock) and self.driver.guard.clock is None
+
     def set_paused(self, paused: bool) -> None:
-        if isinstance(self.clock, RealTimeClock):
-            self.clock.paused = paused
+        if not self.clock_adjustable:
+            self.notify("pause refused: the robot is real, its clock is the wall clock")
+        elif isinstance(self.clock, RealTimeClock):
+            self.clock.paused = bool(paused)
 
     def set_speed(self, speed: float) -> None:
-        if isinstance(self.clock, RealTimeClock):
+        if not self.clock_adjustable:
+            self.notify(f"speed {speed!r} refused: the robot is real, its clock is the wall clock")
+        elif not (isinstance(speed, int | float) and math.isfinite(speed) and speed > 0):
+            self.notify(f"speed {speed!r} refused: not a positive number")
+        elif isinstance(self.clock, RealTimeClock):
             self.clock.set_speed(speed, self.t)
+
+    def notify(self, message: str) -> None:
+        """A warning from another thread (the view): published by the loop at its next tick."""
+        self._notices.append(message)
 
     def set_persona(self, name: str) -> None:
         if name in self._personas:
@@ -173,7 +214,8 @@ class Runtime:
         """Run until `seconds` of runtime time, `stop()`, or the source's end; returns the end time.
 
         When the source ends, the watchdog takes the robot to rest as it would for an unplugged
-        camera; in every case the loop returns once the robot is at rest, within its limits.
+        camera; in every case the loop returns once the robot is at rest, within its limits. A
+        source that raises is a `SourceError`, raised once the robot is at rest.
         """
         rate = self.config.control_rate
         frame_period = 1.0 / self.source.frame_rate
@@ -186,26 +228,63 @@ class Runtime:
         while True:
             t = tick / rate
             self.t = t
-            self.clock.wait_until(t)
+            skipped = self.clock.wait_until(t)
+            if skipped > 0.0:
+                replanned = self._after_gap(t, skipped)
+                if resting_until is not None and replanned is not None:
+                    resting_until = t + replanned + 1.0 / rate
+            while self._notices:
+                self.bus.publish(WarningEvent(t, self._notices.popleft()))
             command = self.player.step(t)
             self.driver.send(command)
             self.bus.publish(JointsEvent(t, command.names, command.positions))
             if resting_until is not None:
                 if t >= resting_until:
-                    return t
+                    return self._ended(t)
             elif self._stopping or t >= end:
                 resting_until = t + self.player.rest(t + 1.0 / rate) + 1.0 / rate
                 self._set_face(t, self._idle_face())
             elif t > source_end and self._lost and not self.player.in_transition:
-                return t
+                return self._ended(t)
             else:
                 if t >= next_frame_t - 1e-9:
                     next_frame_t += frame_period
-                    frame = self.source.read(t)
+                    frame = self._read(t)
                     if frame is not None:
                         self._on_frame(t, frame)
                 self._watchdog(t)
             tick += 1
+
+    def _read(self, t: float) -> Frame | None:
+        """The source's frame; a source that raises stops the session (the robot goes to rest)."""
+        try:
+            return self.source.read(t)
+        except Exception as error:  # any source's failure (a camera's timeout, a closed file, ...)
+            self._failure = SourceError(f"pose source {self.source_name} failed: {error}")
+            self.bus.publish(WarningEvent(t, f"{self._failure}; robot to its rest pose"))
+            self._stopping = True
+            return None
+
+    def _ended(self, t: float) -> float:
+        if self._failure is not None:
+            raise self._failure
+        return t
+
+    def _after_gap(self, t: float, skipped: float) -> float | None:
+        """The loop was held `skipped` s (a frozen process, a blocked read): the commands of that
+        time are not sent. A robot that stood still meanwhile gets its motion re-planned from where
+        it is; a gap past the watchdog timeout trips the watchdog. Returns the re-planned duration."""
+        duration = None
+        if self.driver.guard.holding():
+            state = self.driver.state()
+            start = (np.array(state.positions), np.array(state.velocities), np.array(state.accelerations))
+            duration = self.player.replan(t, start)
+        self.bus.publish(
+            WarningEvent(t, f"the loop was held {skipped:.2f} s: not caught up, motion re-planned from the robot")
+        )
+        if not self._lost and skipped > self.config.watchdog_timeout:
+            self._trip(t, f"the loop was held {skipped:.2f} s (a frozen process or a blocked source)")
+        return duration
 
     def _publish_start(self, t: float) -> None:
         self.bus.publish(
@@ -318,15 +397,12 @@ class Runtime:
     def _watchdog(self, t: float) -> None:
         if self._lost or t - self._last_frame_t <= self.config.watchdog_timeout:
             return
+        self._trip(t, f"no frame for {self.config.watchdog_timeout:g} s")
+
+    def _trip(self, t: float, reason: str) -> None:
         self._lost = True
         duration = self.player.rest(t + 1.0 / self.config.control_rate)
-        self.bus.publish(
-            WatchdogEvent(
-                t,
-                "lost",
-                f"no frame for {self.config.watchdog_timeout:g} s: robot to its rest pose in {duration:.2f} s",
-            )
-        )
+        self.bus.publish(WatchdogEvent(t, "lost", f"{reason}: robot to its rest pose in {duration:.2f} s"))
         self._set_face(t, self._idle_face())
 
     def _switch_persona(self, t: float, name: str) -> None:

@@ -192,7 +192,7 @@ def test_the_demo_shows_the_robot_a_visitor_and_changing_faces_then_ends(
         assert faces.count(named) > len(faces) / 2, f"the panel named {named}, the screen showed {faces}"
 
     demo.process.send_signal(signal.SIGINT)
-    assert_clean_exit(demo, timeout=30.0)
+    assert_clean_exit(demo, timeout=30.0, status=128 + signal.SIGINT)
 
 
 def test_the_demo_ends_by_itself_after_its_seconds(tmp_path: Path) -> None:
@@ -201,8 +201,8 @@ def test_the_demo_ends_by_itself_after_its_seconds(tmp_path: Path) -> None:
         assert_clean_exit(demo, timeout=seconds / speed + 30.0)
 
 
-def assert_clean_exit(demo: Demo, timeout: float) -> None:
+def assert_clean_exit(demo: Demo, timeout: float, status: int = 0) -> None:
     demo.process.wait(timeout=timeout)
     output = demo.output.read_text(errors="replace")
-    assert demo.process.returncode == 0, output
+    assert demo.process.returncode == status, output
     assert "Traceback" not in output, output

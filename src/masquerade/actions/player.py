@@ -41,8 +41,8 @@ class ActionPlayer:
             return self._clip.state(t - self._clip_start)
         return self._rest
 
-    def _go(self, t: float, target: State, clip: Clip | None) -> float:
-        self._transition = self._planner.plan(self.state(t), target)
+    def _go(self, t: float, target: State, clip: Clip | None, start: State | None = None) -> float:
+        self._transition = self._planner.plan(self.state(t) if start is None else start, target)
         self._transition_start = t
         self._clip, self._clip_start = clip, t + self._transition.duration
         self._now = max(self._now, t)
@@ -61,6 +61,12 @@ class ActionPlayer:
         duration = self._go(t, self._rest, None)
         self._motion, self._yaw_index = None, None
         return duration
+
+    def replan(self, t: float, start: State) -> float:
+        """The robot is not where the plan has it (it stood still through a gap): move from `start`
+        at time t to where the current motion (or the rest pose) begins; returns the duration (s)."""
+        clip = self._clip
+        return self._go(t, clip.state(0.0) if clip is not None else self._rest, clip, start)
 
     def step(self, t: float) -> JointCommand:
         """The joint command at time t (called at the control rate)."""
