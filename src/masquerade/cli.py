@@ -231,6 +231,9 @@ def run(
     from masquerade.session import open_runtime
 
     runtime = open_runtime(persona, source, robot, seed=seed, clock=RealTimeClock())
+    stream_url = getattr(runtime.driver, "url", None)
+    if stream_url is not None:
+        typer.echo(f"masquerade: the robot's stream is at {stream_url}")
     view = _open_view(runtime, port) if viewer else None
     try:
         _serve(runtime, seconds, log)

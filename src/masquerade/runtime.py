@@ -84,23 +84,25 @@ class RealTimeClock:
         self.paused = False
         self.max_lag = max_lag
         self._wall, self._sleep = wall, sleep
-        self._origin_wall = wall()
-        self._origin_t = 0.0
+        self._origin: tuple[float, float] | None = None  # (wall, runtime time), set by the first tick
 
     def set_speed(self, speed: float, now_t: float) -> None:
         """Change speed without a jump: re-anchor at the current runtime time."""
-        self._origin_wall, self._origin_t = self._wall(), now_t
+        self._origin = (self._wall(), now_t)
         self.speed = max(speed, 1e-3)
 
     def wait_until(self, t: float) -> float:
+        if self._origin is None:
+            self._origin = (self._wall(), t)
         while self.paused:
             self._sleep(0.05)
-            self._origin_wall, self._origin_t = self._wall(), t
-        delay = (t - self._origin_t) / self.speed - (self._wall() - self._origin_wall)
+            self._origin = (self._wall(), t)
+        wall, origin_t = self._origin
+        delay = (t - origin_t) / self.speed - (self._wall() - wall)
         if delay > 0:
             self._sleep(delay)
         elif -delay > self.max_lag:
-            self._origin_wall, self._origin_t = self._wall(), t
+            self._origin = (self._wall(), t)
             return -delay
         return 0.0
 
@@ -271,17 +273,18 @@ class Runtime:
         return t
 
     def _after_gap(self, t: float, skipped: float) -> float | None:
-        """The loop was held `skipped` s (a frozen process, a blocked read): the commands of that
-        time are not sent. A robot that stood still meanwhile gets its motion re-planned from where
-        it is; a gap past the watchdog timeout trips the watchdog. Returns the re-planned duration."""
+        """The loop was held `skipped` s (a frozen process, a blocked read, a loaded machine): the
+        commands of that time are not sent. A robot that stood still meanwhile gets its motion
+        re-planned from where it is (and a warning); a gap past the watchdog timeout trips the
+        watchdog. Returns the re-planned duration, if any."""
         duration = None
         if self.driver.guard.holding():
             state = self.driver.state()
             start = (np.array(state.positions), np.array(state.velocities), np.array(state.accelerations))
             duration = self.player.replan(t, start)
-        self.bus.publish(
-            WarningEvent(t, f"the loop was held {skipped:.2f} s: not caught up, motion re-planned from the robot")
-        )
+        if duration is not None:
+            message = f"the loop was held {skipped:.2f} s: not caught up, motion re-planned from the robot"
+            self.bus.publish(WarningEvent(t, message))
         if not self._lost and skipped > self.config.watchdog_timeout:
             self._trip(t, f"the loop was held {skipped:.2f} s (a frozen process or a blocked source)")
         return duration

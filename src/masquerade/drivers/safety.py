@@ -43,9 +43,9 @@ ROUNDING = 1e-9
 TOLERANCE = 0.01
 """Relative slack on velocity and acceleration between commands (sampling of an exact trajectory)."""
 
-JITTER = 0.005
+JITTER = 0.008
 """Seconds the command timeline may run ahead of, or fall behind, the clock. Over a 0.2 s window
-this bounds the speed a robot sees to (1 + 2 JITTER / 0.2)(1 + TOLERANCE) ≈ 1.06 × max_velocity."""
+this bounds the speed a robot sees to (1 + 2 JITTER / 0.2)(1 + TOLERANCE) ≈ 1.09 × max_velocity."""
 
 HOLD = 0.1
 """Seconds without a command after which the robot is taken to hold its last position at rest; also
