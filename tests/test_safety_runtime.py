@@ -106,3 +106,24 @@ def test_a_failing_source_brings_the_robot_to_rest_then_reports_one_error(librar
     assert not any(last.velocities) and robot.guard.limited == robot.guard.rejected == 0
     assert any(isinstance(e, WarningEvent) and "robot to its rest pose" in e.message for e in events)
     assert speed_ratio(robot.arrivals, robot.joints) <= 1.1
+
+
+def test_no_control_changes_the_clock_of_a_real_robot(library) -> None:
+    runtime = open_runtime(
+        "minion", "sim:greeting", "stream:ws://127.0.0.1:0", clock=RealTimeClock(), library=library
+    )
+    try:
+        assert not runtime.clock_adjustable
+        runtime.set_speed(10.0)
+        runtime.set_paused(True)
+        assert isinstance(runtime.clock, RealTimeClock)
+        assert (runtime.clock.speed, runtime.clock.paused) == (1.0, False)
+        assert len(runtime._notices) == 2 and "refused" in runtime._notices[0]
+    finally:
+        runtime.driver.close()
+    simulated = open_runtime("minion", "sim:greeting", clock=RealTimeClock(), library=library)
+    assert simulated.clock_adjustable
+    simulated.set_speed(1000.0)  # a simulated robot may run fast; a bad number is still refused
+    simulated.set_speed(float("nan"))
+    assert isinstance(simulated.clock, RealTimeClock) and simulated.clock.speed == 1000.0
+    assert "not a positive number" in simulated._notices[0]

@@ -30,6 +30,11 @@ from masquerade.viewer.viser_view import ViserViewer
 class RecordingControls:
     personas: tuple[str, ...] = ("Test", "Scrooge")
     calls: list[tuple[str, object]] = field(default_factory=list)
+    clock_adjustable: bool = True
+    notices: list[str] = field(default_factory=list)
+
+    def notify(self, message: str) -> None:
+        self.notices.append(message)
 
     def set_paused(self, paused: bool) -> None:
         self.calls.append(("paused", paused))
@@ -181,6 +186,7 @@ def test_a_robot_model_that_cannot_be_read_is_reported_not_raised(viewer: ViserV
 
 def test_controls_call_the_runtime(viewer: ViserViewer, controls: RecordingControls) -> None:
     viewer.on_event(session_start())
+    assert viewer.paused_control is not None and viewer.speed_control is not None
     viewer.paused_control.value = True
     viewer.speed_control.value = 2.5
     assert viewer.persona_control is not None

@@ -8,8 +8,6 @@ robots: their limits are judged on the wall clock.
 
 from __future__ import annotations
 
-import ipaddress
-import sys
 import time
 from collections.abc import Callable, Sequence
 from urllib.parse import urlsplit
@@ -18,6 +16,7 @@ from masquerade.actions.commands import JointSpec
 from masquerade.drivers.base import Driver
 from masquerade.drivers.safety import Clock, ViolationCallback
 from masquerade.errors import InputError, require_extra
+from masquerade.network import warn_if_exposed
 
 Opener = Callable[[str, Sequence[JointSpec], ViolationCallback | None], Driver]
 
@@ -72,20 +71,6 @@ def _ros2(argument: str, joints: Sequence[JointSpec], on_violation: ViolationCal
         return driver
     except DDSException as error:
         raise InputError(f"driver ros2: Cyclone DDS refused: {error}") from None
-
-
-def warn_if_exposed(what: str, host: str) -> None:
-    """One line on stderr when a server is given an address other than loopback."""
-    try:
-        loopback = host == "localhost" or ipaddress.ip_address(host).is_loopback
-    except ValueError:  # a host name: it may resolve to anything
-        loopback = False
-    if not loopback:
-        print(
-            f"warning: {what} listens on {host}, reachable from other machines; "
-            "use 127.0.0.1 unless the robot is elsewhere on a trusted network",
-            file=sys.stderr,
-        )
 
 
 DRIVERS: dict[str, Opener] = {"sim": _sim, "record": _record, "stream": _stream, "ros2": _ros2}

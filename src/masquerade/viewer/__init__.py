@@ -1,8 +1,10 @@
 """The live web view: an observer of the runtime's events, and the controls it hands back.
 
-`open_viewer("viser")` serves the 3D scene and the panel on 127.0.0.1; subscribe the returned
-viewer to the runtime's `EventBus`. The controls (pause, speed, persona) call a `RuntimeControls`
-that the runtime (or a `Replay`) provides; they are called from the web server's threads.
+`open_viewer("viser")` serves the 3D scene and the panel on 127.0.0.1 (another address is warned
+about); subscribe the returned viewer to the runtime's `EventBus`. The controls (pause and speed
+where the clock may change, persona) call a `RuntimeControls` that the runtime (or a `Replay`)
+provides, from the web server's threads; cross-origin connections and out-of-range values are
+refused (`masquerade.viewer.access`).
 """
 
 from __future__ import annotations
@@ -12,6 +14,7 @@ from typing import Protocol, runtime_checkable
 
 from masquerade.errors import InputError, require_extra
 from masquerade.events import Event
+from masquerade.network import warn_if_exposed
 from masquerade.viewer.replay import Replay, replay_log
 
 
@@ -24,6 +27,11 @@ class RuntimeControls(Protocol):
         """Names `set_persona` accepts, for the selector; empty hides it."""
         ...
 
+    @property
+    def clock_adjustable(self) -> bool:
+        """Whether pause and speed are offered: never for a real robot, whose clock is the wall clock."""
+        ...
+
     def set_paused(self, paused: bool) -> None: ...
 
     def set_speed(self, speed: float) -> None:
@@ -31,6 +39,10 @@ class RuntimeControls(Protocol):
         ...
 
     def set_persona(self, name: str) -> None: ...
+
+    def notify(self, message: str) -> None:
+        """Report what the view refused (a cross-origin connection, an out-of-range value)."""
+        ...
 
 
 @runtime_checkable
@@ -44,6 +56,7 @@ class Viewer(Protocol):
 
 
 def _open_viser(host: str, port: int, controls: RuntimeControls | None) -> Viewer:
+    warn_if_exposed("the live view", host)
     viser_view = require_extra("masquerade.viewer.viser_view", "viewer", "the viser viewer")
     viewer: Viewer = viser_view.ViserViewer(host=host, port=port, controls=controls)
     return viewer

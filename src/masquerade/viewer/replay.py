@@ -8,6 +8,7 @@ replay: pause and speed work as they do live; the persona is the one recorded.
 from __future__ import annotations
 
 import math
+import sys
 import threading
 import time
 from collections.abc import Callable
@@ -38,6 +39,11 @@ class Replay:
         self._paused = False
         self.speed = 1.0
         self.set_speed(speed)
+
+    clock_adjustable = True  # a replay's clock drives no robot
+
+    def notify(self, message: str) -> None:
+        print(f"warning: {message}", file=sys.stderr)
 
     def set_speed(self, speed: float) -> None:
         """`math.inf` plays as fast as the subscriber takes the events."""

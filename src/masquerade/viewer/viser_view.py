@@ -9,6 +9,7 @@ face change blends over its `FaceTransition` by event time, so a replay or a pau
 from __future__ import annotations
 
 import warnings
+from collections.abc import Callable
 from dataclasses import dataclass
 from functools import partial
 from pathlib import Path
@@ -32,7 +33,7 @@ from masquerade.events import (
     WarningEvent,
     WatchdogEvent,
 )
-from masquerade.viewer import model
+from masquerade.viewer import access, model
 from masquerade.viewer.face import HEIGHT, WIDTH, face_image
 
 if TYPE_CHECKING:
@@ -121,6 +122,7 @@ class ViserViewer:
         self._host = host
         self._controls = controls
         self._server = viser.ViserServer(host=host, port=port, verbose=False)
+        self._refused = access.guard_connections(self._server, host, self._notify)
         self._joint_limiter = model.RateLimiter(joint_rate)
         self._face_limiter = model.RateLimiter(face_rate)
         self._face: FaceTransition | None = None
@@ -193,23 +195,48 @@ class ViserViewer:
             self.graph_text = gui.add_markdown("*Waiting for the session to start.*")
 
     def _add_controls(self, controls: RuntimeControls) -> None:
+        """Pause and speed only where the clock may change (a simulated robot); every value checked."""
         gui = self._server.gui
+        self.paused_control: viser.GuiCheckboxHandle | None = None
+        self.speed_control: viser.GuiSliderHandle[float] | None = None
         with gui.add_folder("Controls", order=CONTROLS_ORDER):
-            paused = gui.add_checkbox("Paused", initial_value=False)
-            speed = gui.add_slider("Speed", min=0.1, max=10.0, step=0.1, initial_value=1.0)
-            paused.on_update(lambda _: controls.set_paused(paused.value))
-            speed.on_update(lambda _: controls.set_speed(float(speed.value)))
-            self.paused_control = paused
-            self.speed_control = speed
+            if controls.clock_adjustable:
+                paused = gui.add_checkbox("Paused", initial_value=False)
+                speed = gui.add_slider("Speed", min=0.1, max=10.0, step=0.1, initial_value=1.0)
+                self._checked(paused, lambda v: isinstance(v, bool), controls.set_paused)
+                self._checked(speed, lambda v: access.in_range(v, speed.min, speed.max), controls.set_speed)
+                self.paused_control, self.speed_control = paused, speed
             self._controls_personas = tuple(controls.personas)
             if self._controls_personas:
                 persona = gui.add_dropdown("Persona", self._controls_personas)
-                persona.on_update(lambda _: self._choose_persona(controls, persona.value))
+                self._checked(persona, lambda v: v in self._controls_personas, self._choose_persona)
                 self.persona_control = persona
 
-    def _choose_persona(self, controls: RuntimeControls, name: str) -> None:
-        if self._session is None or name != self._session.persona:
-            controls.set_persona(name)
+    def _checked(self, handle: Any, valid: Callable[[Any], bool], apply: Callable[[Any], None]) -> None:
+        """Call `apply` with a control's new value when it comes from an accepted connection and is
+        valid; otherwise put the last accepted value back and report the refusal."""
+        accepted = [handle.value]
+
+        def update(event: viser.GuiEvent[Any]) -> None:
+            value = handle.value
+            if value == accepted[0]:
+                return  # nothing changed (the value put back after a refusal)
+            if event.client_id is not None and (event.client_id in self._refused or not valid(value)):
+                self._notify(f"viewer control {handle.label}: value {value!r} refused")
+                handle.value = accepted[0]
+                return
+            accepted[0] = value
+            apply(value)
+
+        handle.on_update(update)
+
+    def _choose_persona(self, name: str) -> None:
+        if self._controls is not None and (self._session is None or name != self._session.persona):
+            self._controls.set_persona(name)
+
+    def _notify(self, message: str) -> None:
+        if self._controls is not None:
+            self._controls.notify(message)
 
     # Events.
 
