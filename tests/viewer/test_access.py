@@ -7,6 +7,7 @@ robot) there is no pause and no speed control at all.
 
 from __future__ import annotations
 
+import contextlib
 import time
 from collections.abc import Callable, Iterator
 from dataclasses import dataclass, field
@@ -76,10 +77,8 @@ def client(viewer: ViserViewer, origin: str | None) -> ClientConnection:
         "look_at": (0.0, 0.0, 0.0),
         "up_direction": (0.0, 0.0, 1.0),
     }
-    try:
+    with contextlib.suppress(ConnectionClosed):  # refused already
         connection.send(msgspec.msgpack.encode(camera))
-    except ConnectionClosed:
-        pass  # refused already
     return connection
 
 
