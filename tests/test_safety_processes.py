@@ -4,11 +4,12 @@ A `masquerade run` subprocess drives a stream robot on 127.0.0.1; a `SpeedMonito
 every joint command with its arrival time. Frozen (SIGSTOP for 3 s, then SIGCONT) or stopped by
 SIGTERM or SIGHUP, the robot never sees more than 1.1 × a joint's max velocity, and a stopped run
 ends at the rest pose at zero velocity. A hostile recording replayed to a stream robot forwards
-nothing outside this robot's limits.
+nothing outside this robot's limits. A page from another site cannot reach the live view.
 """
 
 from __future__ import annotations
 
+import contextlib
 import json
 import signal
 import socket
@@ -20,12 +21,17 @@ from contextlib import contextmanager
 from dataclasses import dataclass
 from pathlib import Path
 
+import msgspec
 import pytest
+import viser
+import zstandard
+from websockets.exceptions import ConnectionClosed
+from websockets.sync.client import ClientConnection, connect
 
 from masquerade.actions.robot import load_robot
 from masquerade.drivers.monitor import WINDOW, SpeedMonitor, window_speeds
 from masquerade.drivers.record import read_recording
-from masquerade.events import WatchdogEvent, read_event_log
+from masquerade.events import WarningEvent, WatchdogEvent, read_event_log
 
 pytestmark = pytest.mark.slow
 
@@ -41,12 +47,12 @@ class Run:
 
 
 @contextmanager
-def running(tmp_path: Path, seconds: float) -> Iterator[Run]:
+def running(tmp_path: Path, seconds: float, *options: str) -> Iterator[Run]:
     """`masquerade run` on a scripted greeting, driving a stream robot that a monitor listens to."""
     log = tmp_path / "events.jsonl"
     arguments = ["--persona", "minion", "--source", "sim:greeting", "--robot", "stream:ws://127.0.0.1:0"]
     process = subprocess.Popen(
-        [*CLI, "run", *arguments, "--seconds", str(seconds), "--log", str(log)],
+        [*CLI, "run", *arguments, "--seconds", str(seconds), "--log", str(log), *options],
         stdout=subprocess.PIPE,
         stderr=subprocess.PIPE,
         text=True,
@@ -118,6 +124,59 @@ def test_sigterm_and_sighup_bring_the_robot_to_rest_within_its_limits(tmp_path: 
     assert ratio <= 1.1, f"the robot saw {ratio:.2f} × max velocity"
     lines = run.log.read_text(encoding="utf-8").splitlines()
     assert lines and json.loads(lines[-1])  # the event log was closed whole
+
+
+def viser_client(url: str, origin: str) -> ClientConnection:
+    return connect(
+        url,
+        origin=origin,  # type: ignore[arg-type]
+        subprotocols=[f"viser-v{viser.__version__}"],  # type: ignore[list-item]
+        open_timeout=10,
+    )
+
+
+def viser_messages(frames: list[bytes]) -> list[dict[str, object]]:
+    """The messages in viser's frames: 8 bytes of size, 8 of compressed size, zstd msgpack, buffers."""
+    messages = []
+    for frame in frames:
+        size, packed = int.from_bytes(frame[:8], "little"), int.from_bytes(frame[8:16], "little")
+        inner = zstandard.ZstdDecompressor().decompress(frame[16 : 16 + packed], max_output_size=size)
+        messages.extend(msgspec.msgpack.decode(inner)["messages"])
+    return messages
+
+
+def test_a_page_from_another_site_cannot_touch_a_real_robots_run(tmp_path: Path) -> None:
+    with running(tmp_path, 40.0, "--viewer", "--port", "0") as run:
+        assert run.process.stdout is not None
+        line = ""
+        while "the live view is at http://" not in line:  # after viser's own banner
+            line = run.process.stdout.readline()
+            assert line, "the view never started"
+        page = line.split(" at ", 1)[1].split()[0]
+        ws = page.replace("http://", "ws://")
+        frames: list[bytes] = []
+        with viser_client(ws, "http://evil.example") as evil, pytest.raises(ConnectionClosed) as closed:
+            while True:
+                frames.append(evil.recv(timeout=10))  # type: ignore[arg-type]
+        assert closed.value.rcvd is not None and closed.value.rcvd.code == 1008 and not frames
+        with viser_client(ws, page) as own:  # the view's own page gets its panel: no pause, no speed
+            deadline = time.monotonic() + 5.0
+            with contextlib.suppress(TimeoutError):
+                while time.monotonic() < deadline:
+                    frames.append(own.recv(timeout=1))  # type: ignore[arg-type]
+        kinds = {message["type"] for message in viser_messages(frames)}
+        assert "GuiDropdownMessage" in kinds  # the persona selector
+        assert not kinds & {"GuiSliderMessage", "GuiCheckboxMessage"}
+        wait_for_motion(run.monitor)
+        run.process.send_signal(signal.SIGINT)
+        run.process.wait(timeout=60)
+        ratio = run.monitor.ratio(load_robot("default").joints)
+    assert run.process.returncode == 128 + signal.SIGINT
+    assert ratio <= 1.1
+    warnings = [e.message for e in read_event_log(run.log) if isinstance(e, WarningEvent)]
+    assert any(
+        "viewer connection refused: cross-origin connection from 'http://evil.example'" in w for w in warnings
+    )
 
 
 def free_port() -> int:
