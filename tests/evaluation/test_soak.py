@@ -71,7 +71,7 @@ def test_soak_watch_flags_invalid_decisions():
 
 @pytest.mark.slow
 def test_a_short_soak_passes(run_cli):
-    code, out, err = run_cli(["soak", "--sim-hours", "0.02", "--seed", "1", "--json"])
+    code, out, err = run_cli(["soak", "--sim-hours", "0.02", "--seed", "1", "--wall-seconds", "4", "--json"])
     report = json.loads(out)
     assert code == 0, (err, report["problems"], report["exception"])
     assert report["passed"] and report["exception"] is None
@@ -81,6 +81,7 @@ def test_a_short_soak_passes(run_cli):
     assert report["joint_commands"] >= 100 * 72 and report["limit_violations"] == 0
     assert report["driver_guard"] == {"limited": 0, "rejected": 0}
     assert len(report["memory_samples"]) >= 2 and report["memory_flat"]
+    assert report["wall_clock_seconds"] == 4.0 and 0.0 < report["wall_clock_speed_ratio"] <= 1.1
 
 
 def test_soak_rejects_a_nonpositive_duration(run_cli):

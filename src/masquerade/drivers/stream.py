@@ -53,7 +53,7 @@ class StreamDriver(Driver):
                 f"stream driver cannot listen on {host}:{port}: {self._error or 'the server did not start'}"
             )
         bound_host, bound_port = self._server.sockets[0].getsockname()[:2]
-        self.url = f"ws://{bound_host}:{bound_port}"
+        self.url: str = f"ws://{bound_host}:{bound_port}"
 
     def _run(self, host: str, port: int) -> None:
         asyncio.set_event_loop(self._loop)

@@ -284,14 +284,18 @@ def soak(
         str, typer.Option("--persona", "-p", help="A preset or a behaviour database file.")
     ] = "minion",
     max_people: Annotated[int, typer.Option("--max-people", help="People in view at once, at most.")] = 10,
+    wall_seconds: Annotated[
+        float, typer.Option("--wall-seconds", help="Then this long in real time through a stream robot.")
+    ] = 10.0,
     as_json: JsonFlag = False,
 ) -> None:
     """Hours of random crowds on the simulated clock: no exception, flat memory, commands within limits,
-    valid decisions. Exit status 1 when a check fails."""
-    from masquerade.evaluation.soak import MEMORY_TOLERANCE
+    valid decisions; then joint speeds as a stream robot sees them on the wall clock. Exit status 1
+    when a check fails."""
+    from masquerade.evaluation.soak import MEMORY_TOLERANCE, WALL_SPEED_LIMIT
     from masquerade.evaluation.soak import soak as run_soak
 
-    report = run_soak(sim_hours, seed, persona, max_people=max_people)
+    report = run_soak(sim_hours, seed, persona, max_people=max_people, wall_seconds=wall_seconds)
     if as_json:
         echo_json(report.to_dict())
     else:
@@ -312,6 +316,12 @@ def soak(
             f"(flat below {MEMORY_TOLERANCE / mib:.0f} MiB), "
             f"peak {report.memory_peak_bytes / mib:.2f} MiB",
             f"  watchdog lost / resumed: {watchdog.get('lost', 0)} / {watchdog.get('resumed', 0)}",
+            f"  wall clock: {report.wall_clock_seconds:.0f} s through a stream robot, fastest joint "
+            + (
+                "not measured"
+                if report.wall_clock_speed_ratio is None
+                else f"{report.wall_clock_speed_ratio:.3f} × its max velocity (limit {WALL_SPEED_LIMIT})"
+            ),
             *(f"  problem: {problem}" for problem in report.problems),
             "soak passed" if report.passed else "soak FAILED",
         ]

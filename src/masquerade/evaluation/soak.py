@@ -11,7 +11,10 @@ and dropouts, a few camera gaps) runs for H simulated hours through one runtime.
 - every decision is valid: its states are in the behaviour database, its motion and face are the
   state's, and its observation is one of the vocabulary's keys;
 - memory is flat: tracemalloc's traced size, sampled every simulated minute, grows by less than
-  `MEMORY_TOLERANCE` from the sample at 10 % of the run to the end.
+  `MEMORY_TOLERANCE` from the sample at 10 % of the run to the end;
+- on the wall clock (`wall_seconds` of another random crowd, run in real time through a stream
+  robot on 127.0.0.1): a robot-side client (`drivers.monitor.SpeedMonitor`) never sees a joint
+  faster than `WALL_SPEED_LIMIT` × its max velocity over any 0.2 s window.
 """
 
 from __future__ import annotations
@@ -36,6 +39,7 @@ if TYPE_CHECKING:
     from masquerade.vocabulary import Vocabulary
 
 MEMORY_TOLERANCE = 2 * 1024 * 1024  # bytes of growth after warm-up that still count as flat
+WALL_SPEED_LIMIT = 1.1  # the most a robot may see of a joint's max velocity, on the wall clock
 SAMPLE_PERIOD = 60.0  # simulated seconds between memory samples
 _KEPT = 10  # problems kept verbatim (all are counted)
 
@@ -150,6 +154,8 @@ class SoakReport:
     memory_samples: tuple[tuple[float, int], ...]
     exception: str | None
     problems: tuple[str, ...]
+    wall_clock_seconds: float = 0.0
+    wall_clock_speed_ratio: float | None = None  # the worst joint speed a robot saw / max velocity
 
     @property
     def memory_flat(self) -> bool:
@@ -163,6 +169,7 @@ class SoakReport:
             and self.limit_violations == 0
             and sum(self.driver_guard.values()) == 0
             and self.memory_flat
+            and (self.wall_clock_speed_ratio is None or self.wall_clock_speed_ratio <= WALL_SPEED_LIMIT)
         )
 
     def to_dict(self) -> dict[str, Any]:
@@ -178,8 +185,10 @@ def soak(
     *,
     max_people: int = 10,
     library: ActionLibrary | None = None,
+    wall_seconds: float = 0.0,
 ) -> SoakReport:
-    """Run one persona through `sim_hours` of random crowds seeded by `seed` and check everything."""
+    """Run one persona through `sim_hours` of random crowds seeded by `seed` and check everything,
+    then `wall_seconds` on the wall clock through a stream robot whose speeds are measured."""
     from masquerade.perception.sources.scenario import SimSource
     from masquerade.session import open_runtime
 
@@ -220,6 +229,9 @@ def soak(
         runtime.source.close()
     samples = [*watch.memory, (end, current)]
     warm = next((bytes_ for t, bytes_ in samples if t >= 0.1 * seconds), samples[0][1])
+    ratio = None
+    if wall_seconds > 0 and exception is None:
+        ratio = wall_clock_speed_ratio(wall_seconds, seed, persona, max_people, runtime.library)
     return SoakReport(
         persona=runtime.database.persona.name,
         seed=seed,
@@ -243,4 +255,37 @@ def soak(
         memory_samples=tuple(samples),
         exception=exception,
         problems=tuple([*checked.problems, *watch.problems]),
+        wall_clock_seconds=wall_seconds if ratio is not None else 0.0,
+        wall_clock_speed_ratio=ratio,
     )
+
+
+def wall_clock_speed_ratio(
+    seconds: float, seed: int, persona: str, max_people: int, library: ActionLibrary
+) -> float:
+    """`seconds` of a random crowd in real time through a stream robot on 127.0.0.1, measured by a
+    robot-side client: the worst joint speed it saw over any window, as a multiple of max velocity."""
+    from masquerade.drivers.monitor import SpeedMonitor
+    from masquerade.drivers.stream import StreamDriver
+    from masquerade.perception.sources.scenario import SimSource
+    from masquerade.runtime import RealTimeClock
+    from masquerade.session import open_runtime
+
+    rng = np.random.default_rng(seed + 1)
+    crowd = random_crowd(rng, name=f"wall-{seed}", duration=seconds, max_people=max_people, mean_stay=10.0)
+    source = SimSource(crowd, rng)
+    runtime = open_runtime(
+        persona, source, "stream:ws://127.0.0.1:0", seed=seed, clock=RealTimeClock(), library=library
+    )
+    try:
+        if not isinstance(runtime.driver, StreamDriver):
+            raise TypeError(f"the wall-clock soak needs a stream driver, got {type(runtime.driver).__name__}")
+        monitor = SpeedMonitor(runtime.driver.url)
+        try:
+            runtime.run(seconds)
+        finally:
+            monitor.close()
+    finally:
+        runtime.driver.close()
+        runtime.source.close()
+    return monitor.ratio(library.robot.joints)
