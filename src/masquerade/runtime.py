@@ -17,14 +17,12 @@ from collections.abc import Sequence
 from dataclasses import dataclass, field
 from typing import Protocol
 
-from masquerade.actions.faces import face_command
 from masquerade.actions.library import ActionLibrary
-from masquerade.actions.player import ActionPlayer
+from masquerade.actions.stage import Actions, Outcome
 from masquerade.behavior.database import BehaviorDatabase
 from masquerade.behavior.engine import BehaviorEngine, Decision, EngineConfig
 from masquerade.behavior.turn_taking import TurnTaking, TurnTakingConfig
 from masquerade.drivers.base import RobotDriver
-from masquerade.errors import PlanningError
 from masquerade.events import (
     DecisionEvent,
     EventBus,
@@ -100,7 +98,7 @@ class RuntimeConfig:
 
 
 class Runtime:
-    """Owns one session: its source, perception, engine, player and driver, and the event bus."""
+    """Owns one session: its source, perception, engine, actions and driver, and the event bus."""
 
     def __init__(
         self,
@@ -127,14 +125,13 @@ class Runtime:
         # gaze is measured from the robot's camera, whose place the robot config gives
         camera = {"camera_position": library.robot.config.camera_position}
         self.perception = Perception(vocabulary, self.config.perception.model_copy(update=camera))
-        self.player = ActionPlayer(library, self.config.control_rate)
+        self.actions = Actions(library, self.config.control_rate)
         self.database = database
         self.engine = self._engine(database)
         self._personas = dict(personas or {database.persona.name: database})
         self._requested_persona: str | None = None
         self._observations: dict[str, str] = {}
         self._person_of_interest: str | None = None
-        self._face: str | None = None
         self._last_frame_t = 0.0
         self._lost = False
         self._stopping = False
@@ -187,16 +184,16 @@ class Runtime:
             t = tick / rate
             self.t = t
             self.clock.wait_until(t)
-            command = self.player.step(t)
+            command = self.actions.player.step(t)
             self.driver.send(command)
             self.bus.publish(JointsEvent(t, command.names, command.positions))
             if resting_until is not None:
                 if t >= resting_until:
                     return t
             elif self._stopping or t >= end:
-                resting_until = t + self.player.rest(t + 1.0 / rate) + 1.0 / rate
-                self._set_face(t, self._idle_face())
-            elif t > source_end and self._lost and not self.player.in_transition:
+                resting_until = t + self.actions.rest(t) + 1.0 / rate
+                self._perform(t, Outcome(face=self.actions.show(t, self._idle_face())))
+            elif t > source_end and self._lost and not self.actions.player.in_transition:
                 return t
             else:
                 if t >= next_frame_t - 1e-9:
@@ -223,8 +220,8 @@ class Runtime:
         if self._lost:
             self._lost = False
             self.bus.publish(WatchdogEvent(t, "resumed", "frames are back: resuming the current state"))
-            self._start_motion(t, self.engine.state.motion, self.engine.heading)
-            self._set_face(t, self.engine.state.face)
+            self._perform(t, self.actions.play(t, self.engine.state.motion, self.engine.heading))
+            self._perform(t, Outcome(face=self.actions.show(t, self.engine.state.face)))
         if self._requested_persona is not None:
             self._switch_persona(t, self._requested_persona)
         guests = self.perception.update(frame)
@@ -277,39 +274,20 @@ class Runtime:
                 heading=decision.heading,
             )
         )
-        if (
-            decision.changed
-            or decision.trigger in ("initial", "person")
-            or self._off_target(decision.heading)
-        ):
-            self._start_motion(t, decision.state.motion, decision.heading)
-        self._set_face(t, decision.state.face)
+        self._perform(t, self.actions.apply(t, decision))
 
-    def _off_target(self, heading: float) -> bool:
-        """Restart an unchanged motion only when the person has moved by two yaw variants or more
-        (40°): re-aiming at every small step would replay the motion from its start."""
-        current = self.player.yaw_index
-        return current is None or abs(self.library.nearest_variant(heading) - current) >= 2
-
-    def _start_motion(self, t: float, motion: str, heading: float) -> None:
-        """Plan the motion to begin at the next tick: the command for t has already been sent."""
-        start = t + 1.0 / self.config.control_rate
-        previous = self.player.current_motion or "rest"
-        yaw = self.library.nearest_variant(heading)
-        try:
-            duration = self.player.play(start, motion, yaw)
-        except PlanningError as error:  # no transition could be planned: keep the motion that plays
-            self.bus.publish(WarningEvent(t, f"{previous} → {motion} not played: {error}"))
-            return
-        self.bus.publish(TransitionStart(start, previous, motion, duration, yaw))
-
-    def _set_face(self, t: float, face: str) -> None:
-        if face == self._face:
-            return
-        self._face = face
-        command = face_command(t, face)
-        self.driver.show_face(command)
-        self.bus.publish(FaceEvent(t, command.face, command.emoji))
+    def _perform(self, t: float, outcome: Outcome) -> None:
+        """Publish what the actions stage did; the face goes to the driver."""
+        if outcome.problem is not None:
+            self.bus.publish(WarningEvent(t, outcome.problem))
+        if outcome.motion is not None:
+            start = outcome.motion
+            self.bus.publish(
+                TransitionStart(start.t, start.previous, start.motion, start.duration, start.yaw)
+            )
+        if outcome.face is not None:
+            self.driver.show_face(outcome.face)
+            self.bus.publish(FaceEvent(t, outcome.face.face, outcome.face.emoji))
 
     def _idle_face(self) -> str:
         names = self.vocabulary.face_names
@@ -319,7 +297,7 @@ class Runtime:
         if self._lost or t - self._last_frame_t <= self.config.watchdog_timeout:
             return
         self._lost = True
-        duration = self.player.rest(t + 1.0 / self.config.control_rate)
+        duration = self.actions.rest(t)
         self.bus.publish(
             WatchdogEvent(
                 t,
@@ -327,7 +305,7 @@ class Runtime:
                 f"no frame for {self.config.watchdog_timeout:g} s: robot to its rest pose in {duration:.2f} s",
             )
         )
-        self._set_face(t, self._idle_face())
+        self._perform(t, Outcome(face=self.actions.show(t, self._idle_face())))
 
     def _switch_persona(self, t: float, name: str) -> None:
         self._requested_persona = None

@@ -9,6 +9,7 @@
   repaired; `nearest_variant(heading)`).
 - `transitions`: `TransitionPlanner.plan(start, target)` → `Transition` (one ruckig solve).
 - `player`: `ActionPlayer(library, control_rate)`: `play`, `rest`, `step` → `JointCommand`.
+- `stage`: `Actions.apply(t, decision)`: the yaw variant, the restart rule and the face change.
 - `check`: `check_library` (every variant and transition), `export_rows`.
 
 Heavy libraries (ruckig, yourdfpy, pinocchio) are the `robot` extra, imported on first use.
