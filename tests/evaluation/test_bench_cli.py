@@ -8,9 +8,10 @@ import random
 
 import pytest
 
+from masquerade.evaluation.behavior_observer import trace_features
 from masquerade.evaluation.bench import median_seconds
 from masquerade.evaluation.loopback_llm import LoopbackChatServer
-from masquerade.evaluation.recognition import Case, Choice, Trace, trace_features
+from masquerade.evaluation.traces import Case, Choice, Trace
 from masquerade.persona.llm import OpenAIChat, Request
 from masquerade.vocabulary import default_vocabulary
 

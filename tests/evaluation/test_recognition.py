@@ -10,24 +10,13 @@ import numpy as np
 import pytest
 
 from masquerade.actions.library import load_library
-from masquerade.evaluation.recognition import (
-    Case,
-    Choice,
-    NearestCentroid,
-    Trace,
-    behavior_observer,
-    engagement,
-    llm_observer,
-    parse_guess,
-    random_crowd,
-    run_suite,
-    suite,
-    tell,
-    trace_features,
-    trait_check,
-)
+from masquerade.evaluation.behavior_observer import NearestCentroid, behavior_observer, trace_features
+from masquerade.evaluation.llm_observer import llm_observer, parse_guess, tell
 from masquerade.evaluation.study import CHARACTERS
+from masquerade.evaluation.traces import Case, Choice, Trace, run_suite, suite
+from masquerade.evaluation.trait_check import engagement, trait_check
 from masquerade.io import InputError
+from masquerade.perception.sources.crowds import random_crowd
 from masquerade.perception.sources.scenario import Scenario, SimSource
 from masquerade.persona.llm import OpenAIChat
 from masquerade.vocabulary import default_vocabulary

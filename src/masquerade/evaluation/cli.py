@@ -198,8 +198,9 @@ def evaluate(
     from rich.console import Console
     from rich.table import Table
 
-    from masquerade.evaluation.recognition import CHARACTER_PRESETS, SHIPPED
-    from masquerade.evaluation.recognition import evaluate as run_evaluation
+    from masquerade.evaluation.evaluate import SHIPPED
+    from masquerade.evaluation.evaluate import evaluate as run_evaluation
+    from masquerade.evaluation.recognition import CHARACTER_PRESETS
     from masquerade.evaluation.study import plot_confusion
     from masquerade.persona.presets import preset
 

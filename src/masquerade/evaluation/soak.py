@@ -1,7 +1,7 @@
 """Soak test: hours of random crowds on the simulated clock, with every output checked.
 
-A random crowd (`recognition.random_crowd`: 0 to 10 people arriving and leaving, keypoint noise
-and dropouts, a few camera gaps) runs for H simulated hours through one runtime. It passes when:
+A random crowd (`perception.sources.crowds.random_crowd`: 0 to 10 people arriving and leaving,
+keypoint noise and dropouts, a few camera gaps) runs for H simulated hours through one runtime. It passes when:
 
 - no exception escapes the loop;
 - every joint command is within the robot's joint specs: the driver's `LimitGuard` must never
@@ -26,9 +26,9 @@ import numpy as np
 
 from masquerade.actions.commands import FaceCommand, JointCommand, JointSpec
 from masquerade.drivers.base import RobotDriver, RobotState
-from masquerade.evaluation.recognition import random_crowd
 from masquerade.events import DecisionEvent, Event, FrameEvent, WarningEvent, WatchdogEvent
 from masquerade.io import InputError
+from masquerade.perception.sources.crowds import random_crowd
 
 if TYPE_CHECKING:
     from masquerade.actions.library import ActionLibrary
