@@ -12,6 +12,7 @@ from masquerade.evaluation.recognition import Recognition, label_of
 from masquerade.evaluation.study import CHARACTERS, Answer, confusion_matrix
 from masquerade.evaluation.traces import Trace, run_name
 from masquerade.io import InputError
+from masquerade.persona.presets import CHARACTERS as PAPER_CHARACTERS
 from masquerade.vocabulary import NOBODY_KEY, Observation, Vocabulary
 
 if TYPE_CHECKING:
@@ -19,14 +20,6 @@ if TYPE_CHECKING:
 
 # ---------------------------------------------------------------- the LLM observer
 
-_CHARACTER_TEXT = {
-    "Cowardly Lion": "The Cowardly Lion from The Wizard of Oz: timid, fearful, hides or cries, kind.",
-    "Minion": "A Minion from Despicable Me: playful, mischievous, excited, teases people.",
-    "Scrooge": "Ebenezer Scrooge from A Christmas Carol: grumpy, cold, irritable, wants people gone.",
-    "Captain America": "Captain America from The Avengers: brave, confident, warm, greets everyone.",
-    "Sloth": "Flash the sloth from Zootopia: extremely slow, sleepy, friendly and patient.",
-    "Spock": "Spock from Star Trek: calm, logical, reserved, keeps a neutral face.",
-}
 _SYSTEM = (
     "You watched a robot in a public space. It has no voice: it shows a persona through body motions "
     "and a face on a screen. You will read what people did and how the robot answered."
@@ -93,7 +86,7 @@ def tell(trace: Trace, vocabulary: Vocabulary) -> str:
 def llm_request(trace: Trace, vocabulary: Vocabulary) -> Request:
     from masquerade.persona.llm import Request
 
-    choices = "\n".join(f"- {name}: {_CHARACTER_TEXT[name]}" for name in CHARACTERS)
+    choices = "\n".join(f"- {c.label}: {c.summary}" for c in PAPER_CHARACTERS)
     schema = {
         "type": "object",
         "properties": {

@@ -13,19 +13,14 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
 
-from masquerade.evaluation.study import CHARACTERS, Answer, ConfusionMatrix
+from masquerade.evaluation.study import Answer, ConfusionMatrix
+from masquerade.persona.presets import CHARACTERS
 
 if TYPE_CHECKING:
     from masquerade.evaluation.traces import Trace
 
-CHARACTER_PRESETS: dict[str, str] = {
-    "cowardly-lion": "Cowardly Lion",
-    "minion": "Minion",
-    "scrooge": "Scrooge",
-    "spock": "Spock",
-    "captain-america": "Captain America",
-    "sloth": "Sloth",
-}
+# preset name → the study's name of the character
+CHARACTER_PRESETS: dict[str, str] = {c.preset: c.label for c in CHARACTERS}
 
 
 def label_of(persona: str) -> str:
@@ -62,4 +57,5 @@ class Recognition:
 def study_labels(traces: Sequence[Trace]) -> tuple[str, ...]:
     """The six characters when only they were shown, else the personas shown."""
     shown = tuple(dict.fromkeys(label_of(t.persona) for t in traces))
-    return CHARACTERS if set(shown) <= set(CHARACTERS) else shown
+    labels = tuple(c.label for c in CHARACTERS)
+    return labels if set(shown) <= set(labels) else shown

@@ -27,21 +27,13 @@ import numpy as np
 
 from masquerade.errors import require_extra
 from masquerade.io import InputError, atomic_write_bytes
+from masquerade.persona.presets import CHARACTERS as PAPER_CHARACTERS
 
 if TYPE_CHECKING:
     import pandas
 
-# The choices of question S5; Captain America and Sloth were never shown, only offered.
-CHARACTERS = ("Cowardly Lion", "Minion", "Scrooge", "Spock", "Captain America", "Sloth")
-# Other names a study sheet may use: the S5 option text and the two-letter codes of the paper's figure.
-CHARACTER_ALIASES = {
-    "Cowardly Lion": ("The Cowardly Lion from The Wizard of OZ", "The Cowardly Lion", "Lion", "LO"),
-    "Minion": ("A Minion from Despicable Me", "Minions", "MM"),
-    "Scrooge": ("Ebenezer Scrooge from A Christmas Carol", "Ebenezer Scrooge", "SC"),
-    "Spock": ("Spock from Star Trek", "SS"),
-    "Captain America": ("Captain America from The Avengers", "CA"),
-    "Sloth": ("Sloth from Zootopia", "SZ"),
-}
+# The choices of question S5, by the study's names (the table is `persona.presets.CHARACTERS`).
+CHARACTERS = tuple(character.label for character in PAPER_CHARACTERS)
 CONFUSION_COLUMNS = ("participant", "shown", "chosen", "fit")
 RATING_COLUMNS = ("participant", "extroversion", "agreeableness", "e_score", "a_score", "satisfaction")
 FACTORS = ("extroversion", "agreeableness")
@@ -147,7 +139,7 @@ def resolve_labels(
     A `shown` or `chosen` outside the labels is an unknown persona: an `InputError` naming its row.
     """
     names = [values[column] for _, values in rows for column in ("shown", "chosen")]
-    paper = {_label_key(alias): label for label, aliases in CHARACTER_ALIASES.items() for alias in aliases}
+    paper = {_label_key(alias): c.label for c in PAPER_CHARACTERS for alias in c.aliases}
     paper |= {_label_key(label): label for label in CHARACTERS}
     if labels is not None:
         declared = tuple(" ".join(label.split()) for label in labels)

@@ -91,6 +91,61 @@ PRESETS: tuple[Preset, ...] = (
 )
 
 
+@dataclass(frozen=True, slots=True)
+class Character:
+    """One of the six characters of the paper's second study, in the order of its question S5.
+
+    `label` is the study's name; `summary` is the line an observer reads beside it; `aliases` are
+    other names a study sheet may use (the S5 option text, the two-letter codes of the figure).
+    Captain America and Sloth were never shown to participants, only offered.
+    """
+
+    preset: str
+    label: str
+    summary: str
+    aliases: tuple[str, ...]
+
+
+CHARACTERS: tuple[Character, ...] = (
+    Character(
+        "cowardly-lion",
+        "Cowardly Lion",
+        "The Cowardly Lion from The Wizard of Oz: timid, fearful, hides or cries, kind.",
+        ("The Cowardly Lion from The Wizard of OZ", "The Cowardly Lion", "Lion", "LO"),
+    ),
+    Character(
+        "minion",
+        "Minion",
+        "A Minion from Despicable Me: playful, mischievous, excited, teases people.",
+        ("A Minion from Despicable Me", "Minions", "MM"),
+    ),
+    Character(
+        "scrooge",
+        "Scrooge",
+        "Ebenezer Scrooge from A Christmas Carol: grumpy, cold, irritable, wants people gone.",
+        ("Ebenezer Scrooge from A Christmas Carol", "Ebenezer Scrooge", "SC"),
+    ),
+    Character(
+        "spock",
+        "Spock",
+        "Spock from Star Trek: calm, logical, reserved, keeps a neutral face.",
+        ("Spock from Star Trek", "SS"),
+    ),
+    Character(
+        "captain-america",
+        "Captain America",
+        "Captain America from The Avengers: brave, confident, warm, greets everyone.",
+        ("Captain America from The Avengers", "CA"),
+    ),
+    Character(
+        "sloth",
+        "Sloth",
+        "Flash the sloth from Zootopia: extremely slow, sleepy, friendly and patient.",
+        ("Sloth from Zootopia", "SZ"),
+    ),
+)
+
+
 def preset(name: str) -> Preset:
     """The preset called `name`; an unknown name is an `InputError` listing the presets."""
     for candidate in PRESETS:
