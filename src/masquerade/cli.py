@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import importlib
 import sys
 from pathlib import Path
 from typing import TYPE_CHECKING, Annotated, Any
@@ -13,13 +12,16 @@ from masquerade.actions.cli import actions_app
 from masquerade.behavior.cli import check, observe, show
 from masquerade.cli_support import JsonFlag, echo_json
 from masquerade.drivers.cli import app as drivers_app
-from masquerade.errors import InputError, MasqueradeError
+from masquerade.errors import MasqueradeError
 from masquerade.evaluation.cli import bench, evaluate, metrics, soak, study_app
 from masquerade.events import DecisionEvent, Event
 from masquerade.perception.cli import record
 from masquerade.persona.cli import infuse_command, personas_command
+from masquerade.registry import Registry
 
 if TYPE_CHECKING:
+    from pydantic import BaseModel
+
     from masquerade.evaluation.metrics import MetricsReport
     from masquerade.runtime import Runtime
     from masquerade.viewer import Viewer
@@ -32,15 +34,18 @@ app = typer.Typer(
 )
 
 # Files with a published JSON Schema: name → "module:Model", imported only when asked for.
-SCHEMAS = {
-    "vocabulary": "masquerade.vocabulary:Vocabulary",
-    "behavior": "masquerade.behavior.database:BehaviorDatabase",
-    "drivers": "masquerade.drivers.messages:DriverMessage",
-    "scenario": "masquerade.perception.sources.scenario:Scenario",
-    "perception": "masquerade.perception.config:PerceptionConfig",
-    "robot": "masquerade.actions.robot:RobotConfig",
-    "clip": "masquerade.actions.clips:ClipFile",
-}
+SCHEMAS: Registry[type[BaseModel]] = Registry(
+    "schema",
+    {
+        "vocabulary": "masquerade.vocabulary:Vocabulary",
+        "behavior": "masquerade.behavior.database:BehaviorDatabase",
+        "drivers": "masquerade.drivers.messages:DriverMessage",
+        "scenario": "masquerade.perception.sources.scenario:Scenario",
+        "perception": "masquerade.perception.config:PerceptionConfig",
+        "robot": "masquerade.actions.robot:RobotConfig",
+        "clip": "masquerade.actions.clips:ClipFile",
+    },
+)
 
 VocabularyOption = Annotated[
     Path | None, typer.Option("--vocabulary", "--file", "-f", help="Vocabulary file (default: mask).")
@@ -79,11 +84,7 @@ def vocabulary(file: VocabularyOption = None, as_json: JsonFlag = False) -> None
 @app.command()
 def schema(name: Annotated[str, typer.Argument(help=f"One of: {', '.join(SCHEMAS)}")]) -> None:
     """Print the JSON Schema of a file format."""
-    if name not in SCHEMAS:
-        raise InputError(f"unknown schema {name!r}; one of: {', '.join(SCHEMAS)}")
-    module, _, attribute = SCHEMAS[name].partition(":")
-    model = getattr(importlib.import_module(module), attribute)
-    echo_json(model.model_json_schema())
+    echo_json(SCHEMAS.get(name).model_json_schema())
 
 
 PersonaOption = Annotated[

@@ -61,7 +61,7 @@ def test_open_viewer_serves_on_loopback_and_is_a_viewer(viewer: ViserViewer) -> 
 
 
 def test_an_unknown_viewer_is_an_input_error() -> None:
-    with pytest.raises(InputError, match="unknown viewer 'vr'; known: viser"):
+    with pytest.raises(InputError, match="unknown viewer 'vr'; one of: viser"):
         open_viewer("vr")
 
 

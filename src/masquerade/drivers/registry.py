@@ -13,6 +13,7 @@ from masquerade.actions.commands import JointSpec
 from masquerade.drivers.base import Driver
 from masquerade.drivers.safety import ViolationCallback
 from masquerade.errors import InputError, require_extra
+from masquerade.registry import Registry
 
 Opener = Callable[[str, Sequence[JointSpec], ViolationCallback | None], Driver]
 
@@ -68,7 +69,11 @@ def _ros2(argument: str, joints: Sequence[JointSpec], on_violation: ViolationCal
         raise InputError(f"driver ros2: Cyclone DDS refused: {error}") from None
 
 
-DRIVERS: dict[str, Opener] = {"sim": _sim, "record": _record, "stream": _stream, "ros2": _ros2}
+DRIVERS: Registry[Opener] = Registry(
+    "driver",
+    {"sim": _sim, "record": _record, "stream": _stream, "ros2": _ros2},
+    "sim, record:FILE, stream:ws://HOST:PORT, ros2",
+)
 
 
 def open_driver(
@@ -80,9 +85,7 @@ def open_driver(
     driver's `guard` counts them either way.
     """
     name, _, argument = spec.partition(":")
-    opener = DRIVERS.get(name)
-    if opener is None:
-        raise InputError(f"unknown driver {spec!r}; one of: sim, record:FILE, stream:ws://HOST:PORT, ros2")
+    opener = DRIVERS.get(name, spec)
     try:
         return opener(argument, joints, on_violation)
     except ValueError as error:

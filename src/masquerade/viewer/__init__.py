@@ -10,8 +10,9 @@ from __future__ import annotations
 from collections.abc import Callable, Sequence
 from typing import Protocol, runtime_checkable
 
-from masquerade.errors import InputError, require_extra
+from masquerade.errors import require_extra
 from masquerade.events import Event
+from masquerade.registry import Registry
 from masquerade.viewer.replay import Replay, replay_log
 
 
@@ -49,17 +50,16 @@ def _open_viser(host: str, port: int, controls: RuntimeControls | None) -> Viewe
     return viewer
 
 
-VIEWERS: dict[str, Callable[[str, int, RuntimeControls | None], Viewer]] = {"viser": _open_viser}
+VIEWERS: Registry[Callable[[str, int, RuntimeControls | None], Viewer]] = Registry(
+    "viewer", {"viser": _open_viser}
+)
 
 
 def open_viewer(
     spec: str = "viser", host: str = "127.0.0.1", port: int = 8080, controls: RuntimeControls | None = None
 ) -> Viewer:
     """Start the viewer named `spec`; a busy port moves on to the next free one (see `Viewer.url`)."""
-    factory = VIEWERS.get(spec)
-    if factory is None:
-        raise InputError(f"unknown viewer {spec!r}; known: {', '.join(sorted(VIEWERS))}")
-    return factory(host, port, controls)
+    return VIEWERS.get(spec)(host, port, controls)
 
 
 __all__ = ["VIEWERS", "Replay", "RuntimeControls", "Viewer", "open_viewer", "replay_log"]

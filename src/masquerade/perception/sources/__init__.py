@@ -8,12 +8,12 @@ only when opened and name the extra to install when they are missing.
 
 from __future__ import annotations
 
-import importlib
 from collections.abc import Callable
 from typing import Any, Protocol, runtime_checkable
 
-from masquerade.errors import InputError, require_extra
+from masquerade.errors import require_extra
 from masquerade.perception.skeleton import Frame
+from masquerade.registry import Registry
 
 
 @runtime_checkable
@@ -41,15 +41,15 @@ SOURCES: dict[str, str] = {
     "loop": "masquerade.perception.sources.loop:open_loop",
 }
 
+_OPENERS: Registry[Callable[..., PoseSource]] = Registry(
+    "pose source", SOURCES, ", ".join(f"{kind}:..." for kind in SOURCES)
+)
+
 
 def open_source(spec: str, **options: Any) -> PoseSource:
     """Open `KIND[:ARGUMENT]`, e.g. `sim:cafe`, `replay:FILE.jsonl`, `replay:FILE.bvh`, `camera:0`, `zed`."""
     kind, _, argument = spec.partition(":")
-    if kind not in SOURCES:
-        raise InputError(f"unknown pose source {spec!r}; one of: {', '.join(f'{k}:...' for k in SOURCES)}")
-    module, _, name = SOURCES[kind].partition(":")
-    opener: Callable[..., PoseSource] = getattr(importlib.import_module(module), name)
-    return opener(argument, **options)
+    return _OPENERS.get(kind, spec)(argument, **options)
 
 
 def require(module: str, extra: str) -> Any:
