@@ -59,7 +59,7 @@ def vocabulary(file: VocabularyOption = None, as_json: JsonFlag = False) -> None
 
     vocab = load_vocabulary(file)
     if as_json:
-        echo_json(vocab.to_summary())
+        echo_json(vocab.to_dict())
         return
     from rich.console import Console
     from rich.table import Table

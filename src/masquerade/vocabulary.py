@@ -178,7 +178,7 @@ class Vocabulary(BaseModel):
             pairs.append((factor.name, value))
         return Observation(tuple(pairs))
 
-    def to_summary(self) -> dict[str, object]:
+    def to_dict(self) -> dict[str, object]:
         """The `masquerade vocabulary --json` shape."""
         return {
             "name": self.name,

@@ -6,8 +6,9 @@ from pathlib import Path
 
 import pytest
 
+from masquerade.bvh import read_bvh
 from masquerade.perception.engine import Perception
-from masquerade.perception.formats.bvh import place_bvh, read_bvh
+from masquerade.perception.formats.bvh import place_bvh
 from masquerade.vocabulary import Observation
 
 Reading = list[Observation]

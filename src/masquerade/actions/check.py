@@ -32,7 +32,7 @@ class CheckReport:
     repairs: int
     problems: tuple[str, ...] = field(default=())
 
-    def to_summary(self) -> dict[str, Any]:
+    def to_dict(self) -> dict[str, Any]:
         return {
             "clips": self.clips,
             "variants": self.variants,

@@ -24,7 +24,7 @@ def robot(robot: RobotOption = "default", as_json: JsonFlag = False) -> None:
 
     model = load_robot(robot)
     if as_json:
-        echo_json(model.to_summary())
+        echo_json(model.to_dict())
         return
     from rich.console import Console
     from rich.table import Table
@@ -82,7 +82,7 @@ def check(
 
     library = load_library(robot)
     report = check_library(library, control_rate=rate)
-    summary = report.to_summary()
+    summary = report.to_dict()
     summary["repair_list"] = [f"{r.motion}[{r.yaw_index}] {r.kind}: {r.detail}" for r in library.repairs]
     if as_json:
         echo_json(summary)

@@ -106,7 +106,7 @@ def arm_angles(upper: np.ndarray, fore: np.ndarray, lower: np.ndarray, high: np.
 
 def retarget_bvh(path: Path, robot: RobotModel, name: str) -> tuple[Clip, list[Repair]]:
     """A clip for `robot` from a BVH file, and the collision repairs it needed."""
-    from masquerade.perception.formats.bvh import read_bvh
+    from masquerade.bvh import read_bvh
 
     bvh = read_bvh(path)
     roles = _role_indices(bvh.joint_names, Path(path))

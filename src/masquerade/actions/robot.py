@@ -244,7 +244,7 @@ class RobotModel:
             stack.extend(children.get(link, []))
         return frozenset(found)
 
-    def to_summary(self) -> dict[str, Any]:
+    def to_dict(self) -> dict[str, Any]:
         """The `masquerade actions robot --json` shape."""
         return {
             "name": self.name,

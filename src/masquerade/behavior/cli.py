@@ -41,7 +41,7 @@ def check(
     database = load_database(file, vocab)
     stats = statistics(database, vocab)
     if as_json:
-        echo_json({"valid": True, **stats.as_dict()})
+        echo_json({"valid": True, **stats.to_dict()})
         return
     typer.echo(f"{file}: valid behaviour database for {database.persona.name!r}")
     typer.echo(f"  states: {stats.states} ({', '.join(s.name for s in database.states)})")

@@ -178,7 +178,7 @@ class Statistics:
     never_left: tuple[str, ...]
     vocabulary_matches: bool
 
-    def as_dict(self) -> dict[str, object]:
+    def to_dict(self) -> dict[str, object]:
         return {
             "states": self.states,
             "reachable": list(self.reachable),

@@ -6,8 +6,9 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from masquerade.bvh import BvhClip, read_bvh
 from masquerade.io import InputError
-from masquerade.perception.formats.bvh import BvhClip, place_bvh, read_bvh
+from masquerade.perception.formats.bvh import place_bvh
 
 SMALL = """HIERARCHY
 ROOT hips

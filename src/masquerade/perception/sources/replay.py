@@ -7,8 +7,9 @@ import statistics
 from collections.abc import Sequence
 from pathlib import Path
 
+from masquerade.bvh import read_bvh
 from masquerade.io import InputError
-from masquerade.perception.formats.bvh import place_bvh, read_bvh
+from masquerade.perception.formats.bvh import place_bvh
 from masquerade.perception.formats.jsonl import read_recording
 from masquerade.perception.skeleton import Frame
 
