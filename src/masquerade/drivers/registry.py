@@ -17,6 +17,7 @@ from masquerade.drivers.base import Driver
 from masquerade.drivers.safety import Clock, ViolationCallback
 from masquerade.errors import InputError, require_extra
 from masquerade.network import warn_if_exposed
+from masquerade.registry import Registry
 
 Opener = Callable[[str, Sequence[JointSpec], ViolationCallback | None], Driver]
 
@@ -73,7 +74,11 @@ def _ros2(argument: str, joints: Sequence[JointSpec], on_violation: ViolationCal
         raise InputError(f"driver ros2: Cyclone DDS refused: {error}") from None
 
 
-DRIVERS: dict[str, Opener] = {"sim": _sim, "record": _record, "stream": _stream, "ros2": _ros2}
+DRIVERS: Registry[Opener] = Registry(
+    "driver",
+    {"sim": _sim, "record": _record, "stream": _stream, "ros2": _ros2},
+    "sim, record:FILE, stream:ws://HOST:PORT, ros2",
+)
 REAL_ROBOTS = frozenset({"stream", "ros2"})
 """Drivers whose robot executes commands as they arrive: their limits are judged on the wall clock."""
 
@@ -93,9 +98,7 @@ def open_driver(
     command (default: zero); `clock` is the wall clock a real robot is judged on.
     """
     name, _, argument = spec.partition(":")
-    opener = DRIVERS.get(name)
-    if opener is None:
-        raise InputError(f"unknown driver {spec!r}; one of: sim, record:FILE, stream:ws://HOST:PORT, ros2")
+    opener = DRIVERS.get(name, spec)
     try:
         driver = opener(argument, joints, on_violation)
         driver.start(rest, clock if name in REAL_ROBOTS else None)
