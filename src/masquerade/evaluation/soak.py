@@ -5,8 +5,8 @@ keypoint noise and dropouts, a few camera gaps) runs for H simulated hours throu
 
 - no exception escapes the loop;
 - every joint command is within the robot's joint specs: the driver's `LimitGuard` must never
-  have had to clamp or reject one (it checks position, velocity, acceleration and the step from
-  the previous command), and the robot's state after every command is checked here directly
+  have had to limit or refuse one (it checks position, velocity and acceleration, declared and
+  between consecutive commands), and the robot's state after every command is checked here directly
   (position in [lower, upper], |velocity| and |acceleration| within their maxima);
 - every decision is valid: its states are in the behaviour database, its motion and face are the
   state's, and its observation is one of the vocabulary's keys;
