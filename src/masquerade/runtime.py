@@ -50,10 +50,12 @@ from masquerade.vocabulary import Guest, Vocabulary
 
 
 class Clock(Protocol):
-    """Paces the loop: `wait_until(t)` returns when runtime time t may be processed, with the wall
-    seconds it skipped because t was reached too late (0.0 when on time)."""
+    """Paces the loop: `wait_until(t)` returns when runtime time t may be processed, with how late
+    (wall seconds, 0.0 when on time); `skip(t)` drops the backlog so that t is now."""
 
     def wait_until(self, t: float) -> float: ...
+
+    def skip(self, t: float) -> None: ...
 
 
 class SimulatedClock:
@@ -62,26 +64,26 @@ class SimulatedClock:
     def wait_until(self, t: float) -> float:
         return 0.0
 
+    def skip(self, t: float) -> None:
+        return None
+
 
 class RealTimeClock:
     """Runtime time follows the wall clock × `speed`; `paused` holds it.
 
     The wall clock is read here, at the pacing layer (`wall` and `sleep` are injected for tests).
-    A tick reached more than `max_lag` seconds late (a frozen process, a blocked read, a loaded
-    machine) is not caught up: the clock re-anchors at it and reports the time skipped, so the
-    runtime re-plans from the robot's state instead of sending what it missed at once.
+    A late tick is reported; with a real robot the runtime then `skip`s the backlog instead of
+    sending what it missed at once.
     """
 
     def __init__(
         self,
         speed: float = 1.0,
-        max_lag: float = JITTER,
         wall: Callable[[], float] = time.monotonic,
         sleep: Callable[[float], None] = time.sleep,
     ) -> None:
         self.speed = speed
         self.paused = False
-        self.max_lag = max_lag
         self._wall, self._sleep = wall, sleep
         self._origin: tuple[float, float] | None = None  # (wall, runtime time), set by the first tick
 
@@ -100,10 +102,10 @@ class RealTimeClock:
         delay = (t - origin_t) / self.speed - (self._wall() - wall)
         if delay > 0:
             self._sleep(delay)
-        elif -delay > self.max_lag:
-            self._origin = (self._wall(), t)
-            return -delay
-        return 0.0
+        return max(0.0, -delay)
+
+    def skip(self, t: float) -> None:
+        self._origin = (self._wall(), t)
 
 
 @dataclass(frozen=True, slots=True)
@@ -179,10 +181,15 @@ class Runtime:
         return tuple(self._personas)
 
     @property
+    def real_robot(self) -> bool:
+        """Whether the driver's robot executes commands as they arrive (judged on the wall clock)."""
+        return self.driver.guard.clock is not None
+
+    @property
     def clock_adjustable(self) -> bool:
         """Pause and speed exist only for a simulated robot: a real robot's clock is the wall clock,
         and nothing from the view may make it move faster."""
-        return isinstance(self.clock, RealTimeClock) and self.driver.guard.clock is None
+        return isinstance(self.clock, RealTimeClock) and not self.real_robot
 
     def set_paused(self, paused: bool) -> None:
         if not self.clock_adjustable:
@@ -228,9 +235,10 @@ class Runtime:
         while True:
             t = tick / rate
             self.t = t
-            skipped = self.clock.wait_until(t)
-            if skipped > 0.0:
-                replanned = self._after_gap(t, skipped)
+            late = self.clock.wait_until(t)
+            if late > JITTER and self.real_robot:  # a simulated robot may catch up; a real one must not
+                self.clock.skip(t)
+                replanned = self._after_gap(t, late)
                 if resting_until is not None and replanned is not None:
                     resting_until = t + replanned + 1.0 / rate
             while self._notices:
