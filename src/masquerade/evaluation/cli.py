@@ -7,7 +7,7 @@ from typing import TYPE_CHECKING, Annotated
 
 import typer
 
-from masquerade.cli_support import JsonFlag, echo_json
+from masquerade.cli_support import JsonFlag, echo_json, parse_choice
 from masquerade.io import InputError
 
 if TYPE_CHECKING:
@@ -184,7 +184,7 @@ def evaluate(
     crowds: Annotated[
         int | None, typer.Option("--crowds", help="Random crowds per half of the suite (default: --seeds).")
     ] = None,
-    observer: Annotated[str, typer.Option("--observer", help="behavior | llm")] = "behavior",
+    observer: Annotated[str, typer.Option("--observer", help="behavior or llm")] = "behavior",
     traits: Annotated[bool, typer.Option(help="Also run the trait check of the personality presets.")] = True,
     model: Annotated[str | None, typer.Option(help="Model name on the server (llm observer).")] = None,
     base_url: Annotated[str | None, typer.Option(help="OpenAI-compatible server (llm observer).")] = None,
@@ -198,7 +198,7 @@ def evaluate(
     from rich.console import Console
     from rich.table import Table
 
-    from masquerade.evaluation.evaluate import SHIPPED
+    from masquerade.evaluation.evaluate import SHIPPED, Observer
     from masquerade.evaluation.evaluate import evaluate as run_evaluation
     from masquerade.evaluation.recognition import CHARACTER_PRESETS
     from masquerade.evaluation.study import plot_confusion
@@ -208,9 +208,8 @@ def evaluate(
     for name in chosen:
         preset(name)
     llm = None
-    if observer not in ("behavior", "llm"):
-        raise InputError(f"unknown observer {observer!r}; one of: behavior, llm")
-    if observer == "llm":
+    chosen_observer = parse_choice(Observer, observer, "observer")
+    if chosen_observer is Observer.llm:
         from masquerade.persona.llm import create_llm
 
         if model is None and base_url is None:
@@ -224,7 +223,7 @@ def evaluate(
             _names(scenarios) or SHIPPED,
             seeds,
             crowds=crowds,
-            observer=observer,
+            observer=chosen_observer,
             llm=llm,
             traits=traits,
             progress=lambda text: status.update(f"running {text}"),

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
+from enum import StrEnum
 from typing import TYPE_CHECKING, Any
 
 from masquerade.evaluation.behavior_observer import behavior_observer
@@ -17,6 +18,14 @@ from masquerade.vocabulary import Vocabulary
 if TYPE_CHECKING:
     from masquerade.actions.library import ActionLibrary
     from masquerade.persona.llm import LLM
+
+
+class Observer(StrEnum):
+    """Who names the character of a test run."""
+
+    behavior = "behavior"
+    llm = "llm"
+
 
 SHIPPED = ("greeting", "two_people", "crowd", "shy_visitor", "cafe")
 
@@ -41,7 +50,7 @@ def evaluate(
     seeds: int = 2,
     *,
     crowds: int | None = None,
-    observer: str = "behavior",
+    observer: Observer = Observer.behavior,
     llm: LLM | None = None,
     traits: bool = True,
     library: ActionLibrary | None = None,
@@ -52,9 +61,7 @@ def evaluate(
     from masquerade.actions.library import load_library
     from masquerade.vocabulary import default_vocabulary
 
-    if observer not in ("behavior", "llm"):
-        raise InputError(f"unknown observer {observer!r}; one of: behavior, llm")
-    if observer == "llm" and llm is None:
+    if observer == Observer.llm and llm is None:
         raise InputError("the llm observer needs a language model: give --model and/or --base-url")
     vocab = vocabulary or default_vocabulary()
     library = library or load_library("default", motion_names=vocab.motion_names)
@@ -63,7 +70,9 @@ def evaluate(
     recognition = None
     if traces:
         recognition = (
-            behavior_observer(traces, vocab) if observer == "behavior" else llm_observer(traces, vocab, llm)  # type: ignore[arg-type]
+            behavior_observer(traces, vocab)
+            if observer == Observer.behavior
+            else llm_observer(traces, vocab, llm)  # type: ignore[arg-type]
         )
     check = None
     if traits:
