@@ -8,6 +8,7 @@ from dataclasses import fields
 
 import pytest
 
+from masquerade.actions.face_svg import face_svg
 from masquerade.actions.faces import (
     FACES,
     FaceTransition,
@@ -15,7 +16,6 @@ from masquerade.actions.faces import (
     emoji,
     face_command,
     face_shape,
-    face_svg,
     get_face,
 )
 from masquerade.vocabulary import default_vocabulary

@@ -6,7 +6,7 @@ import math
 from pathlib import Path
 
 from masquerade.actions.commands import JointCommand, JointSpec
-from masquerade.actions.faces import face_svg
+from masquerade.actions.face_svg import face_svg
 from masquerade.drivers import LimitGuard, open_driver
 
 JOINTS = tuple(JointSpec(f"joint_{i}", -2.0, 2.0, 3.0, 10.0, 100.0) for i in range(16))

@@ -5,7 +5,8 @@ import itertools
 import numpy as np
 from PIL import ImageColor
 
-from masquerade.actions.faces import INK, draw_face, face_shape
+from masquerade.actions.face_svg import INK, draw_face
+from masquerade.actions.faces import face_shape
 from masquerade.viewer.face import BACKGROUND, HEIGHT, WIDTH, face_image
 from masquerade.vocabulary import default_vocabulary
 

@@ -69,7 +69,8 @@ def faces(
     vocabulary: Annotated[Path | None, typer.Option("--vocabulary", "-f", help="Vocabulary file.")] = None,
 ) -> None:
     """Print the vocabulary's faces with their emoji, and write their drawn faces as SVG files."""
-    from masquerade.actions.faces import emoji, face_svg
+    from masquerade.actions.face_svg import face_svg
+    from masquerade.actions.faces import emoji
     from masquerade.io import atomic_write_text
     from masquerade.vocabulary import load_vocabulary
 

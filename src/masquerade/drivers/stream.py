@@ -17,7 +17,7 @@ from collections.abc import Sequence
 from websockets.asyncio.server import Server, ServerConnection, broadcast, serve
 
 from masquerade.actions.commands import FaceCommand, JointCommand, JointSpec
-from masquerade.actions.faces import face_svg
+from masquerade.actions.face_svg import face_svg
 from masquerade.drivers.base import Driver
 from masquerade.drivers.messages import FaceMessage, HelloMessage, JointLimits, JointsMessage, encode
 from masquerade.drivers.safety import ViolationCallback

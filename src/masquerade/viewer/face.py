@@ -16,7 +16,8 @@ import numpy as np
 import resvg_py
 from PIL import Image, ImageColor
 
-from masquerade.actions.faces import SCREEN, FaceShape, draw_face
+from masquerade.actions.face_svg import SCREEN, draw_face
+from masquerade.actions.faces import FaceShape
 
 WIDTH, HEIGHT = 160, 120
 """The picture's size in pixels: the 4:3 of a small face screen; the square face sits in its middle."""
