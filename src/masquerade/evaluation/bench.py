@@ -188,7 +188,7 @@ def bench_simulation(config: BenchConfig, library: Any) -> dict[str, float]:
                     do="enter",
                     at=0.1 * i,
                     distance=float(rng.uniform(1, 3.5)),
-                    heading=float(-45 + 10 * i),
+                    heading=math.radians(-45 + 10 * i),
                 ),
                 Look(do="look", at=4.0),
                 Wave(do="wave", at=5.0 + i, duration=seconds / 3),

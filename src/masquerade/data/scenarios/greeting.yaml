@@ -9,5 +9,5 @@ visitors:
       - {at: 3.5, do: look}
       - {at: 4.5, do: wave, hand: right, duration: 2.5}
       - {at: 8, do: raise_hand, hand: both, duration: 2.5}
-      - {at: 11.5, do: turn_away, angle: 90}
+      - {at: 11.5, do: turn_away, angle: 1.5708}
       - {at: 13, do: leave, side: right, duration: 3}

@@ -6,10 +6,10 @@ noise: {sigma: 0.005}
 visitors:
   - id: dee
     timeline:
-      - {at: 60, do: enter, side: right, distance: 3.0, heading: -30, duration: 4}
-      - {at: 64, do: turn_away, angle: -60}
+      - {at: 60, do: enter, side: right, distance: 3.0, heading: -0.5236, duration: 4}
+      - {at: 64, do: turn_away, angle: -1.0472}
       - {at: 67, do: look}
       - {at: 69, do: raise_hand, hand: right, duration: 1.5}
-      - {at: 71, do: turn_away, angle: -100}
-      - {at: 74, do: walk_to, distance: 3.8, heading: -40, duration: 2}
+      - {at: 71, do: turn_away, angle: -1.7453}
+      - {at: 74, do: walk_to, distance: 3.8, heading: -0.6981, duration: 2}
       - {at: 80, do: leave, side: right, duration: 3}

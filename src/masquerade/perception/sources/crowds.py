@@ -31,7 +31,7 @@ def random_visitor(
     somewhere) with pauses between, and leaves at `leave_at` (None: still there at `end`)."""
 
     def spot() -> dict[str, float]:
-        return {"distance": float(rng.uniform(0.8, 3.6)), "heading": float(rng.uniform(-50.0, 50.0))}
+        return {"distance": float(rng.uniform(0.8, 3.6)), "heading": math.radians(rng.uniform(-50.0, 50.0))}
 
     enter = float(rng.uniform(2.0, 4.0))
     timeline: list[Any] = [
@@ -53,7 +53,7 @@ def random_visitor(
             timeline.append(Look(do="look", at=t))
         elif kind == "turn_away":
             timeline.append(
-                TurnAway(do="turn_away", at=t, angle=float(rng.choice([-1, 1]) * rng.uniform(60, 180)))
+                TurnAway(do="turn_away", at=t, angle=math.radians(rng.choice([-1, 1]) * rng.uniform(60, 180)))
             )
         elif kind == "wave":
             timeline.append(Wave(do="wave", at=t, hand=hand, duration=duration))

@@ -32,41 +32,43 @@ class _Action(BaseModel):
 
 
 class Enter(_Action):
-    """Walk in from a side of the robot's view to a spot `distance` m away at `heading` degrees."""
+    """Walk in from a side of the robot's view to a spot `distance` m away at `heading` rad."""
 
-    do: Literal["enter"]
+    do: Literal["enter"] = "enter"
     side: Side = "left"
     distance: float = Field(2.0, gt=0)
-    heading: float = Field(0.0, ge=-90, le=90, description="Degrees, REP-103: 0 ahead, positive left.")
+    heading: float = Field(
+        0.0, ge=-math.pi / 2, le=math.pi / 2, description="Radians, REP-103: 0 ahead, positive left."
+    )
     duration: float = Field(3.0, gt=0)
 
 
 class WalkTo(_Action):
     """Walk to another spot, facing the way they walk."""
 
-    do: Literal["walk_to"]
+    do: Literal["walk_to"] = "walk_to"
     distance: float = Field(gt=0)
-    heading: float = Field(0.0, ge=-90, le=90)
+    heading: float = Field(0.0, ge=-math.pi / 2, le=math.pi / 2, description="Radians, as for enter.")
     duration: float = Field(2.0, gt=0)
 
 
 class Look(_Action):
     """Face the robot."""
 
-    do: Literal["look"]
+    do: Literal["look"] = "look"
 
 
 class TurnAway(_Action):
-    """Turn `angle` degrees away from the robot (positive: to their left)."""
+    """Turn `angle` rad away from the robot (positive: to their left)."""
 
-    do: Literal["turn_away"]
-    angle: float = Field(90.0, ge=-180, le=180)
+    do: Literal["turn_away"] = "turn_away"
+    angle: float = Field(math.pi / 2, ge=-math.pi, le=math.pi)
 
 
 class RaiseHand(_Action):
     """Hold a hand (or both) up, still."""
 
-    do: Literal["raise_hand"]
+    do: Literal["raise_hand"] = "raise_hand"
     hand: Hand = "right"
     duration: float = Field(2.0, gt=0)
 
@@ -74,7 +76,7 @@ class RaiseHand(_Action):
 class Wave(_Action):
     """Wave a raised hand (or both)."""
 
-    do: Literal["wave"]
+    do: Literal["wave"] = "wave"
     hand: Hand = "right"
     duration: float = Field(2.0, gt=0)
 
@@ -82,7 +84,7 @@ class Wave(_Action):
 class Leave(_Action):
     """Walk out of view to a side and disappear."""
 
-    do: Literal["leave"]
+    do: Literal["leave"] = "leave"
     side: Side = "right"
     duration: float = Field(3.0, gt=0)
 
@@ -205,10 +207,10 @@ class _Body:
         for action in visitor.timeline:
             if isinstance(action, Enter):
                 side = _side_point(action.side)
-                position = _floor_point(action.distance, math.radians(action.heading))
+                position = _floor_point(action.distance, action.heading)
                 self.walks.append(_Walk(action.at, action.at + action.duration, side, position))
             elif isinstance(action, WalkTo):
-                target = _floor_point(action.distance, math.radians(action.heading))
+                target = _floor_point(action.distance, action.heading)
                 self.walks.append(_Walk(action.at, action.at + action.duration, position, target))
                 position = target
             elif isinstance(action, Leave):
@@ -219,7 +221,7 @@ class _Body:
             elif isinstance(action, Look):
                 self.turns.append((action.at, 0.0))
             elif isinstance(action, TurnAway):
-                self.turns.append((action.at, math.radians(action.angle)))
+                self.turns.append((action.at, action.angle))
             else:
                 self.arms.append(
                     _Arms(action.at, action.at + action.duration, action.hand, isinstance(action, Wave))
