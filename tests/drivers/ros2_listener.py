@@ -17,8 +17,8 @@ from cyclonedds.domain import DomainParticipant
 from cyclonedds.sub import DataReader
 from cyclonedds.topic import Topic
 
-from masquerade.drivers.ros2 import open_domain
-from masquerade.drivers.ros2_msgs import JointTrajectory, String
+from masquerade.ros2.dds import open_domain
+from masquerade.ros2.msgs import JointTrajectory, String
 
 
 def main() -> int:

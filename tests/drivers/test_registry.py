@@ -53,7 +53,7 @@ def test_bad_specs_are_clear_errors(
 @pytest.mark.parametrize(
     ("spec", "library", "modules"),
     [
-        ("ros2", "cyclonedds", ["masquerade.drivers.ros2", "masquerade.drivers.ros2_msgs"]),
+        ("ros2", "cyclonedds", ["masquerade.drivers.ros2", "masquerade.ros2.dds", "masquerade.ros2.msgs"]),
         ("stream", "websockets", ["masquerade.drivers.stream"]),
     ],
 )

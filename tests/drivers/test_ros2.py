@@ -16,8 +16,8 @@ from masquerade.actions.commands import JointCommand, JointSpec
 from masquerade.actions.faces import face_command
 from masquerade.drivers import open_driver
 from masquerade.drivers.ros2 import Ros2Driver
-from masquerade.drivers.ros2_msgs import Time, dds_topic
 from masquerade.io import InputError
+from masquerade.ros2.msgs import Time, dds_topic
 
 LISTENER = Path(__file__).with_name("ros2_listener.py")
 NAMES = ("waist_yaw", "head_pan", "r_shoulder")
@@ -117,7 +117,7 @@ def test_the_bytes_on_the_wire_are_ros2_cdr() -> None:
     from rosbags.typesys import Stores, get_typestore
 
     from masquerade.drivers.ros2 import joint_trajectory
-    from masquerade.drivers.ros2_msgs import String
+    from masquerade.ros2.msgs import String
 
     store = get_typestore(Stores.ROS2_HUMBLE)
     command = JointCommand(12.25, NAMES, (0.1, -0.2, 0.3), (1.0, 0.0, -1.0), (0.5, 0.25, 0.0))

@@ -86,6 +86,6 @@ def ros2_config() -> None:
     On the ROS 2 machine: export RMW_IMPLEMENTATION=rmw_cyclonedds_cpp
     CYCLONEDDS_URI="$(masquerade drivers ros2-config)", then `ros2 topic echo /masquerade/face`.
     """
-    from masquerade.drivers.ros2_config import LOCALHOST_CONFIG
+    from masquerade.ros2.config import LOCALHOST_CONFIG
 
     typer.echo(LOCALHOST_CONFIG)

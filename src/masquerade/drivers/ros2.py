@@ -16,19 +16,18 @@ decides, as it does for rmw_cyclonedds.
 
 from __future__ import annotations
 
-import os
 from collections.abc import Sequence
-from weakref import WeakValueDictionary
 
 from cyclonedds.core import Policy, Qos
-from cyclonedds.domain import Domain, DomainParticipant
+from cyclonedds.domain import DomainParticipant
 from cyclonedds.pub import DataWriter
 from cyclonedds.topic import Topic
 
 from masquerade.actions.commands import FaceCommand, JointCommand, JointSpec
 from masquerade.drivers.base import Driver
-from masquerade.drivers.ros2_config import LOCALHOST_CONFIG
-from masquerade.drivers.ros2_msgs import (
+from masquerade.drivers.safety import ViolationCallback
+from masquerade.ros2.dds import XCDR1, open_domain, ros_domain_id
+from masquerade.ros2.msgs import (
     Header,
     JointTrajectory,
     JointTrajectoryPoint,
@@ -36,11 +35,9 @@ from masquerade.drivers.ros2_msgs import (
     Time,
     dds_topic,
 )
-from masquerade.drivers.safety import ViolationCallback
 
 DEFAULT_NAMESPACE = "/masquerade"
 
-XCDR1 = Policy.DataRepresentation(use_cdrv0_representation=True)
 TRAJECTORY_QOS = Qos(
     Policy.Reliability.Reliable(max_blocking_time=0),
     Policy.Durability.Volatile,
@@ -53,30 +50,6 @@ FACE_QOS = Qos(
     Policy.History.KeepLast(1),
     XCDR1,
 )
-
-
-# A DDS domain is configured once per process; drivers on the same domain share it.
-_domains: WeakValueDictionary[int, Domain] = WeakValueDictionary()
-
-
-def ros_domain_id() -> int:
-    value = os.environ.get("ROS_DOMAIN_ID") or "0"  # unset or empty: ROS 2 uses domain 0
-    if not value.isdigit() or int(value) > 232:
-        raise ValueError(f"ROS_DOMAIN_ID={value!r} is not a DDS domain number (0 to 232)")
-    return int(value)
-
-
-def open_domain(domain_id: int) -> Domain | None:
-    """The loopback-only domain, unless `CYCLONEDDS_URI` says how to configure Cyclone DDS.
-
-    Keep the returned domain while its participants live. None: Cyclone's own configuration applies.
-    """
-    if os.environ.get("CYCLONEDDS_URI"):
-        return None
-    domain = _domains.get(domain_id)
-    if domain is None:
-        domain = _domains[domain_id] = Domain(domain_id, LOCALHOST_CONFIG)
-    return domain
 
 
 def joint_trajectory(command: JointCommand, frame_id: str = "") -> JointTrajectory:

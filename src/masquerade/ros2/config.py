@@ -1,4 +1,4 @@
-"""The Cyclone DDS configuration of the ros2 driver, importable without cyclonedds."""
+"""The Cyclone DDS configuration of the ROS 2 side (driver and sources), importable without cyclonedds."""
 
 # Discovery by unicast on the loopback interface: loopback has no multicast on most machines.
 LOCALHOST_CONFIG = (
