@@ -39,6 +39,8 @@ SOURCES: dict[str, str] = {
     "realsense": "masquerade.perception.sources.realsense:open_realsense",
     "zed": "masquerade.perception.sources.zed:open_zed",
     "loop": "masquerade.perception.sources.loop:open_loop",
+    "rosbag": "masquerade.perception.sources.rosbag:open_rosbag",
+    "ros2": "masquerade.perception.sources.ros2:open_ros2",
 }
 
 
