@@ -19,6 +19,7 @@ from masquerade.perception.cli import record
 from masquerade.persona.cli import infuse_command, personas_command
 
 if TYPE_CHECKING:
+    from masquerade.ros2.events import EventPublisher
     from masquerade.runtime import Runtime
     from masquerade.viewer import Viewer
 
@@ -159,7 +160,11 @@ def simulate(
 def run(
     persona: PersonaOption,
     source: Annotated[
-        str, typer.Option("--source", help="camera:N, video:F, realsense, zed, replay:F, sim:S")
+        str,
+        typer.Option(
+            "--source",
+            help="camera:N, video:F, realsense, zed, replay:F, sim:S, rosbag:DIR[#TOPIC], ros2[:TOPIC]",
+        ),
     ],
     robot: Annotated[
         str, typer.Option("--robot", help="sim, record:FILE, stream:ws://HOST:PORT, ros2")
@@ -169,17 +174,42 @@ def run(
     log: LogOption = None,
     seconds: SecondsOption = None,
     seed: SeedOption = 0,
+    simulated: Annotated[
+        bool, typer.Option("--simulated", help="A simulated clock, as fast as possible (bags, recordings).")
+    ] = False,
+    ros2_events: Annotated[
+        bool,
+        typer.Option(
+            "--ros2-events", help="Publish perceptions and decisions on ROS 2 (/masquerade, /humans)."
+        ),
+    ] = False,
 ) -> None:
     """The real thing: a pose source, a persona and a robot driver on the wall clock."""
-    from masquerade.runtime import RealTimeClock, open_runtime
+    from masquerade.runtime import RealTimeClock, SimulatedClock, open_runtime
 
-    runtime = open_runtime(persona, source, robot, seed=seed, clock=RealTimeClock())
+    clock = SimulatedClock() if simulated else RealTimeClock()
+    runtime = open_runtime(persona, source, robot, seed=seed, clock=clock)
     view = _open_view(runtime, port) if viewer else None
+    publisher = _open_ros2_events(runtime) if ros2_events else None
     try:
         _serve(runtime, seconds, log)
     finally:
         if view is not None:
             view.close()
+        if publisher is not None:
+            publisher.close()
+
+
+def _open_ros2_events(runtime: Runtime) -> EventPublisher:
+    from masquerade.errors import require_extra
+
+    events = require_extra("masquerade.ros2.events", "ros2", "--ros2-events")
+    try:
+        publisher: EventPublisher = events.EventPublisher()
+    except ValueError as error:  # ROS_DOMAIN_ID
+        raise InputError(f"--ros2-events: {error}") from None
+    runtime.bus.subscribe(publisher)
+    return publisher
 
 
 @app.command()

@@ -368,6 +368,7 @@ def open_runtime(
 
     from masquerade.actions.library import load_library
     from masquerade.drivers.registry import open_driver
+    from masquerade.perception.formats.camera import CameraPose
     from masquerade.perception.sources import open_source
     from masquerade.persona.presets import load_persona
     from masquerade.vocabulary import default_vocabulary
@@ -385,7 +386,9 @@ def open_runtime(
         library.robot.joints,
         on_violation=lambda violation: bus.publish(WarningEvent(violation.t, str(violation))),
     )
-    pose_source = open_source(source, rng=np.random.default_rng(seed))
+    # keypoints seen from the robot's camera land in the base frame through the robot config's camera pose
+    camera = CameraPose(position=library.robot.config.camera_position)
+    pose_source = open_source(source, rng=np.random.default_rng(seed), camera=camera)
     return Runtime(
         source=pose_source,
         source_name=source,

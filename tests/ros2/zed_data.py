@@ -35,7 +35,7 @@ def official_typestore(shared_data: Path) -> Any:
     return store
 
 
-def walk(shared_data: Path, clip: str = "walk_normal_001", distance: float = 6.0) -> tuple[Frame, ...]:
+def walk(shared_data: Path, clip: str = "walk_normal_001", distance: float = 9.0) -> tuple[Frame, ...]:
     """A real walk toward the robot, in the base frame, from `distance` m."""
     path = shared_data / "mocap" / "bandai_namco" / f"dataset-1_{clip}.bvh"
     return place_bvh(read_bvh(path), distance=distance, person_id="walker")
@@ -84,7 +84,9 @@ def body(store: Any, skeleton_id: int, points: np.ndarray, body_format: int, tra
         dimensions_3d=np.array([0.5, 0.3, 1.7], np.float32),
         skeleton_available=True,
         body_format=body_format,
-        head_bounding_box_2d=types["zed_msgs/msg/BoundingBox2Df"](corners=[key2f(kp=np.zeros(2, np.float32))] * 4),
+        head_bounding_box_2d=types["zed_msgs/msg/BoundingBox2Df"](
+            corners=[key2f(kp=np.zeros(2, np.float32))] * 4
+        ),
         head_bounding_box_3d=box3(centre),
         head_position=centre,
         skeleton_2d=types["zed_msgs/msg/Skeleton2D"](keypoints=[key2f(kp=np.zeros(2, np.float32))] * 70),
@@ -97,7 +99,9 @@ def objects_stamped(store: Any, t: float, objects: list[Any], frame_id: str = "z
     return store.types[OBJECTS](header=header, objects=objects)
 
 
-def walk_messages(store: Any, frames: tuple[Frame, ...], body_format: int, start: float = 1700000000.0) -> list[Any]:
+def walk_messages(
+    store: Any, frames: tuple[Frame, ...], body_format: int, start: float = 1700000000.0
+) -> list[Any]:
     """One ObjectsStamped per frame: the walker as label_id 7, plus a lost track (OFF) to be ignored."""
     layout = LAYOUTS[body_format]
     messages = []
@@ -110,14 +114,23 @@ def walk_messages(store: Any, frames: tuple[Frame, ...], body_format: int, start
 
 
 def write_bag(
-    path: Path, store: Any, messages: list[Any], storage: StoragePlugin, topic: str = TOPIC, extra_topics: bool = True
+    path: Path,
+    store: Any,
+    messages: list[Any],
+    storage: StoragePlugin,
+    topic: str = TOPIC,
+    extra_topics: bool = True,
 ) -> Path:
     """A rosbag2 bag (version 9) of the messages on `topic`, beside an unrelated String topic."""
     with Writer(path, version=9, storage_plugin=storage) as writer:
         connection = writer.add_connection(topic, OBJECTS, typestore=store)
         if extra_topics:
             chatter = writer.add_connection("/chatter", "std_msgs/msg/String", typestore=store)
-            writer.write(chatter, 1, store.serialize_cdr(store.types["std_msgs/msg/String"](data="hi"), "std_msgs/msg/String"))
+            writer.write(
+                chatter,
+                1,
+                store.serialize_cdr(store.types["std_msgs/msg/String"](data="hi"), "std_msgs/msg/String"),
+            )
         for message in messages:
             stamp = message.header.stamp
             writer.write(connection, stamp.sec * 10**9 + stamp.nanosec, store.serialize_cdr(message, OBJECTS))
