@@ -80,12 +80,21 @@ def faces(
 
 
 @app.command("ros2-config")
-def ros2_config() -> None:
-    """Print the Cyclone DDS configuration the ros2 driver uses (loopback only), for the ROS 2 side.
+def ros2_config(
+    interface: Annotated[
+        str | None, typer.Option("--interface", help="A network interface (eth0) or its address: open it up.")
+    ] = None,
+    peers: Annotated[
+        list[str] | None,
+        typer.Option("--peer", help="Another machine's address (unicast discovery); repeat."),
+    ] = None,
+) -> None:
+    """Print a Cyclone DDS configuration: by default the loopback-only one masquerade uses, for the ROS 2 side.
 
     On the ROS 2 machine: export RMW_IMPLEMENTATION=rmw_cyclonedds_cpp
     CYCLONEDDS_URI="$(masquerade drivers ros2-config)", then `ros2 topic echo /masquerade/face`.
+    With --interface (and --peer), a configuration for two machines: set it as CYCLONEDDS_URI on both.
     """
-    from masquerade.ros2.config import LOCALHOST_CONFIG
+    from masquerade.ros2.config import LOCALHOST_CONFIG, network_config
 
-    typer.echo(LOCALHOST_CONFIG)
+    typer.echo(LOCALHOST_CONFIG if interface is None else network_config(interface, peers or ()))

@@ -1,0 +1,102 @@
+"""Two machines on one network: a camera computer in a Linux network namespace joined by a veth pair.
+
+The stand-in ZED wrapper publishes on the camera side's interface; masquerade on this side sees
+nothing with its loopback-only default and the walker once `CYCLONEDDS_URI` opens the interface
+(`masquerade drivers ros2-config --interface ... --peer ...`), as docs/ros2.md sets it up. Needs
+root and iproute2 (skipped without them).
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import shutil
+import subprocess
+import sys
+from collections.abc import Iterator
+from pathlib import Path
+
+import pytest
+from tests.ros2.test_ros2_source import CLI, PUBLISHER, environment
+
+from masquerade.ros2.config import network_config
+
+TAG = f"mq{os.getpid() % 100000}"
+SUBNET = f"10.{200 + os.getpid() % 50}.{os.getpid() % 250}"
+HOST, CAMERA = f"{SUBNET}.1", f"{SUBNET}.2"
+
+
+def ip(*args: str) -> None:
+    subprocess.run(["ip", *args], check=True, capture_output=True)
+
+
+@pytest.fixture
+def camera_namespace() -> Iterator[str]:
+    """A namespace holding the camera computer's end of a veth pair; this side is `TAG`a."""
+    if os.geteuid() != 0 or shutil.which("ip") is None:
+        pytest.skip("needs root and iproute2 to make a second network namespace")
+    try:
+        ip("netns", "add", TAG)
+    except subprocess.CalledProcessError as error:
+        pytest.skip(f"cannot create a network namespace: {error.stderr.decode().strip()}")
+    try:
+        ip("link", "add", f"{TAG}a", "type", "veth", "peer", "name", f"{TAG}b")
+        ip("link", "set", f"{TAG}b", "netns", TAG)
+        ip("addr", "add", f"{HOST}/24", "dev", f"{TAG}a")
+        ip("link", "set", f"{TAG}a", "up")
+        ip("netns", "exec", TAG, "ip", "addr", "add", f"{CAMERA}/24", "dev", f"{TAG}b")
+        ip("netns", "exec", TAG, "ip", "link", "set", f"{TAG}b", "up")
+        ip("netns", "exec", TAG, "ip", "link", "set", "lo", "up")
+        yield TAG
+    finally:
+        subprocess.run(["ip", "link", "del", f"{TAG}a"], capture_output=True)
+        subprocess.run(["ip", "netns", "del", TAG], capture_output=True)
+
+
+def walkers(env: dict[str, str], topic: str) -> set[str]:
+    observe = subprocess.run(
+        [sys.executable, *CLI, "observe", f"ros2:{topic}", "--seconds", "3", "--json"],
+        capture_output=True,
+        text=True,
+        env=env,
+        timeout=60,
+    )
+    assert observe.returncode == 0, observe.stderr
+    return {p["id"] for line in observe.stdout.splitlines() for p in json.loads(line)["people"]}
+
+
+@pytest.mark.slow
+def test_the_default_stays_on_this_machine_and_an_opened_interface_reaches_the_camera(
+    camera_namespace: str, shared_data: Path
+) -> None:
+    domain = 60 + os.getpid() % 60
+    topic = "/zed/zed_node/body_trk/skeletons"
+    camera_env = environment(domain) | {"CYCLONEDDS_URI": network_config(f"{TAG}b", [HOST])}
+    publisher = subprocess.Popen(
+        [
+            "ip",
+            "netns",
+            "exec",
+            camera_namespace,
+            sys.executable,
+            str(PUBLISHER),
+            "--domain",
+            str(domain),
+            "--topic",
+            topic,
+            "--shared-data",
+            str(shared_data),
+        ],
+        stdout=subprocess.PIPE,
+        text=True,
+        env=camera_env,
+    )
+    try:
+        assert publisher.stdout is not None
+        assert publisher.stdout.readline().strip() == "ready"
+        assert walkers(environment(domain), topic) == set()  # loopback only: the camera is not reached
+        opened = environment(domain) | {"CYCLONEDDS_URI": network_config(f"{TAG}a", [CAMERA])}
+        assert walkers(opened, topic) == {"7"}
+    finally:
+        publisher.kill()
+        publisher.wait()
