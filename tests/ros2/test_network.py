@@ -1,9 +1,9 @@
-"""Two machines on one network: a camera computer in a Linux network namespace joined by a veth pair.
+"""Two machines on one network: the other computer in a Linux network namespace joined by a veth pair.
 
-The stand-in ZED wrapper publishes on the camera side's interface; masquerade on this side sees
-nothing with its loopback-only default and the walker once `CYCLONEDDS_URI` opens the interface
-(`masquerade drivers ros2-config --interface ... --peer ...`), as docs/ros2.md sets it up. Needs
-root and iproute2 (skipped without them).
+With its loopback-only default, masquerade neither receives the stand-in ZED wrapper's skeletons
+from the far side nor sends its joint trajectories there; once `CYCLONEDDS_URI` opens the
+interface on both sides (`masquerade drivers ros2-config --interface ... --peer ...`, as
+docs/ros2.md sets it up), both get through. Needs root and iproute2 (skipped without them).
 """
 
 from __future__ import annotations
@@ -15,12 +15,17 @@ import subprocess
 import sys
 from collections.abc import Iterator
 from pathlib import Path
+from typing import Any
 
 import pytest
+from rosbags.rosbag2 import StoragePlugin
 from tests.ros2.test_ros2_source import CLI, PUBLISHER, environment
+from tests.ros2.zed_data import walk_messages, write_bag
 
+from masquerade.perception.skeleton import Frame
 from masquerade.ros2.config import network_config
 
+LISTENER = Path(__file__).parents[1] / "drivers" / "ros2_listener.py"
 TAG = f"mq{os.getpid() % 100000}"
 SUBNET = f"10.{200 + os.getpid() % 50}.{os.getpid() % 250}"
 HOST, CAMERA = f"{SUBNET}.1", f"{SUBNET}.2"
@@ -100,3 +105,65 @@ def test_the_default_stays_on_this_machine_and_an_opened_interface_reaches_the_c
     finally:
         publisher.kill()
         publisher.wait()
+
+
+@pytest.mark.slow
+def test_the_drivers_commands_stay_on_this_machine_unless_the_interface_is_opened(
+    camera_namespace: str, tmp_path: Path, zed_store: Any, walk_frames: tuple[Frame, ...]
+) -> None:
+    """The robot computer's controllers stand on the far side of the link this time."""
+    bag = write_bag(tmp_path / "bag", zed_store, walk_messages(zed_store, walk_frames, 2), StoragePlugin.MCAP)
+    domain = 120 + os.getpid() % 60
+    far_env = environment(domain) | {"CYCLONEDDS_URI": network_config(f"{TAG}b", [HOST])}
+
+    def trajectories_across(env: dict[str, str]) -> int:
+        listener = subprocess.Popen(
+            [
+                "ip",
+                "netns",
+                "exec",
+                camera_namespace,
+                sys.executable,
+                str(LISTENER),
+                "--domain",
+                str(domain),
+                "--count",
+                "1000000",
+                "--timeout",
+                "60",
+            ],
+            stdout=subprocess.PIPE,
+            text=True,
+            env=far_env,
+        )
+        try:
+            assert listener.stdout is not None
+            assert listener.stdout.readline().strip() == "ready"
+            run = subprocess.run(
+                [
+                    sys.executable,
+                    *CLI,
+                    "run",
+                    "-p",
+                    "scrooge",
+                    "--source",
+                    f"rosbag:{bag}",
+                    "--robot",
+                    "ros2",
+                    "--seconds",
+                    "3",
+                ],
+                capture_output=True,
+                text=True,
+                env=env,
+                timeout=120,
+            )
+            assert run.returncode == 0, run.stderr
+        finally:
+            listener.kill()
+            out, _ = listener.communicate()
+        return sum(json.loads(line)["topic"] == "joint_trajectory" for line in out.splitlines())
+
+    assert trajectories_across(environment(domain)) == 0
+    opened = environment(domain) | {"CYCLONEDDS_URI": network_config(f"{TAG}a", [CAMERA])}
+    assert trajectories_across(opened) > 0
