@@ -16,6 +16,7 @@ from tests.ros2.zed_data import (
     TOPIC,
     body,
     camera_keypoints,
+    objects_stamped,
     walk_messages,
     write_bag,
 )
@@ -183,3 +184,10 @@ def test_bad_bags_and_topics_give_one_clear_line(
         connection = writer.add_connection(TOPIC, OBJECTS, typestore=zed_store)
         writer.write(connection, 1, b"\x00\x01\x00\x00" + bytes(np.arange(40, dtype=np.uint8)))
     assert f"{TOPIC} message 1: cannot decode" in fails(capsys, ["observe", f"rosbag:{garbage}"])
+    # a body format the wrapper's message does not define (BODY_70 would be 3)
+    points = camera_keypoints(walk_frames[0].skeletons[0], "BODY_38")
+    seventy = [objects_stamped(zed_store, 1.0, [body(zed_store, 5, points, 3)])]
+    bag70 = write_bag(tmp_path / "seventy", zed_store, seventy, StoragePlugin.SQLITE3)
+    assert f"{TOPIC} message 1: object 5: body_format 3 is not 0, 1 or 2" in fails(
+        capsys, ["observe", f"rosbag:{bag70}"]
+    )

@@ -27,7 +27,10 @@ def skeletons_from_objects(objects: Iterable[Any], camera: CameraPose | None = N
         if not body.skeleton_available or body.tracking_state not in (TRACKING_OK, TRACKING_SEARCHING):
             continue
         if not 0 <= body.body_format < len(BODY_FORMAT_NAMES):
-            raise ValueError(f"object {body.label_id}: body_format {body.body_format} is not 0, 1 or 2")
+            raise ValueError(
+                f"object {body.label_id}: body_format {body.body_format} is not 0, 1 or 2 "
+                "(set the wrapper's body_tracking.body_format to BODY_18, BODY_34 or BODY_38)"
+            )
         layout = BODY_FORMAT_NAMES[body.body_format]
         slots = body.skeleton_3d.keypoints[: len(BODY_FORMATS[layout])]
         points = np.array([keypoint.kp for keypoint in slots], dtype=float)

@@ -73,13 +73,15 @@ class RosbagSource:
         start: float | None = None
         last = float("-inf")
         for number, (_, _, raw) in enumerate(self._reader.messages(connections=[self._connection]), 1):
+            where = f"{self.path}: {self.topic} message {number}"
             try:
                 message = self._reader.deserialize(raw, OBJECTS_STAMPED)
-                skeletons = tuple(skeletons_from_objects(message.objects, self._camera))
             except Exception as error:  # a truncated or foreign message: name it, never a traceback
-                raise InputError(
-                    f"{self.path}: {self.topic} message {number}: cannot decode: {_first_line(error)}"
-                ) from None
+                raise InputError(f"{where}: cannot decode: {_first_line(error)}") from None
+            try:
+                skeletons = tuple(skeletons_from_objects(message.objects, self._camera))
+            except (ValueError, AttributeError) as error:  # a body format or a definition we cannot read
+                raise InputError(f"{where}: {error}") from None
             stamp = stamp_seconds(message.header)
             start = stamp if start is None else start
             if stamp - start < last:
