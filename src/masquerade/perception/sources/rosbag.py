@@ -2,7 +2,7 @@
 
 Read with rosbags (no ROS installation), streamed message by message. Times are the messages' header
 stamps, the first at t = 0, so the runtime's clock replays the bag at its own pace (`run`) or as fast
-as possible (`observe`, `record`, a simulated clock). Without a topic, the bag's one
+as possible on a simulated clock (`run --simulated`, `observe`, `record`). Without a topic, the bag's one
 `zed_msgs/msg/ObjectsStamped` topic is used and named on stderr.
 """
 
@@ -65,7 +65,7 @@ class RosbagSource:
         return connection
 
     def _span(self) -> float:
-        """Seconds from the topic's first to its last message, from the bag's index (nothing decoded)."""
+        """Seconds from the topic's first to its last message by the bag's log times (read, not decoded)."""
         times = [stamp for _, stamp, _ in self._reader.messages(connections=[self._connection])]
         return (max(times) - min(times)) * 1e-9 if times else 0.0
 
