@@ -245,7 +245,7 @@ def run(
 
 
 def _open_ros2_events(runtime: Runtime) -> EventPublisher:
-    from masquerade.errors import require_extra
+    from masquerade.errors import InputError, require_extra
 
     events = require_extra("masquerade.ros2.events", "ros2", "--ros2-events")
     try:
