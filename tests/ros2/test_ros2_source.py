@@ -76,3 +76,16 @@ def test_a_bad_domain_is_a_clear_error(monkeypatch: pytest.MonkeyPatch) -> None:
     monkeypatch.setenv("ROS_DOMAIN_ID", "300")
     with pytest.raises(InputError, match="ROS_DOMAIN_ID='300'"):
         open_source("ros2")
+
+
+@pytest.mark.parametrize(
+    ("spec", "library", "extra"), [("ros2", "cyclonedds", "ros2"), ("rosbag:{tmp}", "rosbags", "rosbag")]
+)
+def test_a_missing_library_names_the_extra(
+    spec: str, library: str, extra: str, tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    for module in [name for name in sys.modules if name == library or name.startswith(library + ".")]:
+        monkeypatch.setitem(sys.modules, module, None)
+    monkeypatch.setitem(sys.modules, library, None)
+    with pytest.raises(InputError, match=rf"needs {library}: install masquerade\[{extra}\]"):
+        open_source(spec.format(tmp=tmp_path))
