@@ -14,7 +14,8 @@ import numpy as np
 from rosbags.rosbag2 import StoragePlugin, Writer
 from rosbags.typesys import Stores, get_types_from_msg, get_typestore
 
-from masquerade.perception.formats.bvh import place_bvh, read_bvh
+from masquerade.bvh import read_bvh
+from masquerade.perception.formats.bvh import place_bvh
 from masquerade.perception.formats.camera import CameraPose
 from masquerade.perception.formats.zed import _RENAMES, BODY_FORMATS
 from masquerade.perception.skeleton import Frame, Skeleton
