@@ -16,6 +16,7 @@ import numpy as np
 from masquerade.actions.library import ActionLibrary, load_library
 from masquerade.drivers.registry import open_driver
 from masquerade.events import EventBus, WarningEvent
+from masquerade.perception.formats.camera import CameraPose
 from masquerade.perception.sources import PoseSource, open_source
 from masquerade.persona.presets import load_persona
 from masquerade.runtime import Clock, Runtime, RuntimeConfig
@@ -60,7 +61,9 @@ def open_runtime(
     )
     if isinstance(source, str):
         source_name = source_name or source
-        source = open_source(source, rng=np.random.default_rng(seed))
+        # keypoints seen from the robot's camera reach the base frame through the robot config's camera pose
+        camera = CameraPose(position=library.robot.config.camera_position)
+        source = open_source(source, rng=np.random.default_rng(seed), camera=camera)
     return Runtime(
         source=source,
         source_name=source_name or type(source).__name__,
