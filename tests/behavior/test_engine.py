@@ -83,8 +83,33 @@ def test_a_new_person_of_interest_is_answered_during_the_dwell(example):
     ]
     decisions = simulate(engine, timeline, until=1.0)
     assert [(round(d.t, 2), d.trigger, d.person) for d in decisions] == [
-        (0.0, "initial", "a"),
+        (0.0, "person", "a"),
         (0.5, "person", "b"),
+    ]
+
+
+def test_a_person_in_view_on_the_first_frame_is_answered_at_once(example):
+    """An unchanged observation would otherwise wait for the idle timeout (and a changing one for the dwell)."""
+    engine = BehaviorEngine(example)
+    looking = obs(gaze="gaze")
+    decision = engine.step(0.0, [guest("a", looking)])
+    assert decision is not None and decision.trigger == "person" and decision.person == "a"
+    assert decision.previous_state.name == example.initial_state
+    assert decision.state.name == example.transitions[example.initial_state][looking.key]
+
+
+def test_a_person_change_is_not_lost_behind_a_pending_observation_change(example):
+    engine = BehaviorEngine(example, config=EngineConfig(min_dwell=0.5))
+    looking, waving = obs(gaze="gaze"), obs(hands=1, gaze="gaze", waving="waving")
+    timeline = [
+        (0.0, [guest("a", looking)]),
+        (0.02, [guest("a", waving)]),
+        (0.04, [guest("a", waving), guest("b", obs(hands=2), curiosity=9.0)]),
+    ]
+    decisions = simulate(engine, timeline, until=1.0, dt=0.02)
+    assert [(round(d.t, 2), d.trigger, d.person) for d in decisions][:2] == [
+        (0.0, "person", "a"),
+        (0.04, "person", "b"),
     ]
 
 

@@ -94,10 +94,12 @@ class BehaviorEngine:
         observation = guest.observation if guest else NOBODY
         if guest is not None:
             self.heading = guest.heading
-        if self._pending is None:
-            if person != self.person_of_interest:
-                self._pending = PERSON
-            elif observation != self.observation:
+        if person != self.person_of_interest:
+            # Overrides a pending observation change (the new person must be answered and aimed
+            # at now) and the initial trigger (a person in view on the first frame is answered).
+            self._pending = PERSON
+        elif self._pending is None:
+            if observation != self.observation:
                 self._pending = OBSERVATION
             elif t - self._last_query_t >= self.config.idle_timeout:
                 self._pending = IDLE
