@@ -59,3 +59,20 @@ def test_a_log_replays_in_the_view(capsys, tmp_path: Path):
     assert exit_info.value.code == 0
     lines = sum(1 for line in log.read_text().splitlines() if line.strip())
     assert f"{lines} events played" in capsys.readouterr().out
+
+
+@pytest.mark.parametrize(
+    ("persona", "scenario", "seed"), [("minion", "two_people", "1"), ("scrooge", "cafe", "3")]
+)
+def test_the_metrics_of_the_log_are_the_runs_own(capsys, tmp_path: Path, persona, scenario, seed):
+    """The log tells the run's whole story: thinned joints keep every motion start and the run's end."""
+    log = tmp_path / "run.jsonl"
+    summary = simulate(
+        capsys, "--persona", persona, "--scenario", scenario, "--seed", seed, "--log", str(log)
+    )
+    with pytest.raises(SystemExit) as exit_info:
+        main(["metrics", str(log), "--json"])
+    assert exit_info.value.code == 0
+    from_log = json.loads(capsys.readouterr().out)
+    assert from_log.pop("log") == str(log)
+    assert from_log == summary["metrics"]

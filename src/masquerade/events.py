@@ -12,7 +12,7 @@ from dataclasses import asdict, dataclass, fields
 from pathlib import Path
 from typing import IO, Any, ClassVar, Protocol
 
-from masquerade.io import InputError
+from masquerade.io import InputError, open_output, write_line
 
 
 @dataclass(frozen=True, slots=True)
@@ -198,24 +198,40 @@ def event_from_dict(data: dict[str, Any]) -> Event:
 
 
 class EventLog:
-    """A subscriber writing one JSON object per line; joint events are thinned to `joint_rate` Hz
-    (0: none are written)."""
+    """A subscriber writing one JSON object per line, as it goes. Joint events are thinned to
+    `joint_rate` Hz (0: none are written), but the first one after each decision and the last one
+    of the run are always kept: metrics read motion starts and the run's end from them, so a log's
+    metrics equal the run's own."""
 
     def __init__(self, path: Path, joint_rate: float = 25.0) -> None:
         self.path = Path(path)
-        self.path.parent.mkdir(parents=True, exist_ok=True)
-        self._file: IO[str] = self.path.open("w", encoding="utf-8")
+        self._file: IO[str] = open_output(self.path)
         self._joint_period = 1.0 / joint_rate if joint_rate > 0 else float("inf")
         self._last_joint_t = float("-inf")
+        self._decided = False
+        self._unwritten: JointsEvent | None = None
 
     def on_event(self, event: Event) -> None:
         if isinstance(event, JointsEvent):
-            if self._joint_period == float("inf") or event.t - self._last_joint_t < self._joint_period - 1e-9:
+            if self._joint_period == float("inf"):
+                return
+            due = event.t - self._last_joint_t >= self._joint_period - 1e-9
+            if not (due or self._decided):
+                self._unwritten = event
                 return
             self._last_joint_t = event.t
-        self._file.write(json.dumps(event_to_dict(event), separators=(",", ":")) + "\n")
+            self._decided = False
+        elif isinstance(event, DecisionEvent):
+            self._decided = True
+        self._write(event)
+
+    def _write(self, event: Event) -> None:
+        self._unwritten = None
+        write_line(self._file, json.dumps(event_to_dict(event), separators=(",", ":")))
 
     def close(self) -> None:
+        if self._unwritten is not None:
+            self._write(self._unwritten)
         self._file.close()
 
 

@@ -10,7 +10,7 @@ import json
 import os
 import tempfile
 from pathlib import Path
-from typing import Any, TypeVar
+from typing import IO, Any, TypeVar
 
 import yaml
 from pydantic import BaseModel, ValidationError
@@ -64,23 +64,76 @@ def load_model(model: type[ModelT], path: Path) -> ModelT:
         raise InputError(format_validation_error(error, str(path))) from None
 
 
+def _write_error(path: Path, error: OSError) -> InputError:
+    return InputError(f"{path}: cannot write: {error.strerror or error}")
+
+
+def check_writable(path: Path) -> None:
+    """Fail before long work, not after it: the output's folder must take a new file and the path
+    must not be a folder. Tried with a real file, since permissions alone miss read-only mounts."""
+    path = Path(path)
+    if path.is_dir():
+        raise InputError(f"{path}: is a folder, not a file")
+    if path.exists() and not path.is_file():
+        return  # a device or pipe (/dev/stdout, say) is written in place; writing reports errors
+    folder = path.resolve().parent
+    try:
+        folder.mkdir(parents=True, exist_ok=True)
+        handle, probe = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=folder)
+        os.close(handle)
+        os.unlink(probe)
+    except OSError as error:
+        raise _write_error(path, error) from None
+
+
+def open_output(path: Path) -> IO[str]:
+    """A file written as it goes (a log, a recording): line-buffered, so a killed process leaves
+    every line but the last; a symlink or device is written through, never replaced."""
+    path = Path(path)
+    check_writable(path)
+    try:
+        return path.open("w", encoding="utf-8", buffering=1)
+    except OSError as error:
+        raise _write_error(path, error) from None
+
+
+def write_line(file: IO[str], line: str) -> None:
+    """One line to an `open_output` file; a full disk or a lost file is an `InputError` naming it."""
+    try:
+        file.write(line + "\n")
+    except OSError as error:
+        raise _write_error(Path(file.name), error) from None
+
+
 def atomic_write_text(path: Path, text: str) -> None:
     """Write through a temporary file in the same folder and rename, so a reader never sees half a file."""
     atomic_write_bytes(path, text.encode("utf-8"))
 
 
 def atomic_write_bytes(path: Path, data: bytes) -> None:
-    """`atomic_write_text` for binary files (a PNG, say)."""
+    """`atomic_write_text` for binary files (a PNG, say). A symlink is followed (its target is
+    replaced, the link stays); a device or pipe is written in place, as a rename would replace it."""
     path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    handle, temporary = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
+    check_writable(path)
+    if path.exists() and not path.is_file():
+        try:
+            with path.open("wb") as file:
+                file.write(data)
+        except OSError as error:
+            raise _write_error(path, error) from None
+        return
+    target = path.resolve()
+    handle, temporary = tempfile.mkstemp(prefix=f".{target.name}.", suffix=".tmp", dir=target.parent)
     try:
-        os.chmod(temporary, path.stat().st_mode & 0o777 if path.exists() else 0o644)
+        os.chmod(temporary, target.stat().st_mode & 0o777 if target.exists() else 0o644)
         with os.fdopen(handle, "wb") as file:
             file.write(data)
             file.flush()
             os.fsync(file.fileno())
-        os.replace(temporary, path)
+        os.replace(temporary, target)
+    except OSError as error:
+        Path(temporary).unlink(missing_ok=True)
+        raise _write_error(path, error) from None
     except BaseException:
         Path(temporary).unlink(missing_ok=True)
         raise

@@ -22,6 +22,7 @@ from masquerade.events import (
     SessionStart,
     TransitionStart,
     WatchdogEvent,
+    read_event_log,
 )
 
 CliRunner = Callable[[Sequence[str]], tuple[int, str, str]]  # fixture of conftest.py
@@ -268,8 +269,9 @@ def session(path: Path) -> list[Event]:
         PersonOfInterestChange(1.0, None, "a"),
         joints(1.30),  # written
         decision(1.305, "greet", "a", STAND),
-        joints(1.31),  # dropped by the 25 Hz thinning (0.01 s after the last one written)
-        joints(1.35),  # written
+        joints(1.31),  # written though 0.01 s after the last one: the first after a decision
+        joints(1.33),  # dropped by the 25 Hz thinning
+        joints(1.35),  # written: a thinning period after the last one
         frame(2.0, ["a"], "a"),
     ]
     log = EventLog(path)
@@ -279,13 +281,13 @@ def session(path: Path) -> list[Event]:
     return events
 
 
-def test_metrics_from_a_written_log_see_only_the_thinned_joints(tmp_path: Path) -> None:
+def test_metrics_from_a_written_log_equal_the_live_ones_though_joints_are_thinned(tmp_path: Path) -> None:
     path = tmp_path / "session.jsonl"
     events = session(path)
-    live = compute_metrics(events).latency.reaction
-    logged = metrics_from_log(path).latency.reaction
-    assert live.median == pytest.approx(1.31 - 1.0)
-    assert logged.median == pytest.approx(1.35 - 1.0)  # up to one thinning period later
+    live = compute_metrics(events)
+    assert live.latency.reaction.median == pytest.approx(1.31 - 1.0)
+    assert metrics_from_log(path) == live
+    assert [e.t for e in read_event_log(path) if isinstance(e, JointsEvent)] == [1.30, 1.31, 1.35]
 
 
 def test_cli_metrics_json_and_table(tmp_path: Path, run_cli: CliRunner) -> None:
@@ -294,7 +296,7 @@ def test_cli_metrics_json_and_table(tmp_path: Path, run_cli: CliRunner) -> None:
     code, out, _ = run_cli(["metrics", str(path), "--json"])
     assert code == 0
     data = json.loads(out)
-    assert data["latency"]["reaction"]["median"] == pytest.approx(0.35)
+    assert data["latency"]["reaction"]["median"] == pytest.approx(0.31)
     assert data["decisions"] == 1 and data["people"] == 1
     assert data["time_to_first_engagement"] == pytest.approx(0.305)
     code, out, _ = run_cli(["metrics", str(path)])

@@ -21,7 +21,7 @@ from masquerade.actions.commands import FaceCommand, JointCommand, JointSpec
 from masquerade.drivers.base import Driver
 from masquerade.drivers.messages import FaceMessage, HelloMessage, JointLimits, JointsMessage, decode, encode
 from masquerade.drivers.safety import ViolationCallback
-from masquerade.io import InputError, format_validation_error
+from masquerade.io import InputError, format_validation_error, open_output, write_line
 
 
 class RecordDriver(Driver):
@@ -30,12 +30,11 @@ class RecordDriver(Driver):
     ) -> None:
         super().__init__(joints, on_violation)
         self.path = Path(path)
-        self.path.parent.mkdir(parents=True, exist_ok=True)
-        self._file: IO[str] = self.path.open("w", encoding="utf-8")
+        self._file: IO[str] = open_output(self.path)
         self._write(encode(HelloMessage(joints=tuple(JointLimits.of(spec) for spec in self.joints))))
 
     def _write(self, line: str) -> None:
-        self._file.write(line + "\n")
+        write_line(self._file, line)
 
     def _forward(self, command: JointCommand) -> None:
         self._write(encode(JointsMessage.of(command)))

@@ -19,8 +19,8 @@ Definitions (times are the events' `t`, seconds on the runtime's clock):
   `TransitionStart` to the decision's motion after the decision and before the next decision
   (exact: the runtime publishes it when the new motion begins). Without one (the motion did not
   change, or the runtime published no transitions) it is the first `JointsEvent` after the
-  decision, which the event log thins to 25 Hz by default, so it may be up to 40 ms late;
-  `motion_start` counts which source each reaction used. A decision followed by neither before
+  decision (the event log thins joints to 25 Hz but always keeps that one, so a log gives the
+  run's own figures); `motion_start` counts which source each reaction used. A decision followed by neither before
   the next decision (or the end) never moved the robot: its stimuli are counted `unexecuted`.
 - **Distinct states per minute**: the mean, over consecutive whole minutes from the first event,
   of the number of states the robot was in for some time during the minute (a log shorter than
