@@ -63,7 +63,7 @@ def test_a_full_disk_is_one_clear_error_and_the_device_stays():
 def test_unwritable_outputs_are_refused_before_the_work(tmp_path: Path):
     with pytest.raises(InputError, match="is a folder"):
         check_writable(tmp_path)
-    with pytest.raises(InputError, match="/proc/.*cannot write"):
+    with pytest.raises(InputError, match=r"/proc/.*cannot write"):
         check_writable(Path("/proc/masquerade-out.json"))
     blocker = tmp_path / "file"
     blocker.write_text("")
