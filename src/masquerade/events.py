@@ -12,7 +12,7 @@ from dataclasses import asdict, dataclass, fields
 from pathlib import Path
 from typing import IO, Any, ClassVar, Protocol
 
-from masquerade.io import InputError, open_output, write_line
+from masquerade.io import InputError, jsonl_lines, open_output, write_line
 
 
 @dataclass(frozen=True, slots=True)
@@ -236,15 +236,13 @@ class EventLog:
 
 
 def read_event_log(path: Path) -> Iterator[Event]:
-    """Events of a JSONL log in order; a bad line is an `InputError` naming the file and line."""
-    path = Path(path)
-    if not path.is_file():
-        raise InputError(f"{path}: no such file")
-    with path.open(encoding="utf-8") as file:
-        for number, line in enumerate(file, start=1):
-            if not line.strip():
-                continue
-            try:
-                yield event_from_dict(json.loads(line))
-            except (ValueError, TypeError, KeyError) as error:
-                raise InputError(f"{path}:{number}: {error}") from None
+    """Events of a JSONL log in order; a bad line is an `InputError` naming the file and line (a last
+    line cut off by a crash is left out with a warning)."""
+    for where, line in jsonl_lines(Path(path)):
+        try:
+            data = json.loads(line)
+            if not isinstance(data, dict):
+                raise ValueError(f"an event is a JSON object, got {type(data).__name__}")
+            yield event_from_dict(data)
+        except (ValueError, TypeError, KeyError, AttributeError) as error:
+            raise InputError(f"{where}: {error}") from None

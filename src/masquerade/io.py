@@ -8,7 +8,9 @@ from __future__ import annotations
 
 import json
 import os
+import sys
 import tempfile
+from collections.abc import Iterator
 from pathlib import Path
 from typing import IO, Any, TypeVar
 
@@ -53,6 +55,36 @@ def read_data(path: Path) -> Any:
         raise InputError(f"{path}: invalid JSON at {where}: {error.msg}") from None
     except yaml.YAMLError as error:
         raise InputError(f"{path}: invalid YAML: {error}") from None
+
+
+def jsonl_lines(path: Path) -> Iterator[tuple[str, str]]:
+    """("file:line", text) of each non-blank line of a JSONL file, read as it goes. A last line cut
+    off (no newline and not valid JSON: its writer was killed) is left out with a warning on stderr,
+    so a crashed recording is read up to it."""
+    path = Path(path)
+    try:
+        file = path.open("rb")
+    except FileNotFoundError:
+        raise InputError(f"{path}: no such file") from None
+    except OSError as error:
+        raise InputError(f"{path}: cannot read: {error.strerror or error}") from None
+    with file:
+        for number, raw in enumerate(file, start=1):
+            cut = not raw.endswith(b"\n")
+            try:
+                line = raw.decode("utf-8")
+                if cut:
+                    json.loads(line)
+            except (UnicodeDecodeError, json.JSONDecodeError):
+                if not cut:
+                    raise InputError(f"{path}:{number}: not UTF-8 text") from None
+                print(
+                    f"warning: {path}:{number}: the last line is cut off; read up to the line before",
+                    file=sys.stderr,
+                )
+                return
+            if line.strip():
+                yield f"{path}:{number}", line
 
 
 def load_model(model: type[ModelT], path: Path) -> ModelT:

@@ -66,3 +66,19 @@ def test_ros2_config_prints_the_drivers_cyclone_configuration() -> None:
     root = ET.fromstring(result.output)
     assert root.tag == "CycloneDDS"
     assert root.find("./Domain/General/Interfaces/NetworkInterface").get("address") == "127.0.0.1"  # type: ignore[union-attr]
+
+
+def test_a_recording_cut_off_mid_line_replays_up_to_it(
+    joints: tuple[JointSpec, ...], tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    source = tmp_path / "source.jsonl"
+    with open_driver(f"record:{source}", joints) as driver:
+        for k in range(3):
+            driver.send(JointCommand(0.01 * k, NAMES, (0.01 * k, 0.0, 0.0), (1.0, 0.0, 0.0), (0.0, 0.0, 0.0)))
+    source.write_bytes(source.read_bytes() + b'{"type":"joints","t":0.03,"names":["wai')
+    with pytest.raises(SystemExit) as exit_:
+        main(["drivers", "replay", str(source), "--speed", "0"])
+    assert exit_.value.code == 0
+    out, err = capsys.readouterr()
+    assert "replayed 3 commands" in out
+    assert f"warning: {source}:5: the last line is cut off" in err

@@ -311,3 +311,14 @@ def test_cli_metrics_bad_log_names_the_line(tmp_path: Path, run_cli: CliRunner) 
     code, out, err = run_cli(["metrics", str(path)])
     assert (code, out) == (1, "")
     assert f"{path}:2: unknown event kind 'dance'" in err
+
+
+def test_a_log_cut_off_mid_line_is_read_up_to_it(tmp_path: Path, run_cli: CliRunner) -> None:
+    path = tmp_path / "session.jsonl"
+    session(path)
+    whole = path.read_bytes()
+    code, expected, _ = run_cli(["metrics", str(path), "--json"])
+    path.write_bytes(whole + b'{"kind":"frame","t":2.04,"peo')
+    code, out, err = run_cli(["metrics", str(path), "--json"])
+    assert code == 0 and out == expected
+    assert "the last line is cut off" in err

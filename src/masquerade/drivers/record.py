@@ -21,7 +21,7 @@ from masquerade.actions.commands import FaceCommand, JointCommand, JointSpec
 from masquerade.drivers.base import Driver
 from masquerade.drivers.messages import FaceMessage, HelloMessage, JointLimits, JointsMessage, decode, encode
 from masquerade.drivers.safety import ViolationCallback
-from masquerade.io import InputError, format_validation_error, open_output, write_line
+from masquerade.io import InputError, format_validation_error, jsonl_lines, open_output, write_line
 
 
 class RecordDriver(Driver):
@@ -65,27 +65,19 @@ class Recording:
 def read_recording(path: Path | str) -> Recording:
     """Read a record driver's file; a bad line is an `InputError` naming the file, line and field."""
     path = Path(path)
-    try:
-        lines = path.read_text(encoding="utf-8").splitlines()
-    except FileNotFoundError:
-        raise InputError(f"{path}: no such file") from None
-    except (OSError, UnicodeDecodeError) as error:
-        raise InputError(f"{path}: cannot read: {error}") from None
     joints: tuple[JointSpec, ...] | None = None
     commands: list[JointCommand | FaceCommand] = []
-    for number, line in enumerate(lines, start=1):
-        if not line.strip():
-            continue
+    for where, line in jsonl_lines(path):
         try:
             message = decode(line)
         except ValidationError as error:
-            raise InputError(format_validation_error(error, f"{path}:{number}")) from None
+            raise InputError(format_validation_error(error, where)) from None
         if isinstance(message, HelloMessage):
             if joints is not None:
-                raise InputError(f"{path}:{number}: a second hello line")
+                raise InputError(f"{where}: a second hello line")
             joints = tuple(limits.spec() for limits in message.joints)
         elif joints is None:
-            raise InputError(f"{path}:{number}: the first line must be the hello line")
+            raise InputError(f"{where}: the first line must be the hello line")
         else:
             commands.append(message.command())
     if joints is None:

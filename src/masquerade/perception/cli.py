@@ -6,9 +6,9 @@ scenario or a replay runs as fast as the machine allows and prints the same line
 
 from __future__ import annotations
 
-import contextlib
 import json
-from collections.abc import Iterator
+import signal
+from collections.abc import Callable, Iterator
 from pathlib import Path
 from typing import TYPE_CHECKING, Annotated
 
@@ -33,8 +33,10 @@ PoseModelOption = Annotated[
 ]
 
 
-def _frames(source: str, seconds: float | None, pose_model: Path | None) -> Iterator[Frame]:
-    """The source's frames on a simulated clock stepping at its frame rate."""
+def _frames(
+    source: str, seconds: float | None, pose_model: Path | None, stopped: Callable[[], bool] = bool
+) -> Iterator[Frame]:
+    """The source's frames on a simulated clock stepping at its frame rate, until `stopped()`."""
     from masquerade.perception.sources import open_source
 
     options = {"pose_model": pose_model} if pose_model is not None else {}
@@ -45,7 +47,7 @@ def _frames(source: str, seconds: float | None, pose_model: Path | None) -> Iter
     try:
         step = 1.0 / stream.frame_rate
         k = 0
-        while k * step < end:
+        while k * step < end and not stopped():
             frame = stream.read(k * step)
             if frame is not None:
                 yield frame
@@ -88,11 +90,17 @@ def record(
     seconds: SecondsOption = None,
     pose_model: PoseModelOption = None,
 ) -> None:
-    """Write a source's skeletons to a JSONL recording (written at the end, atomically)."""
+    """Write a source's skeletons to a JSONL recording as they come; Ctrl-C or SIGTERM ends it cleanly."""
     from masquerade.perception.formats.jsonl import write_recording
 
-    frames: list[Frame] = []
-    with contextlib.suppress(KeyboardInterrupt):  # a live source runs until stopped: keep what was recorded
-        frames.extend(_frames(source, seconds, pose_model))
-    write_recording(output, frames)
-    typer.echo(f"{output}: {len(frames)} frames")
+    stop: list[int] = []
+    previous = {
+        number: signal.signal(number, lambda n, _: stop.append(n))
+        for number in (signal.SIGINT, signal.SIGTERM)
+    }
+    try:
+        count = write_recording(output, _frames(source, seconds, pose_model, lambda: bool(stop)))
+    finally:
+        for number, handler in previous.items():
+            signal.signal(number, handler)
+    typer.echo(f"{output}: {count} frames")

@@ -1,7 +1,7 @@
 """The skeleton recording of DESIGN.md: one JSON frame a line, robot base frame, metres.
 
 `{"t": 12.033, "people": [{"id": "3", "keypoints": {"nose": [x, y, z], ...}}]}`; a missing keypoint is
-absent. Reading drops non-finite points (some writers emit NaN); writing is atomic.
+absent. Reading drops non-finite points (some writers emit NaN); writing streams line by line.
 """
 
 from __future__ import annotations
@@ -11,7 +11,7 @@ import math
 from collections.abc import Iterable
 from pathlib import Path
 
-from masquerade.io import InputError, atomic_write_text, read_text
+from masquerade.io import InputError, jsonl_lines, open_output, write_line
 from masquerade.perception.skeleton import Frame, Skeleton
 
 
@@ -57,15 +57,15 @@ def _is_number(value: object) -> bool:
 
 def read_recording(path: Path | str) -> tuple[Frame, ...]:
     """All frames of a recording, in file order; errors name the file and line."""
-    path = Path(path)
-    text = read_text(path)
-    frames = []
-    for number, line in enumerate(text.splitlines(), start=1):
-        if line.strip():
-            frames.append(frame_from_json(line, f"{path}:{number}"))
-    return tuple(frames)
+    return tuple(frame_from_json(line, where) for where, line in jsonl_lines(Path(path)))
 
 
-def write_recording(path: Path | str, frames: Iterable[Frame]) -> None:
-    """Write frames atomically: a reader sees the old file or the whole new one."""
-    atomic_write_text(Path(path), "".join(frame_to_json(frame) + "\n" for frame in frames))
+def write_recording(path: Path | str, frames: Iterable[Frame]) -> int:
+    """Write frames as they come, one line each (a killed writer leaves every frame but the last,
+    like a bag recorder); returns how many were written."""
+    count = 0
+    with open_output(Path(path)) as file:
+        for frame in frames:
+            write_line(file, frame_to_json(frame))
+            count += 1
+    return count
