@@ -17,11 +17,23 @@ from typing import IO, Any, TypeVar
 import yaml
 from pydantic import BaseModel, ValidationError
 
+from masquerade.errors import InputError
+
 ModelT = TypeVar("ModelT", bound=BaseModel)
 
-
-class InputError(Exception):
-    """Bad input from a user or a file: the CLI prints the message and exits with status 1."""
+__all__ = [
+    "InputError",
+    "atomic_write_bytes",
+    "atomic_write_text",
+    "check_writable",
+    "format_validation_error",
+    "jsonl_lines",
+    "load_model",
+    "open_output",
+    "read_data",
+    "read_text",
+    "write_line",
+]
 
 
 def format_validation_error(error: ValidationError, source: str) -> str:

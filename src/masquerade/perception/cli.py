@@ -1,4 +1,4 @@
-"""`masquerade observe SOURCE` and `masquerade record SOURCE -o FILE.jsonl`.
+"""`masquerade record SOURCE -o FILE.jsonl`, and the frames of a source for `observe`.
 
 Both drive the source on a simulated clock at its frame rate (live sources block in `read`), so a
 scenario or a replay runs as fast as the machine allows and prints the same lines every time.
@@ -6,7 +6,6 @@ scenario or a replay runs as fast as the machine allows and prints the same line
 
 from __future__ import annotations
 
-import json
 import signal
 from collections.abc import Callable, Iterator
 from pathlib import Path
@@ -33,7 +32,7 @@ PoseModelOption = Annotated[
 ]
 
 
-def _frames(
+def source_frames(
     source: str, seconds: float | None, pose_model: Path | None, stopped: Callable[[], bool] = bool
 ) -> Iterator[Frame]:
     """The source's frames on a simulated clock stepping at its frame rate, until `stopped()`."""
@@ -56,34 +55,6 @@ def _frames(
         stream.close()
 
 
-def observe(
-    source: SourceArgument,
-    as_json: Annotated[bool, typer.Option("--json", help="One JSON object per frame.")] = False,
-    seconds: SecondsOption = None,
-    pose_model: PoseModelOption = None,
-) -> None:
-    """Print, per frame and person, the observation, the curiosity and the person of interest."""
-    from masquerade.behavior.turn_taking import TurnTaking
-    from masquerade.perception.engine import Perception
-
-    perception = Perception()
-    turns = TurnTaking()
-    for frame in _frames(source, seconds, pose_model):
-        guests = perception.update(frame)
-        interest = turns.update(frame.t, guests)
-        people = [
-            {"id": g.id, "observation": g.observation.key, "curiosity": round(g.curiosity, 4)} for g in guests
-        ]
-        if as_json:
-            typer.echo(json.dumps({"t": round(frame.t, 4), "people": people, "person_of_interest": interest}))
-        else:
-            line = "  ".join(
-                f"{'*' if p['id'] == interest else ' '}{p['id']} Φ={p['curiosity']:.2f} {p['observation']}"
-                for p in people
-            )
-            typer.echo(f"{frame.t:8.3f}  {line or 'nobody'}")
-
-
 def record(
     source: SourceArgument,
     output: Annotated[Path, typer.Option("--output", "-o", help="The JSONL recording to write.")],
@@ -99,7 +70,7 @@ def record(
         for number in (signal.SIGINT, signal.SIGTERM)
     }
     try:
-        count = write_recording(output, _frames(source, seconds, pose_model, lambda: bool(stop)))
+        count = write_recording(output, source_frames(source, seconds, pose_model, lambda: bool(stop)))
     finally:
         for number, handler in previous.items():
             signal.signal(number, handler)
