@@ -11,7 +11,7 @@ import typer
 
 from masquerade.actions.cli import actions_app
 from masquerade.behavior.cli import check, observe, show
-from masquerade.cli_support import JsonFlag, echo_json
+from masquerade.cli_support import JsonFlag, echo_json, positive
 from masquerade.drivers.cli import app as drivers_app
 from masquerade.errors import InputError, MasqueradeError
 from masquerade.evaluation.cli import bench, evaluate, metrics, soak, study_app
@@ -91,7 +91,9 @@ SeedOption = Annotated[
     int, typer.Option("--seed", help="Seeds the scenario's noise and the stochastic rows.")
 ]
 LogOption = Annotated[Path | None, typer.Option("--log", help="Write every event to this JSONL file.")]
-SecondsOption = Annotated[float | None, typer.Option("--seconds", help="Stop after this many seconds.")]
+SecondsOption = Annotated[
+    float | None, typer.Option("--seconds", help="Stop after this many seconds.", callback=positive)
+]
 
 
 def _serve(runtime: Runtime, seconds: float | None, log: Path | None) -> float:
@@ -188,7 +190,9 @@ def demo(
     scenario: Annotated[str, typer.Option("--scenario", help="Scenario played in a loop.")] = "cafe",
     seconds: SecondsOption = None,
     port: Annotated[int, typer.Option("--port", help="Port of the web view.")] = 8080,
-    speed: Annotated[float, typer.Option("--speed", help="Simulation speed, × real time.")] = 1.0,
+    speed: Annotated[
+        float, typer.Option("--speed", help="Simulation speed, × real time.", callback=positive)
+    ] = 1.0,
     seed: SeedOption = 0,
 ) -> None:
     """The main job on the embedded default: a café of scripted visitors, a persona, the robot in the browser."""
@@ -214,7 +218,9 @@ def demo(
 def replay(
     log: Annotated[Path, typer.Argument(help="An event log written with --log.")],
     port: Annotated[int, typer.Option("--port", help="Port of the web view.")] = 8080,
-    speed: Annotated[float, typer.Option("--speed", help="Replay speed, × real time.")] = 1.0,
+    speed: Annotated[
+        float, typer.Option("--speed", help="Replay speed, × real time.", callback=positive)
+    ] = 1.0,
     stay: Annotated[
         bool, typer.Option("--stay/--exit", help="Keep the view open after the log ends.")
     ] = True,

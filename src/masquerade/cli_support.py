@@ -1,11 +1,14 @@
-"""What every `masquerade` subcommand shares: the `--json` flag and how JSON is printed."""
+"""What every `masquerade` subcommand shares: the `--json` flag, how JSON is printed, number checks."""
 
 from __future__ import annotations
 
 import json
+import math
 from typing import Annotated
 
 import typer
+
+from masquerade.errors import InputError
 
 JsonFlag = Annotated[bool, typer.Option("--json", help="Print JSON instead of tables.")]
 
@@ -13,3 +16,10 @@ JsonFlag = Annotated[bool, typer.Option("--json", help="Print JSON instead of ta
 def echo_json(data: object) -> None:
     """Indented UTF-8 JSON on stdout; NaN is refused, since strict JSON readers reject it."""
     typer.echo(json.dumps(data, indent=2, ensure_ascii=False, allow_nan=False))
+
+
+def positive(param: typer.CallbackParam, value: float | None) -> float | None:
+    """An option callback refusing what would run forever, backwards or not at all: nan, ±inf, ≤ 0."""
+    if value is not None and not (math.isfinite(value) and value > 0):
+        raise InputError(f"{param.opts[0]} must be a positive number, got {value}")
+    return value

@@ -8,11 +8,13 @@ from __future__ import annotations
 
 import json
 from collections.abc import Iterator
-from dataclasses import asdict, dataclass, fields
+from dataclasses import asdict, dataclass
 from pathlib import Path
 from typing import IO, Any, ClassVar, Protocol
 
-from masquerade.io import InputError, jsonl_lines, open_output, write_line
+from pydantic import TypeAdapter, ValidationError
+
+from masquerade.io import InputError, format_validation_error, jsonl_lines, open_output, write_line
 
 
 @dataclass(frozen=True, slots=True)
@@ -98,6 +100,10 @@ class JointsEvent:
     names: tuple[str, ...]
     positions: tuple[float, ...]
 
+    def __post_init__(self) -> None:
+        if len(self.names) != len(self.positions):
+            raise ValueError(f"{len(self.names)} joint names but {len(self.positions)} positions")
+
 
 @dataclass(frozen=True, slots=True)
 class FaceEvent:
@@ -175,25 +181,19 @@ def event_to_dict(event: Event) -> dict[str, Any]:
     return {"kind": event.kind, **asdict(event)}
 
 
-def event_from_dict(data: dict[str, Any]) -> Event:
-    """Rebuild an event from its log form; raises ValueError naming what is wrong."""
-    kind = data.get("kind")
-    cls = EVENT_TYPES.get(str(kind))
-    if cls is None:
-        raise ValueError(f"unknown event kind {kind!r}")
-    values = {f.name: data[f.name] for f in fields(cls) if f.name in data}
-    missing = [f.name for f in fields(cls) if f.name not in data]
-    if missing:
-        raise ValueError(f"{kind} event lacks {', '.join(missing)}")
-    if cls is FrameEvent:
-        values["people"] = tuple(
-            PersonFrame(**{**p, "keypoints": {k: tuple(v) for k, v in p["keypoints"].items()}})
-            for p in values["people"]
-        )
-    elif cls is JointsEvent:
-        values["names"] = tuple(values["names"])
-        values["positions"] = tuple(values["positions"])
-    event: Event = cls(**values)
+_ADAPTERS = {kind: TypeAdapter(cls) for kind, cls in EVENT_TYPES.items()}
+
+
+def event_from_json(line: str) -> Event:
+    """Rebuild an event from its log line, checking every field's type (pydantic, strict: a log is
+    written by the tool, so a string time or a short list is damage, not a format to guess at)."""
+    data = json.loads(line)
+    if not isinstance(data, dict):
+        raise ValueError(f"an event is a JSON object, got {type(data).__name__}")
+    adapter = _ADAPTERS.get(str(data.get("kind")))
+    if adapter is None:
+        raise ValueError(f"unknown event kind {data.get('kind')!r}")
+    event: Event = adapter.validate_json(line, strict=True)
     return event
 
 
@@ -236,13 +236,12 @@ class EventLog:
 
 
 def read_event_log(path: Path) -> Iterator[Event]:
-    """Events of a JSONL log in order; a bad line is an `InputError` naming the file and line (a last
-    line cut off by a crash is left out with a warning)."""
+    """Events of a JSONL log in order; a bad line is an `InputError` naming the file, line and field
+    (a last line cut off by a crash is left out with a warning)."""
     for where, line in jsonl_lines(Path(path)):
         try:
-            data = json.loads(line)
-            if not isinstance(data, dict):
-                raise ValueError(f"an event is a JSON object, got {type(data).__name__}")
-            yield event_from_dict(data)
-        except (ValueError, TypeError, KeyError, AttributeError) as error:
+            yield event_from_json(line)
+        except ValidationError as error:
+            raise InputError(format_validation_error(error, where)) from None
+        except ValueError as error:
             raise InputError(f"{where}: {error}") from None

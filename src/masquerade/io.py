@@ -90,6 +90,8 @@ def jsonl_lines(path: Path) -> Iterator[tuple[str, str]]:
             except (UnicodeDecodeError, json.JSONDecodeError):
                 if not cut:
                     raise InputError(f"{path}:{number}: not UTF-8 text") from None
+                if number == 1:
+                    raise InputError(f"{path}: not a JSONL file (no whole line)") from None
                 print(
                     f"warning: {path}:{number}: the last line is cut off; read up to the line before",
                     file=sys.stderr,

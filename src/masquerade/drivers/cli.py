@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 from pathlib import Path
 from typing import Annotated
 
@@ -43,7 +44,7 @@ def replay(
     from masquerade.drivers.record import read_recording
     from masquerade.drivers.registry import open_driver
 
-    if speed < 0:
+    if not (0 <= speed < math.inf):
         raise InputError(f"--speed must be ≥ 0, got {speed}")
     session = read_recording(recording)
     if not session.commands:

@@ -13,6 +13,8 @@ from typing import TYPE_CHECKING, Annotated
 
 import typer
 
+from masquerade.cli_support import positive
+
 if TYPE_CHECKING:
     from masquerade.perception.skeleton import Frame
 
@@ -24,7 +26,9 @@ SourceArgument = Annotated[
 ]
 SecondsOption = Annotated[
     float | None,
-    typer.Option("--seconds", "-s", help="Stop after this many seconds (default: the source's end)."),
+    typer.Option(
+        "--seconds", "-s", help="Stop after this many seconds (default: the source's end).", callback=positive
+    ),
 ]
 PoseModelOption = Annotated[
     Path | None,

@@ -9,7 +9,7 @@ from typing import Annotated
 import typer
 
 from masquerade.cli_support import echo_json
-from masquerade.io import InputError
+from masquerade.io import InputError, check_writable
 
 SAMPLING_TEMPERATURE = 0.7  # the default when several samples are asked for and no temperature is
 
@@ -68,6 +68,7 @@ def infuse_command(
     from masquerade.persona.llm import create_llm
     from masquerade.vocabulary import load_vocabulary
 
+    check_writable(output)  # before the language model's calls, not after them
     chosen = backend or ("openai" if model or base_url else "offline")
     if chosen not in BACKENDS:
         raise InputError(f"unknown backend {chosen!r}; one of: {', '.join(BACKENDS)}")

@@ -1,0 +1,99 @@
+"""Bad input from a new user: one clear line naming what is wrong, exit status 1, nothing clobbered."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from masquerade.cli import main
+
+
+def run(capsys: pytest.CaptureFixture[str], *args: str) -> tuple[int, str, str]:
+    try:
+        main(list(args))
+        code = 0
+    except SystemExit as exit_:
+        code = int(exit_.code or 0)
+    out, err = capsys.readouterr()
+    return code, out, err
+
+
+def refused(capsys: pytest.CaptureFixture[str], *args: str) -> str:
+    """The one line of a refused command (and no traceback)."""
+    code, _, err = run(capsys, *args)
+    assert code == 1, err
+    assert err.startswith("error: ") and err.count("\n") == 1 and "Traceback" not in err, err
+    return err
+
+
+@pytest.mark.parametrize(
+    "args",
+    [
+        ("simulate", "--persona", "minion", "--scenario", "greeting", "--seconds", "nan"),
+        ("simulate", "--persona", "minion", "--scenario", "greeting", "--seconds", "-5"),
+        ("demo", "--speed", "0", "--seconds", "1"),
+        ("demo", "--speed", "nan", "--seconds", "1"),
+        ("record", "sim:greeting", "-o", "unused.jsonl", "--seconds", "inf"),
+        ("replay", "unused.jsonl", "--speed", "-1"),
+    ],
+)
+def test_numbers_that_would_run_forever_backwards_or_not_at_all(capsys, args):
+    flag = next(a for a in args if a in ("--seconds", "--speed"))
+    assert f"{flag} must be a positive number" in refused(capsys, *args)
+
+
+def test_drivers_replay_speed_nan(capsys, tmp_path: Path):
+    assert "--speed must be ≥ 0, got nan" in refused(
+        capsys, "drivers", "replay", str(tmp_path / "r.jsonl"), "--speed", "nan"
+    )
+
+
+@pytest.mark.parametrize(
+    "args",
+    [
+        ("simulate", "--persona", "minion", "--scenario", "greeting", "--log", "{out}"),
+        ("record", "sim:greeting", "-o", "{out}"),
+        ("actions", "export", "read_book", "yawn", "-o", "{out}"),
+        ("infuse", "a shy cat", "-o", "{out}", "--model", "m", "--base-url", "http://127.0.0.1:9/v1"),
+    ],
+)
+@pytest.mark.parametrize("out", ["folder", "/proc/masquerade-out"])
+def test_an_unwritable_output_is_refused_before_the_work(capsys, tmp_path: Path, args, out):
+    """A folder as the file, or a place no file can go: named before any work (the infuser's
+    language model is never called: nothing listens on its port)."""
+    target = str(tmp_path) if out == "folder" else out
+    line = refused(capsys, *(a.replace("{out}", target) for a in args))
+    assert line.startswith(f"error: {target}: ") and ("is a folder" in line or "cannot write" in line)
+
+
+@pytest.mark.skipif(not Path("/dev/full").is_char_device(), reason="needs /dev/full")
+def test_a_full_disk_is_one_line_and_the_device_stays(capsys):
+    assert "No space left" in refused(capsys, "actions", "export", "read_book", "yawn", "-o", "/dev/full")
+    assert Path("/dev/full").is_char_device()
+
+
+@pytest.mark.parametrize(
+    ("line", "message"),
+    [
+        ("[1, 2]", "an event is a JSON object, got list"),
+        ('"frame"', "an event is a JSON object, got str"),
+        (
+            '{"kind":"frame","t":"soon","people":[],"person_of_interest":null}',
+            "t: Input should be a valid number",
+        ),
+        ('{"kind":"joints","t":0.1,"names":["a","b"],"positions":[1.0]}', "2 joint names but 1 positions"),
+    ],
+)
+@pytest.mark.parametrize("command", ["metrics", "replay"])
+def test_a_damaged_event_log_line_is_named(capsys, tmp_path: Path, line, message, command):
+    log = tmp_path / "bad.jsonl"
+    log.write_text(line + "\n")
+    extra = ("--exit", "--port", "0") if command == "replay" else ()
+    assert f"{log}:1: " in (err := refused(capsys, command, str(log), *extra)) and message in err
+
+
+def test_a_binary_file_is_not_a_log(capsys, tmp_path: Path):
+    log = tmp_path / "binary.jsonl"
+    log.write_bytes(bytes(range(256)) * 4)
+    assert "binary.jsonl" in refused(capsys, "metrics", str(log))
