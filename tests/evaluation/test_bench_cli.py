@@ -3,12 +3,15 @@
 from __future__ import annotations
 
 import asyncio
+import io
 import json
 import random
 
 import pytest
+from rich.console import Console
 
 from masquerade.evaluation.bench import LocalChatServer, median_seconds
+from masquerade.evaluation.cli import bench_table
 from masquerade.evaluation.recognition import Case, Choice, Trace, trace_features
 from masquerade.persona.llm import OpenAIChat, Request
 from masquerade.vocabulary import default_vocabulary
@@ -70,6 +73,10 @@ def test_bench_json_gives_every_figure(run_cli):
         assert mediapipe["fps"] > 0
     else:
         assert "install masquerade[camera]" in mediapipe["reason"] or "no pose model" in mediapipe["reason"]
+    printed = io.StringIO()
+    Console(file=printed, width=200).print(bench_table(figures))  # what `bench` without --json prints
+    assert "infusion, batched mode, 200 ms per answer, 8 in flight" in printed.getvalue()
+    assert "MediaPipe pose" in printed.getvalue()
 
 
 @pytest.mark.benchmark(group="recognition")

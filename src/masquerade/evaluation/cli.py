@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from pathlib import Path
-from typing import TYPE_CHECKING, Annotated
+from typing import TYPE_CHECKING, Annotated, Any
 
 import typer
 
@@ -328,15 +328,20 @@ def bench(
     as_json: JsonFlag = False,
 ) -> None:
     """How fast each stage runs here: medians over repeated runs, with the machine in the header."""
-    from rich.markup import escape
-    from rich.table import Table
-
     from masquerade.evaluation.bench import BenchConfig, run_bench
 
     figures = run_bench(BenchConfig.quick() if quick else BenchConfig(), pose_model)
     if as_json:
         echo_json(figures)
         return
+    _print(bench_table(figures), f"bench took {figures['bench_seconds']:.0f} s")
+
+
+def bench_table(figures: dict[str, Any]) -> Table:
+    """The figures of `bench --json` as a table, one row per figure."""
+    from rich.markup import escape
+    from rich.table import Table
+
     info = figures["machine"]
     table = Table(
         title=f"{info['cpu']}, {info['cores']} cores, load {info['load_average']}, Python {info['python']}; "
@@ -351,11 +356,19 @@ def bench(
     table.add_row("full-robot transition solve (ms)", f"{figures['transition_solve_ms']:.3f}")
     for size, value in figures["simulation_speed_x_real_time"].items():
         table.add_row(f"simulation, {size} visitors (× real time)", f"{value:.1f}")
-    for mode, row in figures["infusion"].items():
+    infusion = dict(figures["infusion"])
+    slow_server = infusion.pop("latency_200ms", {})
+    for mode, row in infusion.items():
         table.add_row(
             f"infusion, {mode} mode, local server (calls / s per persona)",
             f"{row['median_calls']:g} / {row['median_seconds']:.2f}",
         )
+    for mode, by_concurrency in slow_server.items():
+        for concurrency, row in by_concurrency.items():
+            table.add_row(
+                f"infusion, {mode} mode, 200 ms per answer, {concurrency} in flight (calls / s)",
+                f"{row['median_calls']:g} / {row['median_seconds']:.2f}",
+            )
     mediapipe = figures["mediapipe"]
     table.add_row(
         "MediaPipe pose (frames per second)",
@@ -363,4 +376,4 @@ def bench(
         if mediapipe["available"]
         else escape(f"unavailable: {mediapipe['reason']}"),
     )
-    _print(table, f"bench took {figures['bench_seconds']:.0f} s")
+    return table
