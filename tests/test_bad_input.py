@@ -97,3 +97,12 @@ def test_a_binary_file_is_not_a_log(capsys, tmp_path: Path):
     log = tmp_path / "binary.jsonl"
     log.write_bytes(bytes(range(256)) * 4)
     assert "binary.jsonl" in refused(capsys, "metrics", str(log))
+
+
+@pytest.mark.parametrize(
+    ("name", "text"), [("deep.json", "[" * 100_000 + "]" * 100_000), ("deep.yaml", "a: " + "[" * 100_000)]
+)
+def test_a_file_nested_too_deeply_is_one_line(capsys, tmp_path: Path, name, text):
+    path = tmp_path / name
+    path.write_text(text)
+    assert "nested too deeply" in refused(capsys, "check", str(path))

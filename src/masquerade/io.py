@@ -67,6 +67,8 @@ def read_data(path: Path) -> Any:
         raise InputError(f"{path}: invalid JSON at {where}: {error.msg}") from None
     except yaml.YAMLError as error:
         raise InputError(f"{path}: invalid YAML: {error}") from None
+    except RecursionError:
+        raise InputError(f"{path}: nested too deeply to be a masquerade file") from None
 
 
 def jsonl_lines(path: Path) -> Iterator[tuple[str, str]]:

@@ -86,6 +86,14 @@ def test_forward_kinematics_composes_parent_rotation_and_position_channels(tmp_p
         (SMALL.replace("Frames: 2", "Frames: 3"), 17),
         (SMALL.replace("MOTION", "ROOT again"), 16),
         (SMALL[: SMALL.index("MOTION")], 15),
+        (
+            SMALL.replace(
+                "CHANNELS 3 Zrotation Xrotation Yrotation",
+                "CHANNELS 4 Zrotation Xrotation Yrotation Zrotation",
+            ),
+            9,
+        ),
+        (SMALL.replace("Frames: 2", "Frames: 0").split("0 100 0")[0], 17),
     ],
 )
 def test_bad_files_name_the_file_and_line(tmp_path: Path, broken: str, line: int) -> None:

@@ -198,8 +198,9 @@ def read_bvh(path: Path | str) -> BvhClip:
         except (IndexError, ValueError):
             raise lines.error("CHANNELS needs a count") from None
         listed = tuple(words[2:])
-        if len(listed) != count or not set(listed) <= _POSITION_CHANNELS.keys() | _ROTATION_CHANNELS.keys():
-            raise lines.error(f"CHANNELS {count} must list {count} of X/Y/Z position/rotation")
+        known = _POSITION_CHANNELS.keys() | _ROTATION_CHANNELS.keys()
+        if len(listed) != count or len(set(listed)) != count or not set(listed) <= known:
+            raise lines.error(f"CHANNELS {count} must list {count} different X/Y/Z position/rotation channels")
         channels.append(listed)
         while True:
             words = lines.next()
@@ -230,6 +231,8 @@ def read_bvh(path: Path | str) -> BvhClip:
     if words[0] != "Frames:" or len(words) != 2 or not words[1].isdigit():
         raise lines.error("expected 'Frames: N'")
     n_frames = int(words[1])
+    if n_frames == 0:
+        raise lines.error("Frames: 0, a clip needs at least one frame of motion")
     words = lines.next()
     if words[:2] != ["Frame", "Time:"] or len(words) != 3:
         raise lines.error("expected 'Frame Time: SECONDS'")
