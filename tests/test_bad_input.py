@@ -106,3 +106,38 @@ def test_a_file_nested_too_deeply_is_one_line(capsys, tmp_path: Path, name, text
     path = tmp_path / name
     path.write_text(text)
     assert "nested too deeply" in refused(capsys, "check", str(path))
+
+
+GREETING = """name: typo
+visitors:
+  - id: ana
+    timeline:
+      - {at: AT, do: enter, distance: DISTANCE}
+      - {at: 3.5, do: look}
+"""
+
+
+@pytest.mark.parametrize(
+    ("at", "distance", "field"),
+    [
+        (".inf", "1.2", "timeline.0.enter.at"),
+        ("1e300", "1.2", "timeline.0.enter.at"),
+        (".nan", "1.2", "timeline.0.enter.at"),
+        ("0.5", ".inf", "timeline.0.enter.distance"),
+        ("0.5", "1e300", "timeline.0.enter.distance"),
+    ],
+)
+def test_scenario_values_that_never_end_or_never_show_are_refused(
+    capsys, tmp_path: Path, at, distance, field
+):
+    path = tmp_path / "typo.yaml"
+    path.write_text(GREETING.replace("AT", at).replace("DISTANCE", distance))
+    code, _, err = run(capsys, "observe", f"sim:{path}", "--seconds", "1")
+    assert code == 1 and f"visitors.0.{field}" in err and "Traceback" not in err
+
+
+def test_two_visitors_with_one_id_are_refused(capsys, tmp_path: Path):
+    path = tmp_path / "twins.yaml"
+    twin = GREETING.replace("AT", "0.5").replace("DISTANCE", "1.2").split("visitors:\n")[1]
+    path.write_text(f"name: twins\nvisitors:\n{twin}{twin}")
+    assert "two visitors share the id 'ana'" in refused(capsys, "observe", f"sim:{path}", "--seconds", "1")

@@ -200,7 +200,9 @@ def read_bvh(path: Path | str) -> BvhClip:
         listed = tuple(words[2:])
         known = _POSITION_CHANNELS.keys() | _ROTATION_CHANNELS.keys()
         if len(listed) != count or len(set(listed)) != count or not set(listed) <= known:
-            raise lines.error(f"CHANNELS {count} must list {count} different X/Y/Z position/rotation channels")
+            raise lines.error(
+                f"CHANNELS {count} must list {count} different X/Y/Z position/rotation channels"
+            )
         channels.append(listed)
         while True:
             words = lines.next()

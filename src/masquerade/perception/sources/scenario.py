@@ -22,13 +22,21 @@ from pydantic import BaseModel, ConfigDict, Field, model_validator
 from masquerade.io import InputError, load_model
 from masquerade.perception.skeleton import Frame, Skeleton
 
+# Bounds that keep a typo from running forever or putting someone out of sight: no scenario lasts
+# beyond a day, and no camera sees a person 20 m away.
+MAX_SECONDS = 86_400.0
+MAX_DISTANCE = 20.0
+_STRICT = ConfigDict(frozen=True, extra="forbid", allow_inf_nan=False)
+
 Hand = Literal["left", "right", "both"]
 Side = Literal["left", "right"]
 
 
 class _Action(BaseModel):
-    model_config = ConfigDict(frozen=True, extra="forbid")
-    at: float = Field(ge=0, description="When the action starts (s from the scenario's start).")
+    model_config = _STRICT
+    at: float = Field(
+        ge=0, le=MAX_SECONDS, description="When the action starts (s from the scenario's start)."
+    )
 
 
 class Enter(_Action):
@@ -36,18 +44,18 @@ class Enter(_Action):
 
     do: Literal["enter"]
     side: Side = "left"
-    distance: float = Field(2.0, gt=0)
+    distance: float = Field(2.0, gt=0, le=MAX_DISTANCE)
     heading: float = Field(0.0, ge=-90, le=90, description="Degrees, REP-103: 0 ahead, positive left.")
-    duration: float = Field(3.0, gt=0)
+    duration: float = Field(3.0, gt=0, le=MAX_SECONDS)
 
 
 class WalkTo(_Action):
     """Walk to another spot, facing the way they walk."""
 
     do: Literal["walk_to"]
-    distance: float = Field(gt=0)
+    distance: float = Field(gt=0, le=MAX_DISTANCE)
     heading: float = Field(0.0, ge=-90, le=90)
-    duration: float = Field(2.0, gt=0)
+    duration: float = Field(2.0, gt=0, le=MAX_SECONDS)
 
 
 class Look(_Action):
@@ -68,7 +76,7 @@ class RaiseHand(_Action):
 
     do: Literal["raise_hand"]
     hand: Hand = "right"
-    duration: float = Field(2.0, gt=0)
+    duration: float = Field(2.0, gt=0, le=MAX_SECONDS)
 
 
 class Wave(_Action):
@@ -76,7 +84,7 @@ class Wave(_Action):
 
     do: Literal["wave"]
     hand: Hand = "right"
-    duration: float = Field(2.0, gt=0)
+    duration: float = Field(2.0, gt=0, le=MAX_SECONDS)
 
 
 class Leave(_Action):
@@ -84,7 +92,7 @@ class Leave(_Action):
 
     do: Literal["leave"]
     side: Side = "right"
-    duration: float = Field(3.0, gt=0)
+    duration: float = Field(3.0, gt=0, le=MAX_SECONDS)
 
 
 Action = Annotated[Enter | WalkTo | Look | TurnAway | RaiseHand | Wave | Leave, Field(discriminator="do")]
@@ -93,7 +101,7 @@ Action = Annotated[Enter | WalkTo | Look | TurnAway | RaiseHand | Wave | Leave, 
 class Visitor(BaseModel):
     """One scripted person: a timeline that starts with `enter` and may end with `leave`."""
 
-    model_config = ConfigDict(frozen=True, extra="forbid")
+    model_config = _STRICT
     id: str | None = Field(None, description="Track id the source reports (default: v1, v2, ... by order).")
     height: float = Field(1.70, ge=0.5, le=2.5, description="Body height (m); the skeleton scales with it.")
     timeline: tuple[Action, ...] = Field(min_length=1)
@@ -121,7 +129,7 @@ class Visitor(BaseModel):
 
 
 class Noise(BaseModel):
-    model_config = ConfigDict(frozen=True, extra="forbid")
+    model_config = _STRICT
     sigma: float = Field(0.0, ge=0, le=0.5, description="Standard deviation of keypoint noise (m).")
     dropout: float = Field(0.0, ge=0, le=1, description="Probability that a keypoint is missing in a frame.")
 
@@ -129,9 +137,9 @@ class Noise(BaseModel):
 class Gap(BaseModel):
     """A stretch with no frames at all (a camera hiccup)."""
 
-    model_config = ConfigDict(frozen=True, extra="forbid")
-    start: float = Field(ge=0)
-    end: float = Field(gt=0)
+    model_config = _STRICT
+    start: float = Field(ge=0, le=MAX_SECONDS)
+    end: float = Field(gt=0, le=MAX_SECONDS)
 
     @model_validator(mode="after")
     def _positive(self) -> Gap:
@@ -143,12 +151,12 @@ class Gap(BaseModel):
 class Scenario(BaseModel):
     """Scripted visitors in front of the robot, for `sim:FILE.yaml` or `sim:NAME` (shipped scenarios)."""
 
-    model_config = ConfigDict(frozen=True, extra="forbid")
+    model_config = _STRICT
     name: str = Field(min_length=1)
     description: str = ""
     frame_rate: float = Field(30.0, gt=0, le=240)
     duration: float | None = Field(
-        None, gt=0, description="Seconds (default: a second after the last action)."
+        None, gt=0, le=MAX_SECONDS, description="Seconds (default: a second after the last action)."
     )
     report_ids: bool = Field(
         True, description="Give track ids like a ZED camera; false tests id-less tracking."
@@ -157,6 +165,18 @@ class Scenario(BaseModel):
     noise: Noise = Field(default_factory=Noise)
     gaps: tuple[Gap, ...] = ()
     visitors: tuple[Visitor, ...] = ()
+
+    @model_validator(mode="after")
+    def _distinct_ids(self) -> Scenario:
+        ids = self.track_ids()
+        repeated = sorted({i for i in ids if ids.count(i) > 1})
+        if repeated:
+            raise ValueError(f"two visitors share the id {repeated[0]!r}; give each their own")
+        return self
+
+    def track_ids(self) -> list[str]:
+        """Each visitor's track id: their own, or v1, v2, ... by order."""
+        return [v.id or f"v{i + 1}" for i, v in enumerate(self.visitors)]
 
     def end_time(self) -> float:
         if self.duration is not None:
@@ -311,7 +331,9 @@ class SimSource:
         self.frame_rate = scenario.frame_rate
         self.duration: float | None = scenario.end_time()
         self._seed = int(rng.integers(2**63)) if rng is not None else scenario.seed
-        self._bodies = [_Body(v, v.id or f"v{i + 1}") for i, v in enumerate(scenario.visitors)]
+        self._bodies = [
+            _Body(v, person_id) for v, person_id in zip(scenario.visitors, scenario.track_ids(), strict=True)
+        ]
         self._last = -1
 
     def frame(self, index: int) -> Frame:
