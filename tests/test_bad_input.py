@@ -141,3 +141,11 @@ def test_two_visitors_with_one_id_are_refused(capsys, tmp_path: Path):
     twin = GREETING.replace("AT", "0.5").replace("DISTANCE", "1.2").split("visitors:\n")[1]
     path.write_text(f"name: twins\nvisitors:\n{twin}{twin}")
     assert "two visitors share the id 'ana'" in refused(capsys, "observe", f"sim:{path}", "--seconds", "1")
+
+
+def test_keypoints_out_of_any_cameras_range_are_refused(capsys, tmp_path: Path):
+    """1e300 is finite, but the features of such a point overflow into NaN curiosity."""
+    path = tmp_path / "far.jsonl"
+    path.write_text('{"t": 0.0, "people": [{"id": "a", "keypoints": {"nose": [1e300, 0, 1.6]}}]}\n')
+    line = refused(capsys, "observe", f"replay:{path}")
+    assert f"{path}:1: people[0].keypoints.nose" in line and "beyond 1000 m" in line

@@ -69,6 +69,14 @@ def test_save_and_load_round_trip(example, vocabulary, tmp_path: Path):
             "probabilities must be finite and >= 0",
         ),
         (lambda d: d["transitions"]["small_bow"].__setitem__(WAVING_FAR, {}), "empty probability row"),
+        (
+            lambda d: d["transitions"]["small_bow"].__setitem__(WAVING_FAR, {"read_book": True}),
+            "read_book: Input should be a valid number",
+        ),
+        (
+            lambda d: d["transitions"]["small_bow"].__setitem__(WAVING_FAR, {"read_book": "1.0"}),
+            "read_book: Input should be a valid number",
+        ),
         (lambda d: d.__setitem__("initial_state", "sleep"), "initial_state 'sleep' is not a state"),
         (
             lambda d: d["states"][0].__setitem__("face", "grin"),

@@ -12,7 +12,7 @@ import math
 from collections import deque
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Literal
+from typing import Annotated, Literal
 
 from pydantic import BaseModel, ConfigDict, Field
 
@@ -22,7 +22,9 @@ from masquerade.vocabulary import NAME_PATTERN, Vocabulary
 FORMAT: Literal["masquerade.behavior/1"] = "masquerade.behavior/1"
 PROBABILITY_TOLERANCE = 1e-6
 
-NextState = str | dict[str, float]
+# Strict: a probability written as `true` or "1.0" is a mistake to point at, not a value to guess.
+Probability = Annotated[float, Field(strict=True)]
+NextState = str | dict[str, Probability]
 
 
 class Persona(BaseModel):

@@ -15,6 +15,9 @@ from masquerade.io import InputError, jsonl_lines, open_output, write_line
 from masquerade.perception.skeleton import Frame, Skeleton
 
 
+MAX_RANGE = 1000.0  # metres; no camera sees a person farther, so a larger coordinate is damage
+
+
 def frame_to_json(frame: Frame) -> str:
     """One line of the recording (without the newline)."""
     people = [skeleton.as_json() for skeleton in frame.skeletons]
@@ -46,6 +49,10 @@ def frame_from_json(line: str, where: str) -> Frame:
         for name, xyz in person.get("keypoints", {}).items():
             if not isinstance(xyz, list) or len(xyz) != 3 or not all(_is_number(v) for v in xyz):
                 raise InputError(f"{where}: people[{i}].keypoints.{name}: expected [x, y, z], got {xyz!r}")
+            if any(abs(v) > MAX_RANGE for v in xyz):  # NaN passes: it is dropped below, as documented
+                raise InputError(
+                    f"{where}: people[{i}].keypoints.{name}: {xyz!r} is beyond {MAX_RANGE:g} m of the robot"
+                )
             points.append((name, xyz))
         skeletons.append(Skeleton.from_points(None if person_id is None else str(person_id), points))
     return Frame(float(t), tuple(skeletons))
