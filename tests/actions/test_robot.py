@@ -109,3 +109,23 @@ def test_a_missing_library_says_which_extra_to_install() -> None:
 
     with pytest.raises(InputError, match=r"install masquerade\[robot\]"):
         require_extra("masquerade_no_such_library", "robot")
+
+
+def test_limits_that_limit_nothing_are_refused(tmp_path: Path) -> None:
+    """lower above upper, or an infinite acceleration limit: a robot would get commands it cannot follow."""
+    config = (DATA / "pointer.yaml").read_text()
+    urdf = (DATA / "pointer.urdf").read_text()
+    (tmp_path / "pointer.urdf").write_text(
+        urdf.replace('lower="-0.5" upper="0.5"', 'lower="0.5" upper="-0.5"')
+    )
+    (tmp_path / "pointer.yaml").write_text(config)
+    with pytest.raises(
+        InputError, match=r"joint nod: limit lower 0\.5 must be finite and not above upper -0\.5"
+    ):
+        load_robot(tmp_path / "pointer.yaml")
+    (tmp_path / "pointer.urdf").write_text(urdf)
+    (tmp_path / "pointer.yaml").write_text(
+        config.replace("nod: {max_acceleration: 3.0", "nod: {max_acceleration: .inf")
+    )
+    with pytest.raises(InputError, match=r"joints\.nod\.max_acceleration"):
+        load_robot(tmp_path / "pointer.yaml")

@@ -8,6 +8,7 @@ pinocchio (with coal) does forward kinematics and self-collision on the same fil
 
 from __future__ import annotations
 
+import math
 from functools import cached_property
 from importlib import resources
 from pathlib import Path
@@ -26,7 +27,7 @@ DEFAULT_ROBOT = "default"
 class JointLimits(BaseModel):
     """Limits of one joint that URDF does not carry (per second); max_velocity overrides the URDF's."""
 
-    model_config = ConfigDict(frozen=True, extra="forbid")
+    model_config = ConfigDict(frozen=True, extra="forbid", allow_inf_nan=False)  # an infinite limit is none
     max_acceleration: PositiveFloat
     max_jerk: PositiveFloat
     max_velocity: PositiveFloat | None = None
@@ -147,13 +148,19 @@ class RobotModel:
                 raise InputError(f"{where}: joints: {name} has no acceleration and jerk limits")
             limits = self.config.joints[name]
             velocity = limits.max_velocity or joint.limit.velocity
-            if not velocity or velocity <= 0:
+            if not velocity or not 0 < velocity < math.inf:
                 raise InputError(f"{where}: joints.{name}: the URDF has no velocity limit; give max_velocity")
+            lower, upper = float(joint.limit.lower or 0.0), float(joint.limit.upper or 0.0)
+            if not (math.isfinite(lower) and math.isfinite(upper) and lower <= upper):
+                raise InputError(
+                    f"{self.urdf_path}: joint {name}: limit lower {lower:g} must be finite "
+                    f"and not above upper {upper:g}"
+                )
             specs.append(
                 JointSpec(
                     name=name,
-                    lower=float(joint.limit.lower),
-                    upper=float(joint.limit.upper),
+                    lower=lower,
+                    upper=upper,
                     max_velocity=float(velocity),
                     max_acceleration=limits.max_acceleration,
                     max_jerk=limits.max_jerk,

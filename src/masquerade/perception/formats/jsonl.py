@@ -14,7 +14,6 @@ from pathlib import Path
 from masquerade.io import InputError, jsonl_lines, open_output, write_line
 from masquerade.perception.skeleton import Frame, Skeleton
 
-
 MAX_RANGE = 1000.0  # metres; no camera sees a person farther, so a larger coordinate is damage
 
 
