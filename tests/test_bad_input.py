@@ -149,3 +149,16 @@ def test_keypoints_out_of_any_cameras_range_are_refused(capsys, tmp_path: Path):
     path.write_text('{"t": 0.0, "people": [{"id": "a", "keypoints": {"nose": [1e300, 0, 1.6]}}]}\n')
     line = refused(capsys, "observe", f"replay:{path}")
     assert f"{path}:1: people[0].keypoints.nose" in line and "beyond 1000 m" in line
+
+
+def test_a_recording_whose_time_runs_backwards_is_refused(capsys, tmp_path: Path):
+    path = tmp_path / "backwards.jsonl"
+    path.write_text("".join(f'{{"t": {10 - k}, "people": []}}\n' for k in range(5)))
+    line = refused(capsys, "record", f"replay:{path}", "-o", str(tmp_path / "copy.jsonl"))
+    assert f"{path}:2: t 9 is before the previous frame's 10" in line
+
+
+def test_soak_needs_someone_to_soak_with(capsys):
+    assert "--max-people must be at least 1" in refused(
+        capsys, "soak", "--max-people", "0", "--sim-hours", "0.01"
+    )

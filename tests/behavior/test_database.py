@@ -191,3 +191,13 @@ def test_schema_command(capsys):
         main(["schema", "behavior"])
     schema = json.loads(capsys.readouterr().out)
     assert set(schema["required"]) >= {"persona", "vocabulary", "states", "initial_state", "transitions"}
+
+
+def test_show_dot_quotes_a_persona_name_with_quotes(tmp_path: Path, example_data, capsys):
+    example_data["persona"]["name"] = 'The "Boss" \\ 2'
+    path = tmp_path / "db.json"
+    path.write_text(json.dumps(example_data))
+    with pytest.raises(SystemExit):
+        main(["show", str(path), "--format", "dot"])
+    first = capsys.readouterr().out.splitlines()[0]
+    assert first == 'digraph "The \\"Boss\\" \\\\ 2" {'

@@ -38,8 +38,18 @@ def to_mermaid(database: BehaviorDatabase, vocabulary: Vocabulary) -> str:
     return "\n".join(lines) + "\n"
 
 
+def _dot_string(text: str) -> str:
+    """A Graphviz quoted string: a persona's name is free text and may hold quotes or backslashes."""
+    escaped = text.replace("\\", "\\\\").replace('"', '\\"').replace("\n", " ")
+    return f'"{escaped}"'
+
+
 def to_dot(database: BehaviorDatabase, vocabulary: Vocabulary) -> str:
-    lines = [f'digraph "{database.persona.name}" {{', "  rankdir=LR;", "  node [shape=box, style=rounded];"]
+    lines = [
+        f"digraph {_dot_string(database.persona.name)} {{",
+        "  rankdir=LR;",
+        "  node [shape=box, style=rounded];",
+    ]
     for state in database.states:
         peripheries = 2 if state.name == database.initial_state else 1
         label = f"{state.name}\\n{state.motion} + {state.face}"

@@ -7,7 +7,7 @@ from typing import TYPE_CHECKING, Annotated, Any
 
 import typer
 
-from masquerade.cli_support import JsonFlag, echo_json
+from masquerade.cli_support import JsonFlag, echo_json, positive
 from masquerade.io import InputError
 
 if TYPE_CHECKING:
@@ -276,7 +276,9 @@ def evaluate(
 
 
 def soak(
-    sim_hours: Annotated[float, typer.Option("--sim-hours", help="Simulated hours of random crowds.")] = 1.0,
+    sim_hours: Annotated[
+        float, typer.Option("--sim-hours", help="Simulated hours of random crowds.", callback=positive)
+    ] = 1.0,
     seed: Annotated[
         int, typer.Option("--seed", help="Seeds the crowd, the noise and the stochastic rows.")
     ] = 0,
@@ -291,6 +293,8 @@ def soak(
     from masquerade.evaluation.soak import MEMORY_TOLERANCE
     from masquerade.evaluation.soak import soak as run_soak
 
+    if max_people < 1:
+        raise InputError(f"--max-people must be at least 1, got {max_people}")
     report = run_soak(sim_hours, seed, persona, max_people=max_people)
     if as_json:
         echo_json(report.to_dict())

@@ -62,8 +62,14 @@ def _is_number(value: object) -> bool:
 
 
 def read_recording(path: Path | str) -> tuple[Frame, ...]:
-    """All frames of a recording, in file order; errors name the file and line."""
-    return tuple(frame_from_json(line, where) for where, line in jsonl_lines(Path(path)))
+    """All frames of a recording, in time order as written; errors name the file and line."""
+    frames: list[Frame] = []
+    for where, line in jsonl_lines(Path(path)):
+        frame = frame_from_json(line, where)
+        if frames and frame.t < frames[-1].t:
+            raise InputError(f"{where}: t {frame.t:g} is before the previous frame's {frames[-1].t:g}")
+        frames.append(frame)
+    return tuple(frames)
 
 
 def write_recording(path: Path | str, frames: Iterable[Frame]) -> int:
