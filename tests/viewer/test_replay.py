@@ -10,7 +10,7 @@ from pathlib import Path
 import pytest
 from viewer_synthetic import decision, face, frame, joints, session_start
 
-from masquerade.events import Event, EventLog
+from masquerade.events import Event, EventLog, SessionStart
 from masquerade.io import InputError
 from masquerade.viewer import Replay, RuntimeControls, open_viewer, replay_log
 from masquerade.viewer.viser_view import ViserViewer
@@ -165,3 +165,22 @@ def test_a_replayed_log_shows_in_the_viewer_as_it_did_live(tmp_path: Path) -> No
         assert viewer.people["7"].label.text.startswith("★ 7")
     finally:
         viewer.close()
+
+
+def test_a_logs_robot_is_resolved_like_robot_and_what_is_no_robot_is_refused(tmp_path: Path) -> None:
+    path = tmp_path / "events.jsonl"
+    event_log = EventLog(path)
+    event_log.on_event(session_start(0.0, urdf=Path("/elsewhere/masquerade/data/robots/default.urdf")))
+    event_log.close()
+    clock = FakeClock()
+    received = Recorder(clock)
+    Replay(path, clock=clock, sleep=clock.sleep).run(received)
+    ((_, start),) = received.received
+    assert isinstance(start, SessionStart) and Path(start.robot_urdf).is_file()
+    assert Path(start.robot_urdf).name == "default.urdf", "the shipped robot of that name"
+    for not_a_robot in (Path("/etc/passwd"), tmp_path / "events.jsonl"):
+        event_log = EventLog(path)
+        event_log.on_event(session_start(0.0, urdf=not_a_robot))
+        event_log.close()
+        with pytest.raises(InputError, match="is not a URDF robot model"):
+            Replay(path, clock=clock, sleep=clock.sleep).run(Recorder(clock))

@@ -11,9 +11,13 @@ import math
 import threading
 import time
 from collections.abc import Callable
+from dataclasses import replace
 from pathlib import Path
+from xml.etree import ElementTree
 
-from masquerade.events import Subscriber, read_event_log
+from masquerade.actions.robot import RobotConfig, robot_config_path
+from masquerade.events import SessionStart, Subscriber, read_event_log
+from masquerade.io import InputError, load_model
 
 
 class Replay:
@@ -59,6 +63,8 @@ class Replay:
         previous_t: float | None = None
         previous_wall = self._clock()
         for event in read_event_log(self.path):
+            if isinstance(event, SessionStart):
+                event = replace(event, robot_urdf=str(log_robot(event.robot_urdf)))
             if previous_t is not None:
                 previous_wall = self._wait(previous_wall, event.t - previous_t)
             previous_t = event.t
@@ -85,6 +91,23 @@ class Replay:
             if deadline <= now:
                 return deadline
             self._sleep(min(deadline - now, self._poll))
+
+
+def log_robot(urdf: str) -> Path:
+    """The URDF a log's session names, resolved like `--robot`: the file where it was recorded, else
+    the shipped robot of that file's name (a log from another machine); what is not a URDF robot
+    model is refused, since the view would otherwise parse any file the log points at."""
+    path = Path(urdf)
+    if not path.is_file():
+        config_path = robot_config_path(path.stem)
+        path = config_path.parent / load_model(RobotConfig, config_path).urdf
+    try:
+        is_robot = path.suffix == ".urdf" and ElementTree.parse(path).getroot().tag == "robot"
+    except (ElementTree.ParseError, OSError):
+        is_robot = False
+    if not is_robot:
+        raise InputError(f"{urdf}: the log's robot_urdf is not a URDF robot model")
+    return path
 
 
 def replay_log(path: Path | str, viewer: Subscriber, speed: float = 1.0) -> int:
