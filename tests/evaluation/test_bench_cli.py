@@ -10,7 +10,8 @@ import random
 import pytest
 from rich.console import Console
 
-from masquerade.evaluation.bench import LocalChatServer, median_seconds
+from masquerade.evaluation.bench import median_seconds
+from masquerade.evaluation.loopback_llm import LoopbackChatServer
 from masquerade.evaluation.cli import bench_table
 from masquerade.evaluation.recognition import Case, Choice, Trace, trace_features
 from masquerade.persona.llm import OpenAIChat, Request
@@ -39,7 +40,7 @@ def test_local_server_answers_a_valid_instance_of_the_schema():
         finally:
             await llm.aclose()
 
-    with LocalChatServer() as server:
+    with LoopbackChatServer() as server:
         answer = json.loads(asyncio.run(ask(server.url)))
         again = json.loads(asyncio.run(ask(server.url)))
         assert server.requests == 2
