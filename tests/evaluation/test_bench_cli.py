@@ -11,8 +11,8 @@ import pytest
 from rich.console import Console
 
 from masquerade.evaluation.bench import median_seconds
-from masquerade.evaluation.loopback_llm import LoopbackChatServer
 from masquerade.evaluation.cli import bench_table
+from masquerade.evaluation.loopback_llm import LoopbackChatServer
 from masquerade.evaluation.recognition import Case, Choice, Trace, trace_features
 from masquerade.persona.llm import OpenAIChat, Request
 from masquerade.vocabulary import default_vocabulary
