@@ -6,13 +6,21 @@ BIN := $(VENV)/bin
 
 .PHONY: demo test bench lint browser
 
-$(VENV)/.installed: pyproject.toml
+$(BIN)/python:
 	$(PYTHON) -m venv $(VENV)
 	$(BIN)/python -m pip install -q --upgrade pip
+
+# The demo needs only the action library and the view (the `robot` and `viewer` extras).
+$(VENV)/.demo: pyproject.toml | $(BIN)/python
+	$(BIN)/python -m pip install -q -e '.[robot,viewer]'
+	touch $@
+
+# Lint, tests and benchmarks need every extra and the dev tools.
+$(VENV)/.installed: pyproject.toml | $(BIN)/python
 	$(BIN)/python -m pip install -q -e '.[dev]'
 	touch $@
 
-demo: $(VENV)/.installed
+demo: $(VENV)/.demo
 	$(BIN)/masquerade demo $(ARGS)
 
 lint: $(VENV)/.installed
