@@ -76,3 +76,32 @@ def test_the_metrics_of_the_log_are_the_runs_own(capsys, tmp_path: Path, persona
     from_log = json.loads(capsys.readouterr().out)
     assert from_log.pop("log") == str(log)
     assert from_log == summary["metrics"]
+
+
+@pytest.mark.slow
+def test_run_says_what_runs_its_watchdog_events_and_a_summary(capsys, tmp_path: Path):
+    scenario = tmp_path / "hiccup.yaml"
+    scenario.write_text(
+        "name: hiccup\nduration: 10\ngaps: [{start: 0.5, end: 1.5}]\n"
+        "visitors: [{id: ana, timeline: [{at: 0.0, do: enter, distance: 1.2, duration: 0.5}]}]\n"
+    )
+    with pytest.raises(SystemExit) as exit_info:
+        main(["run", "--persona", "minion", "--source", f"sim:{scenario}", "--seconds", "2.5"])
+    assert exit_info.value.code == 0
+    out, err = capsys.readouterr()
+    first, *_, last = out.splitlines()
+    assert (
+        first
+        == f"masquerade run: A Minion (Despicable Me) watching sim:{scenario}, commanding sim; Ctrl-C to stop"
+    )
+    assert "watchdog lost: no frame for 0.5 s" in err and "watchdog resumed" in err
+    assert last.startswith("masquerade run: stopped after 2.") and "watchdog lost 1 / resumed 1" in last
+
+
+def test_help_shows_no_value_after_a_flag(capsys, monkeypatch):
+    monkeypatch.setenv("COLUMNS", "150")
+    with pytest.raises(SystemExit):
+        main(["run", "--help"])
+    lines = {line.split()[1]: line for line in capsys.readouterr().out.splitlines() if "--" in line}
+    assert "<" not in lines["--viewer"] and "<" not in lines["--help"]
+    assert "<int>" in lines["--port"], "options that take a value still show its type"

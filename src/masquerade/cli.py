@@ -15,7 +15,7 @@ from masquerade.cli_support import JsonFlag, echo_json, positive
 from masquerade.drivers.cli import app as drivers_app
 from masquerade.errors import InputError, MasqueradeError
 from masquerade.evaluation.cli import bench, evaluate, metrics, soak, study_app
-from masquerade.events import DecisionEvent, Event
+from masquerade.events import DecisionEvent, Event, WarningEvent, WatchdogEvent
 from masquerade.perception.cli import record
 from masquerade.persona.cli import infuse_command, personas_command
 
@@ -219,12 +219,46 @@ def run(
     from masquerade.session import open_runtime
 
     runtime = open_runtime(persona, source, robot, seed=seed, clock=RealTimeClock())
+    console = RunConsole()
+    runtime.bus.subscribe(console)
+    typer.echo(
+        f"masquerade run: {runtime.database.persona.name} watching {source}, commanding {robot}"
+        + (f", logging to {log}" if log is not None else "")
+        + ("" if viewer else "; Ctrl-C to stop")
+    )
     view = _open_view(runtime, port) if viewer else None
     try:
-        _serve(runtime, seconds, log)
+        ran = _serve(runtime, seconds, log)
     finally:
         if view is not None:
             view.close()
+    typer.echo(console.summary(ran))
+
+
+class RunConsole:
+    """What the terminal shows of a live run: watchdog and limit events as they come, counts at the
+    end (the event log has everything else)."""
+
+    def __init__(self) -> None:
+        self.decisions = 0
+        self.warnings = 0
+        self.watchdog: dict[str, int] = {"lost": 0, "resumed": 0}
+
+    def on_event(self, event: Event) -> None:
+        if isinstance(event, DecisionEvent):
+            self.decisions += 1
+        elif isinstance(event, WatchdogEvent):
+            self.watchdog[event.status] = self.watchdog.get(event.status, 0) + 1
+            typer.echo(f"  {event.t:8.2f} s  watchdog {event.status}: {event.message}", err=True)
+        elif isinstance(event, WarningEvent):
+            self.warnings += 1
+            typer.echo(f"  {event.t:8.2f} s  warning: {event.message}", err=True)
+
+    def summary(self, seconds: float) -> str:
+        return (
+            f"masquerade run: stopped after {seconds:.1f} s; {self.decisions} decisions, "
+            f"{self.warnings} warnings, watchdog lost {self.watchdog['lost']} / resumed {self.watchdog['resumed']}"
+        )
 
 
 @app.command()

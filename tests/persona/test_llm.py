@@ -1,9 +1,20 @@
 from __future__ import annotations
 
+import asyncio
+import socket
+
 import pytest
 
+from masquerade.errors import LLMError
 from masquerade.persona.cache import AnswerCache
-from masquerade.persona.llm import Completion, Request, RetryPolicy, parse_json_answer, retry_after_seconds
+from masquerade.persona.llm import (
+    Completion,
+    OpenAIChat,
+    Request,
+    RetryPolicy,
+    parse_json_answer,
+    retry_after_seconds,
+)
 
 
 def test_tolerant_json_parsing():
@@ -43,3 +54,18 @@ def test_cache_keys_follow_model_messages_and_parameters(tmp_path):
     cache.put(request.cache_key("m"), "m", Completion('{"a": 1}', "stop", 3, 4))
     cache.close()
     assert AnswerCache(tmp_path).get(request.cache_key("m")) == Completion('{"a": 1}', "stop", 3, 4)
+
+
+def test_a_server_that_never_answers_is_named_by_its_url():
+    with socket.socket() as probe:  # a port nothing listens on once the probe closes
+        probe.bind(("127.0.0.1", 0))
+        port = probe.getsockname()[1]
+
+    async def no_wait(_: float) -> None:
+        return None
+
+    llm = OpenAIChat(
+        model="m", base_url=f"http://127.0.0.1:{port}/v1", retry=RetryPolicy(attempts=2), sleep=no_wait
+    )
+    with pytest.raises(LLMError, match=rf"m at http://127\.0\.0\.1:{port}/v1/: no answer after 2 attempts"):
+        asyncio.run(llm.complete(Request((("user", "hello"),), "hello", {"type": "object"})))

@@ -211,7 +211,8 @@ class OpenAIChat:
                 ) from None
             except openai.NotFoundError:
                 raise LLMError(
-                    f"{self.model}: not found on the server (HTTP 404): check --model and --base-url"
+                    f"{self.model}: not found on the server at {self._client_here().base_url} (HTTP 404):"
+                    " check --model and --base-url"
                 ) from None
             except openai.APIStatusError as error:
                 if error.status_code not in (408, 409, 429) and error.status_code < 500:
@@ -226,7 +227,10 @@ class OpenAIChat:
             if attempt + 1 < self.retry.attempts:
                 self.retries += 1
                 await self.sleep(delay)
-        raise LLMError(f"{self.model}: no answer after {self.retry.attempts} attempts (last: {last})")
+        raise LLMError(
+            f"{self.model} at {self._client_here().base_url}: no answer after {self.retry.attempts} attempts"
+            f" (last: {last})"
+        )
 
     async def _create(self, request: Request, structured: bool) -> Completion:
         messages = [{"role": role, "content": content} for role, content in request.messages]
