@@ -10,10 +10,11 @@ import random
 import pytest
 from rich.console import Console
 
+from masquerade.evaluation.behavior_observer import trace_features
 from masquerade.evaluation.bench import median_seconds
 from masquerade.evaluation.cli import bench_table
 from masquerade.evaluation.loopback_llm import LoopbackChatServer
-from masquerade.evaluation.recognition import Case, Choice, Trace, trace_features
+from masquerade.evaluation.traces import Case, Choice, Trace
 from masquerade.persona.llm import OpenAIChat, Request
 from masquerade.vocabulary import default_vocabulary
 
