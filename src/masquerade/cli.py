@@ -93,6 +93,12 @@ SeedOption = Annotated[
     int, typer.Option("--seed", help="Seeds the scenario's noise and the stochastic rows.")
 ]
 LogOption = Annotated[Path | None, typer.Option("--log", help="Write every event to this JSONL file.")]
+RobotConfigOption = Annotated[
+    str,
+    typer.Option(
+        "--robot-config", help="A shipped robot name or a robot config file (its URDF, limits and clips)."
+    ),
+]
 SecondsOption = Annotated[
     float | None, typer.Option("--seconds", help="Stop after this many seconds.", callback=positive)
 ]
@@ -167,6 +173,7 @@ def simulate(
     seconds: SecondsOption = None,
     seed: SeedOption = 0,
     log: LogOption = None,
+    robot_config: RobotConfigOption = "default",
     as_json: JsonFlag = False,
 ) -> None:
     """Run a scripted scenario headless on a simulated clock, as fast as the machine allows."""
@@ -175,7 +182,7 @@ def simulate(
     from masquerade.evaluation.metrics import BehaviorMetrics
     from masquerade.session import open_runtime
 
-    runtime = open_runtime(persona, f"sim:{scenario}", "sim", seed=seed)
+    runtime = open_runtime(persona, f"sim:{scenario}", "sim", seed=seed, robot=robot_config)
     metrics, record = BehaviorMetrics(), DecisionRecord()
     runtime.bus.subscribe(metrics)
     runtime.bus.subscribe(record)
@@ -213,12 +220,13 @@ def run(
     log: LogOption = None,
     seconds: SecondsOption = None,
     seed: SeedOption = 0,
+    robot_config: RobotConfigOption = "default",
 ) -> None:
     """The real thing: a pose source, a persona and a robot driver on the wall clock."""
     from masquerade.runtime import RealTimeClock
     from masquerade.session import open_runtime
 
-    runtime = open_runtime(persona, source, robot, seed=seed, clock=RealTimeClock())
+    runtime = open_runtime(persona, source, robot, seed=seed, clock=RealTimeClock(), robot=robot_config)
     console = RunConsole()
     runtime.bus.subscribe(console)
     typer.echo(

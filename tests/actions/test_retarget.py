@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import shutil
 from pathlib import Path
 
 import numpy as np
@@ -11,8 +12,9 @@ from masquerade.actions.check import limit_problems
 from masquerade.actions.clips import Clip, load_clip, load_clips, motions_folder
 from masquerade.actions.library import sampled_collisions
 from masquerade.actions.retarget import arm_angles, retarget_bvh
-from masquerade.actions.robot import RobotModel
+from masquerade.actions.robot import RobotModel, robot_config_path
 from masquerade.io import InputError
+from masquerade.session import open_runtime
 
 from .conftest import run_cli
 
@@ -108,3 +110,27 @@ def test_a_bvh_without_arms_is_an_input_error(robot: RobotModel, tmp_path: Path)
     )
     with pytest.raises(InputError, match="no joint for the neck"):
         retarget_bvh(bvh, robot, "x")
+
+
+@pytest.mark.slow
+def test_a_retargeted_clip_plays_in_a_run_through_a_robot_config(shared_data: Path, tmp_path: Path) -> None:
+    """The README's recipe: the shipped clips copied, one replaced by a retargeted bow, a robot config
+    naming that folder, then `simulate --robot-config`."""
+
+    motions = tmp_path / "motions"
+    shutil.copytree(motions_folder() / "default", motions)
+    bvh = shared_data / MOCAP / "dataset-1_bow_happy_001.bvh"
+    args = ["actions", "retarget", str(bvh), "--name", "small_bow", "-o", str(motions / "small_bow.yaml")]
+    assert run_cli(args) == 0
+    shipped = robot_config_path("default")
+    config = tmp_path / "my_robot.yaml"
+    config.write_text(
+        shipped.read_text().replace("urdf: default.urdf", f"urdf: {shipped.parent / 'default.urdf'}")
+        + "motions: motions\n"
+    )
+    runtime = open_runtime("minion", "sim:greeting", robot=str(config))
+    assert runtime.library.clips["small_bow"].source.startswith("retargeted")
+    assert (
+        run_cli(["simulate", "--persona", "minion", "--scenario", "greeting", "--robot-config", str(config)])
+        == 0
+    )
