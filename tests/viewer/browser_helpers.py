@@ -55,6 +55,23 @@ def screen_box(rgb: np.ndarray) -> tuple[slice, slice] | None:
     return slice(ys.min(), ys.max() + 1), slice(xs.min(), xs.max() + 1)
 
 
+def screen_seen_whole(rgb: np.ndarray, aspect: float, tolerance: float = 0.2) -> bool:
+    """The robot's screen is in the shot whole and not turned away, so its face can be read: its box
+    clear of the shot's edges, filled by the screen (no arm in front), and at least as wide for its
+    height as the picture (within `tolerance`: turned away, it looks narrower; a nodding head only
+    looks shorter, and its face stays legible)."""
+    box = screen_box(rgb)
+    if box is None:
+        return False
+    rows, columns = box
+    height, width = rows.stop - rows.start, columns.stop - columns.start
+    if rows.start == 0 or columns.start == 0 or rows.stop == rgb.shape[0] or columns.stop == rgb.shape[1]:
+        return False
+    r, g, b = (rgb[box][..., i].astype(int) for i in range(3))
+    screen = ((r < 45) & (g < 50) & (b < 80) & (b > r + 8)) | ink(rgb[box])
+    return bool(screen.mean() > 0.9 and width / height > (1.0 - tolerance) * aspect)
+
+
 def face_strokes(rgb: np.ndarray, box: tuple[slice, slice]) -> np.ndarray:
     """The face's strokes on the screen: the drawn face's near-white ink (lit, so a little dimmer) in the box."""
     return ink(rgb[box])

@@ -25,13 +25,22 @@ from pathlib import Path
 import numpy as np
 import pytest
 import yourdfpy
-from browser_helpers import DRAW_TIMEOUT, close_up, face_signature, ink, scene_shot, screen_strokes, wait_for
+from browser_helpers import (
+    DRAW_TIMEOUT,
+    close_up,
+    face_signature,
+    ink,
+    scene_shot,
+    screen_seen_whole,
+    screen_strokes,
+    wait_for,
+)
 from PIL import Image
 from playwright.sync_api import Page
 
 from masquerade.actions.faces import face_shape
 from masquerade.actions.robot import load_robot
-from masquerade.viewer.face import face_image
+from masquerade.viewer.face import HEIGHT, WIDTH, face_image
 from masquerade.viewer.model import PALETTE
 from masquerade.viewer.viser_view import find_screen
 from masquerade.vocabulary import default_vocabulary
@@ -45,6 +54,7 @@ PERSONA, SECONDS, SPEED = "introverted-cooperative", 600, 1.0
 START_TIMEOUT = 60.0
 # How far (mean stroke difference, 0-1) a screen seen clearly is from the face it shows.
 CLEAR = 0.075
+SAMPLES = 3  # screenshots read per face the panel names
 URL = re.compile(r"live view is at (http://\S+)")
 # Chromium's notice that WebGL runs in software covers the top left of the scene in CI.
 HIDE_NOTICES = ".mantine-Notifications-root { display: none !important; }"
@@ -169,7 +179,8 @@ def test_the_demo_shows_the_robot_a_visitor_and_changing_faces_then_ends(
     assert person_pixels(scene) > 1000, "no visitor in the first view (see scene.png)"
 
     # From close up, which face the robot's screen shows, each time the panel names a face before and
-    # after the screenshot and the screen is seen clearly (no arm in front, not turned far away).
+    # after the screenshot and the screen is seen whole and face on (no arm in front, not turned away,
+    # not out of frame): a state the test checks in the shot itself, however slow the machine.
     templates = {}
     for name in default_vocabulary().face_names:
         template = face_signature(ink(face_image(face_shape(name))))
@@ -183,9 +194,15 @@ def test_the_demo_shows_the_robot_a_visitor_and_changing_faces_then_ends(
     while len(recognised) < 2:
         assert time.monotonic() < deadline, f"faces recognised on the screen: {recognised} (see face-*.png)"
         named = face_label(page)
+        if len(recognised.get(named, ())) >= SAMPLES:  # wait for the next face: the panel is cheap to read
+            time.sleep(0.2)
+            continue
         time.sleep(0.4)  # the blend ends and the browser draws it
-        found = recognise(scene_shot(page, tmp_path / f"face-{shots}.png"), templates)
+        shot = scene_shot(page, tmp_path / f"face-{shots}.png")
         shots += 1
+        if not screen_seen_whole(shot, WIDTH / HEIGHT):
+            continue
+        found = recognise(shot, templates)
         if found is not None and found[1] < CLEAR and face_label(page) == named:
             recognised.setdefault(named, []).append(found[0])
     for named, faces in recognised.items():
