@@ -1,6 +1,8 @@
 from __future__ import annotations
 
+import colorsys
 import math
+from dataclasses import replace
 
 import numpy as np
 import pytest
@@ -120,3 +122,22 @@ def test_plot_axis_tops_at_one_or_the_largest_value_rounded_up() -> None:
     assert model.plot_top([np.array([0.2, math.nan]), np.array([math.nan])]) == 1.0
     assert model.plot_top([np.array([0.2, 1.3]), np.array([math.nan, 0.1])]) == 1.5
     assert model.plot_top([]) == 1.0
+
+
+def test_no_two_people_colours_look_alike() -> None:
+    hues = [colorsys.rgb_to_hsv(*(c / 255 for c in colour))[0] * 360 for colour in model.PALETTE]
+    apart = [min(abs(a - b), 360 - abs(a - b)) for i, a in enumerate(hues) for b in hues[i + 1 :]]
+    assert min(apart) >= 30
+
+
+def test_the_reason_wraps_its_observation_as_words() -> None:
+    event = decision(4.0, "read_book", "greet", "wave_hand_big", "smile")
+    event = replace(event, reason=f"observation changed: person 7, {event.observation} → greet")
+    text = model.decision_markdown(event)
+    assert event.observation not in text and "raised_hands 1 · close · gaze · waving · static → greet" in text
+
+
+def test_a_looping_source_explains_its_round_prefix() -> None:
+    looping = model.status_markdown(model.Status("Minion", "loop:sim:cafe"))
+    assert "`1.gus` is gus on its second pass" in looping
+    assert "second pass" not in model.status_markdown(model.Status("Minion", "sim:cafe"))

@@ -43,16 +43,17 @@ BONES: tuple[tuple[str, str], ...] = (
 
 HEAD_KEYPOINTS = ("left_eye", "right_eye", "left_ear", "right_ear", "neck")
 
-# Saturated colours, far from the robot's greys and the face screen's cyan, so each person stands out.
+# Saturated colours at well-separated hues (at least 30° apart, so two visitors never look alike),
+# away from the robot's greys and the face screen's cyan.
 PALETTE: tuple[tuple[int, int, int], ...] = (
-    (46, 204, 64),
-    (255, 65, 54),
-    (177, 13, 201),
-    (255, 133, 27),
-    (240, 18, 190),
-    (133, 20, 75),
-    (61, 153, 112),
-    (0, 116, 217),
+    (46, 204, 64),  # green, 127°
+    (255, 65, 54),  # red, 3°
+    (0, 116, 217),  # blue, 208°
+    (255, 170, 0),  # amber, 40°
+    (240, 18, 190),  # magenta, 312°
+    (140, 70, 255),  # violet, 262°
+    (170, 220, 0),  # lime, 74°
+    (0, 190, 140),  # sea green, 164°
 )
 
 
@@ -177,6 +178,11 @@ def status_markdown(status: Status) -> str:
     lines = [
         f"**Persona** {status.persona or '—'}  ·  **source** `{status.source or '—'}`",
         f"**State** `{status.state or '—'}`  ·  **motion** {status.motion or '—'}  ·  t = {status.t:.1f} s",
+        *(
+            ["The scenario plays in a loop: `1.gus` is gus on its second pass, `2.gus` its third."]
+            if status.source.startswith("loop:")
+            else []
+        ),
         *(f"⚠ {alert}" for alert in status.alerts),
     ]
     return "\n\n".join(lines)
@@ -190,7 +196,8 @@ def decision_markdown(decision: DecisionEvent | None) -> str:
         f"**{decision.previous_state} → {decision.state}** at {decision.t:.1f} s "
         f"(motion `{decision.motion}`, face `{decision.face}`)\n\n"
         f"Trigger: {decision.trigger}; person {person}, {observation_text(decision.observation)}\n\n"
-        f"> {decision.reason}"
+        # the key has no spaces, so it would run past the panel's edge: shown as words that wrap
+        f"> {decision.reason.replace(decision.observation, observation_text(decision.observation))}"
     )
 
 
