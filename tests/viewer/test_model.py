@@ -39,11 +39,23 @@ def test_skeleton_draws_only_bones_whose_two_ends_are_present() -> None:
     assert model.skeleton_segments({"nose": (1.0, 0.0, 1.6)}).shape == (0, 2, 3)
 
 
-def test_head_is_the_nose_else_the_middle_of_what_the_source_gave() -> None:
+def test_head_is_the_middle_of_ears_and_eyes_else_the_nose() -> None:
     assert model.head_position({"nose": (1.0, 2.0, 3.0)}) == pytest.approx([1.0, 2.0, 3.0])
     ears = {"left_ear": (1.0, 0.1, 1.6), "right_ear": (1.0, -0.1, 1.6)}
-    assert model.head_position(ears) == pytest.approx([1.0, 0.0, 1.6])
+    assert model.head_position({**ears, "nose": (0.9, 0.0, 1.6)}) == pytest.approx([1.0, 0.0, 1.6])
     assert model.head_position({"left_hip": (1.0, 0.0, 1.0)}) is None
+
+
+def test_the_nose_tip_shows_where_the_person_looks() -> None:
+    """A visitor at x = 1 facing the robot (towards −x), then turned towards +y."""
+    ears = {"left_ear": (1.0, 0.1, 1.6), "right_ear": (1.0, -0.1, 1.6)}
+    facing = {**ears, "nose": (0.9, 0.0, 1.6)}
+    head = model.head_position(facing)
+    assert model.nose_tip(facing, head) == pytest.approx([1.0 - model.HEAD_RADIUS, 0.0, 1.6])
+    turned = {"left_ear": (0.9, 0.0, 1.6), "right_ear": (1.1, 0.0, 1.6), "nose": (1.0, 0.1, 1.6)}
+    tip = model.nose_tip(turned, model.head_position(turned))
+    assert tip[1] == pytest.approx(model.HEAD_RADIUS)
+    assert model.nose_tip({"nose": (1.0, 0.0, 1.6)}, np.array([1.0, 0.0, 1.6])) is None
 
 
 def test_label_goes_above_the_highest_keypoint() -> None:

@@ -233,3 +233,21 @@ def test_a_person_with_few_keypoints_is_drawn_with_what_there_is(viewer: ViserVi
     )
     assert viewer.people["x"].head.visible
     assert viewer.people["x"].head.position == pytest.approx([1.0, 0.0, 1.6])
+
+
+def test_the_first_camera_sees_the_default_robots_face_from_the_visitors_side_over_their_heads() -> None:
+    """Within 30° of the screen's front (+x, where visitors stand), and higher than any visitor."""
+    import yourdfpy
+
+    from masquerade.actions.robot import load_robot
+    from masquerade.viewer import viser_view
+
+    urdf = yourdfpy.URDF.load(str(load_robot("default").urdf_path), build_scene_graph=True, load_meshes=False)
+    screen = viser_view.find_screen(urdf)
+    assert screen is not None
+    pose = urdf.get_transform(screen.link) @ screen.pose
+    towards_camera = np.asarray(viser_view.CAMERA_POSITION) - pose[:3, 3]
+    facing = pose[:3, :3] @ np.array([0.0, 0.0, -1.0])  # the picture shows towards its local -z
+    cosine = towards_camera @ facing / np.linalg.norm(towards_camera)
+    assert facing[0] > 0.9 and cosine > np.cos(np.radians(30.0))
+    assert viser_view.CAMERA_POSITION[2] > 2.5

@@ -41,15 +41,12 @@ BONES: tuple[tuple[str, str], ...] = (
     ("pelvis", "right_hip"),
 )
 
-HEAD_KEYPOINTS = ("left_eye", "right_eye", "left_ear", "right_ear", "neck")
-
 # Saturated colours at well-separated hues (at least 30° apart, so two visitors never look alike),
-# away from the robot's greys and the face screen's cyan.
+# away from the robot's greys, the face screen's cyan and the person-of-interest marker's gold.
 PALETTE: tuple[tuple[int, int, int], ...] = (
     (46, 204, 64),  # green, 127°
     (255, 65, 54),  # red, 3°
     (0, 116, 217),  # blue, 208°
-    (255, 170, 0),  # amber, 40°
     (240, 18, 190),  # magenta, 312°
     (140, 70, 255),  # violet, 262°
     (170, 220, 0),  # lime, 74°
@@ -95,16 +92,29 @@ def skeleton_segments(keypoints: Mapping[str, Sequence[float]]) -> np.ndarray:
     return np.asarray(segments, dtype=np.float32).reshape(-1, 2, 3)
 
 
+HEAD_RADIUS = 0.11  # metres: the sphere drawn for a head
+
+
 def head_position(keypoints: Mapping[str, Sequence[float]]) -> np.ndarray | None:
-    """Where the head is: the nose, else the middle of the eyes/ears/neck the source gave."""
-    if "nose" in keypoints:
-        return np.asarray(keypoints["nose"], dtype=float)
-    near_head = [
-        keypoints[k] for k in ("left_eye", "right_eye", "left_ear", "right_ear", "neck") if k in keypoints
-    ]
-    if near_head:
-        return np.mean(np.asarray(near_head, dtype=float), axis=0)
+    """Where the head's centre is: the middle of the ears and eyes the source gave, else the nose,
+    else the neck."""
+    around = [keypoints[k] for k in ("left_ear", "right_ear", "left_eye", "right_eye") if k in keypoints]
+    if around:
+        return np.mean(np.asarray(around, dtype=float), axis=0)
+    for name in ("nose", "neck"):
+        if name in keypoints:
+            return np.asarray(keypoints[name], dtype=float)
     return None
+
+
+def nose_tip(keypoints: Mapping[str, Sequence[float]], head: np.ndarray) -> np.ndarray | None:
+    """A point on the head's sphere where the nose points: it shows where the person looks. None when
+    the source gave no nose, or only the nose (no direction to tell)."""
+    if "nose" not in keypoints:
+        return None
+    direction = np.asarray(keypoints["nose"], dtype=float) - head
+    length = float(np.linalg.norm(direction))
+    return head + direction / length * HEAD_RADIUS if length > 1e-6 else None
 
 
 def above_head(keypoints: Mapping[str, Sequence[float]], height: float) -> np.ndarray:

@@ -44,13 +44,13 @@ SCREEN_LINKS = ("face_screen", "screen", "face", "head")
 # The image plane of viser shows its picture towards local -z with local -y up; this turns it to
 # face the link's +x with +z up.
 SCREEN_ROTATION = np.array([[0.0, 0.0, -1.0], [1.0, 0.0, 0.0], [0.0, -1.0, 0.0]])
-# The first view: from the robot's front right and above, looking at the floor between the robot and
-# where visitors stand (1-3.5 m ahead, up to 2 m aside), so nobody stands between the camera and the
-# robot, its face screen faces the camera and people coming in from either side are seen. The point
-# looked at sits a little to the view's right of that floor, so the scene clears the panel on the right.
-CAMERA_POSITION = (4.2, -3.2, 2.8)
-CAMERA_LOOK_AT = (1.8, 0.5, 0.8)
-CAMERA_FOV = np.radians(60.0)
+# The first view: from the visitors' side (ahead of the robot, a little to its right) and above their
+# heads, so the robot's face screen faces the camera and stays readable (within 30° of its front),
+# visitors seldom hide the robot and people coming in from either side are seen. The point looked at sits a
+# little to the view's right of the robot, so the scene clears the panel on the right.
+CAMERA_POSITION = (4.6, -1.5, 3.2)
+CAMERA_LOOK_AT = (0.9, 0.3, 1.0)
+CAMERA_FOV = np.radians(50.0)
 POI_COLOUR = (255, 200, 0)
 MAX_ALERTS = 4
 # Places of the panel's sections; the plot is made anew when people come and go and keeps its place.
@@ -102,6 +102,7 @@ class PersonNodes:
 
     skeleton: viser.LineSegmentsHandle
     head: viser.IcosphereHandle
+    nose: viser.IcosphereHandle
     label: viser.LabelHandle
 
 
@@ -306,7 +307,7 @@ class ViserViewer:
         present = {person.id for person in event.people}
         for gone in set(self.people) - present:
             nodes = self.people.pop(gone)
-            for handle in (nodes.skeleton, nodes.head, nodes.label):
+            for handle in (nodes.skeleton, nodes.head, nodes.nose, nodes.label):
                 handle.remove()
         self.marker.visible = False
         for person in event.people:
@@ -316,8 +317,12 @@ class ViserViewer:
             nodes = self.people.get(person.id) or self._add_person(person.id, segments)
             nodes.skeleton.points = segments
             nodes.head.visible = head is not None
+            tip = model.nose_tip(person.keypoints, head) if head is not None else None
+            nodes.nose.visible = tip is not None
             if head is not None:
                 nodes.head.position = head
+            if tip is not None:
+                nodes.nose.position = tip
             nodes.label.text = model.person_label(person, of_interest)
             nodes.label.position = model.above_head(person.keypoints, 0.3)
             if of_interest:
@@ -332,8 +337,10 @@ class ViserViewer:
         scene = self._server.scene
         colour = self._colours(person)
         nodes = PersonNodes(
-            scene.add_line_segments(f"/people/{person}/skeleton", segments, colour, thickness=0.04),
-            scene.add_icosphere(f"/people/{person}/head", radius=0.11, color=colour),
+            # limbs as thick as a person's (world units), and a dark nose on the head where they look
+            scene.add_line_segments(f"/people/{person}/skeleton", segments, colour, thickness=0.09),
+            scene.add_icosphere(f"/people/{person}/head", radius=model.HEAD_RADIUS, color=colour),
+            scene.add_icosphere(f"/people/{person}/nose", radius=0.045, color=(40, 40, 40)),
             scene.add_label(f"/people/{person}/label", "", anchor="bottom-center"),
         )
         self.people[person] = nodes
