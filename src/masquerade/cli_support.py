@@ -1,15 +1,19 @@
-"""What every `masquerade` subcommand shares: the `--json` flag, how JSON is printed, number checks."""
+"""What every `masquerade` subcommand shares: the `--json` flag, how JSON is printed, how a choice
+among named options is read, and number checks."""
 
 from __future__ import annotations
 
 import json
 import math
-from typing import Annotated, Any
+from enum import StrEnum
+from typing import Annotated, Any, TypeVar
 
 import typer
 from typer.core import TyperOption
 
 from masquerade.errors import InputError
+
+ChoiceT = TypeVar("ChoiceT", bound=StrEnum)
 
 JsonFlag = Annotated[bool, typer.Option("--json", help="Print JSON instead of tables.")]
 
@@ -35,3 +39,12 @@ def _flag_shows_no_type(option: TyperOption, ctx: Any) -> str | None:
 
 # typer 0.29 labels every flag `<bool>` in --help, as if it took a value; a flag shows no type.
 TyperOption.display_type_rich = _flag_shows_no_type  # type: ignore[method-assign,assignment]
+
+
+def parse_choice(choices: type[ChoiceT], text: str, what: str) -> ChoiceT:
+    """`text` as one of an enum's values; anything else is one `InputError` listing them (typer's
+    own enum check would exit with a usage error instead of the house's one line)."""
+    try:
+        return choices(text)
+    except ValueError:
+        raise InputError(f"unknown {what} {text!r}; one of: {', '.join(choices)}") from None
