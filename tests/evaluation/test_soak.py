@@ -85,4 +85,4 @@ def test_a_short_soak_passes(run_cli):
 
 def test_soak_rejects_a_nonpositive_duration(run_cli):
     code, _, err = run_cli(["soak", "--sim-hours", "0"])
-    assert code == 1 and "--sim-hours must be positive" in err
+    assert code == 1 and "--sim-hours must be a positive number" in err
