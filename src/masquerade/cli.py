@@ -11,11 +11,11 @@ import typer
 
 from masquerade.actions.cli import actions_app
 from masquerade.behavior.cli import check, observe, show
-from masquerade.cli_support import JsonFlag, echo_json
+from masquerade.cli_support import JsonFlag, echo_json, positive
 from masquerade.drivers.cli import app as drivers_app
 from masquerade.errors import MasqueradeError
 from masquerade.evaluation.cli import bench, evaluate, metrics, soak, study_app
-from masquerade.events import DecisionEvent, Event
+from masquerade.events import DecisionEvent, Event, WarningEvent, WatchdogEvent
 from masquerade.perception.cli import record
 from masquerade.persona.cli import infuse_command, personas_command
 from masquerade.registry import Registry
@@ -96,7 +96,15 @@ SeedOption = Annotated[
     int, typer.Option("--seed", help="Seeds the scenario's noise and the stochastic rows.")
 ]
 LogOption = Annotated[Path | None, typer.Option("--log", help="Write every event to this JSONL file.")]
-SecondsOption = Annotated[float | None, typer.Option("--seconds", help="Stop after this many seconds.")]
+RobotConfigOption = Annotated[
+    str,
+    typer.Option(
+        "--robot-config", help="A shipped robot name or a robot config file (its URDF, limits and clips)."
+    ),
+]
+SecondsOption = Annotated[
+    float | None, typer.Option("--seconds", help="Stop after this many seconds.", callback=positive)
+]
 
 
 STOP_SIGNALS = (signal.SIGINT, signal.SIGTERM, signal.SIGHUP)
@@ -181,6 +189,7 @@ def simulate(
     seconds: SecondsOption = None,
     seed: SeedOption = 0,
     log: LogOption = None,
+    robot_config: RobotConfigOption = "default",
     as_json: JsonFlag = False,
 ) -> None:
     """Run a scripted scenario headless on a simulated clock, as fast as the machine allows."""
@@ -189,7 +198,7 @@ def simulate(
     from masquerade.evaluation.metrics import BehaviorMetrics
     from masquerade.session import open_runtime
 
-    runtime = open_runtime(persona, f"sim:{scenario}", "sim", seed=seed)
+    runtime = open_runtime(persona, f"sim:{scenario}", "sim", seed=seed, robot=robot_config)
     metrics, record = BehaviorMetrics(), DecisionRecord()
     runtime.bus.subscribe(metrics)
     runtime.bus.subscribe(record)
@@ -240,16 +249,24 @@ def run(
             "--ros2-events", help="Publish perceptions and decisions on ROS 2 (/masquerade, /humans)."
         ),
     ] = False,
+    robot_config: RobotConfigOption = "default",
 ) -> None:
     """The real thing: a pose source, a persona and a robot driver on the wall clock."""
     from masquerade.runtime import RealTimeClock, SimulatedClock
     from masquerade.session import open_runtime
 
     clock = SimulatedClock() if simulated else RealTimeClock()
-    runtime = open_runtime(persona, source, robot, seed=seed, clock=clock)
+    runtime = open_runtime(persona, source, robot, seed=seed, clock=clock, robot=robot_config)
+    console = RunConsole()
+    runtime.bus.subscribe(console)
     stream_url = getattr(runtime.driver, "url", None)
-    if stream_url is not None:
+    if stream_url is not None:  # first, so that a robot-side client started with us can read it
         typer.echo(f"masquerade: the robot's stream is at {stream_url}")
+    typer.echo(
+        f"masquerade run: {runtime.database.persona.name} watching {source}, commanding {robot}"
+        + (f", logging to {log}" if log is not None else "")
+        + ("" if viewer else "; Ctrl-C to stop")
+    )
     view = _open_view(runtime, port) if viewer else None
     publisher = _open_ros2_events(runtime) if ros2_events else None
     try:
@@ -259,6 +276,7 @@ def run(
             view.close()
         if publisher is not None:
             publisher.close()
+        typer.echo(console.summary())  # a signal's stop too
 
 
 def _open_ros2_events(runtime: Runtime) -> EventPublisher:
@@ -273,13 +291,43 @@ def _open_ros2_events(runtime: Runtime) -> EventPublisher:
     return publisher
 
 
+class RunConsole:
+    """What the terminal shows of a live run: watchdog and limit events as they come, counts at the
+    end (the event log has everything else)."""
+
+    def __init__(self) -> None:
+        self.decisions = 0
+        self.warnings = 0
+        self.watchdog: dict[str, int] = {"lost": 0, "resumed": 0}
+        self.seconds = 0.0
+
+    def on_event(self, event: Event) -> None:
+        self.seconds = max(self.seconds, event.t)
+        if isinstance(event, DecisionEvent):
+            self.decisions += 1
+        elif isinstance(event, WatchdogEvent):
+            self.watchdog[event.status] = self.watchdog.get(event.status, 0) + 1
+            typer.echo(f"  {event.t:8.2f} s  watchdog {event.status}: {event.message}", err=True)
+        elif isinstance(event, WarningEvent):
+            self.warnings += 1
+            typer.echo(f"  {event.t:8.2f} s  warning: {event.message}", err=True)
+
+    def summary(self) -> str:
+        return (
+            f"masquerade run: stopped after {self.seconds:.1f} s; {self.decisions} decisions, "
+            f"{self.warnings} warnings, watchdog lost {self.watchdog['lost']} / resumed {self.watchdog['resumed']}"
+        )
+
+
 @app.command()
 def demo(
     persona: PersonaOption = "minion",
     scenario: Annotated[str, typer.Option("--scenario", help="Scenario played in a loop.")] = "cafe",
     seconds: SecondsOption = None,
     port: Annotated[int, typer.Option("--port", help="Port of the web view.")] = 8080,
-    speed: Annotated[float, typer.Option("--speed", help="Simulation speed, × real time.")] = 1.0,
+    speed: Annotated[
+        float, typer.Option("--speed", help="Simulation speed, × real time.", callback=positive)
+    ] = 1.0,
     seed: SeedOption = 0,
 ) -> None:
     """The main job on the embedded default: a café of scripted visitors, a persona, the robot in the browser."""
@@ -306,7 +354,9 @@ def demo(
 def replay(
     log: Annotated[Path, typer.Argument(help="An event log written with --log.")],
     port: Annotated[int, typer.Option("--port", help="Port of the web view.")] = 8080,
-    speed: Annotated[float, typer.Option("--speed", help="Replay speed, × real time.")] = 1.0,
+    speed: Annotated[
+        float, typer.Option("--speed", help="Replay speed, × real time.", callback=positive)
+    ] = 1.0,
     stay: Annotated[
         bool, typer.Option("--stay/--exit", help="Keep the view open after the log ends.")
     ] = True,

@@ -69,6 +69,14 @@ def test_save_and_load_round_trip(example, vocabulary, tmp_path: Path):
             "probabilities must be finite and >= 0",
         ),
         (lambda d: d["transitions"]["small_bow"].__setitem__(WAVING_FAR, {}), "empty probability row"),
+        (
+            lambda d: d["transitions"]["small_bow"].__setitem__(WAVING_FAR, {"read_book": True}),
+            "read_book: Input should be a valid number",
+        ),
+        (
+            lambda d: d["transitions"]["small_bow"].__setitem__(WAVING_FAR, {"read_book": "1.0"}),
+            "read_book: Input should be a valid number",
+        ),
         (lambda d: d.__setitem__("initial_state", "sleep"), "initial_state 'sleep' is not a state"),
         (
             lambda d: d["states"][0].__setitem__("face", "grin"),
@@ -183,3 +191,13 @@ def test_schema_command(capsys):
         main(["schema", "behavior"])
     schema = json.loads(capsys.readouterr().out)
     assert set(schema["required"]) >= {"persona", "vocabulary", "states", "initial_state", "transitions"}
+
+
+def test_show_dot_quotes_a_persona_name_with_quotes(tmp_path: Path, example_data, capsys):
+    example_data["persona"]["name"] = 'The "Boss" \\ 2'
+    path = tmp_path / "db.json"
+    path.write_text(json.dumps(example_data))
+    with pytest.raises(SystemExit):
+        main(["show", str(path), "--format", "dot"])
+    first = capsys.readouterr().out.splitlines()[0]
+    assert first == 'digraph "The \\"Boss\\" \\\\ 2" {'
