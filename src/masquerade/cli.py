@@ -15,7 +15,7 @@ from masquerade.behavior.cli import check, show
 from masquerade.drivers.cli import app as drivers_app
 from masquerade.evaluation.cli import bench, evaluate, metrics, soak, study_app
 from masquerade.io import InputError
-from masquerade.perception.cli import observe, record
+from masquerade.perception.cli import PoseModelOption, observe, pose_model_app, record
 from masquerade.persona.cli import infuse_command, personas_command
 
 if TYPE_CHECKING:
@@ -176,11 +176,12 @@ def run(
     log: LogOption = None,
     seconds: SecondsOption = None,
     seed: SeedOption = 0,
+    pose_model: PoseModelOption = None,
 ) -> None:
     """The real thing: a pose source, a persona and a robot driver on the wall clock."""
     from masquerade.runtime import RealTimeClock, open_runtime
 
-    runtime = open_runtime(persona, source, robot, seed=seed, clock=RealTimeClock())
+    runtime = open_runtime(persona, source, robot, seed=seed, clock=RealTimeClock(), pose_model=pose_model)
     view = _open_view(runtime, port) if viewer else None
     try:
         _serve(runtime, seconds, log)
@@ -269,6 +270,7 @@ app.command("infuse")(infuse_command)
 app.command("personas")(personas_command)
 app.add_typer(actions_app, name="actions")
 app.add_typer(drivers_app, name="drivers")
+app.add_typer(pose_model_app, name="pose-model")
 app.add_typer(study_app, name="study")
 
 

@@ -15,6 +15,7 @@ import random
 import time
 from collections.abc import Sequence
 from dataclasses import dataclass, field, replace
+from pathlib import Path
 from typing import TYPE_CHECKING, Any, Protocol
 
 from masquerade.actions.faces import face_command
@@ -129,7 +130,7 @@ class Runtime:
         self.bus = bus or EventBus()
         self.clock = clock or SimulatedClock()
         # gaze is measured from the robot's camera, whose place the robot config gives
-        camera = {"camera_position": library.robot.config.camera_position}
+        camera = {"camera_position": library.robot.config.camera.position}
         self.perception = Perception(vocabulary, self.config.perception.model_copy(update=camera))
         self.player = ActionPlayer(library, self.config.control_rate)
         self.database = database
@@ -356,6 +357,7 @@ def open_runtime(
     personas: Sequence[str] = (),
     bus: EventBus | None = None,
     library: ActionLibrary | None = None,
+    pose_model: Path | None = None,
 ) -> Runtime:
     """Build a runtime from names: a persona (preset or database file), a pose source spec
     (`sim:cafe`, `replay:FILE`, `camera:0`, ...), a driver spec (`sim`, `record:FILE`, ...).
@@ -385,7 +387,14 @@ def open_runtime(
         library.robot.joints,
         on_violation=lambda violation: bus.publish(WarningEvent(violation.t, str(violation))),
     )
-    pose_source = open_source(source, rng=np.random.default_rng(seed))
+    camera = library.robot.config.camera
+    pose_source = open_source(
+        source,
+        rng=np.random.default_rng(seed),
+        camera=camera.pose(),
+        horizontal_fov=None if camera.horizontal_fov is None else math.radians(camera.horizontal_fov),
+        **({"pose_model": pose_model} if pose_model is not None else {}),
+    )
     return Runtime(
         source=pose_source,
         source_name=source,

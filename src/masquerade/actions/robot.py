@@ -19,6 +19,7 @@ from pydantic import BaseModel, ConfigDict, Field, PositiveFloat
 
 from masquerade.actions.commands import JointSpec
 from masquerade.io import InputError, load_model
+from masquerade.perception.config import CameraConfig
 
 DEFAULT_ROBOT = "default"
 
@@ -51,9 +52,8 @@ class RobotConfig(BaseModel):
     head: str = Field(description="The head link.")
     face_screen: str = Field(description="The link of the screen that shows the face.")
     hands: dict[str, str] = Field(default_factory=dict, description="Hand links by side: left, right.")
-    camera_position: tuple[float, float, float] = Field(
-        (0.0, 0.0, 1.2),
-        description="Where the body-tracking camera sits in the base frame (m); gaze is measured from it.",
+    camera: CameraConfig = Field(
+        default_factory=CameraConfig, description="The body-tracking camera: its pose, and its field of view."
     )
     joints: dict[str, JointLimits] = Field(description="Every actuated joint of the URDF.")
     rest_pose: dict[str, float] = Field(default_factory=dict, description="Joints not named rest at 0.")

@@ -96,3 +96,31 @@ def record(
         frames.extend(_frames(source, seconds, pose_model))
     write_recording(output, frames)
     typer.echo(f"{output}: {len(frames)} frames")
+
+
+pose_model_app = typer.Typer(help="The MediaPipe pose model the camera, video and RealSense sources use.")
+ModelOutputOption = Annotated[
+    Path | None, typer.Option("--output", "-o", help="Where to write the .task (default: the user cache).")
+]
+
+
+@pose_model_app.command("build")
+def build_pose_model_command(
+    from_wheel: Annotated[
+        Path | None,
+        typer.Option("--from-wheel", help="A mediapipe 0.10.14–0.10.21 wheel (default: pip downloads one)."),
+    ] = None,
+    output: ModelOutputOption = None,
+) -> None:
+    """Build the Pose Landmarker .task offline from the two networks in the mediapipe wheel."""
+    from masquerade.perception.pose_model import build_pose_model
+
+    typer.echo(f"{build_pose_model(output, from_wheel)}: pose model built and checked")
+
+
+@pose_model_app.command("fetch")
+def fetch_pose_model_command(output: ModelOutputOption = None) -> None:
+    """Download Google's published Pose Landmarker (full) instead; needs the internet."""
+    from masquerade.perception.pose_model import fetch_official
+
+    typer.echo(f"{fetch_official(output)}: official pose model downloaded and checked")

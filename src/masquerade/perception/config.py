@@ -4,6 +4,8 @@ from __future__ import annotations
 
 from pydantic import BaseModel, ConfigDict, Field
 
+from masquerade.perception.formats.camera import CameraPose
+
 
 class CuriosityWeights(BaseModel):
     """The weights of equation (5) and the habituation time constant."""
@@ -17,6 +19,30 @@ class CuriosityWeights(BaseModel):
     gaze: float = Field(0.5, description="w_g times g(p) ∈ [-1, 1].")
     approach: float = Field(0.5, description="w_a per m/s of approach velocity (negative when leaving).")
     habituation_seconds: float = Field(1.0, gt=0, description="τ of Θ(t) = 1 − exp(−t_seen / τ) (s).")
+
+
+class CameraConfig(BaseModel):
+    """Where the body-tracking camera sits on the robot, and its field of view when the source lacks it."""
+
+    model_config = ConfigDict(frozen=True, extra="forbid")
+
+    position: tuple[float, float, float] = Field(
+        (0.0, 0.0, 1.2),
+        description="The camera link's position in the base frame (m); gaze is measured from it.",
+    )
+    rpy: tuple[float, float, float] = Field(
+        (0.0, 0.0, 0.0), description="Its roll, pitch, yaw (rad, URDF convention); positive pitch looks down."
+    )
+    horizontal_fov: float | None = Field(
+        None,
+        gt=0,
+        lt=180,
+        description="Horizontal field of view (degrees) of a camera that does not report its intrinsics "
+        "(a webcam); unset: 60°, said once at start.",
+    )
+
+    def pose(self) -> CameraPose:
+        return CameraPose(self.position, self.rpy)
 
 
 class PerceptionConfig(BaseModel):
@@ -36,10 +62,11 @@ class PerceptionConfig(BaseModel):
     )
     gaze_band: float = Field(0.1, ge=0, description="Hysteresis band around t_g.")
     raise_margin: float = Field(
-        0.30,
+        0.0,
         description=(
-            "A hand is raised when the wrist is above nose level minus this (m). The paper uses nose level "
-            "(0); people greet with the hand at shoulder height, so the default is lower."
+            "A hand is raised when the wrist is above nose level minus this (m): 0 is the paper's rule "
+            "(above the nose), which the vocabulary's description of raised_hands states; positive "
+            "values also count hands held lower (at the chin, the chest), negative ones ask for more."
         ),
     )
     raise_above_elbow: float = Field(

@@ -7,7 +7,8 @@ head: head
 face_screen: face_screen
 hands: {left: left_hand, right: right_hand}
 # The body-tracking camera, fixed on the base just above the face screen (as the paper's ZED 2i).
-camera_position: [0.08, 0.0, 1.62]
+camera:
+  position: [0.08, 0.0, 1.62]
 # Velocity limits come from the URDF; acceleration and jerk limits are the robot's own.
 joints:
   waist_yaw: {max_acceleration: 5.0, max_jerk: 50.0}

@@ -8,7 +8,9 @@ Two ways to 3D, because a plain webcam has no depth:
 - `from_image_landmarks`: image landmarks and a depth image aligned with the colour image
   (RealSense-style); each landmark is back-projected from its pixel's depth.
 
-Landmarks with low visibility, outside the image or without depth are left out.
+Landmarks with low visibility, outside the image or without depth are left out. `plausible` turns
+away detections that are no person: MediaPipe finds bodies in furniture (a table's X-shaped foot, with
+presence near 1), but not with a seen head and shoulders of a person's size within reach.
 """
 
 from __future__ import annotations
@@ -120,6 +122,32 @@ def body_depth(image: np.ndarray, world: np.ndarray, intrinsics: Intrinsics) -> 
         if length > 1.0 and metres > 0.05:
             ratios.append(f * metres / length)
     return float(np.median(ratios)) if ratios else None
+
+
+_HEAD_AND_SHOULDERS = (LANDMARKS.index("nose"), _LEFT_SHOULDER, _RIGHT_SHOULDER)
+
+
+def plausible(
+    image_landmarks: Landmarks,
+    world_landmarks: Landmarks,
+    intrinsics: Intrinsics,
+    *,
+    min_visibility: float = 0.5,
+    min_presence: float = 0.5,
+    max_depth: float = 8.0,
+) -> bool:
+    """A person: nose and shoulders seen and present, inside the image, at a size no farther than
+    `max_depth` (m) implies (farther, no gesture can be read and MediaPipe's ghosts live there)."""
+    image, world = as_array(image_landmarks), as_array(world_landmarks)
+    for i in _HEAD_AND_SHOULDERS:
+        presence = (
+            1.0 if isinstance(image_landmarks, np.ndarray) else _field(image_landmarks[i], "presence", 1.0)
+        )
+        inside = 0.0 <= image[i, 0] <= 1.0 and 0.0 <= image[i, 1] <= 1.0
+        if not (inside and image[i, 3] >= min_visibility and presence >= min_presence):
+            return False
+    depth = body_depth(image, world, intrinsics)
+    return depth is not None and depth <= max_depth
 
 
 def from_world_landmarks(

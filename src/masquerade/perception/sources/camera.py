@@ -1,15 +1,19 @@
 """`camera:N` and `video:FILE`: OpenCV frames through MediaPipe's Pose Landmarker (Tasks API).
 
-Several people per frame (`num_poses`). A webcam has no depth, so each body is placed at the depth its
-metric size implies (see `formats.mediapipe`). The `.task` model comes from `--pose-model`, or is
-downloaded once into the user's cache; offline, the error says where to put it.
+Several people per frame (`num_poses`), in VIDEO running mode, where MediaPipe tracks each pose from
+frame to frame and runs its detector only when it loses one. A webcam has no depth, so each body is
+placed at the depth its metric size implies (see `formats.mediapipe`), through the camera's
+intrinsics: the robot config's `camera.horizontal_fov` when it gives one, else a guess said once.
+A live camera is read on its own thread and the newest frame is processed first: frames that
+arrived while the last one was processed are dropped, counted, and reported at close, so the
+robot reacts to now, never to a queue.
 """
 
 from __future__ import annotations
 
+import logging
 import math
-import os
-import urllib.request
+import threading
 from pathlib import Path
 from typing import Any
 
@@ -17,40 +21,14 @@ import numpy as np
 
 from masquerade.io import InputError
 from masquerade.perception.formats.camera import CameraPose, Intrinsics
-from masquerade.perception.formats.mediapipe import from_world_landmarks
+from masquerade.perception.formats.mediapipe import from_world_landmarks, plausible
+from masquerade.perception.pose_model import find_pose_model
 from masquerade.perception.skeleton import Frame
 from masquerade.perception.sources import require
 
-MODEL_URL = (
-    "https://storage.googleapis.com/mediapipe-models/pose_landmarker/pose_landmarker_full/float16/latest/"
-    "pose_landmarker_full.task"
-)
+log = logging.getLogger("masquerade")
 
-
-def pose_model_path(pose_model: Path | str | None) -> Path:
-    """The given model, or the cached download (fetched on first use)."""
-    if pose_model is not None:
-        path = Path(pose_model)
-        if not path.is_file():
-            raise InputError(f"{path}: no such pose model (a MediaPipe .task file)")
-        return path
-    cache = (
-        Path(os.environ.get("XDG_CACHE_HOME", Path.home() / ".cache"))
-        / "masquerade"
-        / "pose_landmarker_full.task"
-    )
-    if not cache.is_file():
-        cache.parent.mkdir(parents=True, exist_ok=True)
-        partial = cache.with_suffix(".part")
-        try:
-            urllib.request.urlretrieve(MODEL_URL, partial)
-        except OSError as error:
-            raise InputError(
-                f"cannot download the MediaPipe pose model ({error}); download {MODEL_URL} "
-                f"to {cache} or pass --pose-model FILE.task"
-            ) from None
-        partial.replace(cache)
-    return cache
+GUESSED_FOV = math.radians(60)  # a typical webcam's horizontal field of view
 
 
 class PoseLandmarker:
@@ -60,7 +38,7 @@ class PoseLandmarker:
         mp = require("mediapipe", "camera")
         vision = mp.tasks.vision
         options = vision.PoseLandmarkerOptions(
-            base_options=mp.tasks.BaseOptions(model_asset_path=str(pose_model_path(pose_model))),
+            base_options=mp.tasks.BaseOptions(model_asset_path=str(find_pose_model(pose_model))),
             running_mode=vision.RunningMode.VIDEO,
             num_poses=num_poses,
         )
@@ -79,6 +57,49 @@ class PoseLandmarker:
         self._landmarker.close()
 
 
+class LatestFrame:
+    """Reads a live capture on its own thread and keeps only the newest frame."""
+
+    def __init__(self, capture: Any) -> None:
+        self._capture = capture
+        self._frame: np.ndarray | None = None
+        self._new = threading.Condition()
+        self._running = True
+        self.captured = 0
+        self.processed = 0
+        self._thread = threading.Thread(target=self._run, name="camera", daemon=True)
+        self._thread.start()
+
+    def _run(self) -> None:
+        while self._running:
+            ok, frame = self._capture.read()
+            with self._new:
+                if not ok:
+                    self._running = False
+                else:
+                    self._frame = frame
+                    self.captured += 1
+                self._new.notify_all()
+
+    def take(self, timeout: float = 1.0) -> np.ndarray | None:
+        """The newest frame not taken yet, waiting up to `timeout` for one; None when none came."""
+        with self._new:
+            if self._frame is None and self._running:
+                self._new.wait(timeout)
+            frame, self._frame = self._frame, None
+        if frame is not None:
+            self.processed += 1
+        return frame
+
+    @property
+    def dropped(self) -> int:
+        return self.captured - self.processed - (self._frame is not None)
+
+    def close(self) -> None:
+        self._running = False
+        self._thread.join(timeout=2.0)
+
+
 class OpenCvSource:
     """Frames from a webcam (live: `duration` None) or a video file, turned into skeletons."""
 
@@ -88,57 +109,102 @@ class OpenCvSource:
         *,
         pose_model: Path | str | None = None,
         camera: CameraPose | None = None,
-        horizontal_fov: float = math.radians(60),
+        horizontal_fov: float | None = None,
         num_poses: int = 4,
     ) -> None:
         self._cv2 = require("cv2", "camera")
+        self.name = f"camera:{device}" if isinstance(device, int) else f"video:{device}"
         self._capture = self._cv2.VideoCapture(device)
         if not self._capture.isOpened():
-            raise InputError(f"cannot open {'camera' if isinstance(device, int) else 'video'} {device}")
+            raise InputError(f"{self.name}: cannot open it")
         self._live = isinstance(device, int)
         fps = self._capture.get(self._cv2.CAP_PROP_FPS)
         self.frame_rate = float(fps) if fps and fps > 0 else 30.0
         count = self._capture.get(self._cv2.CAP_PROP_FRAME_COUNT)
-        self.duration: float | None = None if self._live else float(count) / self.frame_rate
+        self.duration: float | None = None if self._live else max(float(count), 1.0) / self.frame_rate
         width = int(self._capture.get(self._cv2.CAP_PROP_FRAME_WIDTH))
         height = int(self._capture.get(self._cv2.CAP_PROP_FRAME_HEIGHT))
-        self._intrinsics = Intrinsics.from_fov(width, height, horizontal_fov)
+        if horizontal_fov is None:
+            horizontal_fov = GUESSED_FOV
+            log.warning(
+                "%s: no camera intrinsics; guessing a %.0f° horizontal field of view "
+                "(set camera.horizontal_fov in the robot config)",
+                self.name,
+                math.degrees(horizontal_fov),
+            )
+        self.intrinsics = Intrinsics.from_fov(width, height, horizontal_fov)
         self._camera = camera or CameraPose()
         self._landmarker = PoseLandmarker(pose_model, num_poses)
+        self._latest = LatestFrame(self._capture) if self._live else None
         self._index = -1  # last video frame read
 
     def read(self, t: float) -> Frame | None:
-        if not self._live:
-            wanted = math.floor(t * self.frame_rate + 1e-9)
-            if wanted <= self._index:
-                return None
-            while self._index < wanted - 1 and self._capture.grab():
-                self._index += 1
+        bgr = self._live_frame() if self._latest is not None else self._video_frame(t)
+        if bgr is None:
+            return None
+        rgb = self._cv2.cvtColor(bgr, self._cv2.COLOR_BGR2RGB)
+        skeletons = tuple(
+            from_world_landmarks(world, image, self.intrinsics, camera=self._camera)
+            for image, world in self._landmarker.detect(rgb, t)
+            if plausible(image, world, self.intrinsics)
+        )
+        return Frame(t, tuple(s for s in skeletons if s.keypoints))
+
+    def _live_frame(self) -> np.ndarray | None:
+        assert self._latest is not None
+        return self._latest.take()
+
+    def _video_frame(self, t: float) -> np.ndarray | None:
+        """The frame showing time t: frames the loop had no time for are skipped, none is read twice."""
+        wanted = math.floor(t * self.frame_rate + 1e-9)
+        if wanted <= self._index:
+            return None
+        while self._index < wanted - 1 and self._capture.grab():
+            self._index += 1
         ok, bgr = self._capture.read()
         if not ok:
             return None
         self._index += 1
-        rgb = self._cv2.cvtColor(bgr, self._cv2.COLOR_BGR2RGB)
-        skeletons = tuple(
-            from_world_landmarks(world, image, self._intrinsics, camera=self._camera)
-            for image, world in self._landmarker.detect(rgb, t)
-        )
-        return Frame(t, tuple(s for s in skeletons if s.keypoints))
+        return bgr
 
     def close(self) -> None:
+        if self._latest is not None:
+            self._latest.close()
+            if self._latest.dropped:
+                log.warning(
+                    "%s: %d of %d frames dropped (processing was slower than the camera)",
+                    self.name,
+                    self._latest.dropped,
+                    self._latest.captured,
+                )
         self._capture.release()
         self._landmarker.close()
 
 
-def open_camera(argument: str, **options: Any) -> OpenCvSource:
+def open_camera(
+    argument: str,
+    *,
+    pose_model: Path | str | None = None,
+    camera: CameraPose | None = None,
+    horizontal_fov: float | None = None,
+    **_: object,
+) -> OpenCvSource:
     try:
         device = int(argument or 0)
     except ValueError:
         raise InputError(f"camera:{argument}: expected a camera number, e.g. camera:0") from None
-    return OpenCvSource(device, **options)
+    return OpenCvSource(device, pose_model=pose_model, camera=camera, horizontal_fov=horizontal_fov)
 
 
-def open_video(argument: str, **options: Any) -> OpenCvSource:
+def open_video(
+    argument: str,
+    *,
+    pose_model: Path | str | None = None,
+    camera: CameraPose | None = None,
+    horizontal_fov: float | None = None,
+    **_: object,
+) -> OpenCvSource:
+    """A video file (or a still image): frames at the file's rate, each shown at its own time."""
     if not argument or not Path(argument).is_file():
         raise InputError(f"video:{argument}: no such video file")
-    return OpenCvSource(argument, **options)
+    return OpenCvSource(argument, pose_model=pose_model, camera=camera, horizontal_fov=horizontal_fov)

@@ -1,14 +1,14 @@
-"""`realsense`: an Intel RealSense's colour through MediaPipe, each landmark lifted by the aligned depth."""
+"""`realsense`: an Intel RealSense's colour through MediaPipe, each landmark lifted by the aligned depth
+(metric depth, and the camera's own intrinsics: nothing is guessed)."""
 
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Any
 
 import numpy as np
 
 from masquerade.perception.formats.camera import CameraPose, Intrinsics
-from masquerade.perception.formats.mediapipe import from_image_landmarks
+from masquerade.perception.formats.mediapipe import from_image_landmarks, plausible
 from masquerade.perception.skeleton import Frame
 from masquerade.perception.sources import require
 from masquerade.perception.sources.camera import PoseLandmarker
@@ -32,7 +32,7 @@ class RealSenseSource:
         self._depth_scale = profile.get_device().first_depth_sensor().get_depth_scale()
         self._align = rs.align(rs.stream.color)
         color = profile.get_stream(rs.stream.color).as_video_stream_profile().get_intrinsics()
-        self._intrinsics = Intrinsics(color.fx, color.fy, color.ppx, color.ppy, color.width, color.height)
+        self.intrinsics = Intrinsics(color.fx, color.fy, color.ppx, color.ppy, color.width, color.height)
         self._camera = camera or CameraPose()
         self._landmarker = PoseLandmarker(pose_model, num_poses)
 
@@ -44,9 +44,10 @@ class RealSenseSource:
         rgb, depth_image = np.asanyarray(color.get_data()), np.asanyarray(depth.get_data())
         skeletons = tuple(
             from_image_landmarks(
-                image, depth_image, self._intrinsics, camera=self._camera, depth_scale=self._depth_scale
+                image, depth_image, self.intrinsics, camera=self._camera, depth_scale=self._depth_scale
             )
-            for image, _ in self._landmarker.detect(rgb, t)
+            for image, world in self._landmarker.detect(rgb, t)
+            if plausible(image, world, self.intrinsics)
         )
         return Frame(t, tuple(s for s in skeletons if s.keypoints))
 
@@ -55,5 +56,7 @@ class RealSenseSource:
         self._landmarker.close()
 
 
-def open_realsense(argument: str, **options: Any) -> RealSenseSource:
-    return RealSenseSource(**options)
+def open_realsense(
+    argument: str, *, pose_model: Path | str | None = None, camera: CameraPose | None = None, **_: object
+) -> RealSenseSource:
+    return RealSenseSource(pose_model=pose_model, camera=camera)
