@@ -44,7 +44,9 @@ def test_distance_does_not_flicker_at_the_threshold() -> None:
     person = PersonFeatures(PerceptionConfig(close_distance=1.5, distance_band=0.2))
     readings = [person.update(k / 30, standing(1.6 + 0.05 * (-1) ** k)).close for k in range(30)]
     assert len(set(readings)) == 1  # ±5 cm of jitter around t_d never changes the reading
-    assert person.update(1.1, standing(1.2)).close and not person.update(1.2, standing(1.8)).close
+    near = [person.update(1 + k / 30, standing(1.2)).close for k in range(30)]
+    far = [person.update(2 + k / 30, standing(1.8)).close for k in range(30)]
+    assert near[-1] and not far[-1]  # a real step across it does, once the depth filter follows
 
 
 def test_gaze_is_measured_from_the_camera_not_the_base() -> None:

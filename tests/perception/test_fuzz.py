@@ -7,6 +7,7 @@ import math
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
+from masquerade.perception.config import PerceptionConfig
 from masquerade.perception.engine import Perception
 from masquerade.perception.skeleton import KEYPOINTS, Frame, Skeleton
 
@@ -49,7 +50,7 @@ def test_skeleton_drops_non_finite_points() -> None:
 
 
 def test_a_thousand_people_at_0_and_50_metres() -> None:
-    perception = Perception()
+    perception = Perception(config=PerceptionConfig(confirm_seconds=0))
     crowd = []
     for i in range(1000):
         distance = 0.0 if i % 2 else 50.0

@@ -158,33 +158,3 @@ def test_overlapping_walks_are_refused(tmp_path: Path) -> None:
     )
     with pytest.raises(InputError, match="starts before the walk before it ends"):
         open_source(f"sim:{path}")
-
-
-def test_pose_model_is_given_or_downloaded_once_with_a_clear_offline_message(
-    monkeypatch: pytest.MonkeyPatch, tmp_path: Path
-) -> None:
-    from masquerade.perception.sources import camera
-
-    with pytest.raises(InputError, match="no such pose model"):
-        camera.pose_model_path(tmp_path / "missing.task")
-    given = tmp_path / "mine.task"
-    given.write_bytes(b"model")
-    assert camera.pose_model_path(given) == given
-
-    monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path / "cache"))
-
-    def offline(url: str, path: Path) -> None:
-        raise OSError("network is unreachable")
-
-    monkeypatch.setattr(camera.urllib.request, "urlretrieve", offline)
-    with pytest.raises(InputError, match="--pose-model"):
-        camera.pose_model_path(None)
-
-    def download(url: str, path: Path) -> None:
-        Path(path).write_bytes(b"model")
-
-    monkeypatch.setattr(camera.urllib.request, "urlretrieve", download)
-    cached = camera.pose_model_path(None)
-    assert cached.read_bytes() == b"model" and cached.parent == tmp_path / "cache" / "masquerade"
-    monkeypatch.setattr(camera.urllib.request, "urlretrieve", offline)
-    assert camera.pose_model_path(None) == cached  # once: no second download

@@ -18,8 +18,11 @@ def ids(tracked: list) -> dict[str, tuple[float, float]]:
     return {t.id: t.position[:2] for t in tracked if t.skeleton is not None}
 
 
+IMMEDIATE = PerceptionConfig(confirm_seconds=0)  # every detection is a person at once
+
+
 def test_people_without_ids_keep_theirs_when_they_cross_paths_slowly() -> None:
-    tracker = Tracker()
+    tracker = Tracker(IMMEDIATE)
     first, _ = tracker.update(0.0, [body(2, -1), body(2, 1)])
     a, b = sorted(ids(first), key=lambda i: ids(first)[i][1])
     for k in range(1, 40):
@@ -61,10 +64,22 @@ def test_someone_else_at_the_same_door_or_too_late_is_new() -> None:
 
 
 def test_time_going_back_starts_afresh() -> None:
-    tracker = Tracker()
+    tracker = Tracker(IMMEDIATE)
     tracker.update(5.0, [body(2, 0)])
     tracked, _ = tracker.update(0.0, [body(-3, 0)])
     assert len(tracked) == 1
+
+
+def test_a_detection_without_an_id_becomes_a_person_only_when_it_persists() -> None:
+    tracker = Tracker(PerceptionConfig(confirm_seconds=0.2))
+    flash, _ = tracker.update(0.0, [body(6, 0)])  # one frame of a ghost, then nothing
+    gone, removed = tracker.update(0.9, [])
+    assert flash == [] and gone == [] and removed == []
+    seen = [tracker.update(1.0 + k / 30, [body(2, 0)])[0] for k in range(10)]
+    assert [len(tracked) for tracked in seen[:6]] == [0] * 6  # under 0.2 s: not yet
+    assert all(len(tracked) == 1 for tracked in seen[7:])
+    assert seen[-1][0].first_seen == 1.0
+    assert [t.id for t in tracker.update(2.0, [body(2, 0, "7")])[0]] == ["7"]  # a source's track: at once
 
 
 @settings(max_examples=60, deadline=None)

@@ -57,6 +57,12 @@ class PerceptionConfig(BaseModel):
         1.5, gt=0, description="t_d (m): horizontal distance of the nose from the robot below which 'close'."
     )
     distance_band: float = Field(0.2, ge=0, description="Hysteresis band around t_d (m).")
+    distance_cutoff: float = Field(
+        0.5, gt=0, description="One-euro filter of the torso distance: cutoff at rest (Hz)."
+    )
+    distance_beta: float = Field(
+        1.0, ge=0, description="...and how much the cutoff rises per m/s of motion (Hz per m/s)."
+    )
     gaze_threshold: float = Field(
         0.5, ge=-1, le=1, description="t_g: g(p) above this is 'gaze' (0.5: the face within about 60°)."
     )
@@ -102,6 +108,16 @@ class PerceptionConfig(BaseModel):
         1.0, ge=0, description="How long a factor that cannot be computed keeps its last value (s)."
     )
     remove_after: float = Field(0.5, gt=0, description="A person unseen this long leaves the guest base (s).")
+    confirm_seconds: float = Field(
+        0.2,
+        ge=0,
+        description="A detection without the source's track id becomes a person once seen this long (s).",
+    )
+    head_height: tuple[float, float] = Field(
+        (0.6, 2.4),
+        description="A body whose nose is outside this height above the floor (m) is no person: from a "
+        "small child's or a seated person's to a tall adult's, with room for an uncertain camera pose.",
+    )
     match_distance: float = Field(
         1.0, gt=0, description="Farthest a person moves between two frames and keeps their id (m)."
     )

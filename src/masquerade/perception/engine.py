@@ -49,7 +49,11 @@ class Perception:
         if t < self._last_t:
             self.reset()
         self._last_t = t
-        tracked, removed = self._tracker.update(t, frame.skeletons)
+        low, high = self.config.head_height
+        people = [
+            s for s in frame.skeletons if "nose" not in s.keypoints or low <= s.keypoints["nose"][2] <= high
+        ]
+        tracked, removed = self._tracker.update(t, people)
         for person_id in removed:
             self._people.pop(person_id, None)
             self._features.pop(person_id, None)

@@ -5,7 +5,10 @@ The paper's features, with two things it leaves out and a person would expect:
 - hysteresis: each factor changes only when its measure crosses the threshold by half a band, so a
   person standing at t_d does not flicker between close and far;
 - missing keypoints: a factor that cannot be computed this frame keeps its last value for
-  `hold_seconds`, then falls back to its default (0 hands, far, no_gaze, not_waving, static).
+  `hold_seconds`, then falls back to its default (0 hands, far, no_gaze, not_waving, static);
+- filtered depth: distance and approach come from the torso's distance through a one-euro filter,
+  since a camera's depth of a body (from its size, or a depth image) jitters by decimetres while
+  the person stands still, and approach differentiates it.
 
 A wave, as people read one: a raised hand (wrist near nose level and above the elbow) whose hand
 (fingertips, else the wrist) moves fast about the elbow and to and fro, so neither the arm swing of
@@ -83,6 +86,43 @@ def gaze_function(nose: Point, left_eye: Point, right_eye: Point, camera: Point)
     return (nx * cx + ny * cy + nz * cz) / norm
 
 
+class OneEuro:
+    """The one-euro filter (Casiez et al., CHI 2012): smooth at rest, quick when the value moves.
+
+    Written here rather than taken from a package: a scalar per person and frame, where a library's
+    object overhead would dominate the per-person budget (see the module docstring).
+    """
+
+    __slots__ = ("_beta", "_cutoff", "_d", "_t", "value")
+
+    def __init__(self, cutoff: float, beta: float) -> None:
+        self._cutoff, self._beta = cutoff, beta
+        self._t = -math.inf
+        self._d = 0.0
+        self.value: float | None = None
+
+    def update(self, t: float, x: float) -> float:
+        if self.value is None or t - self._t > 1.0:  # first reading, or after a gap: start afresh
+            self.value, self._d, self._t = x, 0.0, t
+            return x
+        dt = t - self._t
+        if dt <= 0:
+            return self.value
+        self._t = t
+        self._d += _alpha(dt, 1.0) * ((x - self.value) / dt - self._d)
+        self.value += _alpha(dt, self._cutoff + self._beta * abs(self._d)) * (x - self.value)
+        return self.value
+
+    def reset(self) -> None:
+        self.value = None
+
+
+def _alpha(dt: float, cutoff: float) -> float:
+    """The smoothing factor of a first-order low-pass at `cutoff` Hz for a step of dt seconds."""
+    tau = 1.0 / (2.0 * math.pi * cutoff)
+    return 1.0 / (1.0 + tau / dt)
+
+
 def _torso(kp: Mapping[str, Point]) -> Point | None:
     """Where the body is on the floor for approach: the torso, since a nod or a bow moves the nose."""
     if "pelvis" in kp:
@@ -117,6 +157,7 @@ class PersonFeatures:
         "_approaching",
         "_close",
         "_config",
+        "_depth",
         "_distance",
         "_gaze",
         "_gaze_value",
@@ -135,6 +176,7 @@ class PersonFeatures:
         self._config = config
         self._close = False
         self._distance = math.inf
+        self._depth = OneEuro(config.distance_cutoff, config.distance_beta)
         self._gaze = False
         self._gaze_value = 0.0
         self._raised = [False, False]
@@ -156,17 +198,15 @@ class PersonFeatures:
         seen = self._seen
         nose = kp.get("nose")
 
-        # Distance ‖p_nose‖ on the floor plane (a tall person is not farther away); the torso stands in
-        # for a nose the source missed.
+        # Distance on the floor plane (a tall person is not farther away), of the torso, filtered: the
+        # paper's ‖p_nose‖ moves with every nod and bow; the nose stands in for a torso not seen.
         torso = _torso(kp)
-        body = nose or torso
-        if body is not None:
-            distance = math.hypot(body[0], body[1])
+        if torso is not None:
+            distance = self._depth.update(t, math.hypot(torso[0], torso[1]))
             self._distance = distance
             self._close = not hysteresis(distance, c.close_distance, c.distance_band, not self._close)
             seen[0] = t
-        if torso is not None:
-            self._update_approach(t, math.hypot(torso[0], torso[1]))
+            self._update_approach(t, distance)
 
         left_eye, right_eye = kp.get("left_eye"), kp.get("right_eye")
         if nose is not None and left_eye is not None and right_eye is not None:
@@ -284,6 +324,7 @@ class PersonFeatures:
         seen = self._seen
         if seen[0] < limit:
             self._close, self._distance = False, math.inf
+            self._depth.reset()
             self._track.clear()
         if seen[1] < limit:
             self._gaze, self._gaze_value = False, 0.0

@@ -5,6 +5,9 @@ people of a frame are assigned to the known ones by position with scipy's `linea
 A person unseen for `remove_after` (0.5 s, as in the paper) leaves the guest base, but is kept aside
 for `reentry_seconds`: someone who reappears near where they vanished gets their old id back, the
 feature body-tracking users ask for most (a source gives a returning person a fresh id).
+
+A detection without a source id (a camera through MediaPipe) joins the guest base only once it has
+been seen for `confirm_seconds`: a flash of a ghost in the furniture never becomes a person.
 """
 
 from __future__ import annotations
@@ -30,6 +33,7 @@ class _Person:
     first_seen: float
     last_seen: float
     skeleton: Skeleton  # last seen: its height tells a returning person from someone else at the same door
+    confirmed: bool = True
 
 
 @dataclass(frozen=True, slots=True)
@@ -156,18 +160,25 @@ class Tracker:
         for person_id, (skeleton, anchor) in seen.items():
             person = self._active.get(person_id) or self._lost.pop(person_id, None)
             if person is None:
-                person = _Person(person_id, anchor, t, t, skeleton)
+                person = _Person(person_id, anchor, t, t, skeleton, confirmed=skeleton.id is not None)
             person.position, person.last_seen, person.skeleton = anchor, t, skeleton
             self._active[person_id] = person
         return self._result(t, seen)
 
     def _result(self, t: float, seen: dict[str, tuple[Skeleton, Point]]) -> tuple[list[Tracked], list[str]]:
-        removed = [pid for pid, p in self._active.items() if t - p.last_seen > self._config.remove_after]
-        for person_id in removed:
-            self._lost[person_id] = self._active.pop(person_id)
+        removed = []
+        for person_id, person in list(self._active.items()):
+            if t - person.last_seen > self._config.remove_after:
+                del self._active[person_id]
+                if person.confirmed:  # a detection never confirmed was nobody: nothing to remember
+                    self._lost[person_id] = person
+                    removed.append(person_id)
+            elif not person.confirmed and t - person.first_seen >= self._config.confirm_seconds:
+                person.confirmed = True
         tracked = [
             Tracked(p.id, seen[p.id][0] if p.id in seen else None, p.position, p.first_seen, p.last_seen)
             for p in self._active.values()
+            if p.confirmed
         ]
         return tracked, removed
 

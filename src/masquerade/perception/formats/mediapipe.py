@@ -3,8 +3,10 @@
 Two ways to 3D, because a plain webcam has no depth:
 
 - `from_world_landmarks`: MediaPipe's world landmarks are metric but centred on the hips. The hip
-  centre is put on the camera ray through its image position, at a given depth, or at the depth
-  where the body's metric size matches its size in pixels (pinhole: depth = f · metres / pixels).
+  centre is put on the camera ray through its image position, at a given depth, else where the
+  feet meet the floor (the lowest seen foot point's ray hits z = 0 of the base frame: steady while
+  the arms move), else at the depth where the body's metric size matches its size in pixels
+  (pinhole: depth = f · metres / pixels; it jumps as the shoulders move, so it comes last).
 - `from_image_landmarks`: image landmarks and a depth image aligned with the colour image
   (RealSense-style); each landmark is back-projected from its pixel's depth.
 
@@ -19,7 +21,7 @@ from collections.abc import Mapping, Sequence
 
 import numpy as np
 
-from masquerade.perception.formats.camera import CameraPose, Intrinsics
+from masquerade.perception.formats.camera import OPTICAL_TO_LINK, CameraPose, Intrinsics
 from masquerade.perception.skeleton import Skeleton
 
 LANDMARKS = (
@@ -111,6 +113,28 @@ def _skeleton(
     return Skeleton.from_points(person_id, points)
 
 
+_FEET = tuple(LANDMARKS.index(n) for n in ("left_heel", "right_heel", "left_foot_index", "right_foot_index"))
+
+
+def floor_depth(
+    image: np.ndarray, world: np.ndarray, intrinsics: Intrinsics, camera: CameraPose, min_visibility: float
+) -> float | None:
+    """Depth (m) of the hip centre from where the lowest seen foot point meets the floor; None when no
+    foot is seen in the image or its ray does not point down to the floor (a camera's own horizon)."""
+    seen = [
+        i for i in _FEET if image[i, 3] >= min_visibility and 0 <= image[i, 0] <= 1 and 0 <= image[i, 1] <= 1
+    ]
+    if not seen:
+        return None
+    foot = max(seen, key=lambda i: image[i, 1])  # the lowest in the image stands on the floor
+    u, v = image[foot, 0] * intrinsics.width, image[foot, 1] * intrinsics.height
+    ray = camera.rotation @ OPTICAL_TO_LINK @ intrinsics.back_project(u, v, 1.0)  # optical depth 1
+    if ray[2] > -0.05:  # within 3° of the horizon: the floor point is too far or behind
+        return None
+    depth = -camera.position[2] / ray[2]
+    return float(depth - world[foot, 2])  # world landmarks: optical axes, origin at the hip centre
+
+
 def body_depth(image: np.ndarray, world: np.ndarray, intrinsics: Intrinsics) -> float | None:
     """Depth (m) of the body from its metric size against its size in pixels; None when unmeasurable."""
     f = (intrinsics.fx + intrinsics.fy) / 2
@@ -163,6 +187,9 @@ def from_world_landmarks(
     """World landmarks placed at `depth` (m), or at the depth the body's size implies when None."""
     world, image = as_array(world_landmarks), as_array(image_landmarks)
     visible = (world[:, 3] >= min_visibility) & np.isfinite(world[:, :3]).all(axis=1)
+    camera = camera or CameraPose()
+    if depth is None:
+        depth = floor_depth(image, world, intrinsics, camera, min_visibility)
     if depth is None:
         depth = body_depth(image, world, intrinsics)
     hips = image[[_LEFT_HIP, _RIGHT_HIP], :2].mean(axis=0) * (intrinsics.width, intrinsics.height)
@@ -170,7 +197,7 @@ def from_world_landmarks(
         return Skeleton(person_id, {})
     # MediaPipe's world frame has the optical frame's axes (x right, y down, z away) at the hip centre.
     hip_centre = intrinsics.back_project(hips[0], hips[1], depth)
-    return _skeleton(hip_centre + world[:, :3], visible, camera or CameraPose(), person_id)
+    return _skeleton(hip_centre + world[:, :3], visible, camera, person_id)
 
 
 def from_image_landmarks(
