@@ -73,7 +73,9 @@ def test_missing_model_names_the_build_command(
     assert pose_model.default_model_path() == tmp_path / "cache" / "masquerade" / pose_model.MODEL_NAME
 
 
-def test_a_wheel_without_the_networks_is_one_clear_line(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+def test_a_wheel_without_the_networks_is_one_clear_line(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
     empty = tmp_path / "mediapipe-1.2.3-py3-none-any.whl"
     with zipfile.ZipFile(empty, "w") as archive:
         archive.writestr("mediapipe/__init__.py", "")

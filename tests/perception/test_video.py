@@ -1,0 +1,171 @@
+"""The camera path on real clips (../shared/data/video), with the shared pose model.
+
+Expected observations were written from looking at the frames, before any threshold was set:
+- intel_asl_*: one person facing a webcam, signing yes/no/thanks/please/book at chest and chin
+  height; no hand is raised above the nose, nobody waves, the face looks at the camera;
+- tfjs_pose_1: a dancer facing the camera, arms low and out to the sides (frames 0–30), both hands
+  overhead (45–70), then hands brought down to the face (84–119, no wave); dancing in place;
+- tfjs_pose.jpg: a yoga warrior pose in profile, arms level with the shoulders: no raised hand.
+"""
+
+from __future__ import annotations
+
+import json
+from collections.abc import Callable
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from masquerade.cli import main
+from masquerade.perception.config import PerceptionConfig
+from masquerade.perception.engine import Perception
+from masquerade.perception.features import PersonFeatures
+from masquerade.perception.sources import open_source
+from masquerade.vocabulary import NOBODY, Observation
+
+pytest.importorskip("cv2", reason="the camera extra (opencv, mediapipe) is not installed")
+pytest.importorskip("mediapipe", reason="the camera extra (opencv, mediapipe) is not installed")
+
+ASL = ("yes", "no", "thanks", "please", "book")
+Reading = list[tuple[str | None, Observation]]  # per frame: the one guest's id (None: nobody), observation
+
+
+@pytest.fixture(scope="session")
+def model(shared_data: Path) -> Path:
+    return shared_data / "mediapipe" / "pose_landmarker_full.task"
+
+
+@pytest.fixture(scope="session")
+def read_video(shared_data: Path, model: Path) -> Callable[[str], Reading]:
+    cache: dict[str, Reading] = {}
+
+    def read(name: str) -> Reading:
+        if name not in cache:
+            source = open_source(f"video:{shared_data / 'video' / name}", pose_model=model)
+            perception, readings, k = Perception(), [], 0
+            try:
+                while k / source.frame_rate < (source.duration or 0.0):
+                    frame = source.read(k / source.frame_rate)
+                    k += 1
+                    if frame is not None:
+                        guests = perception.update(frame)
+                        assert len(guests) <= 1, name
+                        readings.append(
+                            (guests[0].id, guests[0].observation)
+                            if guests
+                            else (None, NOBODY)
+                        )
+            finally:
+                source.close()
+            cache[name] = readings
+        return cache[name]
+
+    return read
+
+
+def share(readings: Reading, factor: str, value: str) -> float:
+    return sum(o.get(factor) == value for _, o in readings) / len(readings)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("sign", ASL)
+def test_signs_at_the_chest_raise_no_hand_and_look_at_the_camera(
+    read_video: Callable[[str], Reading], sign: str
+) -> None:
+    readings = read_video(f"intel_asl_{sign}.mkv")
+    people = {person for person, _ in readings[6:]}  # the first 0.2 s confirm the detection
+    assert people == {"p1"}, people
+    assert share(readings[6:], "raised_hands", "0") >= 0.9
+    assert share(readings[6:], "gaze", "gaze") >= 0.85
+    assert share(readings, "hand_velocity", "waving") == 0
+
+
+@pytest.mark.slow
+def test_the_dancer_raises_both_hands_overhead_and_waves_never(read_video: Callable[[str], Reading]) -> None:
+    readings = read_video("tfjs_pose_1.mp4")
+    assert {person for person, _ in readings[6:]} == {"p1"}
+    assert share(readings[6:31], "raised_hands", "0") >= 0.9
+    assert share(readings[45:71], "raised_hands", "2") >= 0.9
+    assert share(readings[84:], "hand_velocity", "waving") == 0  # hands come down to the face
+    assert share(readings[6:], "gaze", "gaze") >= 0.85
+    assert share(readings[6:], "approaching", "static") >= 0.8  # dancing in place
+
+
+@pytest.mark.slow
+def test_no_wave_without_a_raised_hand_on_any_clip(read_video: Callable[[str], Reading]) -> None:
+    for name in [f"intel_asl_{sign}.mkv" for sign in ASL] + ["tfjs_pose_1.mp4"]:
+        for _, observation in read_video(name):
+            assert not (
+                observation.get("hand_velocity") == "waving" and observation.get("raised_hands") == "0"
+            )
+
+
+def test_arms_level_with_the_shoulders_are_not_raised(shared_data: Path, model: Path) -> None:
+    source = open_source(f"video:{shared_data / 'video' / 'tfjs_pose.jpg'}", pose_model=model)
+    try:
+        frame = source.read(0.0)
+    finally:
+        source.close()
+    assert frame is not None and len(frame.skeletons) == 1
+    features = PersonFeatures(PerceptionConfig()).update(0.0, frame.skeletons[0].keypoints)
+    assert features.raised_hands == 0
+
+
+def test_an_empty_scene_reads_as_nobody(tmp_path: Path, model: Path) -> None:
+    import cv2
+
+    empty = tmp_path / "empty.png"
+    cv2.imwrite(str(empty), np.full((480, 640, 3), 200, np.uint8))
+    source = open_source(f"video:{empty}", pose_model=model)
+    try:
+        frame = source.read(0.0)
+    finally:
+        source.close()
+    assert frame is not None and frame.skeletons == ()
+    assert Perception().update(frame) == ()
+
+
+@pytest.mark.slow
+def test_run_on_a_video_end_to_end(shared_data: Path, model: Path, tmp_path: Path) -> None:
+    log = tmp_path / "events.jsonl"
+    video = shared_data / "video" / "tfjs_pose_1.mp4"
+    with pytest.raises(SystemExit) as done:
+        main(
+            [
+                "run",
+                "-p",
+                "minion",
+                "--source",
+                f"video:{video}",
+                "--pose-model",
+                str(model),
+                "--log",
+                str(log),
+            ]
+        )
+    assert done.value.code == 0
+    events = [json.loads(line) for line in log.read_text().splitlines()]
+    frames = [e for e in events if e["kind"] == "frame"]
+    assert len(frames) >= 100  # 4 s at 30 fps, a few may be skipped when the machine is busy
+    assert any("raised_hands=2" in p["observation"] for e in frames for p in e["people"])
+    assert any(e["kind"] == "decision" for e in events)
+
+
+@pytest.mark.slow
+def test_a_recorded_video_replays_to_the_same_observations(
+    shared_data: Path, model: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    recording = tmp_path / "asl.jsonl"
+    video = f"video:{shared_data / 'video' / 'intel_asl_no.mkv'}"
+    for argv in (["record", video, "-o", str(recording)], ["observe", video, "--json"]):
+        with pytest.raises(SystemExit):
+            main([*argv, "--pose-model", str(model)])
+    def observations(out: str) -> list[list[tuple[str, str]]]:
+        frames = [json.loads(line) for line in out.splitlines() if line.startswith("{")]
+        return [[(p["id"], p["observation"]) for p in f["people"]] for f in frames]
+
+    live = observations(capsys.readouterr().out)
+    with pytest.raises(SystemExit):
+        main(["observe", f"replay:{recording}", "--json"])
+    assert observations(capsys.readouterr().out) == live and len(live) > 50
