@@ -46,8 +46,12 @@ def test_local_server_answers_a_valid_instance_of_the_schema():
 
 
 @pytest.mark.slow
-def test_bench_json_gives_every_figure(run_cli):
-    code, out, err = run_cli(["bench", "--json", "--quick"])
+def test_bench_json_gives_every_figure(run_cli, shared_data):
+    model = shared_data / "mediapipe" / "pose_landmarker_full.task"
+    photo = shared_data / "video" / "tfjs_pose.jpg"
+    code, out, err = run_cli(
+        ["bench", "--json", "--quick", "--pose-model", str(model), "--pose-image", str(photo)]
+    )
     assert code == 0, err
     figures = json.loads(out)
     assert figures["machine"]["cores"] >= 1 and figures["machine"]["python"]
@@ -67,9 +71,10 @@ def test_bench_json_gives_every_figure(run_cli):
     assert one_at_a_time["median_seconds"] >= 0.2 * one_at_a_time["median_calls"]  # each answer takes 200 ms
     mediapipe = figures["mediapipe"]
     if mediapipe["available"]:
-        assert mediapipe["fps"] > 0
+        assert mediapipe["ms_per_frame_1"] > 0 and mediapipe["ms_per_frame_4"] > 0
+        assert mediapipe["found_1"] == 1  # the photo's one person
     else:
-        assert "install masquerade[camera]" in mediapipe["reason"] or "no pose model" in mediapipe["reason"]
+        assert "install masquerade[camera]" in mediapipe["reason"]
 
 
 @pytest.mark.benchmark(group="recognition")

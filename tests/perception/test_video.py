@@ -51,11 +51,7 @@ def read_video(shared_data: Path, model: Path) -> Callable[[str], Reading]:
                     if frame is not None:
                         guests = perception.update(frame)
                         assert len(guests) <= 1, name
-                        readings.append(
-                            (guests[0].id, guests[0].observation)
-                            if guests
-                            else (None, NOBODY)
-                        )
+                        readings.append((guests[0].id, guests[0].observation) if guests else (None, NOBODY))
             finally:
                 source.close()
             cache[name] = readings
@@ -161,6 +157,7 @@ def test_a_recorded_video_replays_to_the_same_observations(
     for argv in (["record", video, "-o", str(recording)], ["observe", video, "--json"]):
         with pytest.raises(SystemExit):
             main([*argv, "--pose-model", str(model)])
+
     def observations(out: str) -> list[list[tuple[str, str]]]:
         frames = [json.loads(line) for line in out.splitlines() if line.startswith("{")]
         return [[(p["id"], p["observation"]) for p in f["people"]] for f in frames]

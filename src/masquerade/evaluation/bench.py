@@ -380,33 +380,42 @@ def bench_infusion(config: BenchConfig) -> dict[str, Any]:
     return result
 
 
-def bench_mediapipe(config: BenchConfig, pose_model: Path | None) -> dict[str, Any]:
-    """Pose frames per second on a 640×480 image, or why it cannot be measured here."""
+def bench_mediapipe(config: BenchConfig, pose_model: Path | None, pose_image: Path | None) -> dict[str, Any]:
+    """Pose milliseconds per frame with 1 and 4 people (the photo, and the photo tiled 2×2 at its
+    size), in VIDEO mode as a live camera runs it; or why it cannot be measured here."""
     import importlib.util
 
-    if importlib.util.find_spec("mediapipe") is None:
+    if importlib.util.find_spec("mediapipe") is None or importlib.util.find_spec("cv2") is None:
         return {"available": False, "reason": "mediapipe is not installed (install masquerade[camera])"}
-    cache = (
-        Path(os.environ.get("XDG_CACHE_HOME", Path.home() / ".cache"))
-        / "masquerade"
-        / "pose_landmarker_full.task"
-    )
-    model = pose_model or cache
-    if not model.is_file():
-        return {"available": False, "reason": f"no pose model at {model} (give --pose-model FILE.task)"}
+    if pose_image is None:
+        return {"available": False, "reason": "give --pose-image PHOTO (one person; tiled 2×2 for four)"}
+    import cv2
+
+    from masquerade.io import InputError
     from masquerade.perception.sources.camera import PoseLandmarker
 
-    landmarker = PoseLandmarker(model)
-    image = np.random.default_rng(0).integers(0, 255, (480, 640, 3), dtype=np.uint8)
-    clock = itertools.count()
-    try:
-        seconds = median_seconds(lambda: landmarker.detect(image, next(clock) / 30), 10, config.repeats)
-    finally:
-        landmarker.close()
-    return {"available": True, "model": str(model), "fps": 1.0 / seconds}
+    photo = cv2.imread(str(pose_image))
+    if photo is None:
+        raise InputError(f"{pose_image}: not an image")
+    one = cv2.cvtColor(photo, cv2.COLOR_BGR2RGB)
+    four = np.vstack([np.hstack([one, one])] * 2)
+    result: dict[str, Any] = {"available": True, "image": f"{one.shape[1]}×{one.shape[0]}"}
+    for people, image in (("1", one), ("4", four)):
+        landmarker = PoseLandmarker(pose_model, num_poses=int(people))
+        clock = itertools.count()
+        try:
+            found = len(landmarker.detect(image, next(clock) / 30))
+            seconds = median_seconds(lambda: landmarker.detect(image, next(clock) / 30), 10, config.repeats)
+        finally:
+            landmarker.close()
+        result[f"ms_per_frame_{people}"] = seconds * 1000.0
+        result[f"found_{people}"] = found
+    return result
 
 
-def run_bench(config: BenchConfig | None = None, pose_model: Path | None = None) -> dict[str, Any]:
+def run_bench(
+    config: BenchConfig | None = None, pose_model: Path | None = None, pose_image: Path | None = None
+) -> dict[str, Any]:
     """Every figure, with the machine it was measured on."""
     from masquerade.actions.library import load_library
 
@@ -421,7 +430,7 @@ def run_bench(config: BenchConfig | None = None, pose_model: Path | None = None)
         "transition_solve_ms": bench_transition(config, library),
         "simulation_speed_x_real_time": bench_simulation(config, library),
         "infusion": bench_infusion(config),
-        "mediapipe": bench_mediapipe(config, pose_model),
+        "mediapipe": bench_mediapipe(config, pose_model, pose_image),
     }
     figures["bench_seconds"] = time.perf_counter() - started
     return figures

@@ -330,6 +330,9 @@ def bench(
     pose_model: Annotated[
         Path | None, typer.Option("--pose-model", help="MediaPipe pose .task file (default: the cached one).")
     ] = None,
+    pose_image: Annotated[
+        Path | None, typer.Option("--pose-image", help="A photo of one person, for the pose figure.")
+    ] = None,
     as_json: JsonFlag = False,
 ) -> None:
     """How fast each stage runs here: medians over repeated runs, with the machine in the header."""
@@ -338,7 +341,7 @@ def bench(
 
     from masquerade.evaluation.bench import BenchConfig, run_bench
 
-    figures = run_bench(BenchConfig.quick() if quick else BenchConfig(), pose_model)
+    figures = run_bench(BenchConfig.quick() if quick else BenchConfig(), pose_model, pose_image)
     if as_json:
         _echo_json(figures)
         return
@@ -363,8 +366,8 @@ def bench(
         )
     mediapipe = figures["mediapipe"]
     table.add_row(
-        "MediaPipe pose (frames per second)",
-        f"{mediapipe['fps']:.1f}"
+        "MediaPipe pose, 1 / 4 people (ms per frame)",
+        f"{mediapipe['ms_per_frame_1']:.1f} / {mediapipe['ms_per_frame_4']:.1f}"
         if mediapipe["available"]
         else escape(f"unavailable: {mediapipe['reason']}"),
     )
