@@ -13,7 +13,7 @@ from masquerade.io import InputError
 
 pytest.importorskip("mediapipe", reason="the camera extra (mediapipe) is not installed")
 
-from masquerade.perception import pose_model  # noqa: E402
+from masquerade.perception import pose_model
 
 
 @pytest.fixture
