@@ -166,3 +166,23 @@ def test_a_recorded_video_replays_to_the_same_observations(
     with pytest.raises(SystemExit):
         main(["observe", f"replay:{recording}", "--json"])
     assert observations(capsys.readouterr().out) == live and len(live) > 50
+
+
+def test_a_live_capture_hands_over_the_newest_frame_and_counts_the_dropped(shared_data: Path) -> None:
+    import cv2
+
+    from masquerade.perception.sources.camera import LatestFrame
+
+    video = str(shared_data / "video" / "intel_asl_thanks.mkv")  # decodes far faster than 30 fps
+    expected = cv2.VideoCapture(video)
+    frames = []
+    while (frame := expected.read())[0]:
+        frames.append(frame[1])
+    latest = LatestFrame(cv2.VideoCapture(video))
+    taken = []
+    while (frame := latest.take(timeout=5.0)) is not None:  # None: the capture ended, nothing new
+        taken.append(frame)
+    latest.close()
+    assert np.array_equal(taken[-1], frames[-1])  # the newest frame is always the one handed over
+    assert latest.captured == len(frames) and latest.processed == len(taken)
+    assert latest.dropped == len(frames) - len(taken)  # whatever came between two takes: counted

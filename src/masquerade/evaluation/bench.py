@@ -295,9 +295,9 @@ def bench_mediapipe(config: BenchConfig, pose_model: Path | None, pose_image: Pa
     from masquerade.io import InputError
     from masquerade.perception.sources.camera import PoseLandmarker
 
-    photo = cv2.imread(str(pose_image))
-    if photo is None:
-        raise InputError(f"{pose_image}: not an image")
+    ok, photo = cv2.VideoCapture(str(pose_image)).read()  # a photo, or a video's first frame
+    if not ok:
+        raise InputError(f"{pose_image}: not an image or a video")
     one = cv2.cvtColor(photo, cv2.COLOR_BGR2RGB)
     four = np.vstack([np.hstack([one, one])] * 2)
     result: dict[str, Any] = {"available": True, "image": f"{one.shape[1]}×{one.shape[0]}"}

@@ -326,7 +326,10 @@ def bench(
         Path | None, typer.Option("--pose-model", help="MediaPipe pose .task file (default: the cached one).")
     ] = None,
     pose_image: Annotated[
-        Path | None, typer.Option("--pose-image", help="A photo of one person, for the pose figure.")
+        Path | None,
+        typer.Option(
+            "--pose-image", help="A photo (or a video's first frame) of one person, for the pose figure."
+        ),
     ] = None,
     as_json: JsonFlag = False,
 ) -> None:
