@@ -3,6 +3,8 @@ from __future__ import annotations
 import math
 
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from masquerade.perception.config import PerceptionConfig
 from masquerade.perception.features import PersonFeatures, gaze_function, hysteresis
@@ -122,3 +124,29 @@ def test_raising_a_hand_in_one_quick_stroke_is_not_a_wave() -> None:
         features = person.update(t, standing(2.0, right_wrist=wrist))
         assert not features.waving, t
     assert features.raised_hands == 1
+
+
+def test_a_hand_is_raised_when_its_wrist_is_above_the_nose_as_in_the_paper() -> None:
+    def raised(wrist_height: float, config: PerceptionConfig, previous: float | None = None) -> int:
+        person = PersonFeatures(config)
+        if previous is not None:
+            person.update(0.0, standing(2.0, right_wrist=(2.0, -0.25, previous)))
+        return person.update(0.1, standing(2.0, right_wrist=(2.0, -0.25, wrist_height))).raised_hands
+
+    paper = PerceptionConfig()  # the nose is at 1.58 m
+    assert raised(1.64, paper) == 1 and raised(1.50, paper) == 0  # above the nose; at the chin
+    assert raised(1.57, paper, previous=1.70) == 1 and raised(1.59, paper, previous=1.30) == 0  # hysteresis
+    assert raised(1.40, PerceptionConfig(raise_margin=0.3)) == 1  # a rule that counts the chest
+
+
+@settings(max_examples=40, deadline=None)
+@given(
+    st.lists(
+        st.tuples(st.floats(0.6, 2.2), st.floats(-0.4, 0.4), st.floats(-0.3, 0.3)), min_size=2, max_size=60
+    )
+)
+def test_waving_never_comes_without_a_raised_hand(moves: list[tuple[float, float, float]]) -> None:
+    person = PersonFeatures(PerceptionConfig(raise_margin=0.1))
+    for k, (height, sideways, forward) in enumerate(moves):
+        features = person.update(k / 30, standing(2.0, right_wrist=(2.0 + forward, -0.25 + sideways, height)))
+        assert not (features.waving and features.raised_hands == 0)
