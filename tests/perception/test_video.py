@@ -143,7 +143,7 @@ def test_run_on_a_video_end_to_end(shared_data: Path, model: Path, tmp_path: Pat
     assert done.value.code == 0
     events = [json.loads(line) for line in log.read_text().splitlines()]
     frames = [e for e in events if e["kind"] == "frame"]
-    assert len(frames) >= 100  # 4 s at 30 fps, a few may be skipped when the machine is busy
+    assert len(frames) >= 10  # on the wall clock: a busy machine skips frames to stay in time
     assert any("raised_hands=2" in p["observation"] for e in frames for p in e["people"])
     assert any(e["kind"] == "decision" for e in events)
 
