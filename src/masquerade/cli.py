@@ -16,7 +16,7 @@ from masquerade.drivers.cli import app as drivers_app
 from masquerade.errors import MasqueradeError
 from masquerade.evaluation.cli import bench, evaluate, metrics, soak, study_app
 from masquerade.events import DecisionEvent, Event, WarningEvent, WatchdogEvent
-from masquerade.perception.cli import record
+from masquerade.perception.cli import PoseModelOption, pose_model_app, record
 from masquerade.persona.cli import infuse_command, personas_command
 from masquerade.registry import Registry
 
@@ -250,13 +250,16 @@ def run(
         ),
     ] = False,
     robot_config: RobotConfigOption = "default",
+    pose_model: PoseModelOption = None,
 ) -> None:
     """The real thing: a pose source, a persona and a robot driver on the wall clock."""
     from masquerade.runtime import RealTimeClock, SimulatedClock
     from masquerade.session import open_runtime
 
     clock = SimulatedClock() if simulated else RealTimeClock()
-    runtime = open_runtime(persona, source, robot, seed=seed, clock=clock, robot=robot_config)
+    runtime = open_runtime(
+        persona, source, robot, seed=seed, clock=clock, robot=robot_config, pose_model=pose_model
+    )
     console = RunConsole()
     runtime.bus.subscribe(console)
     stream_url = getattr(runtime.driver, "url", None)
@@ -404,6 +407,7 @@ app.command("infuse")(infuse_command)
 app.command("personas")(personas_command)
 app.add_typer(actions_app, name="actions")
 app.add_typer(drivers_app, name="drivers")
+app.add_typer(pose_model_app, name="pose-model")
 app.add_typer(study_app, name="study")
 
 

@@ -151,7 +151,7 @@ class Runtime:
         self.bus = bus or EventBus()
         self.clock = clock or SimulatedClock()
         # gaze is measured from the robot's camera, whose place the robot config gives
-        camera = {"camera_position": library.robot.config.camera_position}
+        camera = {"camera_position": library.robot.config.camera.position}
         self.perception = Perception(vocabulary, self.config.perception.model_copy(update=camera))
         self.actions = Actions(library, self.config.control_rate)
         self.database = database

@@ -65,6 +65,11 @@ from masquerade.events import (
 MINUTE = 60.0
 
 
+SECONDS_DIGITS = 6
+"""Summed durations are reported to the microsecond: a run's live figures and its log's then agree
+although the log may split an interval at other event times (float sums differ in the last bit)."""
+
+
 @dataclass(frozen=True, slots=True)
 class Summary:
     """Median, 95th percentile (linear interpolation) and maximum; None when there are no values."""
@@ -288,9 +293,11 @@ class BehaviorMetrics:
             diversity=diversity(self._decisions, start, self._end),
             attention=Attention(
                 jain_index=jain_index(list(shares.values())),
-                shared_seconds=self._shared_seconds,
+                shared_seconds=round(self._shared_seconds, SECONDS_DIGITS),
                 attention_share=shares,
-                attended_seconds={p: self._attended.get(p, 0.0) for p in sorted(self._seen)},
+                attended_seconds={
+                    p: round(self._attended.get(p, 0.0), SECONDS_DIGITS) for p in sorted(self._seen)
+                },
             ),
             time_to_first_engagement=(
                 engagement - first_person if engagement is not None and first_person is not None else None

@@ -4,6 +4,8 @@ from __future__ import annotations
 
 from pydantic import BaseModel, ConfigDict, Field
 
+from masquerade.perception.formats.camera import CameraPose
+
 
 class CuriosityWeights(BaseModel):
     """The weights of equation (5) and the habituation time constant."""
@@ -19,6 +21,30 @@ class CuriosityWeights(BaseModel):
     habituation_seconds: float = Field(1.0, gt=0, description="τ of Θ(t) = 1 − exp(−t_seen / τ) (s).")
 
 
+class CameraConfig(BaseModel):
+    """Where the body-tracking camera sits on the robot, and its field of view when the source lacks it."""
+
+    model_config = ConfigDict(frozen=True, extra="forbid")
+
+    position: tuple[float, float, float] = Field(
+        (0.0, 0.0, 1.2),
+        description="The camera link's position in the base frame (m); gaze is measured from it.",
+    )
+    rpy: tuple[float, float, float] = Field(
+        (0.0, 0.0, 0.0), description="Its roll, pitch, yaw (rad, URDF convention); positive pitch looks down."
+    )
+    horizontal_fov: float | None = Field(
+        None,
+        gt=0,
+        lt=180,
+        description="Horizontal field of view (degrees) of a camera that does not report its intrinsics "
+        "(a webcam); unset: 60°, said once at start.",
+    )
+
+    def pose(self) -> CameraPose:
+        return CameraPose(self.position, self.rpy)
+
+
 class PerceptionConfig(BaseModel):
     """Thresholds and weights of the perception engine (defaults documented per field)."""
 
@@ -31,15 +57,22 @@ class PerceptionConfig(BaseModel):
         1.5, gt=0, description="t_d (m): horizontal distance of the nose from the robot below which 'close'."
     )
     distance_band: float = Field(0.2, ge=0, description="Hysteresis band around t_d (m).")
+    distance_cutoff: float = Field(
+        0.5, gt=0, description="One-euro filter of the torso distance: cutoff at rest (Hz)."
+    )
+    distance_beta: float = Field(
+        1.0, ge=0, description="...and how much the cutoff rises per m/s of motion (Hz per m/s)."
+    )
     gaze_threshold: float = Field(
         0.5, ge=-1, le=1, description="t_g: g(p) above this is 'gaze' (0.5: the face within about 60°)."
     )
     gaze_band: float = Field(0.1, ge=0, description="Hysteresis band around t_g.")
     raise_margin: float = Field(
-        0.30,
+        0.0,
         description=(
-            "A hand is raised when the wrist is above nose level minus this (m). The paper uses nose level "
-            "(0); people greet with the hand at shoulder height, so the default is lower."
+            "A hand is raised when the wrist is above nose level minus this (m): 0 is the paper's rule "
+            "(above the nose), which the vocabulary's description of raised_hands states; positive "
+            "values also count hands held lower (at the chin, the chest), negative ones ask for more."
         ),
     )
     raise_above_elbow: float = Field(
@@ -75,6 +108,16 @@ class PerceptionConfig(BaseModel):
         1.0, ge=0, description="How long a factor that cannot be computed keeps its last value (s)."
     )
     remove_after: float = Field(0.5, gt=0, description="A person unseen this long leaves the guest base (s).")
+    confirm_seconds: float = Field(
+        0.2,
+        ge=0,
+        description="A detection without the source's track id becomes a person once seen this long (s).",
+    )
+    head_height: tuple[float, float] = Field(
+        (0.6, 2.4),
+        description="A body whose nose is outside this height above the floor (m) is no person: from a "
+        "small child's or a seated person's to a tall adult's, with room for an uncertain camera pose.",
+    )
     match_distance: float = Field(
         1.0, gt=0, description="Farthest a person moves between two frames and keeps their id (m)."
     )
