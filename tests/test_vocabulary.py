@@ -5,7 +5,15 @@ import pytest
 
 from masquerade.cli import main
 from masquerade.io import InputError
-from masquerade.vocabulary import NOBODY, Observation, default_vocabulary, load_vocabulary
+from masquerade.vocabulary import (
+    NOBODY,
+    Cue,
+    Factor,
+    Observation,
+    Vocabulary,
+    default_vocabulary,
+    load_vocabulary,
+)
 
 
 def test_default_vocabulary_is_the_papers():
@@ -97,3 +105,58 @@ def test_bad_vocabulary_from_the_cli_exits_1_with_one_message(tmp_path: Path, ca
     assert exit_info.value.code == 1
     err = capsys.readouterr().err
     assert "bad.yaml: motions: Field required" in err and "Traceback" not in err
+
+
+def test_waving_without_a_raised_hand_is_impossible_and_reads_as_not_waving():
+    vocab = default_vocabulary()
+    impossible = vocab.stand_ins
+    assert len(impossible) == 12 and len(vocab.possible_keys) == 61 and vocab.possible_keys[-1] == "nobody"
+    for key, stand_in in impossible.items():
+        observation = Observation.parse(key)
+        assert observation.get("raised_hands") == "0" and observation.get("hand_velocity") == "waving"
+        assert stand_in == key.replace("hand_velocity=waving", "hand_velocity=not_waving")
+        assert "raised hand" in (vocab.impossible_reason(key) or "")
+    assert vocab.impossible_reason(impossible[next(iter(impossible))]) is None
+    waving_one_hand = "raised_hands=1;distance=far;gaze=gaze;hand_velocity=waving;approaching=static"
+    assert waving_one_hand in vocab.possible_keys
+    assert vocab.describe(waving_one_hand) == (
+        "someone with one hand raised to head height, far away, looking at you, waving a raised hand,"
+        " standing still"
+    )
+    assert vocab.describe("nobody") == "nobody is there"
+
+
+@pytest.mark.parametrize(
+    ("impossible", "message"),
+    [
+        ("[{when: {near: maybe}, reason: r, read_as: {near: no_near}}]", "near=maybe is not in the factors"),
+        ("[{when: {near: yes_near}, reason: r, read_as: {near: yes_near}}]", "which is impossible as well"),
+    ],
+)
+def test_impossible_rules_are_checked(tmp_path: Path, impossible: str, message: str):
+    path = tmp_path / "tiny.yaml"
+    path.write_text(
+        "name: tiny\nmotions: [{name: nod, description: nod}]\nfaces: [{name: happy, description: happy}]\n"
+        "factors: [{name: near, description: near or not, values: [yes_near, no_near]}]\n"
+        f"impossible: {impossible}\n"
+    )
+    with pytest.raises(InputError, match=message):
+        load_vocabulary(path)
+
+
+def test_a_value_without_wording_reads_as_its_factor():
+    vocab = Vocabulary(
+        name="tiny",
+        motions=[Cue(name="nod", description="nod")],
+        faces=[Cue(name="happy", description="happy")],
+        factors=[Factor(name="near", description="how near", values=("yes", "no"), wording={"yes": "near"})],
+    )
+    assert vocab.describe("near=yes") == "someone near"
+    assert vocab.describe("near=no") == "someone how near: no"
+
+
+def test_a_row_over_the_possible_observations_is_completed_by_the_stand_ins():
+    vocab = default_vocabulary()
+    row = vocab.complete_row({key: index for index, key in enumerate(vocab.possible_keys)})
+    assert list(row) == list(vocab.observation_keys)
+    assert all(row[key] == row[stand_in] for key, stand_in in vocab.stand_ins.items())

@@ -79,6 +79,10 @@ def vocabulary(file: VocabularyOption = None, as_json: JsonFlag = False) -> None
     for factor in vocab.factors:
         factors.add_row(factor.name, " | ".join(factor.values), factor.description)
     console.print(factors)
+    for rule in vocab.impossible:
+        never = ", ".join(f"{name}={value}" for name, value in rule.when.items())
+        read_as = ", ".join(f"{name}={value}" for name, value in rule.read_as.items())
+        console.print(f"never observed: {never} ({rule.reason}); databases read it as {read_as}")
 
 
 @app.command()

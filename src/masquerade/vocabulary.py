@@ -10,16 +10,19 @@ from __future__ import annotations
 import hashlib
 import itertools
 import json
+from collections.abc import Mapping
 from dataclasses import dataclass, field
 from functools import cached_property
 from importlib import resources
 from pathlib import Path
+from typing import TypeVar
 
 from pydantic import BaseModel, ConfigDict, Field, field_validator, model_validator
 
 from masquerade.io import InputError, load_model
 
 NOBODY_KEY = "nobody"
+T = TypeVar("T")
 NAME_PATTERN = r"^[A-Za-z0-9_\-]+$"
 
 
@@ -80,6 +83,10 @@ class Factor(BaseModel):
     name: str = Field(pattern=NAME_PATTERN)
     description: str = Field(min_length=1)
     values: tuple[str, ...] = Field(min_length=2)
+    wording: dict[str, str] = Field(
+        default_factory=dict,
+        description="Each value in plain words, as the language model reads it (`far: far away`).",
+    )
 
     @field_validator("values", mode="before")
     @classmethod
@@ -98,6 +105,42 @@ class Factor(BaseModel):
                 raise ValueError(f"value {value!r} must be non-empty without ';', '=' or spaces")
         return values
 
+    @model_validator(mode="after")
+    def _wording_of_own_values(self) -> Factor:
+        unknown = sorted(set(self.wording) - set(self.values))
+        if unknown:
+            raise ValueError(f"wording given for unknown value(s) {unknown}; values are {list(self.values)}")
+        return self
+
+    def words(self, value: str) -> str:
+        """One value in plain words; a value without wording reads as `description: value`."""
+        return self.wording.get(value) or f"{self.description}: {value}"
+
+
+class Impossible(BaseModel):
+    """Factor values that cannot occur together, why, and which observation answers for them.
+
+    A behaviour database still has a row for such an observation (a vocabulary change must not make
+    old databases invalid), filled from the observation with `read_as` applied.
+    """
+
+    model_config = ConfigDict(frozen=True, extra="forbid")
+    when: dict[str, str] = Field(min_length=1, description="The factor values that never occur together.")
+    reason: str = Field(min_length=1)
+    read_as: dict[str, str] = Field(
+        min_length=1, description="The values that replace them to give the observation that stands in."
+    )
+
+    @field_validator("when", "read_as", mode="before")
+    @classmethod
+    def _values_as_text(cls, values: object) -> object:
+        if isinstance(values, dict):
+            return {str(name): str(value) for name, value in values.items()}
+        return values
+
+    def matches(self, observation: Observation) -> bool:
+        return all(observation.get(name) == value for name, value in self.when.items())
+
 
 class Vocabulary(BaseModel):
     """Motions, faces and observation factors; the observations are every combination of factors."""
@@ -107,12 +150,29 @@ class Vocabulary(BaseModel):
     motions: tuple[Cue, ...] = Field(min_length=1)
     faces: tuple[Cue, ...] = Field(min_length=1)
     factors: tuple[Factor, ...] = Field(min_length=1)
+    impossible: tuple[Impossible, ...] = Field(
+        default=(), description="Observations the perception never produces, with the reason."
+    )
 
     @model_validator(mode="after")
     def _distinct(self) -> Vocabulary:
         _require_distinct([m.name for m in self.motions], "motion")
         _require_distinct([f.name for f in self.faces], "face")
         _require_distinct([f.name for f in self.factors], "factor")
+        return self
+
+    @model_validator(mode="after")
+    def _impossible_within_factors(self) -> Vocabulary:
+        values = {f.name: f.values for f in self.factors}
+        for index, rule in enumerate(self.impossible):
+            for part in ("when", "read_as"):
+                for name, value in getattr(rule, part).items():
+                    if value not in values.get(name, ()):
+                        raise ValueError(f"impossible.{index}.{part}: {name}={value} is not in the factors")
+        for observation in self.observations:
+            stand_in = self._stand_in(observation)
+            if stand_in is not None and self._stand_in(stand_in) is not None:
+                raise ValueError(f"{observation.key} reads as {stand_in.key}, which is impossible as well")
         return self
 
     @cached_property
@@ -140,6 +200,40 @@ class Vocabulary(BaseModel):
     def observation_keys(self) -> tuple[str, ...]:
         """The keys a behaviour database must cover for every state: all observations, then `nobody`."""
         return (*(o.key for o in self.observations), NOBODY_KEY)
+
+    def impossible_reason(self, key: str) -> str | None:
+        """Why the observation `key` never occurs, or None when it can."""
+        observation = Observation.parse(key)
+        return next((rule.reason for rule in self.impossible if rule.matches(observation)), None)
+
+    def _stand_in(self, observation: Observation) -> Observation | None:
+        rule = next((rule for rule in self.impossible if rule.matches(observation)), None)
+        if rule is None:
+            return None
+        return Observation(tuple((name, rule.read_as.get(name, value)) for name, value in observation.values))
+
+    @cached_property
+    def stand_ins(self) -> dict[str, str]:
+        """Each impossible observation's key → the key of the possible one whose next state it takes."""
+        pairs = ((o.key, self._stand_in(o)) for o in self.observations)
+        return {key: stand_in.key for key, stand_in in pairs if stand_in is not None}
+
+    @cached_property
+    def possible_keys(self) -> tuple[str, ...]:
+        """The observation keys that can occur (what an infuser asks about), `nobody` last."""
+        return tuple(key for key in self.observation_keys if key not in self.stand_ins)
+
+    def complete_row(self, row: Mapping[str, T]) -> dict[str, T]:
+        """A row over the possible keys made whole: each impossible key takes its stand-in's entry."""
+        return {key: row[self.stand_ins.get(key, key)] for key in self.observation_keys}
+
+    def describe(self, key: str) -> str:
+        """An observation in plain words: `someone far away, looking at you, ...`, or nobody."""
+        if key == NOBODY_KEY:
+            return "nobody is there"
+        observation = Observation.parse(key)
+        words = [factor.words(observation.get(factor.name) or "?") for factor in self.factors]
+        return "someone " + ", ".join(words)
 
     @cached_property
     def sha256(self) -> str:
@@ -171,6 +265,7 @@ class Vocabulary(BaseModel):
             "faces": list(self.face_names),
             "factors": {name: list(values) for name, values in self.factor_values.items()},
             "observations": list(self.observation_keys),
+            "impossible": {key: self.impossible_reason(key) for key in self.stand_ins},
         }
 
 
@@ -210,6 +305,7 @@ __all__ = [
     "NOBODY_KEY",
     "Cue",
     "Factor",
+    "Impossible",
     "InputError",
     "Observation",
     "Vocabulary",

@@ -58,15 +58,30 @@ factors:
   - name: raised_hands
     description: number of hands the person raises above nose level
     values: ["0", "1", "2"]
+    wording:
+      "0": with no hand raised
+      "1": with one hand raised to head height
+      "2": with both hands raised to head height
   - name: distance
     description: whether the person is close to the robot or far from it
     values: [close, far]
+    wording: {close: close to you, far: far away}
   - name: gaze
     description: whether the person looks at the robot
     values: [gaze, no_gaze]
+    wording: {gaze: looking at you, no_gaze: looking elsewhere}
   - name: hand_velocity
     description: whether the person waves a raised hand
     values: [waving, not_waving]
+    wording: {waving: waving a raised hand, not_waving: not waving}
   - name: approaching
     description: whether the person walks toward the robot, stands, or walks away
     values: [approach, static, leave]
+    wording: {approach: walking toward you, static: standing still, leave: walking away}
+# A wave is a raised hand moving to and fro (the perception measures it only on a raised hand), so
+# nobody waves with no hand raised. Behaviour databases still hold these 12 rows, each the same as the
+# row of the observation read_as gives.
+impossible:
+  - when: {raised_hands: "0", hand_velocity: waving}
+    reason: a wave is to-and-fro motion of a raised hand, so with no hand raised nobody is waving
+    read_as: {hand_velocity: not_waving}
