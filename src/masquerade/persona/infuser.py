@@ -5,19 +5,20 @@ integration (a face for each motion), the initial state, and the next state for 
 (state, observation). `paper` mode asks one question per pair, as the paper did
 (2 + |s| + |s|·|O| calls); `batched` mode asks one question per state and all faces at once
 (|s| + 3 calls). With `samples` K > 1, K answers per pair become a probability row. Every answer is
-checked against the vocabulary and sent back with the error when it is wrong; every answer is
-cached, so a rerun is free and an interrupted build resumes. Without a model (`offline`) the
-appraisal model of `offline.py` builds the database.
+validated by its pydantic model (`answers.py`) and sent back with the error when it is wrong; each
+valid answer is cached, so a rerun is free, an interrupted build resumes and a failed step is asked
+again. Every prompt carries the persona and shows states as motion + face and observations in plain
+words; observations the vocabulary marks impossible are not asked about, their rows are filled from
+the observations that stand in for them. Without a model (`offline`) `offline.py` builds the database.
 """
 
 from __future__ import annotations
 
 import asyncio
 import hashlib
-import json
 import math
 from collections import Counter
-from collections.abc import Callable, Coroutine, Sequence
+from collections.abc import Awaitable, Callable, Coroutine, Iterable, Sequence
 from dataclasses import dataclass, field, replace
 from functools import cache
 from importlib import resources
@@ -33,21 +34,18 @@ from masquerade.behavior.database import (
     VocabularyRef,
 )
 from masquerade.io import InputError
+from masquerade.persona import answers
 from masquerade.persona.cache import AnswerCache
-from masquerade.persona.llm import LLM, Completion, LLMError, Request, parse_json_answer
+from masquerade.persona.llm import LLM, Completion, LLMError, Request
 from masquerade.persona.offline import Explanation, build_offline, probability_row
 from masquerade.persona.presets import PRESETS, preset
-from masquerade.vocabulary import NOBODY_KEY, Vocabulary
+from masquerade.vocabulary import Cue, Vocabulary
 
 Mode = Literal["paper", "batched"]
 MODES: tuple[Mode, ...] = ("paper", "batched")
-BACKENDS = ("offline", "openai")
+BACKENDS = ("offline", "openai", "manual")
 PROMPTS = ("system", "motions", "face", "faces", "initial", "transition", "transitions", "repair")
 T = TypeVar("T")
-
-
-class InvalidAnswer(ValueError):
-    """An answer that breaks the vocabulary or the question's shape; its text goes back to the model."""
 
 
 @cache
@@ -112,6 +110,7 @@ class Infusion:
     database: BehaviorDatabase
     summary: Summary
     explanation: Explanation | None = None
+    reasoning: dict[str, str] = field(default_factory=dict)  # a language model's, by step
 
 
 Progress = Callable[[str, int, int], None]  # (step, questions answered, questions planned)
@@ -129,6 +128,19 @@ def resolve_persona(text: str) -> Persona:
     return Persona(name=head if len(head) <= 60 else head[:57] + "...", description=text)
 
 
+def persona_text(persona: Persona) -> str:
+    """The persona as the prompts show it, its name once (a description often starts with it)."""
+    if not persona.description:
+        return persona.name
+    if persona.name.casefold() in persona.description.casefold():
+        return persona.description
+    return f"{persona.name}: {persona.description}"
+
+
+def _listing(cues: Iterable[Cue]) -> str:
+    return "\n".join(f"- `{cue.name}`: {cue.description}" for cue in cues)
+
+
 def motion_bounds(vocabulary: Vocabulary) -> tuple[int, int]:
     """Between ceil(M/4) and floor(M/2) motions (the paper's 0.25M and 0.5M), at least one."""
     count = len(vocabulary.motion_names)
@@ -137,7 +149,8 @@ def motion_bounds(vocabulary: Vocabulary) -> tuple[int, int]:
 
 
 def planned_calls(mode: Mode, states: int, observations: int, samples: int = 1) -> int:
-    """Calls of a build from scratch with valid answers: the paper's 2 + |s| + |s|·|O|, or |s| + 3."""
+    """Calls of a build from scratch with valid answers: the paper's 2 + |s| + |s|·|O|, or |s| + 3
+    (|O| counts the observations asked about: the vocabulary's possible ones)."""
     if mode == "paper":
         return 2 + states + samples * states * observations
     return 3 + samples * states
@@ -171,16 +184,16 @@ def infuse(
         return Infusion(database, summary, explanation)
     answers = cache if cache is not None else AnswerCache(None)
 
-    async def build() -> tuple[BehaviorDatabase, Summary]:
+    async def build() -> Infusion:
         try:
-            return await infuse_async(persona, vocabulary, llm, options, answers, on_progress)
+            return await _infuse_with(persona, vocabulary, llm, options, answers, on_progress)
         finally:
             await llm.aclose()  # this loop's connections; the backend opens new ones when reused
 
-    database, summary = _run(build())
+    infusion = _run(build())
     seconds = clock() - started
-    database.provenance.seconds = round(seconds, 3)
-    return Infusion(database, replace(summary, seconds=seconds))
+    infusion.database.provenance.seconds = round(seconds, 3)
+    return replace(infusion, summary=replace(infusion.summary, seconds=seconds))
 
 
 def _run(coroutine: Coroutine[Any, Any, T]) -> T:
@@ -201,35 +214,37 @@ async def infuse_async(
     on_progress: Progress | None = None,
 ) -> tuple[BehaviorDatabase, Summary]:
     """The language-model build inside a running event loop (seconds left 0 for the caller to fill)."""
+    infusion = await _infuse_with(persona, vocabulary, llm, options, cache, on_progress)
+    return infusion.database, infusion.summary
+
+
+async def _infuse_with(
+    persona: Persona,
+    vocabulary: Vocabulary,
+    llm: LLM,
+    options: InfuseOptions,
+    cache: AnswerCache,
+    on_progress: Progress | None,
+) -> Infusion:
     session = _Session(persona, vocabulary, llm, options, cache, on_progress)
     database = await session.build()
-    return database, session.summary(0.0, [s.name for s in database.states])
+    summary = session.summary(0.0, [s.name for s in database.states])
+    return Infusion(database, summary, reasoning=dict(session.reasoning))
 
 
-def _schema(properties: dict[str, Any]) -> dict[str, Any]:
-    return {
-        "type": "object",
-        "properties": properties,
-        "required": list(properties),
-        "additionalProperties": False,
-    }
+def _read(model: type[answers.Answer], completion: Completion) -> answers.Answer:
+    if completion.finish_reason == "length":
+        raise answers.InvalidAnswer("the answer was cut off; answer shorter, with the JSON only")
+    return answers.read_answer(model, completion.text)
 
 
-def _one_of(value: object, allowed: Sequence[str], what: str) -> str:
-    if not isinstance(value, str) or value not in allowed:
-        shown = repr(value) if isinstance(value, str) else json.dumps(value)
-        raise InvalidAnswer(f"{what} {shown} is not one of: {', '.join(allowed)}")
-    return value
-
-
-def _field(answer: object, name: str) -> Any:
-    if not isinstance(answer, dict) or name not in answer:
-        raise InvalidAnswer(f'expected a JSON object with the key "{name}"')
-    return answer[name]
-
-
-def describe_observation(key: str) -> str:
-    return "nobody is there" if key == NOBODY_KEY else ", ".join(key.split(";"))
+async def _settle(coroutines: Sequence[Awaitable[T]]) -> list[T]:
+    """Await them all, then raise the first failure: every answer that can arrive is cached first."""
+    results = await asyncio.gather(*coroutines, return_exceptions=True)
+    for result in results:
+        if isinstance(result, BaseException):
+            raise result
+    return results  # type: ignore[return-value]  # no exceptions left
 
 
 @dataclass
@@ -247,6 +262,7 @@ class _Session:
     tokens_out: int = 0
     answered: int = 0
     planned: int = 0
+    reasoning: dict[str, str] = field(default_factory=dict)
     _slots: asyncio.Semaphore = field(init=False)
     _retries_before: int = field(init=False)
 
@@ -270,17 +286,16 @@ class _Session:
 
     async def build(self) -> BehaviorDatabase:
         vocab, options = self.vocabulary, self.options
-        observations = vocab.observation_keys
         lower, upper = motion_bounds(vocab)
         self.planned = 1  # grows once the number of states is known
         motions = await self._select_motions(lower, upper)
         faces_calls = len(motions) if options.mode == "paper" else 1
-        per_state = len(observations) if options.mode == "paper" else 1
+        per_state = len(vocab.possible_keys) if options.mode == "paper" else 1
         self.planned = 2 + faces_calls + options.samples * per_state * len(motions)
         faces = await self._faces(motions)
         states = [State(name=m, motion=m, face=faces[m]) for m in motions]
-        initial = await self._initial(motions)
-        rows = await asyncio.gather(*(self._transitions(m, motions) for m in motions))
+        initial = await self._initial(states)
+        rows = await _settle([self._transitions(m, states) for m in motions])
         transitions = dict(zip(motions, rows, strict=True))
         return BehaviorDatabase(
             persona=self.persona,
@@ -307,176 +322,137 @@ class _Session:
         )
 
     async def _select_motions(self, lower: int, upper: int) -> list[str]:
-        names = self.vocabulary.motion_names
-        listing = "\n".join(f"- {m.name}: {m.description}" for m in self.vocabulary.motions)
-        schema = _schema(
-            {
-                "motions": {
-                    "type": "array",
-                    "items": {"type": "string", "enum": list(names)},
-                    "minItems": lower,
-                    "maxItems": upper,
-                }
-            }
-        )
-
-        def check(answer: object) -> list[str]:
-            chosen = _field(answer, "motions")
-            if not isinstance(chosen, list):
-                raise InvalidAnswer('"motions" must be a list of motion names')
-            picked = [_one_of(m, names, "motion") for m in chosen]
-            if len(set(picked)) != len(picked):
-                raise InvalidAnswer("each motion may be chosen only once")
-            if not lower <= len(picked) <= upper:
-                raise InvalidAnswer(f"choose between {lower} and {upper} motions, not {len(picked)}")
-            return picked
-
-        text = prompt("motions").substitute(lower=lower, upper=upper, motions=listing)
-        return await self._ask("motions", text, schema, check)
+        vocab = self.vocabulary
+        text = prompt("motions").substitute(lower=lower, upper=upper, motions=_listing(vocab.motions))
+        answer = await self._ask("motions", text, answers.motions_answer(vocab.motion_names, lower, upper))
+        return list(answer.motions)
 
     async def _faces(self, motions: list[str]) -> dict[str, str]:
-        names = self.vocabulary.face_names
-        listing = "\n".join(f"- {f.name}: {f.description}" for f in self.vocabulary.faces)
+        vocab = self.vocabulary
+        faces = _listing(vocab.faces)
+        cues = {m.name: m for m in vocab.motions}
         if self.options.mode == "paper":
-            schema = _schema({"face": {"type": "string", "enum": list(names)}})
+            model = answers.face_answer(vocab.face_names)
 
-            def check_one(answer: object) -> str:
-                return _one_of(_field(answer, "face"), names, "face")
-
-            answers = await asyncio.gather(
-                *(
-                    self._ask(
-                        f"face for {m}", prompt("face").substitute(faces=listing, motion=m), schema, check_one
-                    )
-                    for m in motions
+            async def face(motion: str) -> str:
+                text = prompt("face").substitute(
+                    faces=faces, motion=motion, description=cues[motion].description
                 )
-            )
-            return dict(zip(motions, answers, strict=True))
-        schema = _schema({"faces": _schema({m: {"type": "string", "enum": list(names)} for m in motions})})
+                answer = await self._ask(f"face for {motion}", text, model)
+                return str(answer.face)
 
-        def check_all(answer: object) -> dict[str, str]:
-            given = _field(answer, "faces")
-            if not isinstance(given, dict):
-                raise InvalidAnswer('"faces" must map each state to a face')
-            missing = [m for m in motions if m not in given]
-            if missing:
-                raise InvalidAnswer(f"faces missing for: {', '.join(missing)}")
-            return {m: _one_of(given[m], names, f"face of {m}") for m in motions}
+            return dict(zip(motions, await _settle([face(m) for m in motions]), strict=True))
+        text = prompt("faces").substitute(faces=faces, motions=_listing(cues[m] for m in motions))
+        answer = await self._ask("faces", text, answers.faces_answer(motions, vocab.face_names))
+        return answers.as_mapping(answer.faces)
 
-        text = prompt("faces").substitute(faces=listing, motions=", ".join(motions))
-        return await self._ask("faces", text, schema, check_all)
+    async def _initial(self, states: list[State]) -> str:
+        names = [s.name for s in states]
+        text = prompt("initial").substitute(states=self._states_listing(states))
+        answer = await self._ask("initial state", text, answers.initial_answer(names))
+        return str(answer.initial_state)
 
-    async def _initial(self, motions: list[str]) -> str:
-        schema = _schema({"initial_state": {"type": "string", "enum": motions}})
-
-        def check(answer: object) -> str:
-            return _one_of(_field(answer, "initial_state"), motions, "state")
-
-        text = prompt("initial").substitute(states=", ".join(motions), persona=self._persona_text())
-        return await self._ask("initial state", text, schema, check)
-
-    async def _transitions(self, state: str, motions: list[str]) -> dict[str, NextState]:
-        keys = self.vocabulary.observation_keys
-        samples = range(self.options.samples)
-        factors = "\n".join(
-            f"- {f.name} ({f.description}): {' | '.join(f.values)}" for f in self.vocabulary.factors
-        )
-        common = {"states": ", ".join(motions), "factors": factors, "state": state}
-        answers: list[dict[str, str]]
+    async def _transitions(self, state: str, states: list[State]) -> dict[str, NextState]:
+        vocab = self.vocabulary
+        keys = vocab.possible_keys
+        names = [s.name for s in states]
+        common = {"states": self._states_listing(states), "state": state}
+        answers_by_sample: list[dict[str, str]]
         if self.options.mode == "paper":
-            schema = _schema({"next_state": {"type": "string", "enum": motions}})
+            model = answers.next_state_answer(names)
 
-            def check_one(answer: object) -> str:
-                return _one_of(_field(answer, "next_state"), motions, "next state")
+            async def pair(key: str, sample: int) -> str:
+                text = prompt("transition").substitute(common, observation=vocab.describe(key), key=key)
+                answer = await self._ask(f"{state} + {key}", text, model, sample)
+                return str(answer.next_state)
 
-            async def pair(key: str, sample: int) -> tuple[str, str]:
-                text = prompt("transition").substitute(common, observation=describe_observation(key))
-                return key, await self._ask(f"{state} + {key}", text, schema, check_one, sample)
-
-            pairs = await asyncio.gather(*(pair(k, s) for s in samples for k in keys))
-            answers = [{} for _ in samples]
-            for index, (key, next_state) in enumerate(pairs):
-                answers[index // len(keys)][key] = next_state
+            samples = [[pair(k, s) for k in keys] for s in range(self.options.samples)]
+            nexts = await _settle([c for sample in samples for c in sample])
+            answers_by_sample = [
+                dict(zip(keys, nexts[i * len(keys) : (i + 1) * len(keys)], strict=True))
+                for i in range(self.options.samples)
+            ]
         else:
-            schema = _schema({"transitions": _schema({k: {"type": "string", "enum": motions} for k in keys})})
-
-            def check_all(answer: object) -> dict[str, str]:
-                given = _field(answer, "transitions")
-                if not isinstance(given, dict):
-                    raise InvalidAnswer('"transitions" must map each observation to a next state')
-                missing = [k for k in keys if k not in given]
-                if missing:
-                    shown = ", ".join(missing[:3]) + (
-                        f" and {len(missing) - 3} more" if len(missing) > 3 else ""
-                    )
-                    raise InvalidAnswer(f"next states missing for {len(missing)} observations: {shown}")
-                return {k: _one_of(given[k], motions, f"next state for {k}") for k in keys}
-
-            text = prompt("transitions").substitute(common, observations="\n".join(keys))
-            answers = list(
-                await asyncio.gather(
-                    *(self._ask(f"transitions of {state}", text, schema, check_all, s) for s in samples)
-                )
+            observations = "\n".join(f"- `{key}`: {vocab.describe(key)}" for key in keys)
+            text = prompt("transitions").substitute(common, observations=observations)
+            model = answers.transitions_answer(names, keys)
+            replies = await _settle(
+                [self._ask(f"transitions of {state}", text, model, s) for s in range(self.options.samples)]
             )
-        return {key: probability_row(Counter(a[key] for a in answers)) for key in keys}
+            answers_by_sample = [answers.as_mapping(reply.transitions) for reply in replies]
+        row = {key: probability_row(Counter(a[key] for a in answers_by_sample)) for key in keys}
+        return vocab.complete_row(row)
 
     # -- asking ----------------------------------------------------------------------------
 
-    def _persona_text(self) -> str:
-        if self.persona.description:
-            return f"{self.persona.name}: {self.persona.description}"
-        return self.persona.name
+    def _states_listing(self, states: list[State]) -> str:
+        motions = {m.name: m.description for m in self.vocabulary.motions}
+        faces = {f.name: f.description for f in self.vocabulary.faces}
+        return "\n".join(
+            f"- `{s.name}`: motion {s.motion} ({motions[s.motion]}) with the face {s.face} ({faces[s.face]})"
+            for s in states
+        )
 
-    async def _ask(
-        self, step: str, question: str, schema: dict[str, Any], check: Callable[[object], T], sample: int = 0
-    ) -> T:
-        """Ask until the answer passes `check`, sending each invalid answer back with its error."""
-        system = prompt("system").substitute(persona=self._persona_text())
-        conversation: list[tuple[str, str]] = [("system", system), ("user", question)]
-        error = ""
-        for attempt in range(self.options.repairs + 1):
-            if attempt:
-                self.repairs += 1
-            request = Request(
-                messages=tuple(conversation),
-                schema_name=step.split()[0],
+    async def _ask(self, step: str, question: str, model: type[answers.Answer], sample: int = 0) -> Any:
+        """Ask until the answer is valid, sending each invalid one back with its error.
+
+        Only a valid answer is cached, under the question's key: a rerun reuses it without a call,
+        and a rerun of a step that failed asks again.
+        """
+        system = prompt("system").substitute(persona=persona_text(self.persona))
+        conversation: tuple[tuple[str, str], ...] = (("system", system), ("user", question))
+        schema = model.model_json_schema()
+
+        def request(messages: tuple[tuple[str, str], ...]) -> Request:
+            return Request(
+                messages=messages,
+                schema_name=model.__name__,
                 schema=schema,
+                sketch=answers.sketch(model),
                 temperature=self.options.temperature,
                 seed=self.options.seed,
                 sample=sample,
             )
-            answer = await self._complete(request)
+
+        key = request(conversation).cache_key(self.llm.model)
+        hit = self.cache.get(key)
+        if hit is not None:
             try:
-                if answer.finish_reason == "length":
-                    raise InvalidAnswer("the answer was cut off; answer shorter, with the JSON only")
-                try:
-                    value = parse_json_answer(answer.text)
-                except ValueError as bad:
-                    raise InvalidAnswer(str(bad)) from None
-                result = check(value)
-            except InvalidAnswer as bad:
+                answer = _read(model, hit)
+            except answers.InvalidAnswer:
+                pass  # kept by another version of the pipeline: ask again
+            else:
+                self.cached += 1
+                return self._answered(step, answer)
+        error = ""
+        for attempt in range(self.options.repairs + 1):
+            if attempt:
+                self.repairs += 1
+            completion = await self._complete(request(conversation))
+            try:
+                answer = _read(model, completion)
+            except answers.InvalidAnswer as bad:
                 error = str(bad)
                 repair = prompt("repair").substitute(error=error)
-                conversation += [("assistant", answer.text), ("user", repair)]
+                conversation += (("assistant", completion.text), ("user", repair))
                 continue
-            self.answered += 1
-            if self.on_progress is not None:
-                self.on_progress(step, self.answered, max(self.planned, self.answered))
-            return result
+            self.cache.put(key, self.llm.model, completion)
+            return self._answered(step, answer)
         raise LLMError(
             f"{self.llm.model}: {step}: no valid answer after {self.options.repairs + 1} tries ({error})"
         )
 
+    def _answered(self, step: str, answer: answers.Answer) -> answers.Answer:
+        self.reasoning[step] = answer.reasoning
+        self.answered += 1
+        if self.on_progress is not None:
+            self.on_progress(step, self.answered, max(self.planned, self.answered))
+        return answer
+
     async def _complete(self, request: Request) -> Completion:
-        key = request.cache_key(self.llm.model)
-        hit = self.cache.get(key)
-        if hit is not None:
-            self.cached += 1
-            return hit
         async with self._slots:
             completion = await self.llm.complete(request)
         self.calls += 1
         self.tokens_in += completion.tokens_in
         self.tokens_out += completion.tokens_out
-        self.cache.put(key, self.llm.model, completion)
         return completion

@@ -21,13 +21,15 @@ from dataclasses import dataclass, field
 from email.utils import parsedate_to_datetime
 from typing import Any, Protocol
 
+import pydantic
+import pydantic_core
+
 from masquerade.io import InputError
 
 Sleep = Callable[[float], Awaitable[None]]
 DEFAULT_KEY_VARIABLE = "OPENAI_API_KEY"
-JSON_INSTRUCTION = (
-    "Answer with one JSON object only, with no other text. It must match this JSON schema:\n{schema}"
-)
+JSON_INSTRUCTION = "Answer with one JSON object only, with no other text, shaped like this: {sketch}"
+PREVIEW = 80
 
 
 class LLMError(InputError):
@@ -41,6 +43,7 @@ class Request:
     messages: tuple[tuple[str, str], ...]
     schema_name: str
     schema: Mapping[str, Any]
+    sketch: str | None = None  # the answer's shape in a line, for a server without structured output
     temperature: float = 0.0
     seed: int | None = None
     sample: int = 0  # the k-th of several answers to the same question
@@ -53,6 +56,7 @@ class Request:
                 "model": model,
                 "messages": self.messages,
                 "schema": self.schema,
+                "sketch": self.sketch,
                 "temperature": self.temperature,
                 "seed": self.seed,
                 "sample": self.sample,
@@ -124,26 +128,49 @@ def retry_after_seconds(headers: Mapping[str, str]) -> float | None:
         return None
 
 
-def parse_json_answer(text: str) -> Any:
-    """The JSON object in a model's answer, tolerating code fences and text around it."""
+def plain_messages(request: Request) -> list[dict[str, str]]:
+    """The request's messages for a reader without structured output: the last one says to answer
+    in JSON, shaped as the sketch (or, without one, the schema) shows."""
+    messages = [{"role": role, "content": content} for role, content in request.messages]
+    shape = request.sketch or json.dumps(request.schema, ensure_ascii=False)
+    messages[-1]["content"] += "\n\n" + JSON_INSTRUCTION.format(sketch=shape)
+    return messages
+
+
+def preview(text: str) -> str:
+    """The start of a text on one line, quoted, for an error message."""
+    flat = " ".join(text.split())
+    return repr(flat[:PREVIEW] + ("..." if len(flat) > PREVIEW else ""))
+
+
+def json_candidates(text: str) -> list[str]:
+    """Where a JSON value may sit in a model's answer: a fenced block, the whole text, or from the
+    first { to the last }."""
     stripped = text.strip()
     fenced = re.search(r"```(?:json|JSON)?\s*(.*?)```", stripped, re.DOTALL)
     candidates = [fenced.group(1).strip()] if fenced else []
     candidates.append(stripped)
-    for candidate in candidates:
+    start, end = stripped.find("{"), stripped.rfind("}")
+    if 0 <= start < end:
+        candidates.append(stripped[start : end + 1])
+    return list(dict.fromkeys(candidates))
+
+
+def parse_json_answer(text: str) -> Any:
+    """The JSON value in a model's answer, tolerating code fences and text around it.
+
+    pydantic's parser (jiter) reads it: unlike `json.loads` it stops a deeply nested answer with a
+    ValueError at its recursion limit instead of a RecursionError.
+    """
+    if not text.strip():
+        raise ValueError("the answer is empty")
+    reason = ""
+    for candidate in json_candidates(text):
         try:
-            return json.loads(candidate)
-        except json.JSONDecodeError:
-            pass
-    decoder = json.JSONDecoder()
-    for match in re.finditer(r"[{\[]", stripped):
-        try:
-            value, _end = decoder.raw_decode(stripped, match.start())
-            return value
-        except json.JSONDecodeError:
-            continue
-    preview = stripped[:80] + ("..." if len(stripped) > 80 else "")
-    raise ValueError(f"the answer is not JSON: {preview!r}" if stripped else "the answer is empty")
+            return pydantic_core.from_json(candidate)
+        except ValueError as error:
+            reason = reason or str(error)
+    raise ValueError(f"the answer is not JSON ({reason}): {preview(text)}")
 
 
 @dataclass
@@ -233,30 +260,35 @@ class OpenAIChat:
         raise LLMError(f"{self.model}: no answer after {self.retry.attempts} attempts (last: {last})")
 
     async def _create(self, request: Request, structured: bool) -> Completion:
-        messages = [{"role": role, "content": content} for role, content in request.messages]
+        from openai.types.chat import ChatCompletion
+
         options: dict[str, Any] = {}
         if structured:
+            messages = [{"role": role, "content": content} for role, content in request.messages]
             options["response_format"] = {
                 "type": "json_schema",
                 "json_schema": {"name": request.schema_name, "schema": dict(request.schema), "strict": True},
             }
         else:
-            schema = json.dumps(request.schema, ensure_ascii=False)
-            last_role, last_content = request.messages[-1]
-            messages[-1] = {
-                "role": last_role,
-                "content": f"{last_content}\n\n{JSON_INSTRUCTION.format(schema=schema)}",
-            }
+            messages = plain_messages(request)
         if request.seed is not None:
             options["seed"] = request.seed + request.sample
         if request.max_tokens is not None:
             options["max_tokens"] = request.max_tokens
-        response = await self._client_here().chat.completions.create(
+        raw = await self._client_here().chat.completions.with_raw_response.create(
             model=self.model,
             messages=messages,
             temperature=request.temperature,
             **options,
         )
+        try:  # read here, not by the SDK: an HTML page or a deeply nested body must not be a traceback
+            response = ChatCompletion.model_validate_json(raw.text)
+        except pydantic.ValidationError as error:
+            reason = error.errors(include_url=False)[0]["msg"]
+            raise LLMError(
+                f"{self.model}: the server's answer (HTTP {raw.status_code}) is not a chat completion"
+                f" ({reason}): {preview(raw.text)}; check --base-url"
+            ) from None
         if self.structured is None and structured:
             self.structured = True
         choice = response.choices[0] if response.choices else None
