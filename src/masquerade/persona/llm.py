@@ -24,16 +24,12 @@ from typing import Any, Protocol
 import pydantic
 import pydantic_core
 
-from masquerade.io import InputError
+from masquerade.errors import InputError, LLMError
 
 Sleep = Callable[[float], Awaitable[None]]
 DEFAULT_KEY_VARIABLE = "OPENAI_API_KEY"
 JSON_INSTRUCTION = "Answer with one JSON object only, with no other text, shaped like this: {sketch}"
 PREVIEW = 80
-
-
-class LLMError(InputError):
-    """A language-model step failed for good; the message names the step and the reason."""
 
 
 @dataclass(frozen=True, slots=True)
