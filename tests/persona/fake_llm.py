@@ -12,6 +12,7 @@ from __future__ import annotations
 import hashlib
 import json
 import random
+import re
 import socket
 import time
 from collections import deque
@@ -26,6 +27,8 @@ FAULTS = ("ok", "429", "500", "drop", "hang", "garbage", "oov", "truncate", "fen
 def fill(schema: dict[str, Any], rng: random.Random) -> Any:
     """A valid instance of the small JSON-schema subset the infuser asks for."""
     kind = schema.get("type")
+    if kind == "string" and "enum" not in schema:
+        return "The character behaves as its persona says."
     if kind == "object":
         return {name: fill(sub, rng) for name, sub in schema["properties"].items()}
     if kind == "array":
@@ -35,10 +38,32 @@ def fill(schema: dict[str, Any], rng: random.Random) -> Any:
     return rng.choice(schema["enum"])
 
 
+def read_prompt(messages: list[dict[str, str]], rng: random.Random) -> dict[str, Any]:
+    """What a model without structured output answers: the answer's field from the shape the last
+    message shows, the names from the question's lists (`- `name`: ...`), so the prompt alone must
+    carry them."""
+    question, last = messages[1]["content"], messages[-1]["content"]
+    field = re.findall(r'"(\w+)":', last.rsplit("shaped like this:", 1)[1])[1]
+    lists = [re.findall(r"^- `([^`]+)`", block, re.M) for block in question.split("\n\n")]
+    lists = [names for names in lists if names]
+    value: Any
+    if field == "motions":
+        lower, upper = map(int, re.search(r"between (\d+) and (\d+)", question).groups())  # type: ignore[union-attr]
+        value = rng.sample(lists[0], rng.randint(lower, upper))
+    elif field in ("faces", "transitions"):
+        value = {
+            key: rng.choice(lists[1]) if field == "faces" else rng.choice(lists[0])
+            for key in (lists[0] if field == "faces" else lists[1])
+        }
+    else:  # face, initial_state, next_state: one of the first list
+        value = rng.choice(lists[0])
+    return {"reasoning": "The character behaves as its persona says.", field: value}
+
+
 def spoil(value: Any) -> Any:
     """The same answer with its first name replaced by one outside the vocabulary."""
     if isinstance(value, dict):
-        first = next(iter(value))
+        first = next(key for key in value if key != "reasoning")
         return {**value, first: spoil(value[first])}
     if isinstance(value, list):
         return ["dance", *value[1:]]
@@ -89,12 +114,11 @@ class FakeLLMServer(LocalChatServer):
         if structured and self.refuse_schema:
             return 400, {}, {"error": {"message": "response_format json_schema is not supported"}}
         messages = body["messages"]
-        if structured:
-            schema = body["response_format"]["json_schema"]["schema"]
-        else:
-            schema = json.loads(messages[-1]["content"].rsplit("JSON schema:\n", 1)[1])
         digest = hashlib.sha256(json.dumps([messages[:2], body.get("seed")]).encode()).hexdigest()
-        value = fill(schema, random.Random(digest))
+        if structured:
+            value = fill(body["response_format"]["json_schema"]["schema"], random.Random(digest))
+        else:
+            value = read_prompt(messages, random.Random(digest))
         finish = "stop"
         if fault == "oov":
             value = spoil(value)

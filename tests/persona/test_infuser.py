@@ -17,7 +17,7 @@ from masquerade.vocabulary import Vocabulary
 from .conftest import RecordedSleep
 from .fake_llm import FakeLLMServer
 
-OBSERVATIONS = 73
+OBSERVATIONS = 61  # asked about: the 72 less the 12 impossible, and nobody
 
 
 def run_cli(args: list[str]) -> int:
@@ -111,7 +111,12 @@ def test_rate_limits_errors_drops_garbage_and_wrong_names_still_end_in_a_valid_d
     assert server.requests == planned + 6
     assert sleep.delays == [2.0, 2.0, 4.0]  # Retry-After: 2, then backoff 1·2^1, 1·2^2
     repairs = [b["messages"][-1]["content"] for b in server.bodies if len(b["messages"]) > 2]
-    assert any("state 'dance' is not one of: " in text for text in repairs)  # the initial state's answer
+    # the initial state's answer names a motion outside the states: pydantic's message, in one line
+    assert any(
+        text.startswith("That answer is not valid: initial_state: Input should be")
+        and "(got 'dance')" in text
+        for text in repairs
+    )
     assert any("not JSON" in text for text in repairs) and any("cut off" in text for text in repairs)
 
 
@@ -122,10 +127,13 @@ def test_a_model_that_keeps_answering_outside_the_vocabulary_fails_with_one_clea
     with pytest.raises(LLMError) as raised:
         build(server, sleep, vocab, AnswerCache(tmp_path))
     message = str(raised.value)
-    assert "motions: no valid answer after 3 tries" in message and "'dance' is not one of" in message
+    assert "motions: no valid answer after 3 tries" in message and "motions.0: Input should be" in message
+    assert "(got 'dance')" in message and "\n" not in message
 
 
-def test_a_server_refusing_json_schema_gets_plain_json_in_the_prompt(server, sleep, vocab, tmp_path):
+def test_a_server_refusing_json_schema_gets_a_short_plain_json_line_and_the_prompt_suffices(
+    server, sleep, vocab, tmp_path
+):
     server.refuse_schema = True
     llm = chat(server, sleep)
     result = infuse(
@@ -134,8 +142,11 @@ def test_a_server_refusing_json_schema_gets_plain_json_in_the_prompt(server, sle
     assert find_problems(result.database, vocab) == []
     assert llm.structured is False
     assert server.requests == planned_calls("batched", len(result.database.states), OBSERVATIONS) + 1
-    assert "JSON schema:" in server.bodies[-1]["messages"][-1]["content"]
-    assert "response_format" not in server.bodies[-1]
+    refused, retried = (body["messages"][-1]["content"] for body in server.bodies[:2])
+    assert "response_format" in server.bodies[0] and "response_format" not in server.bodies[1]
+    added = retried.removeprefix(refused)
+    assert added != retried and added.count("\n") == 2 and len(added) < 200 and "schema" not in added
+    assert all("response_format" not in body for body in server.bodies[1:])
 
 
 def test_a_hanging_server_times_out_and_is_retried(server, sleep, vocab, tmp_path):

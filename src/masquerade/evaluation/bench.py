@@ -225,8 +225,11 @@ def bench_simulation(config: BenchConfig, library: Any) -> dict[str, float]:
 
 
 def _fill(schema: dict[str, Any], rng: random.Random) -> Any:
-    """A valid instance of the JSON-schema subset the infuser asks for (objects, enum arrays, enums)."""
+    """A valid instance of the JSON-schema subset the infuser asks for (objects, enum arrays, enums,
+    free text)."""
     kind = schema.get("type")
+    if kind == "string" and "enum" not in schema:
+        return "The character behaves as its persona says."
     if kind == "object":
         return {name: _fill(sub, rng) for name, sub in schema["properties"].items()}
     if kind == "array":

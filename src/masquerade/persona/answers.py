@@ -91,6 +91,25 @@ def sketch(model: type[Answer]) -> str:
     return SKETCHES[model.__name__]
 
 
+def json_schema(model: type[Answer]) -> dict[str, Any]:
+    """The model's JSON Schema with its `$defs` written in place: servers that turn a schema into a
+    grammar (llama.cpp, older vLLM) do not all follow `$ref`. pydantic has no option for this, and
+    the answers are not recursive, so a walk does it."""
+    schema = model.model_json_schema()
+    definitions = schema.pop("$defs", {})
+
+    def inline(node: Any) -> Any:
+        if isinstance(node, dict):
+            if "$ref" in node:
+                return inline(definitions[node["$ref"].rsplit("/", 1)[-1]])
+            return {key: inline(value) for key, value in node.items()}
+        if isinstance(node, list):
+            return [inline(value) for value in node]
+        return node
+
+    return dict(inline(schema))
+
+
 def as_mapping(keyed_model: BaseModel) -> dict[str, str]:
     """A `keyed` answer as {key: value}."""
     return keyed_model.model_dump(by_alias=True)

@@ -23,7 +23,10 @@ def infuse_command(
     ],
     backend: Annotated[
         str | None,
-        typer.Option(help="offline | openai (default: openai when --model or --base-url is given)."),
+        typer.Option(
+            help="offline | openai | manual: you (or any chat window) answer the prompts"
+            " (default: openai when --model or --base-url is given)."
+        ),
     ] = None,
     model: Annotated[str | None, typer.Option(help="Model name on the server (openai backend).")] = None,
     base_url: Annotated[
@@ -50,10 +53,19 @@ def infuse_command(
         Path | None, typer.Option(help="Folder of the answer cache (default: $XDG_CACHE_HOME/masquerade).")
     ] = None,
     no_cache: Annotated[bool, typer.Option("--no-cache", help="Keep answers in memory only.")] = False,
+    prompts: Annotated[
+        Path | None,
+        typer.Option(help="manual: write the prompts of the next step to this file instead of asking here."),
+    ] = None,
+    answers_file: Annotated[
+        Path | None,
+        typer.Option("--answers", help="manual: the answers so far, each under its prompt's '## id' line."),
+    ] = None,
     vocabulary: Annotated[Path | None, typer.Option(help="Vocabulary file (default: mask).")] = None,
     as_json: Annotated[bool, typer.Option("--json", help="Print the summary as one JSON object.")] = False,
     explain: Annotated[
-        bool, typer.Option(help="Print the traits and why each motion was chosen (offline).")
+        bool,
+        typer.Option(help="Print why each choice was made: the evidence (offline) or the model's reasoning."),
     ] = False,
 ) -> None:
     """Build a persona's behaviour database with a language model, or offline."""
@@ -65,12 +77,15 @@ def infuse_command(
     from masquerade.behavior.database import find_problems, save_database
     from masquerade.persona.cache import AnswerCache, default_cache_dir
     from masquerade.persona.infuser import BACKENDS, InfuseOptions, infuse
-    from masquerade.persona.llm import create_llm
+    from masquerade.persona.llm import LLM, create_llm
+    from masquerade.persona.manual import AnswersNeeded, ManualLLM
     from masquerade.vocabulary import load_vocabulary
 
     chosen = backend or ("openai" if model or base_url else "offline")
     if chosen not in BACKENDS:
         raise InputError(f"unknown backend {chosen!r}; one of: {', '.join(BACKENDS)}")
+    if (prompts or answers_file) and chosen != "manual":
+        raise InputError("--prompts and --answers belong to --backend manual")
     if chosen == "offline" and samples > 1:
         raise InputError("--samples needs a language model; offline, --temperature gives probability rows")
     if temperature is None:
@@ -84,12 +99,16 @@ def infuse_command(
     )
     vocab = load_vocabulary(vocabulary)
     console = Console(stderr=True)
-    llm = None
+    llm: LLM | None = None
+    manual: ManualLLM | None = None
     answers = None
     if chosen == "openai":
         if not model:
             raise InputError("the openai backend needs --model")
         llm = create_llm("openai", model=model, base_url=base_url, api_key_env=api_key_env)
+    elif chosen == "manual":
+        llm = manual = ManualLLM(prompts=prompts, answers=answers_file)
+    if llm is not None:
         answers = AnswerCache(None if no_cache else (cache or default_cache_dir()))
     with Progress(
         TextColumn("{task.description}"),
@@ -98,7 +117,7 @@ def infuse_command(
         TimeElapsedColumn(),
         console=console,
         transient=True,
-        disable=llm is None,
+        disable=llm is None or chosen == "manual",
     ) as progress:
         task = progress.add_task("infusing", total=None)
 
@@ -115,6 +134,14 @@ def infuse_command(
                 on_progress=on_progress,
                 clock=time.perf_counter,
             )
+        except AnswersNeeded:
+            assert manual is not None and manual.prompts is not None
+            console.print(
+                f"wrote {manual.written} prompts to {manual.prompts}: answer each under its '## id' line in"
+                f" {manual.answers or 'a file'}, then run the same command again"
+                + ("" if manual.answers else " with --answers FILE")
+            )
+            raise typer.Exit(2) from None
         finally:
             if answers is not None:
                 answers.close()
@@ -133,12 +160,11 @@ def infuse_command(
             f"{summary['seconds']} s"
         )
     if explain:
-        if result.explanation is None:
-            console.print(
-                "--explain describes the offline backend's choices; a language model gives no reasons"
-            )
-        else:
-            console.print("\n".join(result.explanation.lines), markup=False, highlight=False)
+        if result.explanation is not None:
+            lines = list(result.explanation.lines)
+        else:  # a language model's reasoning, step by step
+            lines = [f"{step}: {reason}" for step, reason in result.reasoning.items()]
+        console.print("\n".join(lines), markup=False, highlight=False)
 
 
 def personas_command(

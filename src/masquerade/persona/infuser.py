@@ -294,8 +294,12 @@ class _Session:
         self.planned = 2 + faces_calls + options.samples * per_state * len(motions)
         faces = await self._faces(motions)
         states = [State(name=m, motion=m, face=faces[m]) for m in motions]
-        initial = await self._initial(states)
-        rows = await _settle([self._transitions(m, states) for m in motions])
+        # the initial state and the rows need only the states: asked together
+        steps: list[Awaitable[Any]] = [
+            self._initial(states),
+            *(self._transitions(m, states) for m in motions),
+        ]
+        initial, *rows = await _settle(steps)
         transitions = dict(zip(motions, rows, strict=True))
         return BehaviorDatabase(
             persona=self.persona,
@@ -401,7 +405,7 @@ class _Session:
         """
         system = prompt("system").substitute(persona=persona_text(self.persona))
         conversation: tuple[tuple[str, str], ...] = (("system", system), ("user", question))
-        schema = model.model_json_schema()
+        schema = answers.json_schema(model)
 
         def request(messages: tuple[tuple[str, str], ...]) -> Request:
             return Request(
