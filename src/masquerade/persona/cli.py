@@ -137,7 +137,7 @@ def infuse_command(
         except AnswersNeeded:
             assert manual is not None and manual.prompts is not None
             console.print(
-                f"wrote {manual.written} prompts to {manual.prompts}: answer each under its '## id' line in"
+                f"wrote {manual.written} prompt{'s' if manual.written > 1 else ''} to {manual.prompts}: answer each under its '## id' line in"
                 f" {manual.answers or 'a file'}, then run the same command again"
                 + ("" if manual.answers else " with --answers FILE")
             )

@@ -50,9 +50,8 @@ T = TypeVar("T")
 
 @cache
 def prompt(name: str) -> Template:
-    return Template(
-        (resources.files("masquerade.persona") / "prompts" / f"{name}.txt").read_text(encoding="utf-8")
-    )
+    text = (resources.files("masquerade.persona") / "prompts" / f"{name}.txt").read_text(encoding="utf-8")
+    return Template(text.strip())
 
 
 def prompt_hashes() -> dict[str, str]:
@@ -129,10 +128,12 @@ def resolve_persona(text: str) -> Persona:
 
 
 def persona_text(persona: Persona) -> str:
-    """The persona as the prompts show it, its name once (a description often starts with it)."""
+    """The persona as the prompts show it, its name once: a description that already names the
+    character (`Ebenezer Scrooge from ...` for `Ebenezer Scrooge (A Christmas Carol)`) stands alone."""
     if not persona.description:
         return persona.name
-    if persona.name.casefold() in persona.description.casefold():
+    head = persona.name.split("(")[0].strip().casefold()
+    if head and head in persona.description.casefold():
         return persona.description
     return f"{persona.name}: {persona.description}"
 

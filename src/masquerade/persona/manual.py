@@ -105,10 +105,11 @@ class ManualLLM:
     async def aclose(self) -> None:
         """Write the prompts still to answer, atomically, all of one step in one file."""
         if self.prompts is not None and self._pending:
+            count = len(self._pending)
             header = (
-                f"# {len(self._pending)} prompts for masquerade's persona infuser\n"
+                f"# {count} prompt{'s' if count > 1 else ''} for masquerade's persona infuser\n"
                 f"Answer each in the answers file under the same '## id' line; then run the same command again.\n\n"
             )
-            atomic_write_text(self.prompts, header + "\n".join(self._pending.values()))
-            self.written = len(self._pending)
+            atomic_write_text(self.prompts, header + "\n".join(self._pending.values()) + "\n")
+            self.written = count
             self._pending.clear()
