@@ -241,3 +241,55 @@ def test_one_backend_serves_several_builds(server, sleep, vocab):
     second = infuse("sloth", vocab, llm=llm)
     assert find_problems(first.database, vocab) == find_problems(second.database, vocab) == []
     assert server.requests == first.summary.calls + second.summary.calls
+
+
+def test_an_invalid_answer_is_never_cached_and_a_rerun_asks_again(server, sleep, vocab, tmp_path):
+    server.faults.extend(["oov"] * 3)  # the motion step never gets a valid answer
+    with pytest.raises(LLMError, match="motions: no valid answer after 3 tries"):
+        build(server, sleep, vocab, AnswerCache(tmp_path))
+    assert len(AnswerCache(tmp_path)) == 0
+    before = server.requests
+    rerun = build(server, sleep, vocab, AnswerCache(tmp_path))
+    assert find_problems(rerun.database, vocab) == []
+    assert rerun.summary.cached == 0 and rerun.summary.calls == server.requests - before > 0
+
+
+def test_a_repaired_answer_is_cached_under_the_question_so_a_rerun_makes_no_call(
+    server, sleep, vocab, tmp_path
+):
+    server.faults.extend(["oov"])
+    first = build(server, sleep, vocab, AnswerCache(tmp_path))
+    assert first.summary.repairs == 1
+    again = build(server, sleep, vocab, AnswerCache(tmp_path))
+    assert again.summary.calls == 0 and again.database == first.database.model_copy(
+        update={"provenance": again.database.provenance}
+    )
+
+
+def test_a_deeply_nested_answer_is_sent_back_for_repair_in_one_line(server, sleep, vocab, tmp_path):
+    server.faults.extend(["nested"])
+    result = build(server, sleep, vocab, AnswerCache(tmp_path))
+    assert find_problems(result.database, vocab) == [] and result.summary.repairs == 1
+    repair = next(b["messages"][-1]["content"] for b in server.bodies if len(b["messages"]) > 2)
+    assert "not JSON (recursion limit exceeded" in repair and repair.count("\n") == 1
+
+
+@pytest.mark.parametrize(
+    ("faults", "expected"),
+    [
+        (["html"], "the server's answer (HTTP 200) is not a chat completion"),
+        (["nested"] * 3, "motions: no valid answer after 3 tries (the answer is not JSON (recursion limit"),
+    ],
+)
+def test_cli_reports_an_html_page_or_a_pathological_answer_in_one_line(
+    server, tmp_path, capsys, faults, expected
+):
+    server.faults.extend(faults)
+    output = tmp_path / "out.json"
+    args = ["infuse", "spock", "-o", str(output), "--base-url", server.url, "--model", "m", "--no-cache"]
+    assert run_cli(args) == 1
+    err = capsys.readouterr().err
+    assert err.startswith("error: m: ") and expected in err and err.count("\n") == 1
+    assert "Traceback" not in err and not output.exists()
+    if faults == ["html"]:
+        assert "'<!DOCTYPE html><html><head><title>Sign in</title>" in err and "--base-url" in err

@@ -117,7 +117,7 @@ def infuse_command(
         TimeElapsedColumn(),
         console=console,
         transient=True,
-        disable=llm is None or chosen == "manual",
+        disable=llm is None or chosen == "manual" or not console.is_terminal,
     ) as progress:
         task = progress.add_task("infusing", total=None)
 
