@@ -332,3 +332,22 @@ def test_a_missing_extra_says_how_to_install_it(
     path = write_csv(ratings(np.random.default_rng(1), 3, e_effect=0, a_effect=0))
     with pytest.raises(InputError, match=r"needs statsmodels: install masquerade\[evaluation\]"):
         study_anova(path)
+
+
+def test_preset_ids_and_titles_name_the_characters(write_csv: CsvWriter, run_cli: CliRunner) -> None:
+    rows = [
+        HEADER,
+        (1, "captain-america", "Captain America", 80),
+        (2, "cowardly-lion", "The Cowardly Lion (The Wizard of Oz)", 60),
+        (3, "Flash the sloth (Zootopia)", "spock", 40),
+    ]
+    path = write_csv(rows)
+    result = study_confusion(path)
+    captain, lion, sloth = (CHARACTERS.index(name) for name in ("Captain America", "Cowardly Lion", "Sloth"))
+    assert result.labels == CHARACTERS and result.accuracy == pytest.approx(2 / 3)
+    assert result.matrix[captain][captain] == result.matrix[lion][lion] == 1.0
+    assert result.matrix[CHARACTERS.index("Spock")][sloth] == 1.0
+    code, out, _ = run_cli(
+        ["study", "confusion", str(path), "--labels", "captain-america,cowardly-lion,sloth,spock", "--json"]
+    )
+    assert code == 0 and json.loads(out)["labels"] == ["captain-america", "cowardly-lion", "sloth", "spock"]

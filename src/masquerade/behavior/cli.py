@@ -22,23 +22,24 @@ class DrawingFormat(StrEnum):
     html = "html"
 
 
-FileArgument = Annotated[Path, typer.Argument(help="Behaviour database (JSON).")]
+DatabaseArgument = Annotated[str, typer.Argument(help="Behaviour database (JSON) or a preset's name.")]
 VocabularyOption = Annotated[
     Path | None, typer.Option("--vocabulary", help="Vocabulary file (default: mask).")
 ]
 
 
 def check(
-    file: FileArgument,
+    file: DatabaseArgument,
     vocabulary: VocabularyOption = None,
     as_json: Annotated[bool, typer.Option("--json", help="Print the statistics as JSON.")] = False,
 ) -> None:
     """Validate a behaviour database; print its statistics, or one line per problem and exit 1."""
-    from masquerade.behavior.database import load_database, statistics
+    from masquerade.behavior.database import statistics
+    from masquerade.persona.presets import load_persona
     from masquerade.vocabulary import load_vocabulary
 
     vocab = load_vocabulary(vocabulary)
-    database = load_database(file, vocab)
+    database = load_persona(file, vocab)
     stats = statistics(database, vocab)
     if as_json:
         echo_json({"valid": True, **stats.as_dict()})
@@ -58,18 +59,18 @@ def check(
 
 
 def show(
-    file: FileArgument,
+    file: DatabaseArgument,
     drawing: Annotated[DrawingFormat, typer.Option("--format", help="How to draw it.")] = DrawingFormat.table,
     output: Annotated[Path | None, typer.Option("--output", "-o", help="Write to a file.")] = None,
     vocabulary: VocabularyOption = None,
 ) -> None:
     """Draw the state machine as a table, Mermaid, Graphviz dot or a self-contained HTML page."""
     from masquerade.behavior import render
-    from masquerade.behavior.database import load_database
+    from masquerade.persona.presets import load_persona
     from masquerade.vocabulary import load_vocabulary
 
     vocab = load_vocabulary(vocabulary)
-    database = load_database(file, vocab)
+    database = load_persona(file, vocab)
     if drawing is DrawingFormat.table:
         if output is not None:
             raise InputError("--output needs --format mermaid, dot or html")

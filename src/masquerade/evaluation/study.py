@@ -129,8 +129,17 @@ def parse_number(
 
 
 def _label_key(name: str) -> str:
-    """Labels match without case and with runs of spaces collapsed: `cowardly  lion` is `Cowardly Lion`."""
-    return " ".join(name.split()).casefold()
+    """Labels match without case, with hyphens or underscores for spaces and runs of spaces collapsed:
+    `cowardly-lion` (the preset's id) and `cowardly  lion` are `Cowardly Lion`."""
+    return " ".join(name.replace("-", " ").replace("_", " ").split()).casefold()
+
+
+def _preset_titles(labels: Sequence[str]) -> dict[str, str]:
+    """The title of each label that names a preset (`Captain America (The Avengers)`) → that label."""
+    from masquerade.persona.presets import find_preset
+
+    found = ((label, find_preset(label)) for label in labels)
+    return {_label_key(p.title): label for label, p in found if p is not None}
 
 
 def resolve_labels(
@@ -149,11 +158,13 @@ def resolve_labels(
     names = [values[column] for _, values in rows for column in ("shown", "chosen")]
     paper = {_label_key(alias): label for label, aliases in CHARACTER_ALIASES.items() for alias in aliases}
     paper |= {_label_key(label): label for label in CHARACTERS}
+    paper |= _preset_titles(CHARACTERS)
     if labels is not None:
         declared = tuple(" ".join(label.split()) for label in labels)
         canonical = {_label_key(label): label for label in declared}
         if not all(canonical) or len(canonical) != len(declared):
             raise InputError(f"labels must be distinct and non-empty: {', '.join(labels)}")
+        canonical = _preset_titles(declared) | canonical
         hint = "the labels given"
     elif any(_label_key(name) in paper for name in names):
         declared, canonical = CHARACTERS, paper

@@ -136,12 +136,13 @@ def infuse_command(
             )
         except AnswersNeeded:
             assert manual is not None and manual.prompts is not None
+            plural = "s" if manual.written > 1 else ""
             console.print(
-                f"wrote {manual.written} prompt{'s' if manual.written > 1 else ''} to {manual.prompts}: answer each under its '## id' line in"
-                f" {manual.answers or 'a file'}, then run the same command again"
+                f"wrote {manual.written} prompt{plural} to {manual.prompts}: answer each under its '## id'"
+                f" line in {manual.answers or 'a file'}, then run the same command again"
                 + ("" if manual.answers else " with --answers FILE")
             )
-            raise typer.Exit(2) from None
+            raise typer.Exit(2) from None  # not done yet, waiting for answers
         finally:
             if answers is not None:
                 answers.close()
@@ -181,7 +182,7 @@ def personas_command(
     from rich.table import Table
 
     table = Table(title=f"{len(PRESETS)} preset personas")
-    table.add_column("name")
+    table.add_column("name", no_wrap=True, min_width=max(len(p.name) for p in PRESETS))  # ids are typed
     table.add_column("persona")
     table.add_column("description")
     for p in PRESETS:

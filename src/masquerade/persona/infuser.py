@@ -38,7 +38,7 @@ from masquerade.persona import answers
 from masquerade.persona.cache import AnswerCache
 from masquerade.persona.llm import LLM, Completion, LLMError, Request
 from masquerade.persona.offline import Explanation, build_offline, probability_row
-from masquerade.persona.presets import PRESETS, preset
+from masquerade.persona.presets import find_preset
 from masquerade.vocabulary import Cue, Vocabulary
 
 Mode = Literal["paper", "batched"]
@@ -116,9 +116,10 @@ Progress = Callable[[str, int, int], None]  # (step, questions answered, questio
 
 
 def resolve_persona(text: str) -> Persona:
-    """A preset name gives the preset; anything else is a free-text persona named by its first words."""
-    if text in {p.name for p in PRESETS}:
-        chosen = preset(text)
+    """A preset's id or title gives the preset; anything else is a free-text persona named by its
+    first words."""
+    chosen = find_preset(text)
+    if chosen is not None:
         return Persona(name=chosen.title, description=chosen.description)
     text = text.strip()
     if not text:

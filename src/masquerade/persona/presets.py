@@ -91,12 +91,25 @@ PRESETS: tuple[Preset, ...] = (
 )
 
 
+def _spelling(name: str) -> str:
+    """Names match without case, with spaces or underscores for hyphens: `Cowardly Lion` is `cowardly-lion`."""
+    return "-".join(name.replace("_", " ").split()).casefold()
+
+
+def find_preset(name: str) -> Preset | None:
+    """The preset called `name`, by its id or its title as a user types them, or None."""
+    wanted = _spelling(name)
+    return next((p for p in PRESETS if wanted in (_spelling(p.name), _spelling(p.title))), None)
+
+
 def preset(name: str) -> Preset:
-    """The preset called `name`; an unknown name is an `InputError` listing the presets."""
-    for candidate in PRESETS:
-        if candidate.name == name:
-            return candidate
-    raise InputError(f"unknown persona {name!r}; presets are: {', '.join(p.name for p in PRESETS)}")
+    """The preset called `name` (see `find_preset`); an unknown name is an `InputError` listing them."""
+    found = find_preset(name)
+    if found is not None:
+        return found
+    raise InputError(
+        f"unknown persona {name!r} (not a file either); presets are: {', '.join(p.name for p in PRESETS)}"
+    )
 
 
 def preset_database_path(name: str) -> Path:
