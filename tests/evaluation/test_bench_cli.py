@@ -59,9 +59,10 @@ def test_bench_json_gives_every_figure(run_cli):
     assert all(v > 1 for v in figures["simulation_speed_x_real_time"].values())  # faster than real time
     batched, paper = figures["infusion"]["batched"], figures["infusion"]["paper"]
     assert all(row["calls"] == row["states"] + 3 for row in batched["personas"])  # the batched plan
+    asked = len(default_vocabulary().possible_keys)  # |O|: the observations that can occur, and nobody
     assert all(
-        row["calls"] == 2 + row["states"] * 74 for row in paper["personas"]
-    )  # 2 + |s| + |s|·|O|, |O| = 73 with nobody
+        row["calls"] == 2 + row["states"] * (1 + asked) for row in paper["personas"]
+    )  # 2 + |s| + |s|·|O|
     slow = figures["infusion"]["latency_200ms"]
     assert set(slow["batched"]) == {"1", "8"} and set(slow["paper"]) == {"8"}
     one_at_a_time = slow["batched"]["1"]

@@ -30,7 +30,7 @@ def measure(
     started = time.perf_counter()
     result = infuse(persona, vocab, llm=llm, options=options, cache=AnswerCache(None))
     seconds = time.perf_counter() - started
-    assert result.summary.calls == planned_calls(mode, len(result.database.states), 73)  # type: ignore[arg-type]
+    assert result.summary.calls == planned_calls(mode, len(result.database.states), len(vocab.possible_keys))  # type: ignore[arg-type]
     return result.summary.calls, len(result.database.states), seconds, server.peak_in_flight
 
 

@@ -30,10 +30,7 @@ def test_check_and_show_take_a_preset_by_id_or_title(capsys, name):
 def test_a_name_that_is_neither_a_file_nor_a_preset_is_one_line(capsys):
     code, _, err = run(capsys, "check", "captain-amerika")
     assert code == 1 and err.count("\n") == 1
-    assert (
-        "unknown persona 'captain-amerika' (not a file either); presets are:" in err
-        and "captain-america" in err
-    )
+    assert "unknown persona 'captain-amerika'; presets are:" in err and "captain-america" in err
 
 
 def test_simulate_and_run_take_a_preset_title(capsys, tmp_path):

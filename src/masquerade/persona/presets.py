@@ -107,9 +107,7 @@ def preset(name: str) -> Preset:
     found = find_preset(name)
     if found is not None:
         return found
-    raise InputError(
-        f"unknown persona {name!r} (not a file either); presets are: {', '.join(p.name for p in PRESETS)}"
-    )
+    raise InputError(f"unknown persona {name!r}; presets are: {', '.join(p.name for p in PRESETS)}")
 
 
 def preset_database_path(name: str) -> Path:
