@@ -2,10 +2,9 @@
 
 from __future__ import annotations
 
-import importlib
 import sys
 from pathlib import Path
-from typing import TYPE_CHECKING, Annotated
+from typing import TYPE_CHECKING, Annotated, Any
 
 import typer
 
@@ -13,12 +12,17 @@ from masquerade.actions.cli import actions_app
 from masquerade.behavior.cli import check, observe, show
 from masquerade.cli_support import JsonFlag, echo_json
 from masquerade.drivers.cli import app as drivers_app
-from masquerade.errors import InputError, MasqueradeError
+from masquerade.errors import MasqueradeError
 from masquerade.evaluation.cli import bench, evaluate, metrics, soak, study_app
+from masquerade.events import DecisionEvent, Event
 from masquerade.perception.cli import record
 from masquerade.persona.cli import infuse_command, personas_command
+from masquerade.registry import Registry
 
 if TYPE_CHECKING:
+    from pydantic import BaseModel
+
+    from masquerade.evaluation.metrics import MetricsReport
     from masquerade.runtime import Runtime
     from masquerade.viewer import Viewer
 
@@ -30,15 +34,18 @@ app = typer.Typer(
 )
 
 # Files with a published JSON Schema: name → "module:Model", imported only when asked for.
-SCHEMAS = {
-    "vocabulary": "masquerade.vocabulary:Vocabulary",
-    "behavior": "masquerade.behavior.database:BehaviorDatabase",
-    "drivers": "masquerade.drivers.messages:DriverMessage",
-    "scenario": "masquerade.perception.sources.scenario:Scenario",
-    "perception": "masquerade.perception.config:PerceptionConfig",
-    "robot": "masquerade.actions.robot:RobotConfig",
-    "clip": "masquerade.actions.clips:ClipFile",
-}
+SCHEMAS: Registry[type[BaseModel]] = Registry(
+    "schema",
+    {
+        "vocabulary": "masquerade.vocabulary:Vocabulary",
+        "behavior": "masquerade.behavior.database:BehaviorDatabase",
+        "drivers": "masquerade.drivers.messages:DriverMessage",
+        "scenario": "masquerade.perception.sources.scenario:Scenario",
+        "perception": "masquerade.perception.config:PerceptionConfig",
+        "robot": "masquerade.actions.robot:RobotConfig",
+        "clip": "masquerade.actions.clips:ClipFile",
+    },
+)
 
 VocabularyOption = Annotated[
     Path | None, typer.Option("--vocabulary", "--file", "-f", help="Vocabulary file (default: mask).")
@@ -81,11 +88,7 @@ def vocabulary(file: VocabularyOption = None, as_json: JsonFlag = False) -> None
 @app.command()
 def schema(name: Annotated[str, typer.Argument(help=f"One of: {', '.join(SCHEMAS)}")]) -> None:
     """Print the JSON Schema of a file format."""
-    if name not in SCHEMAS:
-        raise InputError(f"unknown schema {name!r}; one of: {', '.join(SCHEMAS)}")
-    module, _, attribute = SCHEMAS[name].partition(":")
-    model = getattr(importlib.import_module(module), attribute)
-    echo_json(model.model_json_schema())
+    echo_json(SCHEMAS.get(name).model_json_schema())
 
 
 PersonaOption = Annotated[
@@ -118,6 +121,46 @@ def _serve(runtime: Runtime, seconds: float | None, log: Path | None) -> float:
             event_log.close()
 
 
+class DecisionRecord:
+    """A subscriber keeping what `masquerade simulate` reports: who got decisions, which states ran."""
+
+    def __init__(self) -> None:
+        self.per_person: dict[str, int] = {}
+        self.states: list[str] = []
+
+    def on_event(self, event: Event) -> None:
+        if isinstance(event, DecisionEvent):
+            person = event.person or "nobody"
+            self.per_person[person] = self.per_person.get(person, 0) + 1
+            if event.state not in self.states:
+                self.states.append(event.state)
+
+
+def simulation_summary(
+    report: MetricsReport, record: DecisionRecord, sim_seconds: float, wall_seconds: float
+) -> dict[str, Any]:
+    """The `simulate --json` object: everything but `wall_seconds` and `speed` is the same for a seed."""
+
+    def ms(value: float | None) -> float | None:
+        return None if value is None else round(value * 1000.0, 3)
+
+    reaction = report.latency.reaction
+    return {
+        "reaction_latency_ms": {
+            "median": ms(reaction.median),
+            "p95": ms(reaction.p95),
+            "max": ms(reaction.max),
+        },
+        "decisions": report.decisions,
+        "decisions_per_person": dict(sorted(record.per_person.items())),
+        "states_visited": record.states,
+        "sim_seconds": sim_seconds,
+        "wall_seconds": wall_seconds,
+        "speed": sim_seconds / wall_seconds if wall_seconds > 0 else None,
+        "metrics": report.to_dict(),
+    }
+
+
 @app.command()
 def simulate(
     persona: PersonaOption,
@@ -133,7 +176,7 @@ def simulate(
     import time
 
     from masquerade.evaluation.metrics import BehaviorMetrics
-    from masquerade.runtime import DecisionRecord, open_runtime, simulation_summary
+    from masquerade.session import open_runtime
 
     runtime = open_runtime(persona, f"sim:{scenario}", "sim", seed=seed)
     metrics, record = BehaviorMetrics(), DecisionRecord()
@@ -175,7 +218,8 @@ def run(
     seed: SeedOption = 0,
 ) -> None:
     """The real thing: a pose source, a persona and a robot driver on the wall clock."""
-    from masquerade.runtime import RealTimeClock, open_runtime
+    from masquerade.runtime import RealTimeClock
+    from masquerade.session import open_runtime
 
     runtime = open_runtime(persona, source, robot, seed=seed, clock=RealTimeClock())
     view = _open_view(runtime, port) if viewer else None
@@ -197,7 +241,8 @@ def demo(
 ) -> None:
     """The main job on the embedded default: a café of scripted visitors, a persona, the robot in the browser."""
     from masquerade.persona.presets import PRESETS
-    from masquerade.runtime import RealTimeClock, open_runtime
+    from masquerade.runtime import RealTimeClock
+    from masquerade.session import open_runtime
 
     runtime = open_runtime(
         persona,
