@@ -1,4 +1,4 @@
-"""Helpers for the evaluation tests: write CSV files, run the CLI."""
+"""Helpers for the evaluation tests: write CSV files (`run_cli` is in the tests' root conftest)."""
 
 from __future__ import annotations
 
@@ -7,10 +7,7 @@ from pathlib import Path
 
 import pytest
 
-from masquerade.cli import main
-
 CsvWriter = Callable[[Sequence[Sequence[object]]], Path]
-CliRunner = Callable[[Sequence[str]], tuple[int, str, str]]
 
 
 @pytest.fixture
@@ -26,19 +23,3 @@ def write_csv(tmp_path: Path) -> CsvWriter:
         return path
 
     return write
-
-
-@pytest.fixture
-def run_cli(capsys: pytest.CaptureFixture[str]) -> CliRunner:
-    """Run `masquerade ARGS` in-process: (exit status, stdout, stderr)."""
-
-    def run(argv: Sequence[str]) -> tuple[int, str, str]:
-        try:
-            main(list(argv))
-            code = 0
-        except SystemExit as exit_:
-            code = int(exit_.code or 0)
-        captured = capsys.readouterr()
-        return code, captured.out, captured.err
-
-    return run

@@ -90,3 +90,12 @@ def test_the_paper_s_one_question_per_pair_names_the_observation_in_words_and_by
         for text in user_messages(bodies, "FaceChoice")
     ]
     assert sorted(shown) == sorted([m] for m in states)  # one face question per motion, described
+
+
+def test_explain_prints_the_model_s_reasoning_step_by_step(server, run_cli, tmp_path):
+    args = ["infuse", "sloth", "-o", str(tmp_path / "s.json"), "--base-url", server.url, "--model", "m"]
+    code, _, err = run_cli([*args, "--no-cache", "--explain"])
+    assert code == 0
+    lines = err.splitlines()
+    assert "motions: The character behaves as its persona says." in lines
+    assert "initial state: The character behaves as its persona says." in lines
