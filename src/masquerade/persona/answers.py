@@ -92,20 +92,25 @@ def sketch(model: type[Answer]) -> str:
 
 
 def json_schema(model: type[Answer]) -> dict[str, Any]:
-    """The model's JSON Schema with its `$defs` written in place: servers that turn a schema into a
-    grammar (llama.cpp, older vLLM) do not all follow `$ref`. pydantic has no option for this, and
-    the answers are not recursive, so a walk does it."""
+    """The model's JSON Schema, compact and self-contained: `$defs` written in place (servers that
+    turn a schema into a grammar, such as llama.cpp's, do not all follow `$ref`) and without the
+    generated titles (a title per observation key doubled the schema). pydantic has no option for
+    either; the answers are not recursive, so a walk does it."""
     schema = model.model_json_schema()
     definitions = schema.pop("$defs", {})
 
     def inline(node: Any) -> Any:
-        if isinstance(node, dict):
-            if "$ref" in node:
-                return inline(definitions[node["$ref"].rsplit("/", 1)[-1]])
-            return {key: inline(value) for key, value in node.items()}
         if isinstance(node, list):
             return [inline(value) for value in node]
-        return node
+        if not isinstance(node, dict):
+            return node
+        if "$ref" in node:
+            return inline(definitions[node["$ref"].rsplit("/", 1)[-1]])
+        return {
+            key: {name: inline(sub) for name, sub in value.items()} if key == "properties" else inline(value)
+            for key, value in node.items()
+            if key != "title"
+        }
 
     return dict(inline(schema))
 
