@@ -184,11 +184,11 @@ def infuse(
         database.provenance.seconds = round(seconds, 4)
         summary = Summary(0, 0, 0, 0, 0, 0, seconds, tuple(s.name for s in database.states))
         return Infusion(database, summary, explanation)
-    answers = cache if cache is not None else AnswerCache(None)
+    kept = cache if cache is not None else AnswerCache(None)
 
     async def build() -> Infusion:
         try:
-            return await _infuse_with(persona, vocabulary, llm, options, answers, on_progress)
+            return await _infuse_with(persona, vocabulary, llm, options, kept, on_progress)
         finally:
             await llm.aclose()  # this loop's connections; the backend opens new ones when reused
 
