@@ -15,8 +15,8 @@ from masquerade.persona.answers import (
     transitions_answer,
 )
 
-STATES = ["title", "read_book"]  # a state may be called anything, even like a JSON Schema keyword
-KEYS = ["distance=close;gaze=gaze", "nobody"]
+STATES = ("title", "read_book")  # a state may be called anything, even like a JSON Schema keyword
+KEYS = ("distance=close;gaze=gaze", "nobody")
 
 
 def test_the_schema_is_compact_self_contained_and_puts_the_reasoning_first():
@@ -26,12 +26,12 @@ def test_the_schema_is_compact_self_contained_and_puts_the_reasoning_first():
         "transitions",
     ]
     rows = schema["properties"]["transitions"]
-    assert rows["required"] == KEYS and rows["additionalProperties"] is False
-    assert all(rows["properties"][key] == {"enum": STATES, "type": "string"} for key in KEYS)
+    assert rows["required"] == list(KEYS) and rows["additionalProperties"] is False
+    assert all(rows["properties"][key] == {"enum": list(STATES), "type": "string"} for key in KEYS)
     assert "$ref" not in json.dumps(schema) and '"title":' not in json.dumps(schema)
-    named_title = json_schema(transitions_answer(STATES, ["title"]))["properties"]["transitions"]
-    assert named_title["properties"] == {"title": {"enum": STATES, "type": "string"}}  # a key, kept
-    choice = json_schema(motions_answer(["a", "b", "c"], 1, 2))["properties"]["motions"]
+    named_title = json_schema(transitions_answer(STATES, ("title",)))["properties"]["transitions"]
+    assert named_title["properties"] == {"title": {"enum": list(STATES), "type": "string"}}  # a key, kept
+    choice = json_schema(motions_answer(("a", "b", "c"), 1, 2))["properties"]["motions"]
     assert choice == {
         "items": {"enum": ["a", "b", "c"], "type": "string"},
         "maxItems": 2,
@@ -72,7 +72,7 @@ def test_an_invalid_answer_is_one_line_naming_what_is_wrong(text, message):
 
 
 def test_motions_are_distinct_and_within_the_bounds():
-    model = motions_answer(["a", "b", "c"], 1, 2)
+    model = motions_answer(("a", "b", "c"), 1, 2)
     with pytest.raises(InvalidAnswer, match=r"each name may be chosen only once \(a twice\)"):
         read_answer(model, '{"reasoning": "r", "motions": ["a", "a"]}')
     with pytest.raises(InvalidAnswer, match="at most 2 items"):

@@ -1,7 +1,8 @@
 """The infuser's answers as pydantic models: one model gives the JSON Schema sent to the language
 model and validates what comes back, so the two can never disagree.
 
-Every answer starts with `reasoning`, a few sentences on how the character behaves, so that a model
+The builders are cached (a build asks the same shape of question once per state). Every answer
+starts with `reasoning`, a few sentences on how the character behaves, so that a model
 writing its answer in order thinks before it chooses. Names are `Literal`s of the vocabulary (or of
 the chosen states); keys that are not Python names (observation keys) are field aliases.
 """
@@ -9,6 +10,7 @@ the chosen states); keys that are not Python names (observation keys) are field 
 from __future__ import annotations
 
 from collections.abc import Sequence
+from functools import lru_cache
 from typing import Any, Literal
 
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, create_model, field_validator
@@ -46,7 +48,8 @@ def keyed(title: str, keys: Sequence[str], value: Any) -> type[BaseModel]:
     return create_model(title, __config__=STRICT, **fields)
 
 
-def motions_answer(motions: Sequence[str], lower: int, upper: int) -> type[Answer]:
+@lru_cache(maxsize=64)
+def motions_answer(motions: tuple[str, ...], lower: int, upper: int) -> type[Answer]:
     chosen: Any = list.__class_getitem__(one_of(motions))
     return create_model(
         "MotionChoice",
@@ -56,23 +59,28 @@ def motions_answer(motions: Sequence[str], lower: int, upper: int) -> type[Answe
     )
 
 
-def face_answer(faces: Sequence[str]) -> type[Answer]:
+@lru_cache(maxsize=64)
+def face_answer(faces: tuple[str, ...]) -> type[Answer]:
     return create_model("FaceChoice", __base__=Answer, face=(one_of(faces), ...))
 
 
-def faces_answer(motions: Sequence[str], faces: Sequence[str]) -> type[Answer]:
+@lru_cache(maxsize=64)
+def faces_answer(motions: tuple[str, ...], faces: tuple[str, ...]) -> type[Answer]:
     return create_model("FacesChoice", __base__=Answer, faces=(keyed("Faces", motions, one_of(faces)), ...))
 
 
-def initial_answer(states: Sequence[str]) -> type[Answer]:
+@lru_cache(maxsize=64)
+def initial_answer(states: tuple[str, ...]) -> type[Answer]:
     return create_model("InitialChoice", __base__=Answer, initial_state=(one_of(states), ...))
 
 
-def next_state_answer(states: Sequence[str]) -> type[Answer]:
+@lru_cache(maxsize=64)
+def next_state_answer(states: tuple[str, ...]) -> type[Answer]:
     return create_model("NextStateChoice", __base__=Answer, next_state=(one_of(states), ...))
 
 
-def transitions_answer(states: Sequence[str], observations: Sequence[str]) -> type[Answer]:
+@lru_cache(maxsize=64)
+def transitions_answer(states: tuple[str, ...], observations: tuple[str, ...]) -> type[Answer]:
     rows = keyed("Transitions", observations, one_of(states))
     return create_model("TransitionsChoice", __base__=Answer, transitions=(rows, ...))
 
@@ -91,6 +99,7 @@ def sketch(model: type[Answer]) -> str:
     return SKETCHES[model.__name__]
 
 
+@lru_cache(maxsize=64)
 def json_schema(model: type[Answer]) -> dict[str, Any]:
     """The model's JSON Schema, compact and self-contained: `$defs` written in place (servers that
     turn a schema into a grammar, such as llama.cpp's, do not all follow `$ref`) and without the
@@ -112,7 +121,7 @@ def json_schema(model: type[Answer]) -> dict[str, Any]:
             if key != "title"
         }
 
-    return dict(inline(schema))
+    return dict(inline(schema))  # callers must not change it: it is cached
 
 
 def as_mapping(keyed_model: BaseModel) -> dict[str, str]:

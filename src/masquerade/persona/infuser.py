@@ -349,11 +349,11 @@ class _Session:
 
             return dict(zip(motions, await _settle([face(m) for m in motions]), strict=True))
         text = prompt("faces").substitute(faces=faces, motions=_listing(cues[m] for m in motions))
-        answer = await self._ask("faces", text, answers.faces_answer(motions, vocab.face_names))
+        answer = await self._ask("faces", text, answers.faces_answer(tuple(motions), vocab.face_names))
         return answers.as_mapping(answer.faces)
 
     async def _initial(self, states: list[State]) -> str:
-        names = [s.name for s in states]
+        names = tuple(s.name for s in states)
         text = prompt("initial").substitute(states=self._states_listing(states))
         answer = await self._ask("initial state", text, answers.initial_answer(names))
         return str(answer.initial_state)
@@ -361,7 +361,7 @@ class _Session:
     async def _transitions(self, state: str, states: list[State]) -> dict[str, NextState]:
         vocab = self.vocabulary
         keys = vocab.possible_keys
-        names = [s.name for s in states]
+        names = tuple(s.name for s in states)
         common = {"states": self._states_listing(states), "state": state}
         answers_by_sample: list[dict[str, str]]
         if self.options.mode == "paper":
