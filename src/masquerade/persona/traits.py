@@ -1,147 +1,314 @@
-"""Big Five traits estimated from a persona's text, with the words that gave them away.
+"""Reading a persona text: its affect and Big Five traits, and the behaviour cues it names.
 
-The lexicon is derived from the public-domain IPIP-NEO-120 items (Johnson 2014, ipip.ori.org): each
-content word of an item votes for its domain, with the item's key (+/-) and any negation in it.
-`derive_lexicon` does the derivation; its output ships as `persona/lexicon.json`, together with a
-short list of trait adjectives written for masquerade (persona texts say "shy", items don't).
+Two data files written for masquerade drive it (their headers state source and licence):
+
+- `lexicon.txt`: words and multi-word expressions with valence, arousal, dominance and the Big Five,
+  in groups that share one profile ("cheerful jolly merry …");
+- `cues.yaml`: phrases that name or paraphrase a motion of the vocabulary ("bow", "waves … over",
+  "pushes … away"), and phrases that name the situation a cue belongs to ("whenever anyone gets near").
+
+Words are matched by their Snowball stems, so inflections need no entries; an expression may have
+up to two other words between its own ("waves the children over"). Negation ("not", "never",
+"n't") turns the next hits of its clause around and weakens them, intensifiers ("very") and
+softeners ("a bit") scale them, and a contrast ("kind but shy") gives the part after it more weight.
 """
 
 from __future__ import annotations
 
-import json
 import math
 import re
-from collections import defaultdict
-from collections.abc import Iterable, Mapping
-from dataclasses import dataclass
+from collections.abc import Iterator, Sequence
+from dataclasses import dataclass, field
 from functools import cache
+from typing import TypeVar
 from importlib import resources
-from typing import Any
 
 import snowballstemmer
+import yaml
 
-TRAITS = ("openness", "conscientiousness", "extraversion", "agreeableness", "neuroticism")
-DOMAINS = {
-    "O": "openness",
-    "C": "conscientiousness",
-    "E": "extraversion",
-    "A": "agreeableness",
-    "N": "neuroticism",
-}
-NEGATIONS = frozenset(
-    {"not", "no", "never", "rarely", "seldom", "hardly", "don't", "doesn't", "isn't", "nor"}
+DIMENSIONS = (
+    "valence",
+    "arousal",
+    "dominance",
+    "openness",
+    "conscientiousness",
+    "extraversion",
+    "agreeableness",
+    "neuroticism",
 )
-NEGATION_SCOPE = 3  # content words after a negation that it flips
-CLAUSE_BREAKS = frozenset({"and", "but", "or", "yet", "while", "though", "although"})
-_STOPWORD_TEXT = (
-    "a an the i i'm am is are be been being my me myself mine he him his she her it its they them their "
-    "to of in on at for with by from as that this than then what which who whom there things thing "
-    "others other people person someone anyone everyone everything one ones do does did get gets "
-    "very much more most so too can will would should could may might just only often always easily "
-    "some any all each about into over how when where up out off under without what's many every "
-    # verbs too general to carry a trait on their own
-    "find take use look go going put say make feel keep try like love enjoy want"
-)
-STOPWORDS = frozenset(_STOPWORD_TEXT.split())
-DOMINANCE = 0.6  # a word enters the lexicon for one domain when at least this share of its votes is there
-SATURATION = 0.8  # tanh gain: about two clear words make a strong trait
+TRAITS = DIMENSIONS[3:]
+_CODES = dict(zip("vadOCEAN", DIMENSIONS, strict=True))
+NEGATIONS = frozenset({"not", "no", "never", "nor", "without", "hardly", "neither"})
+NEGATED_SHARE = -0.5  # "not shy" is a little outgoing, not the opposite of shy
+NEGATION_SCOPE = 3  # hits after a negation that it turns around
+INTENSIFIERS = {
+    "very": 1.5, "really": 1.4, "so": 1.3, "extremely": 1.8, "incredibly": 1.7, "terribly": 1.6,
+    "deeply": 1.6, "utterly": 1.7, "totally": 1.5, "truly": 1.3, "super": 1.5, "awfully": 1.5,
+    "always": 1.3, "constantly": 1.4, "forever": 1.3, "most": 1.3, "too": 1.3, "painfully": 1.7,
+    "completely": 1.6, "hugely": 1.6, "wildly": 1.5, "endlessly": 1.4, "perpetually": 1.4,
+    "slightly": 0.5, "somewhat": 0.6, "bit": 0.5, "little": 0.7, "mildly": 0.5, "fairly": 0.8,
+    "rather": 0.8, "quite": 1.1, "barely": 0.3, "occasionally": 0.6, "sometimes": 0.7,
+}  # fmt: skip
+CONTRASTS = frozenset({"but", "yet", "however", "though", "although", "secretly"})
+BEFORE_CONTRAST, AFTER_CONTRAST = 0.8, 1.2
+SATURATION = 0.9  # tanh gain: one clear word makes a trait of about ±0.6, two of about ±0.9
+MAX_GAP = 2  # other words allowed between the words of an expression
+_WORD = re.compile(r"[a-z]+(?:'[a-z]+)?")
+T = TypeVar("T")
 
 _stemmer = snowballstemmer.stemmer("english")
 
 
+@cache
 def stem(word: str) -> str:
     return str(_stemmer.stemWord(word.lower().strip("'")))
 
 
-_STOP_STEMS = frozenset(stem(word) for word in STOPWORDS)
-
-
-def _clauses(text: str) -> list[list[str]]:
-    """Lower-case word lists split at punctuation, so a negation never crosses a comma."""
-    text = re.sub(r"['’]s\b", "", text.lower().replace("’", "'"))
-    return [re.findall(r"[a-z]+(?:'[a-z]+)?", part) for part in re.split(r"[.,;:!?()\n]", text)]
-
-
-def _signed_stems(text: str) -> Iterable[tuple[str, str, int]]:
-    """(word, stem, +1|-1) for each content word; -1 inside the scope of a negation."""
-    for words in _clauses(text):
-        flip_left = 0
-        for word in words:
-            if word in NEGATIONS or word.endswith("n't"):
-                flip_left = NEGATION_SCOPE
-                continue
-            if word in CLAUSE_BREAKS:
-                flip_left = 0
-                continue
-            word_stem = stem(word)
-            if word_stem not in _STOP_STEMS and len(word) > 2:
-                yield word, word_stem, -1 if flip_left else 1
-                flip_left = max(flip_left - 1, 0)
-
-
-def derive_lexicon(items: Iterable[Mapping[str, Any]]) -> dict[str, dict[str, float]]:
-    """Stem → {trait: weight in [-1, 1]} from IPIP items (`text`, `keyed` plus|minus, `domain` O|C|E|A|N)."""
-    votes: dict[str, dict[str, float]] = defaultdict(lambda: defaultdict(float))
-    counts: dict[str, dict[str, int]] = defaultdict(lambda: defaultdict(int))
-    for item in items:
-        key = 1 if item["keyed"] == "plus" else -1
-        trait = DOMAINS[item["domain"]]
-        for _word, word_stem, sign in _signed_stems(str(item["text"])):
-            votes[word_stem][trait] += key * sign
-            counts[word_stem][trait] += 1
-    lexicon = {}
-    for word_stem, by_trait in counts.items():
-        total = sum(by_trait.values())
-        trait, count = max(by_trait.items(), key=lambda pair: (pair[1], pair[0]))
-        weight = votes[word_stem][trait] / total
-        if count / total >= DOMINANCE and weight != 0:
-            lexicon[word_stem] = {trait: round(weight, 3)}
-    return dict(sorted(lexicon.items()))
+def _phrase(text: str) -> tuple[str, ...]:
+    return tuple(stem(word) for word in _WORD.findall(text.lower().replace("_", " ").replace("-", " ")))
 
 
 @dataclass(frozen=True, slots=True)
-class Evidence:
+class Token:
     word: str
-    trait: str
-    weight: float
+    stem: str
+    scale: float  # intensity, negation and contrast folded into one factor
+    boundary: bool = False  # "and", "then", "but": where the description of one behaviour ends
+
+
+STOPWORDS = frozenset(
+    "a an the i am is are be been being was were it its he his him she her they them their this that "
+    "who whom which what to of in on at for with by from as or than there here do does did has have had "
+    "will would can could should may might must shall one any some every each all".split()
+)
+SEGMENT_BREAKS = frozenset({"and", "then", "while", "whereas", "but", "yet", "however", "though"})
+
+
+IDIOMS = {  # negations that mean the opposite of a negation
+    r"\b(?:can't|cannot|can not|couldn't) wait\b": "eagerly wants",
+    r"\b(?:can't|cannot|couldn't) stop\b": "keeps",
+    r"\b(?:can't|cannot) stand\b": "hates",
+    r"\bcouldn't care less\b": "indifferent",
+    r"\bnever stops\b": "keeps",
+}
+
+
+def _clauses(text: str) -> list[list[Token]]:
+    """Clauses (split at punctuation) of tokens, each carrying the scale its modifiers give it."""
+    text = re.sub(r"'s\b", "", text.lower().replace("’", "'").replace("-", " "))
+    for idiom, meaning in IDIOMS.items():
+        text = re.sub(idiom, meaning, text)
+    clauses = []
+    for sentence in re.split(r"[.!?;\n]+", text):
+        weight = BEFORE_CONTRAST if CONTRASTS & set(_WORD.findall(sentence)) else 1.0
+        for part in re.split(r"[,:()\"]", sentence):
+            tokens: list[Token] = []
+            negated, boost = 0, 1.0
+            for word in _WORD.findall(part):
+                boundary = word in SEGMENT_BREAKS or word in CONTRASTS
+                if word in CONTRASTS:
+                    weight = AFTER_CONTRAST
+                if boundary:
+                    negated = 0
+                scale = weight * boost
+                if negated and word not in STOPWORDS and not boundary:
+                    scale *= NEGATED_SHARE
+                    negated -= 1
+                tokens.append(Token(word, stem(word), scale, boundary))
+                if word in NEGATIONS or word.endswith("n't"):
+                    negated = NEGATION_SCOPE
+                if word in INTENSIFIERS:
+                    boost *= INTENSIFIERS[word]
+                elif word not in STOPWORDS:
+                    boost = 1.0
+            if tokens:
+                clauses.append(tokens)
+    return clauses
+
+
+def match(clause: Sequence[Token], pattern: tuple[str, ...], start: int) -> int | None:
+    """The index after `pattern` when it starts at `start` (gaps of up to MAX_GAP words), else None."""
+    if clause[start].stem != pattern[0]:
+        return None
+    position = start + 1
+    for part in pattern[1:]:
+        for offset in range(MAX_GAP + 1):
+            if position + offset < len(clause) and clause[position + offset].stem == part:
+                position += offset + 1
+                break
+        else:
+            return None
+    return position
 
 
 @dataclass(frozen=True, slots=True)
-class Traits:
-    """Big Five scores in [-1, 1] (0 = nothing said), and the words behind them."""
+class Hit:
+    """A lexicon entry found in the text, with the scale its clause gave it."""
 
-    openness: float = 0.0
-    conscientiousness: float = 0.0
-    extraversion: float = 0.0
-    agreeableness: float = 0.0
-    neuroticism: float = 0.0
-    evidence: tuple[Evidence, ...] = ()
+    words: str
+    scale: float
+    profile: tuple[float, ...]
 
-    def as_dict(self) -> dict[str, float]:
-        return {trait: round(getattr(self, trait), 3) for trait in TRAITS}
+
+@dataclass(frozen=True, slots=True)
+class Lexicon:
+    entries: dict[tuple[str, ...], tuple[float, ...]]
+    by_first: dict[str, list[tuple[str, ...]]]
 
 
 @cache
-def shipped_lexicon() -> dict[str, dict[str, float]]:
-    """The IPIP-derived stems merged with masquerade's trait adjectives (stemmed here)."""
-    text = (resources.files("masquerade.persona") / "lexicon.json").read_text(encoding="utf-8")
-    data = json.loads(text)
-    merged: dict[str, dict[str, float]] = {s: dict(w) for s, w in data["ipip"].items()}
-    for word, weights in data["terms"].items():
-        entry = merged.setdefault(stem(word), {})
-        for trait, weight in weights.items():
-            entry[trait] = weight  # the adjective list is the more direct evidence
-    return merged
+def shipped_lexicon() -> Lexicon:
+    """`lexicon.txt`: `v+.8 a+.5 E+.6 | cheerful jolly full_of_life …` lines, parsed once."""
+    text = (resources.files("masquerade.persona") / "lexicon.txt").read_text(encoding="utf-8")
+    return parse_lexicon(text)
 
 
-def estimate_traits(text: str, lexicon: Mapping[str, Mapping[str, float]] | None = None) -> Traits:
-    """Sum the signed lexicon weights of the text's words per trait, squashed into [-1, 1]."""
-    lexicon = shipped_lexicon() if lexicon is None else lexicon
-    sums = dict.fromkeys(TRAITS, 0.0)
-    evidence = []
-    for word, word_stem, sign in _signed_stems(text):
-        for trait, weight in lexicon.get(word_stem, {}).items():
-            sums[trait] += sign * weight
-            evidence.append(Evidence(word if sign > 0 else f"not {word}", trait, sign * weight))
-    scores = {trait: math.tanh(SATURATION * total) for trait, total in sums.items()}
-    return Traits(**scores, evidence=tuple(evidence))
+def parse_lexicon(text: str) -> Lexicon:
+    entries: dict[tuple[str, ...], tuple[float, ...]] = {}
+    for number, line in enumerate(text.splitlines(), 1):
+        line = line.split("#")[0].strip()
+        if not line:
+            continue
+        codes, bar, words = line.partition("|")
+        profile = dict.fromkeys(DIMENSIONS, 0.0)
+        for code, value in re.findall(r"([vadOCEAN])([+-]?\d*\.?\d+)", codes):
+            profile[_CODES[code]] = float(value)
+        if not bar or not words.split():
+            raise ValueError(f"lexicon line {number}: expected 'codes | words', got {line!r}")
+        for entry in words.split():
+            key = _phrase(entry)
+            if key:
+                entries[key] = tuple(profile.values())
+    by_first: dict[str, list[tuple[str, ...]]] = {}
+    for key in sorted(entries, key=len, reverse=True):
+        by_first.setdefault(key[0], []).append(key)
+    return Lexicon(entries, by_first)
+
+
+def find_hits(clauses: list[list[Token]], lexicon: Lexicon) -> Iterator[Hit]:
+    """Longest expressions first; a word used by an expression is not read again on its own."""
+    for clause in clauses:
+        used: set[int] = set()
+        for start in range(len(clause)):
+            if start in used:
+                continue
+            for key in lexicon.by_first.get(clause[start].stem, ()):
+                end = match(clause, key, start)
+                if end is None:
+                    continue
+                span = range(start, end)
+                if len(key) > 1:
+                    used.update(i for i in span if clause[i].stem in key)
+                yield Hit(" ".join(t.word for t in clause[start:end]), clause[start].scale, lexicon.entries[key])
+                break
+
+
+@dataclass(frozen=True, slots=True)
+class Reading:
+    """Affect and traits in [-1, 1] (0 = the text says nothing) and the words behind them."""
+
+    scores: dict[str, float]
+    hits: tuple[Hit, ...] = field(default=())
+
+    def __getattr__(self, name: str) -> float:
+        if name in DIMENSIONS:
+            return self.scores[name]
+        raise AttributeError(name)
+
+    def as_dict(self) -> dict[str, float]:
+        return {name: round(self.scores[name], 3) for name in DIMENSIONS}
+
+    def evidence(self, dimension: str) -> list[str]:
+        index = DIMENSIONS.index(dimension)
+        return [f"{h.words} {h.scale * h.profile[index]:+.2f}" for h in self.hits if h.profile[index]]
+
+
+def read_text(text: str, lexicon: Lexicon | None = None) -> Reading:
+    """Sum each dimension over the text's hits, squashed into [-1, 1] by tanh."""
+    hits = tuple(find_hits(_clauses(text), lexicon or shipped_lexicon()))
+    sums = [sum(h.scale * h.profile[i] for h in hits) for i in range(len(DIMENSIONS))]
+    return Reading({name: math.tanh(SATURATION * s) for name, s in zip(DIMENSIONS, sums, strict=True)}, hits)
+
+
+# -- behaviour cues -----------------------------------------------------------------------------
+
+
+@dataclass(frozen=True, slots=True)
+class CueHit:
+    """A motion (or face) the text names, where it said so, and the situations it tied it to."""
+
+    kind: str  # "motion" | "face"
+    names: tuple[str, ...]  # alternatives, e.g. a "wave" is a big or a small one
+    words: str
+    negated: bool
+    situations: tuple[str, ...]  # empty: the text names no situation for it
+
+
+@dataclass(frozen=True, slots=True)
+class CueBook:
+    phrases: list[tuple[tuple[str, ...], tuple[str, tuple[str, ...], tuple[str, ...]]]]
+    # (stems, (kind, names, situations the phrase names)), longest first
+    triggers: list[tuple[tuple[str, ...], tuple[str, ...]]]  # (stems, situations), longest first
+
+
+@cache
+def shipped_cues() -> CueBook:
+    text = (resources.files("masquerade.persona") / "cues.yaml").read_text(encoding="utf-8")
+    return parse_cues(yaml.safe_load(text))
+
+
+def parse_cues(data: dict[str, dict[str, list[str]]]) -> CueBook:
+    phrases = []
+    for kind in ("motion", "face"):
+        for key, texts in data[f"{kind}s"].items():
+            names, _, situations = key.partition("@")
+            value = (kind, tuple(names.split("|")), tuple(situations.split("|")) if situations else ())
+            phrases.extend((_phrase(text), value) for text in texts)
+    triggers = [(_phrase(t), tuple(s.split("|"))) for s, texts in data["situations"].items() for t in texts]
+    phrases.sort(key=lambda p: -len(p[0]))
+    triggers.sort(key=lambda t: -len(t[0]))
+    return CueBook(phrases, triggers)
+
+
+def _spans(
+    tokens: Sequence[Token], patterns: Sequence[tuple[tuple[str, ...], T]], taken: set[int]
+) -> Iterator[tuple[int, int, T]]:
+    """Non-overlapping matches of `patterns` (longest first) among the tokens not yet `taken`."""
+    for start in range(len(tokens)):
+        if start in taken:
+            continue
+        for pattern, value in patterns:
+            end = match(tokens, pattern, start)
+            if end is not None and not taken & set(range(start, end)):
+                taken.update(range(start, end))
+                yield start, end, value
+                break
+
+
+def _segments(clause: list[Token]) -> Iterator[list[Token]]:
+    segment: list[Token] = []
+    for token in clause:
+        if token.boundary:
+            yield segment
+            segment = []
+        else:
+            segment.append(token)
+    yield segment
+
+
+def find_cues(text: str, book: CueBook | None = None) -> list[CueHit]:
+    """The cues of each part of a clause ("… and …"), tied to the situations named in that part."""
+    book = book or shipped_cues()
+    found = []
+    for clause in _clauses(text):
+        for segment in _segments(clause):
+            taken: set[int] = set()
+            cues = list(_spans(segment, book.phrases, taken))
+            situations: list[str] = []
+            for _start, _end, named in _spans(segment, book.triggers, taken):
+                situations.extend(s for s in named if s not in situations)
+            for start, end, (kind, names, named) in cues:
+                words = " ".join(t.word for t in segment[start:end])
+                tied = tuple(dict.fromkeys((*named, *situations)))
+                found.append(CueHit(kind, names, words, segment[start].scale < 0, tied))
+    return found
