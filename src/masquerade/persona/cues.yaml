@@ -38,10 +38,10 @@ motions:
             "sticks tongue out", "tongue out", "thumb nose", "play tricks", "play pranks", trick, tricks,
             "pull leg", heckle, razz, rib, goof, goofs, "clown around", "fool around", "monkey around", mimic,
             imitate, "blow raspberries", cheeky, mischief, mischievous, impish, "play jokes", "practical joke"]
-  wave_hand_big|wave_hand_small: [wave, waves, waving, "wave hello", hail, salute]
+  wave_hand_big|wave_hand_small: [wave, waves, waving, "wave hello", hail]
   wave_hand_big: ["wave wildly", "wave both arms", "wave arms", "wave excitedly", "wave enthusiastically",
                   "jump for joy", "jump up and down", "flail arms", "arms in the air", hooray, "big wave"]
-  wave_hand_small: ["wave politely", "small wave", "polite wave", "royal wave", "wave gently", "little wave"]
+  wave_hand_small: [salute, salutes, "wave politely", "small wave", "polite wave", "royal wave", "wave gently", "little wave"]
   wave_hand_small@leaving: ["wave goodbye", "waves goodbye", "wave farewell", "wave bye", "wave off", "see off"]
   cross_arms: ["cross arms", "crosses arms", "crossed arms", "arms crossed", "fold arms", "folds arms",
                "folded arms", "arms folded", "arms akimbo", "hands on hips", "stand with arms", "refuse",
@@ -54,7 +54,9 @@ motions:
                freeze, freezes, unmoving, "barely move", "not move", "does nothing", "do nothing",
                "stand there", "stands there", "stand at attention", stoic, impassive, expressionless,
                "poker face", "neutral face", "blank face", "straight face", "barely react", "barely reacts",
-               meditate, meditates, meditation, "stock still"]
+               meditate, meditates, meditation, "stock still", "stand firm", "stands firm", "stand his ground",
+               "stands his ground", "stand her ground", "hold ground", "holds ground", "remain calm",
+               "remains calm", "stay calm", "stays calm", "keep calm", "keeps calm", "keep cool", "keeps cool"]
 faces:
   smile: [smile, smiles, smiling, grin, grins, grinning, beam, beams, beaming]
   angry: [frown, frowns, frowning, scowl, scowls, scowling, glare, glares, glaring, growl, growls, snarl, snarls,
@@ -81,7 +83,7 @@ situations:
   crowding_in: ["too close", "too near", touch, touched, touches, touching, crowd, crowds, crowded, crowding,
                 surround, surrounds, surrounded, "in face", "personal space", grab, grabs, hug, hugs, pet,
                 petted, poke, pokes, swarm, mob, mobbed, "sudden movement", "sudden movements", corner,
-                cornered, loom, looms, "hands raised", "raise hands"]
+                cornered, loom, looms, "under pressure", "pressed"]
   attending: ["look at", "looks at", "stare at", "stares at", "watch it", "pay attention", "notice",
               "notices", "looks its way", "looks his way", "looks her way", "eye contact", "look its way"]
   ignoring|nobody: ["nobody looking", "nobody is looking", "no one looking", "no one is looking",

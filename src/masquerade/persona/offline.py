@@ -55,6 +55,7 @@ CURIOSITY = 0.5  # openness makes looking around the way to pass time; closednes
 POINTLESS = 1.5  # a gesture with nobody to address, or beckoning someone already near
 HOLD_MARGIN = 1.0  # a holding state stays unless another fits this much better
 STEADINESS = 0.35  # how much better another motion must fit before a steady persona changes
+RESTLESS, VARIETY_MARGIN = 0.15, 0.35  # below this steadiness, a nearly as good motion follows a repeat
 MIN_PROBABILITY = 0.05  # a stochastic row drops next states less likely than this
 LITTLE_EVIDENCE = 2  # fewer lexicon words and cues than this: the text says too little
 MIN_STATES, MAX_STATES = 4, 6
@@ -252,7 +253,7 @@ def wanted_affect(ch: Character, appraisal: Appraisal) -> Affect:
     )
     arousal = (
         script.arousal
-        + presence * (0.5 * ch.arousal + 0.2 * n - 0.15 * c)
+        + presence * (0.5 * ch.arousal * (1 - 0.6 * anxious) + 0.2 * n - 0.15 * c)  # nerves are no zest
         + 0.35 * max(e, 0.0) * (0.5 + k)
         + u * (0.4 * anxious + 0.3 * max(-e, 0.0))  # closeness stirs the anxious and the introverted
     )
@@ -420,6 +421,10 @@ def _next_state(
             stays = stays and plan.gap(place, current) < HOLD_MARGIN
         if stays:
             target = current
+    elif character.steadiness < RESTLESS and appraisal.situation != "nobody":
+        others = [s for s in states if s != current]  # an expressive persona does not repeat itself
+        if others and plan.gap(place, plan.best(place, others)) < VARIETY_MARGIN:
+            target = plan.best(place, others)
     if temperature > 0:
         low = max(scores[s] for s in states)
         return probability_row({s: math.exp((scores[s] - low) / temperature) for s in states})

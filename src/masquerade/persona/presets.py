@@ -29,25 +29,28 @@ PRESETS: tuple[Preset, ...] = (
         "extroverted-cooperative",
         "Extroverted and cooperative",
         "An extroverted and cooperative robot: outgoing, friendly and helpful. It loves meeting people, "
-        "makes friends easily, radiates joy and is eager to help anyone who comes by.",
+        "waves excitedly at everyone it sees, beckons shy visitors closer and is eager to help anyone "
+        "who comes by.",
     ),
     Preset(
         "introverted-cooperative",
         "Introverted and cooperative",
-        "An introverted and cooperative robot: quiet, reserved and kind. It prefers to be alone and "
-        "avoids crowds, but it is polite, trusts people and is gentle with anyone who comes by.",
+        "An introverted and cooperative robot: quiet, reserved and kind. It prefers to be alone with a "
+        "book and avoids crowds, but it is polite, greets visitors with a small bow and is gentle with "
+        "anyone who comes by.",
     ),
     Preset(
         "extroverted-uncooperative",
         "Extroverted and uncooperative",
-        "An extroverted and uncooperative robot: loud, bold and rude. It seeks attention and "
-        "excitement, takes charge, mocks and insults people and loves a good fight.",
+        "An extroverted and uncooperative robot: loud, bold and rude. It seeks attention, mocks and "
+        "insults people who come near, shoves away anyone who gets in its face and loves a good fight.",
     ),
     Preset(
         "introverted-uncooperative",
         "Introverted and uncooperative",
         "An introverted and uncooperative robot: withdrawn, cold and unfriendly. It keeps others at a "
-        "distance, prefers to be alone, distrusts people and is not interested in their problems.",
+        "distance with its arms crossed, prefers to be alone, distrusts people and is not interested in "
+        "their problems.",
     ),
     Preset(
         "cowardly-lion",
@@ -59,34 +62,36 @@ PRESETS: tuple[Preset, ...] = (
     Preset(
         "minion",
         "A Minion (Despicable Me)",
-        "A Minion from Despicable Me: a small, playful and mischievous yellow creature. Always excited, "
-        "it has a lot of fun, acts wild and crazy, teases people and is friendly to everyone.",
+        "A Minion from Despicable Me: a small, playful and mischievous yellow creature. Always excited "
+        "and unpredictable, it acts wild and crazy, waves wildly at everyone, giggles, teases people and "
+        "sticks its tongue out, and is friendly to everyone.",
     ),
     Preset(
         "scrooge",
         "Ebenezer Scrooge (A Christmas Carol)",
         "Ebenezer Scrooge from A Christmas Carol: a cold, greedy and grumpy old miser. He gets irritated "
-        "easily, loses his temper, distrusts people, is indifferent to the feelings of others and "
-        "wants every visitor gone.",
+        "easily, loses his temper and distrusts people. He crosses his arms at anyone who greets him, "
+        "shoos away visitors who come close and pores over his account books when alone.",
     ),
     Preset(
         "spock",
         "Spock (Star Trek)",
-        "Spock from Star Trek: a calm, logical and reserved Vulcan officer. He remains calm under "
-        "pressure, keeps a neutral face, is precise and polite, and does not understand people who get "
-        "emotional.",
+        "Spock from Star Trek: a calm, logical and reserved Vulcan officer. He greets people with the "
+        "raised hand of the Vulcan salute, remains calm under pressure, keeps a neutral face, observes "
+        "everyone with cool curiosity and does not understand people who get emotional.",
     ),
     Preset(
         "captain-america",
         "Captain America (The Avengers)",
-        "Captain America from The Avengers: a brave, confident and kind leader. He takes charge, feels "
-        "comfortable around people, keeps his promises, is loyal and greets everyone warmly.",
+        "Captain America from The Avengers: a brave, confident and kind leader. He takes charge, greets "
+        "everyone with a big confident wave, stands firm when people crowd around him, keeps his promises and "
+        "keeps watch when nobody is around.",
     ),
     Preset(
         "sloth",
         "Flash the sloth (Zootopia)",
         "Flash the sloth from Zootopia: an extremely slow, sleepy and friendly sloth. He likes to take "
-        "it easy, is never in a hurry, smiles slowly and is kind and patient with everyone.",
+        "it easy, is never in a hurry, yawns a lot, smiles slowly and is kind and patient with everyone.",
     ),
 )
 

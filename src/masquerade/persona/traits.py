@@ -303,7 +303,8 @@ def find_cues(text: str, book: CueBook | None = None) -> list[CueHit]:
     for clause in _clauses(text):
         for segment in _segments(clause):
             taken: set[int] = set()
-            cues = list(_spans(segment, book.phrases, taken))
+            cues = list(_spans(segment, [p for p in book.phrases if p[1][0] == "motion"], taken))
+            cues += _spans(segment, [p for p in book.phrases if p[1][0] == "face"], set())  # a face beside
             situations: list[str] = []
             for _start, _end, named in _spans(segment, book.triggers, taken):
                 situations.extend(s for s in named if s not in situations)
