@@ -16,7 +16,7 @@ from masquerade.drivers.cli import app as drivers_app
 from masquerade.errors import InputError, MasqueradeError
 from masquerade.evaluation.cli import bench, evaluate, metrics, soak, study_app
 from masquerade.perception.cli import record
-from masquerade.persona.cli import infuse_command, personas_command
+from masquerade.persona.cli import infuse_command, persona_test_command, personas_command
 
 if TYPE_CHECKING:
     from masquerade.runtime import Runtime
@@ -260,6 +260,7 @@ app.command()(soak)
 app.command()(bench)
 app.command("infuse")(infuse_command)
 app.command("personas")(personas_command)
+app.command("persona-test")(persona_test_command)
 app.add_typer(actions_app, name="actions")
 app.add_typer(drivers_app, name="drivers")
 app.add_typer(study_app, name="study")

@@ -53,7 +53,7 @@ def infuse_command(
     vocabulary: Annotated[Path | None, typer.Option(help="Vocabulary file (default: mask).")] = None,
     as_json: Annotated[bool, typer.Option("--json", help="Print the summary as one JSON object.")] = False,
     explain: Annotated[
-        bool, typer.Option(help="Print the traits and why each motion was chosen (offline).")
+        bool, typer.Option(help="Print the evidence behind each choice: words → cues and traits → reaction.")
     ] = False,
 ) -> None:
     """Build a persona's behaviour database with a language model, or offline."""
@@ -138,7 +138,9 @@ def infuse_command(
                 "--explain describes the offline backend's choices; a language model gives no reasons"
             )
         else:
-            console.print("\n".join(result.explanation.lines), markup=False, highlight=False)
+            console.print("\n".join(result.explanation.lines), markup=False, highlight=False, soft_wrap=True)
+    elif result.explanation is not None:  # what the embedded model understood, in one line
+        console.print(result.explanation.summary, markup=False, highlight=False, soft_wrap=True)
 
 
 def personas_command(
@@ -161,3 +163,46 @@ def personas_command(
     for p in PRESETS:
         table.add_row(p.name, p.title, p.description)
     Console().print(table)
+
+
+def persona_test_command(
+    test_set: Annotated[
+        Path, typer.Argument(help="A persona test set (YAML), e.g. tests/persona/persona_set.yaml.")
+    ],
+    vocabulary: Annotated[Path | None, typer.Option(help="Vocabulary file (default: mask).")] = None,
+    as_json: Annotated[bool, typer.Option("--json", help="Print the score as JSON.")] = False,
+) -> None:
+    """Score the embedded persona model on a test set: the share of expected key reactions that hold."""
+    from masquerade.persona.offline import build_offline
+    from masquerade.persona.testset import alike_pairs, load_test_set, score_test_set
+    from masquerade.vocabulary import load_vocabulary
+
+    vocab = load_vocabulary(vocabulary)
+    score = score_test_set(load_test_set(test_set, vocab), vocab, lambda p: build_offline(p, vocab)[0])
+    alike = alike_pairs([r.reactions for r in score.results])
+    if as_json:
+        echo_json(
+            {
+                "score": round(score.score, 4),
+                "held": score.held,
+                "expected": score.expected,
+                "alike_pairs": [[score.results[i].text, score.results[j].text] for i, j in alike],
+                "failed": [
+                    {"text": r.text, "situation": s, "reaction": r.reactions[s]}
+                    for r in score.results
+                    for s, ok in r.held.items()
+                    if not ok
+                ],
+            }
+        )
+        return
+    for result in score.results:
+        missed = [f"{s}: {result.reactions[s]}" for s, ok in result.held.items() if not ok]
+        typer.echo(
+            f"{'ok  ' if not missed else 'MISS'} {result.text}"
+            + (f"  ({'; '.join(missed)})" if missed else "")
+        )
+    typer.echo(
+        f"{score.held} of {score.expected} expected reactions hold ({score.score:.0%}) on {len(score.results)} "
+        f"personas; {len(alike)} pairs react alike in 5 of the 6 key situations"
+    )

@@ -20,6 +20,7 @@ Deterministic for a given text and vocabulary; `Explanation` says what was under
 
 from __future__ import annotations
 
+import hashlib
 import math
 from collections import defaultdict
 from collections.abc import Mapping, Sequence
@@ -118,6 +119,18 @@ class Cues:
     faces: dict[str, Affect]
 
 
+DATA_FILES = ("lexicon.txt", "cues.yaml", "annotations.yaml")
+
+
+@cache
+def data_digest() -> str:
+    """Which lexicon, cues and annotations built a database (sha256 of the three files, shortened)."""
+    digest = hashlib.sha256()
+    for name in DATA_FILES:
+        digest.update((resources.files("masquerade.persona") / name).read_bytes())
+    return digest.hexdigest()[:16]
+
+
 @cache
 def _annotation_file() -> dict[str, Any]:
     text = (resources.files("masquerade.persona") / "annotations.yaml").read_text(encoding="utf-8")
@@ -204,9 +217,11 @@ class Character:
     @property
     def unpredictability(self) -> float:
         """Impulsive (low conscientiousness), imaginative and moody personas are hard to predict."""
-        return max(0.0, -self.conscientiousness) * 0.6 + max(0.0, self.openness) * 0.2 + max(
-            0.0, self.neuroticism
-        ) * 0.25 * max(0.0, -self.conscientiousness + 0.5)
+        return (
+            max(0.0, -self.conscientiousness) * 0.6
+            + max(0.0, self.openness) * 0.2
+            + max(0.0, self.neuroticism) * 0.25 * max(0.0, -self.conscientiousness + 0.5)
+        )
 
     @property
     def steadiness(self) -> float:
@@ -437,8 +452,40 @@ def _next_state(
     return target
 
 
+def _make_reachable(
+    transitions: dict[str, dict[str, NextState]], initial: str, plan: _Plan, appraisals: dict[str, Appraisal]
+) -> None:
+    """Where steadiness kept every way into a state closed, the strongest signal for it opens one."""
+
+    def reachable() -> set[str]:
+        seen, todo = {initial}, [initial]
+        while todo:
+            for entry in transitions[todo.pop()].values():
+                for target in [entry] if isinstance(entry, str) else entry:
+                    if target not in seen:
+                        seen.add(target)
+                        todo.append(target)
+        return seen
+
+    while missing := [s for s in transitions if s not in reachable()]:
+        state, seen = missing[0], reachable()
+        doors = [
+            (appraisals[key].intensity, current, key)
+            for current in transitions
+            if current in seen
+            for key in transitions[current]
+            if plan.choice[appraisals[key].place] == state
+        ]
+        _, current, key = max(doors)  # the plan answers `state` somewhere: it is one of its choices
+        transitions[current][key] = state
+
+
 def _faces(
-    plan: _Plan, cues: Cues, character: Character, states: list[str], places: dict[str, list[Appraisal]],
+    plan: _Plan,
+    cues: Cues,
+    character: Character,
+    states: list[str],
+    places: dict[str, list[Appraisal]],
     hits: list[CueHit],
 ) -> dict[str, str]:
     """For each state, among the faces that go with its motion, the one nearest to the affect of the
@@ -483,6 +530,7 @@ def build_offline(
         }
         for current in states
     }
+    _make_reachable(transitions, initial, plan, appraisals)
     database = BehaviorDatabase(
         persona=persona,
         vocabulary=VocabularyRef(name=vocabulary.name, sha256=vocabulary.sha256),
@@ -493,6 +541,7 @@ def build_offline(
             backend="offline",
             model="masquerade.persona.offline",
             mode="embedded",
+            data=data_digest(),
             temperature=temperature,
             traits={t: round(getattr(character, t), 3) for t in TRAITS},
         ),
@@ -527,9 +576,10 @@ def _explain(
     motion_hits = [h for h in hits if h.kind == "motion"]
     little = len(reading.hits) + len(hits) < LITTLE_EVIDENCE
     traits = ", ".join(f"{name} {value:+.2f}" for name, value in strong[:4]) or "no clear trait"
-    named = ", ".join(
-        f'{"not " if h.negated else ""}{"/".join(h.names)} ("{h.words}")' for h in motion_hits
-    ) or "no motion named"
+    named = (
+        ", ".join(f'{"not " if h.negated else ""}{"/".join(h.names)} ("{h.words}")' for h in motion_hits)
+        or "no motion named"
+    )
     reactions = "; ".join(f"{label}: {plan.choice[p]}" for p, label in KEY_PLACES.items() if p in plan.choice)
     if little:
         words = ", ".join(f'"{h.words}"' for h in reading.hits) or "no word it knows"
@@ -544,7 +594,9 @@ def _explain(
     lines.append("cues the text names:")
     for h in hits:
         where = f" when {'/'.join(h.situations)}" if h.situations else ""
-        lines.append(f'  "{h.words}" → {h.kind} {"/".join(h.names)}{" (negated)" if h.negated else ""}{where}')
+        lines.append(
+            f'  "{h.words}" → {h.kind} {"/".join(h.names)}{" (negated)" if h.negated else ""}{where}'
+        )
     if not hits:
         lines.append("  none")
     lines.append("reaction in each situation (and why):")

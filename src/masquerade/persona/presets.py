@@ -63,7 +63,7 @@ PRESETS: tuple[Preset, ...] = (
         "minion",
         "A Minion (Despicable Me)",
         "A Minion from Despicable Me: a small, playful and mischievous yellow creature. Always excited "
-        "and unpredictable, it acts wild and crazy, waves wildly at everyone, giggles, teases people and "
+        "and unpredictable, it acts wild and crazy, waves wildly at everyone it meets, giggles, teases people and "
         "sticks its tongue out, and is friendly to everyone.",
     ),
     Preset(

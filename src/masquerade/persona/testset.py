@@ -25,7 +25,13 @@ _STILL = {"hand_velocity": "not_waving"}
 # situation → (observation factors or None for nobody, the situation whose reaction it follows)
 KEY_SITUATIONS: dict[str, tuple[dict[str, str] | None, str | None]] = {
     "waved_at": (
-        {"raised_hands": "1", "distance": "far", "gaze": "gaze", "hand_velocity": "waving", "approaching": "static"},
+        {
+            "raised_hands": "1",
+            "distance": "far",
+            "gaze": "gaze",
+            "hand_velocity": "waving",
+            "approaching": "static",
+        },
         None,
     ),
     "approached": (

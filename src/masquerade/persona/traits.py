@@ -20,8 +20,8 @@ import re
 from collections.abc import Iterator, Sequence
 from dataclasses import dataclass, field
 from functools import cache
-from typing import TypeVar
 from importlib import resources
+from typing import TypeVar
 
 import snowballstemmer
 import yaml
@@ -76,11 +76,12 @@ class Token:
     boundary: bool = False  # "and", "then", "but": where the description of one behaviour ends
 
 
-STOPWORDS = frozenset(
+_STOPWORD_TEXT = (
     "a an the i am is are be been being was were it its he his him she her they them their this that "
     "who whom which what to of in on at for with by from as or than there here do does did has have had "
-    "will would can could should may might must shall one any some every each all".split()
+    "will would can could should may might must shall one any some every each all"
 )
+STOPWORDS = frozenset(_STOPWORD_TEXT.split())  # words a negation passes over
 SEGMENT_BREAKS = frozenset({"and", "then", "while", "whereas", "but", "yet", "however", "though"})
 
 
@@ -199,7 +200,9 @@ def find_hits(clauses: list[list[Token]], lexicon: Lexicon) -> Iterator[Hit]:
                 span = range(start, end)
                 if len(key) > 1:
                     used.update(i for i in span if clause[i].stem in key)
-                yield Hit(" ".join(t.word for t in clause[start:end]), clause[start].scale, lexicon.entries[key])
+                yield Hit(
+                    " ".join(t.word for t in clause[start:end]), clause[start].scale, lexicon.entries[key]
+                )
                 break
 
 
@@ -258,7 +261,7 @@ def shipped_cues() -> CueBook:
 
 
 def parse_cues(data: dict[str, dict[str, list[str]]]) -> CueBook:
-    phrases = []
+    phrases: list[tuple[tuple[str, ...], tuple[str, tuple[str, ...], tuple[str, ...]]]] = []
     for kind in ("motion", "face"):
         for key, texts in data[f"{kind}s"].items():
             names, _, situations = key.partition("@")
