@@ -120,9 +120,16 @@ def test_the_presets_differ_and_each_paper_character_has_a_reaction_of_its_own(v
         )
 
 
-def test_agreement_is_one_for_a_database_with_itself_and_low_for_opposites(vocab):
+def test_agreement_counts_the_same_next_motion_for_the_same_observation(vocab):
     scrooge = infuse("scrooge", vocab).database
-    assert agreement(scrooge, scrooge, vocab) == pytest.approx(1.0, abs=0.3)  # state-dependent rows differ
+    keys = vocab.observation_keys
+    always_cross = scrooge.model_copy(
+        update={"transitions": {s.name: dict.fromkeys(keys, "cross_arms") for s in scrooge.states}}
+    )
+    assert agreement(always_cross, always_cross, vocab) == pytest.approx(1.0)
+    half = {key: "cross_arms" if i % 2 else "push_away" for i, key in enumerate(keys)}
+    halved = scrooge.model_copy(update={"transitions": {s.name: half for s in scrooge.states}})
+    assert agreement(always_cross, halved, vocab) == pytest.approx(36 / 73)
     assert agreement(scrooge, infuse("extroverted-cooperative", vocab).database, vocab) < 0.1
 
 

@@ -27,7 +27,7 @@ _EXPORTS = {
     "create_llm": "llm",
     "AnswerCache": "cache",
     "build_offline": "offline",
-    "estimate_traits": "traits",
+    "read_text": "traits",
 }
 __all__ = sorted(_EXPORTS)
 

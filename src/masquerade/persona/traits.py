@@ -191,7 +191,7 @@ def find_hits(clauses: list[list[Token]], lexicon: Lexicon) -> Iterator[Hit]:
     for clause in clauses:
         used: set[int] = set()
         for start in range(len(clause)):
-            if start in used:
+            if start in used or clause[start].boundary:  # "secretly" marks a contrast, not a secret
                 continue
             for key in lexicon.by_first.get(clause[start].stem, ()):
                 end = match(clause, key, start)
