@@ -9,11 +9,10 @@ import pytest
 from masquerade.behavior.database import Persona, find_problems, load_database, statistics
 from masquerade.persona.infuser import infuse
 from masquerade.persona.offline import annotate, appraise, build_offline, probability_row
-from masquerade.persona.presets import PRESETS, preset_database_path
+from masquerade.persona.presets import CHARACTERS, PRESETS, preset_database_path
 from masquerade.persona.testset import agreement, alike_pairs, key_reactions, main_reaction
 from masquerade.vocabulary import NOBODY, NOBODY_KEY, Vocabulary
 
-CHARACTERS = ["cowardly-lion", "minion", "scrooge", "spock", "captain-america", "sloth"]
 CLASHES = {
     ("cross_arms", "reading_book"),
     ("hide_away", "confused"),
@@ -113,8 +112,9 @@ def test_the_presets_differ_and_each_paper_character_has_a_reaction_of_its_own(v
     keyed = {
         n: {s: main_reaction(r) for s, r in key_reactions(d, vocab).items()} for n, d in databases.items()
     }
-    for character in CHARACTERS:
-        others = [o for o in CHARACTERS if o != character]
+    characters = [c.preset for c in CHARACTERS]  # the six of the paper's second study
+    for character in characters:
+        others = [o for o in characters if o != character]
         assert any(all(keyed[character][s] != keyed[o][s] for o in others) for s in keyed[character]), (
             character
         )
