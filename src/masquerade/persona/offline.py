@@ -45,7 +45,6 @@ from masquerade.vocabulary import NOBODY, Observation, Vocabulary
 AXES = ("valence", "arousal", "approach", "dominance")
 AXIS_WEIGHTS = (1.0, 1.0, 1.2, 0.8)  # approach/avoid is what a passer-by reads first in a motion
 FACE_WEIGHTS = (1.3, 0.8, 0.8, 1.2)  # and pleasant/unpleasant in a face
-SITUATIONS = ("greeting", "approaching", "attending", "ignoring", "leaving", "crowding_in", "nobody")
 MINOR = ("greeting_close", "attending", "attending_close", "ignoring_close", "leaving_close")
 DEFAULT_AGREEABLENESS = 0.3  # a robot the text says nothing about is polite
 CUE_TIED = 1.6  # a motion the text names for this situation
