@@ -428,8 +428,10 @@ def _next_state(
     target = plan.choice[place]
     notes = cues.motions[current]
     if current != target and appraisal.situation != "nobody":  # alone, it goes back to its rest
-        if notes.holds is None:  # a steady persona keeps a motion that fits nearly as well
+        if notes.holds is None:  # a steady persona keeps a motion that fits nearly as well,
             stays = plan.gap(place, current) < STEADINESS * character.steadiness * (1 - appraisal.intensity)
+            # but not a gesture once its addressee no longer attends
+            stays = stays and not (notes.needs and appraisal.situation in {"ignoring", "leaving"})
         else:  # a holding motion holds while its condition lasts, and only then
             stays = _holds(notes, appraisal) and target not in plan.tied[place]
             stays = stays and plan.gap(place, current) < HOLD_MARGIN
