@@ -5,7 +5,8 @@
 # serves: the situations a motion answers when the text names it without saying when.
 # faces: the faces that can go with the motion (a face never contradicts its motion).
 # holds: while the person is `close`, `away` (not attending: ignoring, leaving or gone) or
-#   `attending`, a persona in this motion keeps it unless its plan strongly prefers another.
+#   `unbidden` (far off and neither waving nor coming), a persona in this motion keeps it unless its
+#   plan strongly prefers another.
 # needs: `someone` (a gesture addressed to a person, pointless with nobody there) or `someone far`
 #   (an invitation closer, pointless when the person is already near).
 # Cues of another vocabulary that are missing here count as neutral (all zero), serving nothing,
@@ -28,7 +29,7 @@ motions:
   hide_away:       {valence: -0.6, arousal: 0.5, approach: -0.9, dominance: -0.9,
                     serves: [approaching, crowding_in], faces: [scared, cry], holds: close}
   read_book:       {valence: 0.1, arousal: -0.5, approach: -0.6, dominance: 0.1,
-                    serves: [nobody, ignoring], faces: [reading_book], holds: away}
+                    serves: [nobody, ignoring], faces: [reading_book], holds: unbidden}
   standstill:      {valence: 0.0, arousal: -0.8, approach: 0.0, dominance: 0.0,
                     serves: [nobody, ignoring], faces: [neutral, "yes", nod_head, smile, yawn]}
   yawn:            {valence: -0.2, arousal: -0.9, approach: -0.3, dominance: 0.1,

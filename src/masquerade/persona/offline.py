@@ -411,6 +411,8 @@ def _holds(notes: MotionNotes, appraisal: Appraisal) -> bool:
         return appraisal.close and appraisal.situation != "leaving"
     if notes.holds == "away":
         return appraisal.situation in {"ignoring", "leaving", "nobody"}
+    if notes.holds == "unbidden":  # nobody asks for it: far off, not waving, not coming
+        return not appraisal.close and appraisal.situation in {"ignoring", "attending", "leaving", "nobody"}
     return False
 
 
