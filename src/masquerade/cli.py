@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import signal
 import sys
 from pathlib import Path
 from typing import TYPE_CHECKING, Annotated, Any
@@ -10,11 +11,11 @@ import typer
 
 from masquerade.actions.cli import actions_app
 from masquerade.behavior.cli import check, observe, show
-from masquerade.cli_support import JsonFlag, echo_json
+from masquerade.cli_support import JsonFlag, echo_json, positive
 from masquerade.drivers.cli import app as drivers_app
 from masquerade.errors import MasqueradeError
 from masquerade.evaluation.cli import bench, evaluate, metrics, soak, study_app
-from masquerade.events import DecisionEvent, Event
+from masquerade.events import DecisionEvent, Event, WarningEvent, WatchdogEvent
 from masquerade.perception.cli import record
 from masquerade.persona.cli import infuse_command, persona_test_command, personas_command
 from masquerade.registry import Registry
@@ -23,6 +24,7 @@ if TYPE_CHECKING:
     from pydantic import BaseModel
 
     from masquerade.evaluation.metrics import MetricsReport
+    from masquerade.ros2.events import EventPublisher
     from masquerade.runtime import Runtime
     from masquerade.viewer import Viewer
 
@@ -94,27 +96,48 @@ SeedOption = Annotated[
     int, typer.Option("--seed", help="Seeds the scenario's noise and the stochastic rows.")
 ]
 LogOption = Annotated[Path | None, typer.Option("--log", help="Write every event to this JSONL file.")]
-SecondsOption = Annotated[float | None, typer.Option("--seconds", help="Stop after this many seconds.")]
+RobotConfigOption = Annotated[
+    str,
+    typer.Option(
+        "--robot-config", help="A shipped robot name or a robot config file (its URDF, limits and clips)."
+    ),
+]
+SecondsOption = Annotated[
+    float | None, typer.Option("--seconds", help="Stop after this many seconds.", callback=positive)
+]
+
+
+STOP_SIGNALS = (signal.SIGINT, signal.SIGTERM, signal.SIGHUP)
+"""The signals that end a run cleanly."""
 
 
 def _serve(runtime: Runtime, seconds: float | None, log: Path | None) -> float:
-    """Run with Ctrl-C as a clean stop: the first one sends the robot to rest, then files close."""
-    import signal
-
+    """Run with SIGINT, SIGTERM and SIGHUP as a clean stop: the robot goes to rest within its
+    limits, files close, and the command exits with 128 + the signal's number, as shells expect."""
     from masquerade.events import EventLog
 
     event_log = EventLog(log) if log is not None else None
     if event_log is not None:
         runtime.bus.subscribe(event_log)
-    previous = signal.signal(signal.SIGINT, lambda *_: runtime.stop())
+    received: list[int] = []
+
+    def stop(signum: int, _: object) -> None:
+        received.append(signum)
+        runtime.stop()
+
+    previous = {number: signal.signal(number, stop) for number in STOP_SIGNALS}
     try:
-        return runtime.run(seconds)
+        end = runtime.run(seconds)
     finally:
-        signal.signal(signal.SIGINT, previous)
+        for number, handler in previous.items():
+            signal.signal(number, handler)
         runtime.driver.close()
         runtime.source.close()
         if event_log is not None:
             event_log.close()
+    if received:
+        raise typer.Exit(128 + received[0])
+    return end
 
 
 class DecisionRecord:
@@ -166,6 +189,7 @@ def simulate(
     seconds: SecondsOption = None,
     seed: SeedOption = 0,
     log: LogOption = None,
+    robot_config: RobotConfigOption = "default",
     as_json: JsonFlag = False,
 ) -> None:
     """Run a scripted scenario headless on a simulated clock, as fast as the machine allows."""
@@ -174,7 +198,7 @@ def simulate(
     from masquerade.evaluation.metrics import BehaviorMetrics
     from masquerade.session import open_runtime
 
-    runtime = open_runtime(persona, f"sim:{scenario}", "sim", seed=seed)
+    runtime = open_runtime(persona, f"sim:{scenario}", "sim", seed=seed, robot=robot_config)
     metrics, record = BehaviorMetrics(), DecisionRecord()
     runtime.bus.subscribe(metrics)
     runtime.bus.subscribe(record)
@@ -202,7 +226,11 @@ def simulate(
 def run(
     persona: PersonaOption,
     source: Annotated[
-        str, typer.Option("--source", help="camera:N, video:F, realsense, zed, replay:F, sim:S")
+        str,
+        typer.Option(
+            "--source",
+            help="camera:N, video:F, realsense, zed, replay:F, sim:S, rosbag:DIR[#TOPIC], ros2[:TOPIC]",
+        ),
     ],
     robot: Annotated[
         str, typer.Option("--robot", help="sim, record:FILE, stream:ws://HOST:PORT, ros2")
@@ -212,18 +240,83 @@ def run(
     log: LogOption = None,
     seconds: SecondsOption = None,
     seed: SeedOption = 0,
+    simulated: Annotated[
+        bool, typer.Option("--simulated", help="A simulated clock, as fast as possible (bags, recordings).")
+    ] = False,
+    ros2_events: Annotated[
+        bool,
+        typer.Option(
+            "--ros2-events", help="Publish perceptions and decisions on ROS 2 (/masquerade, /humans)."
+        ),
+    ] = False,
+    robot_config: RobotConfigOption = "default",
 ) -> None:
     """The real thing: a pose source, a persona and a robot driver on the wall clock."""
-    from masquerade.runtime import RealTimeClock
+    from masquerade.runtime import RealTimeClock, SimulatedClock
     from masquerade.session import open_runtime
 
-    runtime = open_runtime(persona, source, robot, seed=seed, clock=RealTimeClock())
+    clock = SimulatedClock() if simulated else RealTimeClock()
+    runtime = open_runtime(persona, source, robot, seed=seed, clock=clock, robot=robot_config)
+    console = RunConsole()
+    runtime.bus.subscribe(console)
+    stream_url = getattr(runtime.driver, "url", None)
+    if stream_url is not None:  # first, so that a robot-side client started with us can read it
+        typer.echo(f"masquerade: the robot's stream is at {stream_url}")
+    typer.echo(
+        f"masquerade run: {runtime.database.persona.name} watching {source}, commanding {robot}"
+        + (f", logging to {log}" if log is not None else "")
+        + ("" if viewer else "; Ctrl-C to stop")
+    )
     view = _open_view(runtime, port) if viewer else None
+    publisher = _open_ros2_events(runtime) if ros2_events else None
     try:
         _serve(runtime, seconds, log)
     finally:
         if view is not None:
             view.close()
+        if publisher is not None:
+            publisher.close()
+        typer.echo(console.summary())  # a signal's stop too
+
+
+def _open_ros2_events(runtime: Runtime) -> EventPublisher:
+    from masquerade.errors import InputError, require_extra
+
+    events = require_extra("masquerade.ros2.events", "ros2", "--ros2-events")
+    try:
+        publisher: EventPublisher = events.EventPublisher()
+    except ValueError as error:  # ROS_DOMAIN_ID
+        raise InputError(f"--ros2-events: {error}") from None
+    runtime.bus.subscribe(publisher)
+    return publisher
+
+
+class RunConsole:
+    """What the terminal shows of a live run: watchdog and limit events as they come, counts at the
+    end (the event log has everything else)."""
+
+    def __init__(self) -> None:
+        self.decisions = 0
+        self.warnings = 0
+        self.watchdog: dict[str, int] = {"lost": 0, "resumed": 0}
+        self.seconds = 0.0
+
+    def on_event(self, event: Event) -> None:
+        self.seconds = max(self.seconds, event.t)
+        if isinstance(event, DecisionEvent):
+            self.decisions += 1
+        elif isinstance(event, WatchdogEvent):
+            self.watchdog[event.status] = self.watchdog.get(event.status, 0) + 1
+            typer.echo(f"  {event.t:8.2f} s  watchdog {event.status}: {event.message}", err=True)
+        elif isinstance(event, WarningEvent):
+            self.warnings += 1
+            typer.echo(f"  {event.t:8.2f} s  warning: {event.message}", err=True)
+
+    def summary(self) -> str:
+        return (
+            f"masquerade run: stopped after {self.seconds:.1f} s; {self.decisions} decisions, "
+            f"{self.warnings} warnings, watchdog lost {self.watchdog['lost']} / resumed {self.watchdog['resumed']}"
+        )
 
 
 @app.command()
@@ -232,7 +325,9 @@ def demo(
     scenario: Annotated[str, typer.Option("--scenario", help="Scenario played in a loop.")] = "cafe",
     seconds: SecondsOption = None,
     port: Annotated[int, typer.Option("--port", help="Port of the web view.")] = 8080,
-    speed: Annotated[float, typer.Option("--speed", help="Simulation speed, × real time.")] = 1.0,
+    speed: Annotated[
+        float, typer.Option("--speed", help="Simulation speed, × real time.", callback=positive)
+    ] = 1.0,
     seed: SeedOption = 0,
 ) -> None:
     """The main job on the embedded default: a café of scripted visitors, a persona, the robot in the browser."""
@@ -259,7 +354,9 @@ def demo(
 def replay(
     log: Annotated[Path, typer.Argument(help="An event log written with --log.")],
     port: Annotated[int, typer.Option("--port", help="Port of the web view.")] = 8080,
-    speed: Annotated[float, typer.Option("--speed", help="Replay speed, × real time.")] = 1.0,
+    speed: Annotated[
+        float, typer.Option("--speed", help="Replay speed, × real time.", callback=positive)
+    ] = 1.0,
     stay: Annotated[
         bool, typer.Option("--stay/--exit", help="Keep the view open after the log ends.")
     ] = True,

@@ -1,6 +1,8 @@
 from __future__ import annotations
 
+import colorsys
 import math
+from dataclasses import replace
 
 import numpy as np
 import pytest
@@ -37,11 +39,23 @@ def test_skeleton_draws_only_bones_whose_two_ends_are_present() -> None:
     assert model.skeleton_segments({"nose": (1.0, 0.0, 1.6)}).shape == (0, 2, 3)
 
 
-def test_head_is_the_nose_else_the_middle_of_what_the_source_gave() -> None:
+def test_head_is_the_middle_of_ears_and_eyes_else_the_nose() -> None:
     assert model.head_position({"nose": (1.0, 2.0, 3.0)}) == pytest.approx([1.0, 2.0, 3.0])
     ears = {"left_ear": (1.0, 0.1, 1.6), "right_ear": (1.0, -0.1, 1.6)}
-    assert model.head_position(ears) == pytest.approx([1.0, 0.0, 1.6])
+    assert model.head_position({**ears, "nose": (0.9, 0.0, 1.6)}) == pytest.approx([1.0, 0.0, 1.6])
     assert model.head_position({"left_hip": (1.0, 0.0, 1.0)}) is None
+
+
+def test_the_nose_tip_shows_where_the_person_looks() -> None:
+    """A visitor at x = 1 facing the robot (towards −x), then turned towards +y."""
+    ears = {"left_ear": (1.0, 0.1, 1.6), "right_ear": (1.0, -0.1, 1.6)}
+    facing = {**ears, "nose": (0.9, 0.0, 1.6)}
+    head = model.head_position(facing)
+    assert model.nose_tip(facing, head) == pytest.approx([1.0 - model.HEAD_RADIUS, 0.0, 1.6])
+    turned = {"left_ear": (0.9, 0.0, 1.6), "right_ear": (1.1, 0.0, 1.6), "nose": (1.0, 0.1, 1.6)}
+    tip = model.nose_tip(turned, model.head_position(turned))
+    assert tip[1] == pytest.approx(model.HEAD_RADIUS)
+    assert model.nose_tip({"nose": (1.0, 0.0, 1.6)}, np.array([1.0, 0.0, 1.6])) is None
 
 
 def test_label_goes_above_the_highest_keypoint() -> None:
@@ -120,3 +134,22 @@ def test_plot_axis_tops_at_one_or_the_largest_value_rounded_up() -> None:
     assert model.plot_top([np.array([0.2, math.nan]), np.array([math.nan])]) == 1.0
     assert model.plot_top([np.array([0.2, 1.3]), np.array([math.nan, 0.1])]) == 1.5
     assert model.plot_top([]) == 1.0
+
+
+def test_no_two_people_colours_look_alike() -> None:
+    hues = [colorsys.rgb_to_hsv(*(c / 255 for c in colour))[0] * 360 for colour in model.PALETTE]
+    apart = [min(abs(a - b), 360 - abs(a - b)) for i, a in enumerate(hues) for b in hues[i + 1 :]]
+    assert min(apart) >= 30
+
+
+def test_the_reason_wraps_its_observation_as_words() -> None:
+    event = decision(4.0, "read_book", "greet", "wave_hand_big", "smile")
+    event = replace(event, reason=f"observation changed: person 7, {event.observation} → greet")
+    text = model.decision_markdown(event)
+    assert event.observation not in text and "raised_hands 1 · close · gaze · waving · static → greet" in text
+
+
+def test_a_looping_source_explains_its_round_prefix() -> None:
+    looping = model.status_markdown(model.Status("Minion", "loop:sim:cafe"))
+    assert "`1.gus` is gus on its second pass" in looping
+    assert "second pass" not in model.status_markdown(model.Status("Minion", "sim:cafe"))

@@ -3,11 +3,11 @@
 from __future__ import annotations
 
 from pathlib import Path
-from typing import TYPE_CHECKING, Annotated
+from typing import TYPE_CHECKING, Annotated, Any
 
 import typer
 
-from masquerade.cli_support import JsonFlag, echo_json, parse_choice
+from masquerade.cli_support import JsonFlag, echo_json, parse_choice, positive
 from masquerade.io import InputError
 
 if TYPE_CHECKING:
@@ -276,7 +276,9 @@ def evaluate(
 
 
 def soak(
-    sim_hours: Annotated[float, typer.Option("--sim-hours", help="Simulated hours of random crowds.")] = 1.0,
+    sim_hours: Annotated[
+        float, typer.Option("--sim-hours", help="Simulated hours of random crowds.", callback=positive)
+    ] = 1.0,
     seed: Annotated[
         int, typer.Option("--seed", help="Seeds the crowd, the noise and the stochastic rows.")
     ] = 0,
@@ -284,14 +286,20 @@ def soak(
         str, typer.Option("--persona", "-p", help="A preset or a behaviour database file.")
     ] = "minion",
     max_people: Annotated[int, typer.Option("--max-people", help="People in view at once, at most.")] = 10,
+    wall_seconds: Annotated[
+        float, typer.Option("--wall-seconds", help="Then this long in real time through a stream robot.")
+    ] = 10.0,
     as_json: JsonFlag = False,
 ) -> None:
     """Hours of random crowds on the simulated clock: no exception, flat memory, commands within limits,
-    valid decisions. Exit status 1 when a check fails."""
-    from masquerade.evaluation.soak import MEMORY_TOLERANCE
+    valid decisions; then joint speeds as a stream robot sees them on the wall clock. Exit status 1
+    when a check fails."""
+    from masquerade.evaluation.soak import MEMORY_TOLERANCE, WALL_SPEED_LIMIT
     from masquerade.evaluation.soak import soak as run_soak
 
-    report = run_soak(sim_hours, seed, persona, max_people=max_people)
+    if max_people < 1:
+        raise InputError(f"--max-people must be at least 1, got {max_people}")
+    report = run_soak(sim_hours, seed, persona, max_people=max_people, wall_seconds=wall_seconds)
     if as_json:
         echo_json(report.to_dict())
     else:
@@ -304,7 +312,7 @@ def soak(
             f"{report.frames} frames, {report.decisions} decisions, {report.joint_commands} joint commands",
             f"  exception: {'none' if report.exception is None else report.exception}",
             f"  invalid decisions: {report.invalid_decisions}; robot states outside limits: "
-            f"{report.limit_violations}; driver guard clamped {guard['clamped']}, "
+            f"{report.limit_violations}; driver guard limited {guard['limited']}, "
             f"rejected {guard['rejected']}",
             f"  memory (tracemalloc): {report.memory_start_bytes / mib:.2f} MiB after warm-up → "
             f"{report.memory_end_bytes / mib:.2f} MiB at the end, "
@@ -312,6 +320,12 @@ def soak(
             f"(flat below {MEMORY_TOLERANCE / mib:.0f} MiB), "
             f"peak {report.memory_peak_bytes / mib:.2f} MiB",
             f"  watchdog lost / resumed: {watchdog.get('lost', 0)} / {watchdog.get('resumed', 0)}",
+            f"  wall clock: {report.wall_clock_seconds:.0f} s through a stream robot, fastest joint "
+            + (
+                "not measured"
+                if report.wall_clock_speed_ratio is None
+                else f"{report.wall_clock_speed_ratio:.3f} × its max velocity (limit {WALL_SPEED_LIMIT})"
+            ),
             *(f"  problem: {problem}" for problem in report.problems),
             "soak passed" if report.passed else "soak FAILED",
         ]
@@ -328,15 +342,20 @@ def bench(
     as_json: JsonFlag = False,
 ) -> None:
     """How fast each stage runs here: medians over repeated runs, with the machine in the header."""
-    from rich.markup import escape
-    from rich.table import Table
-
     from masquerade.evaluation.bench import BenchConfig, run_bench
 
     figures = run_bench(BenchConfig.quick() if quick else BenchConfig(), pose_model)
     if as_json:
         echo_json(figures)
         return
+    _print(bench_table(figures), f"bench took {figures['bench_seconds']:.0f} s")
+
+
+def bench_table(figures: dict[str, Any]) -> Table:
+    """The figures of `bench --json` as a table, one row per figure."""
+    from rich.markup import escape
+    from rich.table import Table
+
     info = figures["machine"]
     table = Table(
         title=f"{info['cpu']}, {info['cores']} cores, load {info['load_average']}, Python {info['python']}; "
@@ -351,11 +370,19 @@ def bench(
     table.add_row("full-robot transition solve (ms)", f"{figures['transition_solve_ms']:.3f}")
     for size, value in figures["simulation_speed_x_real_time"].items():
         table.add_row(f"simulation, {size} visitors (× real time)", f"{value:.1f}")
-    for mode, row in figures["infusion"].items():
+    infusion = dict(figures["infusion"])
+    slow_server = infusion.pop("latency_200ms", {})
+    for mode, row in infusion.items():
         table.add_row(
             f"infusion, {mode} mode, local server (calls / s per persona)",
             f"{row['median_calls']:g} / {row['median_seconds']:.2f}",
         )
+    for mode, by_concurrency in slow_server.items():
+        for concurrency, row in by_concurrency.items():
+            table.add_row(
+                f"infusion, {mode} mode, 200 ms per answer, {concurrency} in flight (calls / s)",
+                f"{row['median_calls']:g} / {row['median_seconds']:.2f}",
+            )
     mediapipe = figures["mediapipe"]
     table.add_row(
         "MediaPipe pose (frames per second)",
@@ -363,4 +390,4 @@ def bench(
         if mediapipe["available"]
         else escape(f"unavailable: {mediapipe['reason']}"),
     )
-    _print(table, f"bench took {figures['bench_seconds']:.0f} s")
+    return table

@@ -6,12 +6,14 @@ scenario or a replay runs as fast as the machine allows and prints the same line
 
 from __future__ import annotations
 
-import contextlib
-from collections.abc import Iterator
+import signal
+from collections.abc import Callable, Iterator
 from pathlib import Path
 from typing import TYPE_CHECKING, Annotated
 
 import typer
+
+from masquerade.cli_support import positive
 
 if TYPE_CHECKING:
     from masquerade.perception.skeleton import Frame
@@ -19,12 +21,15 @@ if TYPE_CHECKING:
 SourceArgument = Annotated[
     str,
     typer.Argument(
-        help="sim:NAME|FILE.yaml, replay:FILE.jsonl|FILE.bvh, camera:N, video:FILE, realsense, zed"
+        help="sim:NAME|FILE.yaml, replay:FILE.jsonl|FILE.bvh, camera:N, video:FILE, realsense, zed, "
+        "rosbag:DIR[#TOPIC], ros2[:TOPIC]"
     ),
 ]
 SecondsOption = Annotated[
     float | None,
-    typer.Option("--seconds", "-s", help="Stop after this many seconds (default: the source's end)."),
+    typer.Option(
+        "--seconds", "-s", help="Stop after this many seconds (default: the source's end).", callback=positive
+    ),
 ]
 PoseModelOption = Annotated[
     Path | None,
@@ -32,8 +37,10 @@ PoseModelOption = Annotated[
 ]
 
 
-def source_frames(source: str, seconds: float | None, pose_model: Path | None) -> Iterator[Frame]:
-    """The source's frames on a simulated clock stepping at its frame rate."""
+def source_frames(
+    source: str, seconds: float | None, pose_model: Path | None, stopped: Callable[[], bool] = bool
+) -> Iterator[Frame]:
+    """The source's frames on a simulated clock stepping at its frame rate, until `stopped()`."""
     from masquerade.perception.sources import open_source
 
     options = {"pose_model": pose_model} if pose_model is not None else {}
@@ -44,7 +51,7 @@ def source_frames(source: str, seconds: float | None, pose_model: Path | None) -
     try:
         step = 1.0 / stream.frame_rate
         k = 0
-        while k * step < end:
+        while k * step < end and not stopped():
             frame = stream.read(k * step)
             if frame is not None:
                 yield frame
@@ -59,11 +66,17 @@ def record(
     seconds: SecondsOption = None,
     pose_model: PoseModelOption = None,
 ) -> None:
-    """Write a source's skeletons to a JSONL recording (written at the end, atomically)."""
+    """Write a source's skeletons to a JSONL recording as they come; Ctrl-C or SIGTERM ends it cleanly."""
     from masquerade.perception.formats.jsonl import write_recording
 
-    frames: list[Frame] = []
-    with contextlib.suppress(KeyboardInterrupt):  # a live source runs until stopped: keep what was recorded
-        frames.extend(source_frames(source, seconds, pose_model))
-    write_recording(output, frames)
-    typer.echo(f"{output}: {len(frames)} frames")
+    stop: list[int] = []
+    previous = {
+        number: signal.signal(number, lambda n, _: stop.append(n))
+        for number in (signal.SIGINT, signal.SIGTERM)
+    }
+    try:
+        count = write_recording(output, source_frames(source, seconds, pose_model, lambda: bool(stop)))
+    finally:
+        for number, handler in previous.items():
+            signal.signal(number, handler)
+    typer.echo(f"{output}: {count} frames")

@@ -9,6 +9,7 @@ face change blends over its `FaceTransition` by event time, so a replay or a pau
 from __future__ import annotations
 
 import warnings
+from collections.abc import Callable
 from dataclasses import dataclass
 from functools import partial
 from pathlib import Path
@@ -32,7 +33,7 @@ from masquerade.events import (
     WarningEvent,
     WatchdogEvent,
 )
-from masquerade.viewer import model
+from masquerade.viewer import access, model
 from masquerade.viewer.face import HEIGHT, WIDTH, face_image
 
 if TYPE_CHECKING:
@@ -44,13 +45,13 @@ SCREEN_LINKS = ("face_screen", "screen", "face", "head")
 # The image plane of viser shows its picture towards local -z with local -y up; this turns it to
 # face the link's +x with +z up.
 SCREEN_ROTATION = np.array([[0.0, 0.0, -1.0], [1.0, 0.0, 0.0], [0.0, -1.0, 0.0]])
-# The first view: from the robot's front right and above, looking at the floor between the robot and
-# where visitors stand (1-3.5 m ahead, up to 2 m aside), so nobody stands between the camera and the
-# robot, its face screen faces the camera and people coming in from either side are seen. The point
-# looked at sits a little to the view's right of that floor, so the scene clears the panel on the right.
-CAMERA_POSITION = (4.2, -3.2, 2.8)
-CAMERA_LOOK_AT = (1.8, 0.5, 0.8)
-CAMERA_FOV = np.radians(60.0)
+# The first view: from the visitors' side (ahead of the robot, a little to its right) and above their
+# heads, so the robot's face screen faces the camera and stays readable (within 30° of its front),
+# visitors seldom hide the robot and people coming in from either side are seen. The point looked at sits a
+# little to the view's right of the robot, so the scene clears the panel on the right.
+CAMERA_POSITION = (4.6, -1.5, 3.2)
+CAMERA_LOOK_AT = (0.9, 0.3, 1.0)
+CAMERA_FOV = np.radians(50.0)
 POI_COLOUR = (255, 200, 0)
 MAX_ALERTS = 4
 # Places of the panel's sections; the plot is made anew when people come and go and keeps its place.
@@ -102,6 +103,7 @@ class PersonNodes:
 
     skeleton: viser.LineSegmentsHandle
     head: viser.IcosphereHandle
+    nose: viser.IcosphereHandle
     label: viser.LabelHandle
 
 
@@ -121,6 +123,7 @@ class ViserViewer:
         self._host = host
         self._controls = controls
         self._server = viser.ViserServer(host=host, port=port, verbose=False)
+        self._refused = access.guard_connections(self._server, host, self._notify)
         self._joint_limiter = model.RateLimiter(joint_rate)
         self._face_limiter = model.RateLimiter(face_rate)
         self._face: FaceTransition | None = None
@@ -193,23 +196,48 @@ class ViserViewer:
             self.graph_text = gui.add_markdown("*Waiting for the session to start.*")
 
     def _add_controls(self, controls: RuntimeControls) -> None:
+        """Pause and speed only where the clock may change (a simulated robot); every value checked."""
         gui = self._server.gui
+        self.paused_control: viser.GuiCheckboxHandle | None = None
+        self.speed_control: viser.GuiSliderHandle[float] | None = None
         with gui.add_folder("Controls", order=CONTROLS_ORDER):
-            paused = gui.add_checkbox("Paused", initial_value=False)
-            speed = gui.add_slider("Speed", min=0.1, max=10.0, step=0.1, initial_value=1.0)
-            paused.on_update(lambda _: controls.set_paused(paused.value))
-            speed.on_update(lambda _: controls.set_speed(float(speed.value)))
-            self.paused_control = paused
-            self.speed_control = speed
+            if controls.clock_adjustable:
+                paused = gui.add_checkbox("Paused", initial_value=False)
+                speed = gui.add_slider("Speed", min=0.1, max=10.0, step=0.1, initial_value=1.0)
+                self._checked(paused, lambda v: isinstance(v, bool), controls.set_paused)
+                self._checked(speed, lambda v: access.in_range(v, speed.min, speed.max), controls.set_speed)
+                self.paused_control, self.speed_control = paused, speed
             self._controls_personas = tuple(controls.personas)
             if self._controls_personas:
                 persona = gui.add_dropdown("Persona", self._controls_personas)
-                persona.on_update(lambda _: self._choose_persona(controls, persona.value))
+                self._checked(persona, lambda v: v in self._controls_personas, self._choose_persona)
                 self.persona_control = persona
 
-    def _choose_persona(self, controls: RuntimeControls, name: str) -> None:
-        if self._session is None or name != self._session.persona:
-            controls.set_persona(name)
+    def _checked(self, handle: Any, valid: Callable[[Any], bool], apply: Callable[[Any], None]) -> None:
+        """Call `apply` with a control's new value when it comes from an accepted connection and is
+        valid; otherwise put the last accepted value back and report the refusal."""
+        accepted = [handle.value]
+
+        def update(event: viser.GuiEvent[Any]) -> None:
+            value = handle.value
+            if value == accepted[0]:
+                return  # nothing changed (the value put back after a refusal)
+            if event.client_id is not None and (event.client_id in self._refused or not valid(value)):
+                self._notify(f"viewer control {handle.label}: value {value!r} refused")
+                handle.value = accepted[0]
+                return
+            accepted[0] = value
+            apply(value)
+
+        handle.on_update(update)
+
+    def _choose_persona(self, name: str) -> None:
+        if self._controls is not None and (self._session is None or name != self._session.persona):
+            self._controls.set_persona(name)
+
+    def _notify(self, message: str) -> None:
+        if self._controls is not None:
+            self._controls.notify(message)
 
     # Events.
 
@@ -306,7 +334,7 @@ class ViserViewer:
         present = {person.id for person in event.people}
         for gone in set(self.people) - present:
             nodes = self.people.pop(gone)
-            for handle in (nodes.skeleton, nodes.head, nodes.label):
+            for handle in (nodes.skeleton, nodes.head, nodes.nose, nodes.label):
                 handle.remove()
         self.marker.visible = False
         for person in event.people:
@@ -316,8 +344,12 @@ class ViserViewer:
             nodes = self.people.get(person.id) or self._add_person(person.id, segments)
             nodes.skeleton.points = segments
             nodes.head.visible = head is not None
+            tip = model.nose_tip(person.keypoints, head) if head is not None else None
+            nodes.nose.visible = tip is not None
             if head is not None:
                 nodes.head.position = head
+            if tip is not None:
+                nodes.nose.position = tip
             nodes.label.text = model.person_label(person, of_interest)
             nodes.label.position = model.above_head(person.keypoints, 0.3)
             if of_interest:
@@ -332,8 +364,10 @@ class ViserViewer:
         scene = self._server.scene
         colour = self._colours(person)
         nodes = PersonNodes(
-            scene.add_line_segments(f"/people/{person}/skeleton", segments, colour, thickness=0.04),
-            scene.add_icosphere(f"/people/{person}/head", radius=0.11, color=colour),
+            # limbs as thick as a person's (world units), and a dark nose on the head where they look
+            scene.add_line_segments(f"/people/{person}/skeleton", segments, colour, thickness=0.09),
+            scene.add_icosphere(f"/people/{person}/head", radius=model.HEAD_RADIUS, color=colour),
+            scene.add_icosphere(f"/people/{person}/nose", radius=0.045, color=(40, 40, 40)),
             scene.add_label(f"/people/{person}/label", "", anchor="bottom-center"),
         )
         self.people[person] = nodes
