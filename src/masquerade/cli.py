@@ -17,7 +17,7 @@ from masquerade.errors import MasqueradeError
 from masquerade.evaluation.cli import bench, evaluate, metrics, soak, study_app
 from masquerade.events import DecisionEvent, Event, WarningEvent, WatchdogEvent
 from masquerade.perception.cli import PoseModelOption, pose_model_app, record
-from masquerade.persona.cli import infuse_command, personas_command
+from masquerade.persona.cli import infuse_command, persona_test_command, personas_command
 from masquerade.registry import Registry
 
 if TYPE_CHECKING:
@@ -409,6 +409,7 @@ app.command()(soak)
 app.command()(bench)
 app.command("infuse")(infuse_command)
 app.command("personas")(personas_command)
+app.command("persona-test")(persona_test_command)
 app.add_typer(actions_app, name="actions")
 app.add_typer(drivers_app, name="drivers")
 app.add_typer(pose_model_app, name="pose-model")

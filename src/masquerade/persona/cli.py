@@ -65,7 +65,10 @@ def infuse_command(
     as_json: Annotated[bool, typer.Option("--json", help="Print the summary as one JSON object.")] = False,
     explain: Annotated[
         bool,
-        typer.Option(help="Print why each choice was made: the evidence (offline) or the model's reasoning."),
+        typer.Option(
+            help="Print why each choice was made: the evidence, words → cues and traits → reaction "
+            "(offline), or the model's reasoning."
+        ),
     ] = False,
 ) -> None:
     """Build a persona's behaviour database with a language model, or offline."""
@@ -166,7 +169,9 @@ def infuse_command(
             lines = list(result.explanation.lines)
         else:  # a language model's reasoning, step by step
             lines = [f"{step}: {reason}" for step, reason in result.reasoning.items()]
-        console.print("\n".join(lines), markup=False, highlight=False)
+        console.print("\n".join(lines), markup=False, highlight=False, soft_wrap=True)
+    elif result.explanation is not None:  # what the embedded model understood, in one line
+        console.print(result.explanation.summary, markup=False, highlight=False, soft_wrap=True)
 
 
 def personas_command(
@@ -189,3 +194,46 @@ def personas_command(
     for p in PRESETS:
         table.add_row(p.name, p.title, p.description)
     Console().print(table)
+
+
+def persona_test_command(
+    test_set: Annotated[
+        Path, typer.Argument(help="A persona test set (YAML), e.g. tests/persona/persona_set.yaml.")
+    ],
+    vocabulary: Annotated[Path | None, typer.Option(help="Vocabulary file (default: mask).")] = None,
+    as_json: Annotated[bool, typer.Option("--json", help="Print the score as JSON.")] = False,
+) -> None:
+    """Score the embedded persona model on a test set: the share of expected key reactions that hold."""
+    from masquerade.persona.offline import build_offline
+    from masquerade.persona.testset import alike_pairs, load_test_set, score_test_set
+    from masquerade.vocabulary import load_vocabulary
+
+    vocab = load_vocabulary(vocabulary)
+    score = score_test_set(load_test_set(test_set, vocab), vocab, lambda p: build_offline(p, vocab)[0])
+    alike = alike_pairs([r.reactions for r in score.results])
+    if as_json:
+        echo_json(
+            {
+                "score": round(score.score, 4),
+                "held": score.held,
+                "expected": score.expected,
+                "alike_pairs": [[score.results[i].text, score.results[j].text] for i, j in alike],
+                "failed": [
+                    {"text": r.text, "situation": s, "reaction": r.reactions[s]}
+                    for r in score.results
+                    for s, ok in r.held.items()
+                    if not ok
+                ],
+            }
+        )
+        return
+    for result in score.results:
+        missed = [f"{s}: {result.reactions[s]}" for s, ok in result.held.items() if not ok]
+        typer.echo(
+            f"{'ok  ' if not missed else 'MISS'} {result.text}"
+            + (f"  ({'; '.join(missed)})" if missed else "")
+        )
+    typer.echo(
+        f"{score.held} of {score.expected} expected reactions hold ({score.score:.0%}) on {len(score.results)} "
+        f"personas; {len(alike)} pairs react alike in 5 of the 6 key situations"
+    )
