@@ -7,8 +7,9 @@ from itertools import combinations
 import pytest
 
 from masquerade.behavior.database import Persona, find_problems, load_database, statistics
+from masquerade.persona.appraisal import annotate, appraise
 from masquerade.persona.infuser import infuse
-from masquerade.persona.offline import annotate, appraise, build_offline, probability_row
+from masquerade.persona.offline import build_offline, probability_row
 from masquerade.persona.presets import CHARACTERS, PRESETS, preset_database_path
 from masquerade.persona.testset import agreement, alike_pairs, key_reactions, main_reaction
 from masquerade.vocabulary import NOBODY, NOBODY_KEY, Vocabulary
