@@ -67,10 +67,10 @@ def test_keyframes_naming_unknown_joints_or_leaving_limits_are_errors(
 def test_refit_keeps_timing_and_moves_poses(robot: RobotModel) -> None:
     clip: Clip = load_clips(robot)["standstill"]
     shifted = clip.keyframes.copy()
-    shifted[:, robot.waist_yaw_index] += 0.5
+    shifted[:, robot.heading_index] += 0.5
     moved = clip.refit(shifted, robot)
     assert moved.duration == pytest.approx(clip.duration)
     t = clip.duration / 3
-    assert moved.state(t)[0][robot.waist_yaw_index] == pytest.approx(
-        clip.state(t)[0][robot.waist_yaw_index] + 0.5
+    assert moved.state(t)[0][robot.heading_index] == pytest.approx(
+        clip.state(t)[0][robot.heading_index] + 0.5
     )

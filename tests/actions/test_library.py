@@ -21,7 +21,7 @@ def test_paper_yaw_offsets_and_91_variants(library: ActionLibrary) -> None:
     base = library.clips["push_away"]
     variant = library.clip("push_away", 0)
     t = base.duration / 2
-    yaw = robot.waist_yaw_index
+    yaw = robot.heading_index
     assert variant.state(t)[0][yaw] == pytest.approx(base.state(t)[0][yaw] + YAW_OFFSETS[0])
 
 
@@ -65,9 +65,16 @@ def test_an_arm_in_the_body_is_lifted_clear(robot: RobotModel) -> None:
     assert sampled_collisions(robot, library.clip("cross_arms", 0)) == []
 
 
-def test_missing_vocabulary_motion_is_an_input_error(pointer: RobotModel) -> None:
-    with pytest.raises(InputError, match="robot pointer: no clip for wave_hand_big, wave_hand_small"):
-        load_library(pointer, DATA / "pointer_motions")
+def test_a_motion_without_clip_or_description_is_an_input_error(pointer: RobotModel) -> None:
+    with pytest.raises(InputError, match="robot pointer: no clip and no body-term description for juggle"):
+        load_library(pointer, DATA / "pointer_motions", motion_names=("point", "sway", "juggle"))
+
+
+def test_motions_without_a_clip_are_solved_for_the_robot(pointer: RobotModel) -> None:
+    library = load_library(pointer, DATA / "pointer_motions")
+    assert library.clips["point"].source != library.clips["wave_hand_big"].source
+    assert "IK" in library.clips["wave_hand_big"].source
+    assert len(library.variants) == 7 * (13 + 2)
 
 
 def test_shipped_variants_needed_no_repair(library: ActionLibrary) -> None:

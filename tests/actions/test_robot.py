@@ -13,7 +13,7 @@ from .conftest import DATA, run_cli
 
 
 def test_default_robot_has_waist_head_and_two_arms(robot: RobotModel) -> None:
-    assert robot.waist_yaw == "waist_yaw"
+    assert (robot.heading_by, robot.heading_joint) == ("waist", "waist_yaw")
     assert {"waist_pitch", "head_pan", "head_tilt"} <= set(robot.joint_names)
     for side in ("left", "right"):
         assert {
@@ -54,21 +54,21 @@ def test_collision_geometry_finds_an_arm_in_the_body(robot: RobotModel) -> None:
 
 def test_a_second_robot_loads_the_same_way(pointer: RobotModel) -> None:
     assert pointer.joint_names == ("turn", "nod", "arm_lift", "arm_bend")
-    assert pointer.waist_yaw == "turn"
+    assert pointer.heading_joint == "turn"
     assert pointer.joints[3].max_velocity == 1.5  # the config overrides the URDF's 2.0
     assert pointer.rest_pose[3] == pytest.approx(0.2)
     assert pointer.link_pose(pointer.rest_pose, "tip")[2, 3] < 1.25
 
 
 def test_bad_config_names_file_and_field(tmp_path: Path) -> None:
-    text = (DATA / "pointer.yaml").read_text().replace("waist_yaw: turn", "waist_yaw: spin")
+    text = (DATA / "pointer.yaml").read_text().replace("joint: turn", "joint: spin")
     (tmp_path / "pointer.urdf").write_text((DATA / "pointer.urdf").read_text())
     bad = tmp_path / "bad.yaml"
     bad.write_text(text)
-    with pytest.raises(InputError, match=r"bad.yaml: waist_yaw: 'spin'"):
+    with pytest.raises(InputError, match=r"bad.yaml: heading.joint: 'spin'"):
         load_robot(bad)
-    bad.write_text(text.replace("waist_yaw: spin", "waist_yaw: turn").replace("  nod: {", "  nodd: {"))
-    with pytest.raises(InputError, match="nod has no acceleration and jerk limits"):
+    bad.write_text(text.replace("joint: spin", "joint: turn").replace("  nod: {", "  nodd: {"))
+    with pytest.raises(InputError, match="nodd not actuated joints of the URDF"):
         load_robot(bad)
     with pytest.raises(InputError, match="unknown robot"):
         load_robot("no_such_robot")
@@ -99,7 +99,7 @@ def test_pinocchio_and_yourdfpy_agree_on_the_urdf(robot: RobotModel) -> None:
 
 
 def test_schemas_are_published(capsys: pytest.CaptureFixture[str]) -> None:
-    for name, field in (("robot", "waist_yaw"), ("clip", "keyframes")):
+    for name, field in (("robot", "heading"), ("clip", "keyframes")):
         assert run_cli(["schema", name]) == 0
         assert field in json.loads(capsys.readouterr().out)["properties"]
 

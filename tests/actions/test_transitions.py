@@ -137,7 +137,7 @@ def test_a_state_where_ruckigs_discrete_synchronisation_fails_is_still_planned(r
                   2.729163388776587, 2.7291633887765627, -3.6388845183687843, 3.6388845183687835]),
     )  # fmt: skip
     target = (robot.rest_pose.copy(), np.zeros(12), np.zeros(12))
-    target[0][robot.waist_yaw_index] = -0.34906585039886584
+    target[0][robot.heading_index] = -0.34906585039886584
     transition = TransitionPlanner(robot, 100.0).plan(start, target)
     np.testing.assert_allclose(transition.state(transition.duration)[0], target[0], atol=1e-9)
     np.testing.assert_allclose(transition.state(0.0)[0], start[0], atol=1e-9)

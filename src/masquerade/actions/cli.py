@@ -41,7 +41,35 @@ def robot(robot: RobotOption = "default", as_json: JsonFlag = False) -> None:
         values = (joint.lower, joint.upper, joint.max_velocity, joint.max_acceleration, joint.max_jerk, rest)
         table.add_row(joint.name, *(f"{v:g}" for v in values))
     Console().print(table)
-    typer.echo(f"waist yaw: {model.waist_yaw}; head: {model.head}; face screen: {model.face_screen}")
+    heading = f"heading: {model.heading_by} ({model.heading_joint})"
+    screen = model.face_screen or "none (a virtual screen at the head)"
+    typer.echo(f"{heading}; head: {model.head}; hands: {model.hands}; face screen: {screen}")
+
+
+@actions_app.command("init-robot")
+def init_robot(
+    urdf: Annotated[Path, typer.Argument(metavar="URDF", help="The robot's URDF file.")],
+    output: Annotated[Path, typer.Option("-o", "--output", help="Robot config to write (YAML).")],
+) -> None:
+    """Write a working robot config for a URDF: head, hands, arms, heading, limits, rest pose, camera."""
+    import warnings
+
+    from masquerade.actions.init_robot import config_yaml, guess_config
+
+    if not urdf.is_file():
+        raise InputError(f"{urdf}: no such file")
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")  # the notes below say the same
+        guess = guess_config(urdf, output)
+    atomic_write_text(output, config_yaml(guess))
+    config = guess.config
+    typer.echo(f"wrote {output}: robot {config.name}, {len(config.joints)} joints moved")
+    typer.echo(f"  head {config.head}, torso {config.torso}, hands {dict(config.hands)}")
+    typer.echo(f"  heading by {config.heading.by} ({config.heading.joint})")
+    typer.echo("check:")
+    for note in guess.notes:
+        typer.echo(f"  - {note}")
+    typer.echo(f"then: masquerade actions check --robot {output}")
 
 
 @actions_app.command("list")

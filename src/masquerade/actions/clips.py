@@ -246,9 +246,13 @@ def load_clip(path: Path, robot: RobotModel) -> Clip:
 
 
 def load_clips(robot: RobotModel, folder: Path | None = None) -> dict[str, Clip]:
-    """Every clip file (*.yaml) in a folder (default: the robot config's, else the shipped ones)."""
-    folder = folder or robot.motions_path or motions_folder() / robot.name
+    """Every clip file (*.yaml) in a folder (default: the robot config's, else the shipped ones for
+    the robot's name; none when there are none: the library solves its motions by IK)."""
+    given = folder or robot.motions_path
+    folder = given or motions_folder() / robot.name
     if not folder.is_dir():
+        if given is None:
+            return {}
         raise InputError(f"no motion clips for robot {robot.name!r}: {folder} is not a folder")
     clips = {}
     for path in sorted(folder.glob("*.yaml")):

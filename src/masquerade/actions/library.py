@@ -1,10 +1,15 @@
-"""The action library: every clip in 7 waist-yaw variants, each checked and, where needed, repaired.
+"""The action library: every clip in 7 heading variants, each checked and, where needed, repaired.
 
 The paper (§III-F) turns the robot toward the person by offsetting the waist yaw of every motion
 by θ_w = -π/3 + π·i/9, i = 0..6, with collision handling, giving 13 × 7 = 91 motions; at run time
-the person's heading picks the nearest variant. Here each variant is checked against the joint
-limits (a yaw that would leave them is clamped) and for self-collision with the URDF collision
-geometry (an arm that touches the body is lifted away from it over the touching stretch).
+the person's heading picks the nearest variant. Here the offset goes to the robot's heading joint
+(a waist yaw, the mobile base's yaw or the head's pan). Each variant is checked against the joint
+limits (an offset that would leave them is clamped) and for self-collision with the URDF collision
+geometry (an arm that touches the body is turned away from it over the touching stretch).
+
+A motion comes from the robot's own clip file when it has one (the default robot's are hand-keyed),
+else it is solved for the robot by inverse kinematics from its body-term description
+(`actions.gestures`).
 """
 
 from __future__ import annotations
@@ -21,9 +26,9 @@ from masquerade.actions.robot import RobotModel, load_robot
 from masquerade.io import InputError
 
 YAW_OFFSETS = tuple(-math.pi / 3 + math.pi * i / 9 for i in range(7))
+YAW_LIMIT_MARGIN = 1e-3  # rad: a clamped heading offset keeps this far inside the joint's limits
 COLLISION_RATE = 25.0  # Hz: self-collision samples along a clip
-REPAIR_STEP = 0.05  # rad added to a repair joint per attempt
-REPAIR_MAX = 1.0  # rad: give up lifting an arm beyond this
+REPAIR_LIFTS = (0.05, 0.1, 0.15, 0.2, 0.3, 0.4, 0.5, 0.65, 0.8, 1.0)  # rad tried in turn on a repair joint
 REPAIR_PAD = 0.5  # s: the lift starts and ends this long around the touching stretch
 
 
@@ -38,10 +43,13 @@ class Repair:
 
 
 def sampled_collisions(
-    robot: RobotModel, clip: Clip, rate: float = COLLISION_RATE
+    robot: RobotModel, clip: Clip, rate: float = COLLISION_RATE, within: tuple[float, float] | None = None
 ) -> list[tuple[float, str, str]]:
-    """(clip time, link, link) for every sample where two links are closer than the margin."""
+    """(clip time, link, link) for every sample (`within` a stretch of clip time) where two links
+    are closer than the margin."""
     times = clip.sample_times(rate)
+    if within is not None:
+        times = times[(times >= within[0]) & (times <= within[1])]
     positions = clip.sample(times)[0]
     return [
         (float(t), a, b) for t, q in zip(times, positions, strict=True) for a, b, _ in robot.collisions(q)
@@ -49,9 +57,11 @@ def sampled_collisions(
 
 
 def _yaw_variant(robot: RobotModel, clip: Clip, index: int, offset: float) -> tuple[Clip, list[Repair]]:
-    column = robot.waist_yaw_index
+    column = robot.heading_index
     yaw = clip.sample(clip.sample_times())[0][:, column]
-    low, high = robot.lower[column] - yaw.min(), robot.upper[column] - yaw.max()
+    # the peaks between the samples may reach a little further than the samples
+    low = robot.lower[column] + YAW_LIMIT_MARGIN - yaw.min()
+    high = robot.upper[column] - YAW_LIMIT_MARGIN - yaw.max()
     applied = min(max(offset, low), high)
     repairs = []
     if applied != offset:
@@ -60,7 +70,7 @@ def _yaw_variant(robot: RobotModel, clip: Clip, index: int, offset: float) -> tu
                 clip.name,
                 index,
                 "yaw_clamped",
-                f"waist yaw offset {offset:+.3f} rad clamped to {applied:+.3f}",
+                f"{robot.heading_joint} offset {offset:+.3f} rad clamped to {applied:+.3f}",
             )
         )
     offsets = np.zeros(len(robot.joints))
@@ -69,10 +79,11 @@ def _yaw_variant(robot: RobotModel, clip: Clip, index: int, offset: float) -> tu
 
 
 def lift_arms_clear(robot: RobotModel, clip: Clip, index: int) -> tuple[Clip, list[Repair]]:
-    """Raise each arm's repair joint over the keyframes around its collisions until none is left."""
+    """Turn each arm's repair joint away from the body over the keyframes around its collisions until
+    none is left."""
     repairs: list[Repair] = []
     touching = sampled_collisions(robot, clip)
-    for joint in robot.repair_joints:
+    for joint, sign in robot.repair_joints.items():
         links = robot.links_below(joint)
         column = robot.joint_names.index(joint)
         hits = [t for t, a, b in touching if a in links or b in links]
@@ -85,23 +96,31 @@ def lift_arms_clear(robot: RobotModel, clip: Clip, index: int) -> tuple[Clip, li
         rows = np.arange(lo, hi + 1)
         if clip.loop and (lo == 0 or hi == len(clip.times) - 1):
             rows = np.union1d(rows, [0, len(clip.times) - 1])  # a loop's last keyframe is its first
-        for step in range(1, int(REPAIR_MAX / REPAIR_STEP) + 1):
+        repaired = None
+        for lift in REPAIR_LIFTS:
             keyframes = clip.keyframes.copy()
-            keyframes[rows, column] = np.minimum(
-                keyframes[rows, column] + step * REPAIR_STEP, robot.upper[column]
+            keyframes[rows, column] = np.clip(
+                keyframes[rows, column] + sign * lift, robot.lower[column], robot.upper[column]
             )
-            candidate = clip.refit(keyframes, robot)
-            remaining = sampled_collisions(robot, candidate)
-            if not any(a in links or b in links for _, a, b in remaining):
-                lift = step * REPAIR_STEP
-                detail = f"{joint} +{lift:.2f} rad on keyframes {lo}..{hi} ({first:.2f}-{last:.2f} s)"
-                repairs.append(Repair(clip.name, index, "arm_lifted", detail))
-                clip, touching = candidate, remaining
+            try:
+                candidate = clip.refit(keyframes, robot)
+            except ValueError:  # turned this far, the curve between keyframes leaves the limits
                 break
-        else:
-            repairs.append(
-                Repair(clip.name, index, "unrepaired", f"{joint}: still touching at {hits[0]:.2f} s")
-            )
+            # the moved keyframes change the curve up to two keyframes on (through the velocities and
+            # accelerations at their neighbours): check that stretch
+            last_row = len(candidate.times) - 1
+            changed = (float(candidate.times[max(lo - 2, 0)]), float(candidate.times[min(hi + 2, last_row)]))
+            remaining = sampled_collisions(robot, candidate, within=None if clip.loop else changed)
+            if not any(a in links or b in links for _, a, b in remaining):
+                repaired = lift, candidate
+                break
+        if repaired is None:
+            repairs.append(Repair(clip.name, index, "unrepaired", f"{joint}: still touching at {hits[0]:.2f} s"))
+            continue
+        lift, clip = repaired
+        touching = sampled_collisions(robot, clip)
+        detail = f"{joint} {sign * lift:+.2f} rad on keyframes {lo}..{hi} ({first:.2f}-{last:.2f} s)"
+        repairs.append(Repair(clip.name, index, "arm_lifted", detail))
     return clip, repairs
 
 
@@ -145,8 +164,10 @@ def load_library(
     folder: Path | None = None,
     motion_names: Sequence[str] | None = None,
 ) -> ActionLibrary:
-    """The library of a robot from its clip folder; every motion in `motion_names` (default: the
-    default vocabulary's) must have a clip."""
+    """The library of a robot: its own clips, and the other motions of `motion_names` (default: the
+    default vocabulary's) solved by IK from their body-term descriptions."""
+    from masquerade.actions.gestures import GestureSolver, gesture
+
     model = robot if isinstance(robot, RobotModel) else load_robot(robot)
     clips = load_clips(model, folder)
     if motion_names is None:
@@ -154,8 +175,18 @@ def load_library(
 
         motion_names = default_vocabulary().motion_names
     missing = [name for name in motion_names if name not in clips]
+    unknown = [name for name in missing if gesture(name) is None]
+    if unknown:
+        raise InputError(f"robot {model.name}: no clip and no body-term description for {', '.join(unknown)}")
     if missing:
-        raise InputError(f"robot {model.name}: no clip for {', '.join(missing)}")
+        solver = GestureSolver(model)
+        for name in missing:
+            described = gesture(name)
+            assert described is not None
+            try:
+                clips[name] = solver.solve(described)
+            except ValueError as error:
+                raise InputError(str(error)) from None
     return ActionLibrary(
         model, {name: clips[name] for name in (*motion_names, *sorted(set(clips) - set(motion_names)))}
     )

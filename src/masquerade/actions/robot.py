@@ -1,14 +1,21 @@
 """The robot model: a URDF for the body and a small config for what URDF lacks.
 
 The URDF gives joints, position and velocity limits, and the collision geometry; the config
-(`masquerade.robot/1`, YAML) adds acceleration and jerk limits, the waist yaw joint, the rest pose,
-the face screen and which joints push a limb away from the body. yourdfpy reads the URDF;
-pinocchio (with coal) does forward kinematics and self-collision on the same file.
+(`masquerade.robot/1`, YAML; `masquerade actions init-robot` writes one) names the joints the
+library moves with their acceleration and jerk limits, how the robot turns toward a person (a waist
+joint, the mobile base or the head), the head, hands and torso links, the rest pose, the face screen
+and which joints push a limb away from the body. The URDF is first prepared (`actions.urdf`: meshes
+resolved or approximated, other joints frozen, a base-yaw joint added); yourdfpy reads the result,
+pinocchio (with coal) does forward kinematics and self-collision on the same text.
 """
 
 from __future__ import annotations
 
+import hashlib
 import importlib
+import io
+import os
+import warnings
 from functools import cached_property
 from importlib import resources
 from pathlib import Path
@@ -18,7 +25,8 @@ import numpy as np
 from pydantic import BaseModel, ConfigDict, Field, PositiveFloat
 
 from masquerade.actions.commands import JointSpec
-from masquerade.io import InputError, load_model
+from masquerade.actions.urdf import prepared_urdf, with_screen
+from masquerade.io import InputError, atomic_write_text, load_model
 
 DEFAULT_ROBOT = "default"
 
@@ -40,6 +48,17 @@ class JointLimits(BaseModel):
     max_velocity: PositiveFloat | None = None
 
 
+class Heading(BaseModel):
+    """How the robot turns toward a person: the joint whose offset makes the 7 heading variants."""
+
+    model_config = ConfigDict(frozen=True, extra="forbid")
+    by: Literal["waist", "base", "head"] = Field(
+        description="waist: a waist or torso yaw joint; base: the mobile base turns (a base-yaw joint, "
+        "added to the model when the URDF has none; drivers send it as a base rotation); head: the head alone."
+    )
+    joint: str = Field("base_yaw", description="The yaw joint (for `base`, a URDF joint or the virtual one).")
+
+
 class RobotConfig(BaseModel):
     """The robot config file beside a URDF."""
 
@@ -47,18 +66,32 @@ class RobotConfig(BaseModel):
     format: Literal["masquerade.robot/1"] = "masquerade.robot/1"
     name: str = Field(pattern=r"^[A-Za-z0-9_\-]+$")
     urdf: str = Field(description="URDF file, relative to this config.")
-    waist_yaw: str = Field(description="The joint that turns the upper body toward a person.")
+    heading: Heading
     head: str = Field(description="The head link.")
-    face_screen: str = Field(description="The link of the screen that shows the face.")
-    hands: dict[str, str] = Field(default_factory=dict, description="Hand links by side: left, right.")
+    torso: str | None = Field(None, description="The chest link the arms hang from (motions lean it).")
+    face_screen: str | None = Field(
+        None, description="The link of the screen that shows the face; none: a virtual screen at the head."
+    )
+    hands: dict[Literal["left", "right"], str] = Field(
+        default_factory=dict, description="Hand links by side: left, right."
+    )
+    front: float = Field(
+        0.0, description="Yaw of the body's front in the base frame (rad): 0 when the base frame follows REP-103."
+    )
     camera_position: tuple[float, float, float] = Field(
         (0.0, 0.0, 1.2),
         description="Where the body-tracking camera sits in the base frame (m); gaze is measured from it.",
     )
-    joints: dict[str, JointLimits] = Field(description="Every actuated joint of the URDF.")
+    joints: dict[str, JointLimits] = Field(
+        description="The joints the library moves; the URDF's other joints are held at 0 (within limits)."
+    )
     rest_pose: dict[str, float] = Field(default_factory=dict, description="Joints not named rest at 0.")
-    repair_joints: list[str] = Field(
-        default_factory=list, description="Raising one moves the links below it away from the body."
+    repair_joints: dict[str, Literal[-1, 1]] = Field(
+        default_factory=dict,
+        description="Turning one in this direction (+1 or -1) moves the links below it away from the body.",
+    )
+    package_dirs: list[str] = Field(
+        default_factory=list, description="Folders holding the ROS packages the URDF's meshes name."
     )
     motions: str | None = Field(
         None, description="Folder of this robot's clips, relative to this config (default: the shipped ones)."
@@ -103,10 +136,28 @@ class RobotModel:
         where = str(self.config_path)
         if not self.urdf_path.is_file():
             raise InputError(f"{where}: urdf: no such file {self.urdf_path}")
+        base_yaw = config.heading.joint if config.heading.by == "base" else None
         try:
-            self.urdf = yourdfpy.URDF.load(str(self.urdf_path))
-        except Exception as error:  # yourdfpy raises many kinds on a bad file
+            self.prepared = prepared_urdf(
+                self.urdf_path.read_text(),
+                self.urdf_path.parent,
+                moved=set(config.joints),
+                held={},
+                package_dirs=[self.config_path.parent / d for d in config.package_dirs],
+                base_yaw=base_yaw,
+            )
+            self.urdf = yourdfpy.URDF.load(
+                io.StringIO(self.prepared.text), build_scene_graph=True, load_meshes=False
+            )
+        except Exception as error:  # ElementTree and yourdfpy raise many kinds on a bad file
             raise InputError(f"{self.urdf_path}: not a valid URDF: {error}") from None
+        if self.prepared.approximated_links:
+            warnings.warn(
+                f"{self.urdf_path.name}: meshes of {len(self.prepared.approximated_links)} links do not "
+                f"resolve ({', '.join(self.prepared.approximated_links[:4])}...): their collision geometry "
+                "is approximated by cylinders along the links; give package_dirs for the real shapes",
+                stacklevel=2,
+            )
         self.joints = self._joint_specs(where)
         self.joint_names = tuple(joint.name for joint in self.joints)
         self.lower = np.array([j.lower for j in self.joints])
@@ -114,18 +165,19 @@ class RobotModel:
         self.max_velocity = np.array([j.max_velocity for j in self.joints])
         self.max_acceleration = np.array([j.max_acceleration for j in self.joints])
         self.max_jerk = np.array([j.max_jerk for j in self.joints])
-        self.waist_yaw = self._known_joint(config.waist_yaw, f"{where}: waist_yaw")
-        self.waist_yaw_index = self.joint_names.index(self.waist_yaw)
-        self.repair_joints = tuple(
-            self._known_joint(j, f"{where}: repair_joints") for j in config.repair_joints
-        )
+        self.heading_by = config.heading.by
+        self.heading_joint = self._known_joint(config.heading.joint, f"{where}: heading.joint")
+        self.heading_index = self.joint_names.index(self.heading_joint)
+        self.repair_joints = {
+            self._known_joint(j, f"{where}: repair_joints"): float(sign) for j, sign in config.repair_joints.items()
+        }
         links = set(self.urdf.link_map)
-        for field, link in [("head", config.head), ("face_screen", config.face_screen)] + [
-            (f"hands.{side}", link) for side, link in config.hands.items()
-        ]:
-            if link not in links:
+        named = [("head", config.head), ("face_screen", config.face_screen), ("torso", config.torso)]
+        for field, link in named + [(f"hands.{side}", link) for side, link in config.hands.items()]:
+            if link is not None and link not in links:
                 raise InputError(f"{where}: {field}: {link!r} is not a link of {self.urdf_path.name}")
         self.head = config.head
+        self.torso = config.torso
         self.face_screen = config.face_screen
         self.hands = dict(config.hands)
         rest = np.zeros(len(self.joints))
@@ -137,6 +189,55 @@ class RobotModel:
         rest = np.clip(rest, self.lower, self.upper)
         rest.flags.writeable = False
         self.rest_pose = rest
+
+    @cached_property
+    def display_urdf_path(self) -> Path:
+        """A URDF file the viewer can show: the robot's own, or the prepared one (with a screen at the
+        head if the robot has none) written once into the user's cache."""
+        if not self.prepared.changed and self.face_screen is not None:
+            return self.urdf_path
+        text = self.prepared.text
+        if self.face_screen is None:
+            text = with_screen(text, self.head, self.screen_pose())
+        digest = hashlib.sha256(text.encode()).hexdigest()[:16]
+        cache = Path(os.environ.get("XDG_CACHE_HOME") or Path.home() / ".cache") / "masquerade" / "robots"
+        path = cache / f"{self.name}-{digest}.urdf"
+        if not path.is_file():
+            cache.mkdir(parents=True, exist_ok=True)
+            atomic_write_text(path, text)
+        return path
+
+    def screen_pose(self) -> np.ndarray:
+        """Where a virtual face screen goes in the head's frame: in front of the head at rest, upright
+        and facing forward (+x of the base) whatever the head link's own axes are."""
+        head = self.link_pose(self.rest_pose, self.head)
+        target = np.eye(4)
+        target[:3, 3] = head[:3, 3] + np.array([self.head_radius() + 0.01, 0.0, 0.0])
+        return np.linalg.inv(head) @ target
+
+    def head_radius(self) -> float:
+        """How far the head's collision shapes reach in front of the head link's origin at rest (m)."""
+        pinocchio, model, data, geometry, geometry_data, _ = self._pinocchio
+        frame = model.getFrameId(self.head)
+        joint = model.frames[frame].parentJoint
+        pinocchio.updateGeometryPlacements(
+            model, data, geometry, geometry_data, self._configuration(self.rest_pose)
+        )
+        head = self.link_pose(self.rest_pose, self.head)[:3, 3]
+        reach = 0.05
+        for index, shape in enumerate(geometry.geometryObjects):
+            if shape.parentJoint != joint:
+                continue
+            shape.geometry.computeLocalAABB()
+            box = shape.geometry.aabb_local
+            placement = geometry_data.oMg[index]
+            corners = np.array([[x, y, z] for x in (box.min_[0], box.max_[0]) for y in (box.min_[1], box.max_[1])
+                                for z in (box.min_[2], box.max_[2])])
+            world = corners @ np.asarray(placement.rotation).T + np.asarray(placement.translation)
+            near = np.abs(world[:, 1] - head[1]) < 0.1
+            if near.any():
+                reach = max(reach, float(np.max(world[near, 0] - head[0])))
+        return min(reach, 0.3)
 
     def _known_joint(self, name: str, field: str) -> str:
         if name not in self.urdf.actuated_joint_names:
@@ -177,8 +278,14 @@ class RobotModel:
     @cached_property
     def _pinocchio(self) -> tuple[Any, Any, Any, Any, Any, np.ndarray]:
         pinocchio = optional_import("pinocchio")
-        model = pinocchio.buildModelFromUrdf(str(self.urdf_path))
-        geometry = pinocchio.buildGeomFromUrdf(model, str(self.urdf_path), pinocchio.COLLISION)
+        model = pinocchio.buildModelFromXML(self.prepared.text)
+        geometry = pinocchio.buildGeomFromUrdfString(model, self.prepared.text, pinocchio.COLLISION)
+        coal = optional_import("coal")
+        for shape in geometry.geometryObjects:
+            if isinstance(shape.geometry, coal.BVHModelBase):
+                # a mesh's convex hull: twice as fast to test as the triangles, and on the safe side
+                shape.geometry.buildConvexRepresentation(False)
+                shape.geometry = shape.geometry.convex
         allowed = {frozenset(pair) for pair in self.config.allowed_collisions}
         parents = model.parents
         objects = geometry.geometryObjects
@@ -230,13 +337,14 @@ class RobotModel:
         configuration = self._configuration(np.asarray(q))
         if not pinocchio.computeCollisions(model, data, geometry, geometry_data, configuration, False):
             return []  # the common case, answered without measuring every distance
-        pinocchio.computeDistances(model, data, geometry, geometry_data, configuration)
         found = []
-        for pair, result in zip(geometry.collisionPairs, geometry_data.distanceResults, strict=True):
-            if result.min_distance < self.config.collision_margin:
+        for index, result in enumerate(geometry_data.collisionResults):
+            if result.isCollision():
+                pinocchio.computeDistance(geometry, geometry_data, index)
+                pair = geometry.collisionPairs[index]
                 a = self._link_of(geometry.geometryObjects[pair.first].name)
                 b = self._link_of(geometry.geometryObjects[pair.second].name)
-                found.append((a, b, float(result.min_distance)))
+                found.append((a, b, float(geometry_data.distanceResults[index].min_distance)))
         return found
 
     def links_below(self, joint: str) -> frozenset[str]:
@@ -257,8 +365,9 @@ class RobotModel:
         return {
             "name": self.name,
             "urdf": str(self.urdf_path),
-            "waist_yaw": self.waist_yaw,
+            "heading": {"by": self.heading_by, "joint": self.heading_joint},
             "head": self.head,
+            "torso": self.torso,
             "face_screen": self.face_screen,
             "hands": self.hands,
             "rest_pose": dict(zip(self.joint_names, (float(v) for v in self.rest_pose), strict=True)),

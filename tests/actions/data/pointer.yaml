@@ -1,7 +1,7 @@
 format: masquerade.robot/1
 name: pointer
 urdf: pointer.urdf
-waist_yaw: turn
+heading: {by: waist, joint: turn}
 head: face
 face_screen: face
 hands: {right: tip}

@@ -2,8 +2,10 @@
 format: masquerade.robot/1
 name: default
 urdf: default.urdf
-waist_yaw: waist_yaw
+# It turns toward a person with its waist.
+heading: {by: waist, joint: waist_yaw}
 head: head
+torso: torso
 face_screen: face_screen
 hands: {left: left_hand, right: right_hand}
 # The body-tracking camera, fixed on the base just above the face screen (as the paper's ZED 2i).
@@ -29,5 +31,5 @@ rest_pose:
   left_elbow: 0.3
   right_elbow: 0.3
 # Raising one of these joints moves every link below it away from the body: the collision repair.
-repair_joints: [left_shoulder_roll, right_shoulder_roll]
+repair_joints: {left_shoulder_roll: 1, right_shoulder_roll: 1}
 collision_margin: 0.005

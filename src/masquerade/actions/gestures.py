@@ -1,0 +1,443 @@
+"""The 13 motions in body terms, solved for any robot by inverse kinematics.
+
+Each motion is described once, as keyframes of where the hands go, where the head looks and how far
+the torso leans, and when. Hand targets are relative to the robot's own body: `forward` and `up` in
+arm lengths from the shoulder (or the head), `across` in half shoulder widths from the body's midline
+towards the hand's own side (1: in line with its shoulder, 0: on the midline, below 0: across it).
+The gaze is (down, left) in radians from the head's rest orientation, in the base frame; the lean
+turns the torso forward from its rest. `main` is the right hand when the robot has one, `other` the
+opposite hand; a robot with one arm makes the main hand's part of every motion.
+
+`solve_gesture` turns the keyframes into joint positions with pink (differential IK on pinocchio:
+weighted frame and posture tasks in a small QP inside the joint limits), from each keyframe's
+solution to the next, so the robot's own arm length, joint axes and limits decide how the motion
+looks on it; the library then checks and repairs it as it does every clip.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from dataclasses import dataclass, replace
+from typing import Any, Literal
+
+import numpy as np
+
+from masquerade.actions.clips import Clip
+from masquerade.actions.robot import RobotModel, optional_import
+
+Anchor = Literal["shoulder", "head"]
+ARM_JOINTS = 4  # joints from the shoulder that IK moves: shoulder (3) and elbow; the rest are the wrist
+IK_STEP = 0.1  # s of the differential IK's time step: with unit gain, one Gauss-Newton step
+IK_ITERATIONS = 60
+IK_TOLERANCE = 1e-4  # rad (or m) of the largest joint change when a keyframe is solved
+LIMIT_MARGINS = (0.05, 0.1, 0.2, 0.3)  # rad kept free inside the joint limits, tried in turn until the
+# curve between keyframes (which may bulge past them) stays inside
+CLEARING_PUSHES = (0.0, 0.05, 0.1, 0.15, 0.2, 0.3)  # arm lengths a touching hand target moves forward
+HAND_COST, GAZE_COST, LEAN_COST, POSTURE_COST = 1.0, 0.3, 0.5, 1e-2
+
+
+@dataclass(frozen=True)
+class Hand:
+    """Where a hand goes (see the module docstring for the units)."""
+
+    forward: float
+    across: float
+    up: float
+    anchor: Anchor = "shoulder"
+
+
+@dataclass(frozen=True)
+class Key:
+    """One keyframe: `None` keeps the previous target, `REST` releases it (the joints go back to rest)."""
+
+    t: float
+    main: Hand | None | Literal["rest"] = None
+    other: Hand | None | Literal["rest"] = None
+    gaze: tuple[float, float] | None | Literal["rest"] = None
+    lean: float | None | Literal["rest"] = None
+    rest: bool = False  # the whole robot at its rest pose
+
+
+@dataclass(frozen=True)
+class Gesture:
+    name: str
+    keys: tuple[Key, ...]
+    loop_duration: float | None = None  # loops only: when the motion is back at its first keyframe
+    description: str = ""
+
+
+REST = "rest"
+
+
+def _swings(t0: float, period: float, count: int, hand: str, a: Hand, b: Hand, **extra: Any) -> list[Key]:
+    """`count` half-swings of one hand between two targets, one every `period` s from t0."""
+    return [Key(t0 + i * period, **{hand: a if i % 2 == 0 else b}, **extra) for i in range(count)]
+
+
+def _both(hand: Hand) -> dict[str, Hand]:
+    return {"main": hand, "other": hand}
+
+
+GESTURES: tuple[Gesture, ...] = (
+    Gesture(
+        "small_bow",
+        (Key(0.0, rest=True), Key(1.0, lean=0.35, gaze=(0.65, 0.0)), Key(1.6), Key(2.7, rest=True)),
+        description="the torso bends forward, the eyes drop, a breath at the bottom, upright again",
+    ),
+    Gesture(
+        "wave_hand_big",
+        (
+            Key(0.0, rest=True),
+            Key(1.2, main=Hand(0.15, 1.3, 0.85), gaze=(-0.1, 0.0)),
+            *_swings(1.7, 0.5, 6, "main", Hand(0.15, 2.0, 0.75), Hand(0.15, 0.6, 0.85)),
+            Key(5.0, rest=True),
+        ),
+        description="the main hand shoots up high and swings wide, side to side",
+    ),
+    Gesture(
+        "wave_hand_small",
+        (
+            Key(0.0, rest=True),
+            Key(1.0, main=Hand(0.4, 0.9, 0.05), gaze=(0.1, 0.0)),
+            *_swings(1.45, 0.45, 5, "main", Hand(0.4, 1.35, 0.1), Hand(0.4, 0.5, 0.05)),
+            Key(4.3, rest=True),
+        ),
+        description="the main hand comes up in front of the chest and sways side to side",
+    ),
+    Gesture(
+        "push_away",
+        (
+            Key(0.0, rest=True),
+            Key(0.9, **_both(Hand(0.8, 0.75, 0.0)), lean=-0.1),
+            Key(1.4, **_both(Hand(0.45, 0.75, -0.05))),
+            Key(1.9, **_both(Hand(0.85, 0.75, 0.0))),
+            Key(2.6),
+            Key(3.8, rest=True),
+        ),
+        description="both palms push forward twice, the body leaning back",
+    ),
+    Gesture(
+        "cross_arms",
+        (
+            Key(0.0, rest=True),
+            Key(1.2, main=Hand(0.35, -0.2, -0.3), other=Hand(0.3, -0.2, -0.5), gaze=(-0.1, 0.35)),
+            Key(3.5),
+            Key(4.8, rest=True),
+        ),
+        description="the forearms fold across the chest, one above the other, the head turns aside",
+    ),
+    Gesture(
+        "hide_away",
+        (
+            Key(0.0, rest=True),
+            Key(1.0, **_both(Hand(0.35, 0.4, -0.05, "head")), lean=-0.15, gaze=(0.2, 0.35)),
+            Key(2.0),
+            Key(2.4, main=Hand(0.35, 1.0, -0.05, "head")),
+            Key(2.9, main=Hand(0.35, 0.4, -0.05, "head")),
+            Key(3.6),
+            Key(4.6, rest=True),
+        ),
+        description="lean back, turn the head away and cover the face with both hands, peek once",
+    ),
+    Gesture(
+        "cry",
+        (
+            Key(0.0, rest=True),
+            Key(1.0, **_both(Hand(0.35, 0.35, -0.1, "head")), lean=0.12, gaze=(0.4, 0.0)),
+            *(
+                Key(1.4 + 0.3 * i, **_both(Hand(0.35, 0.35, -0.1 + (0.05 if i % 2 == 0 else 0.0), "head")))
+                for i in range(6)
+            ),
+            Key(4.2, rest=True),
+        ),
+        description="both hands come up to the face, the head drops, the shoulders shake",
+    ),
+    Gesture(
+        "look_around",
+        (
+            Key(0.0, rest=True),
+            Key(1.6, gaze=(0.0, 0.6)),
+            Key(2.4, gaze=(-0.15, 0.45)),
+            Key(4.2, gaze=(0.1, -0.6)),
+            Key(5.6, gaze=(0.0, 0.0)),
+        ),
+        loop_duration=6.4,
+        description="the head sweeps the room from side to side, with a glance up and down",
+    ),
+    Gesture(
+        "read_book",
+        (
+            Key(0.0, **_both(Hand(0.45, 0.4, -0.3)), gaze=(0.55, 0.12)),
+            Key(1.8, gaze=(0.6, -0.12)),
+            Key(2.4, gaze=(0.55, 0.12)),
+            Key(4.2, gaze=(0.6, -0.12)),
+        ),
+        loop_duration=4.8,
+        description="an imaginary book held in both hands in front, the eyes down following the lines",
+    ),
+    Gesture(
+        "attract_closer",
+        (
+            Key(0.0, rest=True),
+            *_swings(1.0, 0.55, 5, "main", Hand(0.75, 0.8, 0.0), Hand(0.3, 0.8, 0.15)),
+            Key(4.4, rest=True),
+        ),
+        description="the main hand reaches toward the person and curls back, to and fro: come here",
+    ),
+    Gesture(
+        "teasing",
+        (
+            Key(0.0, rest=True),
+            Key(1.0, **_both(Hand(0.05, 1.05, 0.1, "head"))),
+            *(
+                Key(
+                    1.4 + 0.35 * i,
+                    **_both(Hand(0.05 + (0.12 if i % 2 == 0 else 0.0), 1.05, 0.1, "head")),
+                    gaze=(0.0, 0.15 if i % 2 == 0 else -0.15),
+                )
+                for i in range(6)
+            ),
+            Key(4.6, rest=True),
+        ),
+        description="the hands go up beside the head like donkey ears and wiggle, the head bobs",
+    ),
+    Gesture(
+        "yawn",
+        (
+            Key(0.0, rest=True),
+            Key(1.5, **_both(Hand(0.1, 1.2, 0.9)), gaze=(-0.35, 0.0), lean=-0.05),
+            Key(3.0),
+            Key(4.8, rest=True),
+        ),
+        description="both arms stretch high overhead, the head tips back, then they sag",
+    ),
+    Gesture(
+        "standstill",
+        (Key(0.0, rest=True), Key(1.5, lean=0.015), Key(3.0, lean=0.0)),
+        loop_duration=3.5,
+        description="standing calm: only breathing, the chest rising a little",
+    ),
+)
+
+
+def gesture(name: str) -> Gesture | None:
+    return next((g for g in GESTURES if g.name == name), None)
+
+
+@dataclass(frozen=True)
+class Body:
+    """The robot's body measured at its rest pose, in its front frame (the base frame turned by the
+    config's `front`, so x is where the body faces): what the targets scale by."""
+
+    shoulders: Mapping[str, np.ndarray]  # by side
+    arm_length: float
+    shoulder_width: float
+    midline: float  # y of the body's midline
+    head: np.ndarray
+    front: np.ndarray  # 3×3: front frame → base frame
+
+
+def arm_chain(robot: RobotModel, hand: str) -> list[str]:
+    """The moved joints from the torso (or the root) down to a hand link, top first."""
+    parent_joint = {j.child: j for j in robot.urdf.robot.joints}
+    chain = []
+    link = hand
+    while link in parent_joint and link != robot.torso:
+        joint = parent_joint[link]
+        if joint.name in robot.joint_names and joint.name != robot.heading_joint:
+            chain.append(joint.name)
+        link = joint.parent
+    return chain[::-1]
+
+
+def measure_body(robot: RobotModel) -> Body:
+    """Shoulders (the first arm joint of each arm), arm length (the joints' spacing down to the hand),
+    shoulder width and the midline (the head's y; a one-armed robot mirrors its shoulder there)."""
+    rest = robot.rest_pose
+    front = _rotation(0.0, robot.config.front)
+
+    def at(link: str) -> np.ndarray:
+        return front.T @ robot.link_pose(rest, link)[:3, 3]
+
+    head = at(robot.head)
+    shoulders, lengths = {}, []
+    for side, hand in robot.hands.items():
+        chain = arm_chain(robot, hand)
+        if not chain:
+            continue
+        points = [at(robot.urdf.joint_map[j].child) for j in chain]
+        points.append(at(hand))
+        shoulders[side] = points[0]
+        lengths.append(sum(float(np.linalg.norm(b - a)) for a, b in zip(points, points[1:], strict=False)))
+    if not shoulders:
+        raise ValueError(f"robot {robot.name}: no arm joints between the torso and the hands")
+    midline = float(head[1])
+    if len(shoulders) == 2:
+        width = float(abs(shoulders["left"][1] - shoulders["right"][1]))
+    else:
+        width = 2 * abs(float(next(iter(shoulders.values()))[1]) - midline)
+    arm = float(np.mean(lengths))
+    return Body(shoulders, arm, max(width, 0.25 * arm), midline, head, front)
+
+
+def _sides(robot: RobotModel) -> dict[str, str]:
+    """Which side plays the main and the other hand."""
+    main = "right" if "right" in robot.hands else "left"
+    roles = {"main": main}
+    other = "left" if main == "right" else "right"
+    if other in robot.hands:
+        roles["other"] = other
+    return roles
+
+
+def hand_target(body: Body, side: str, hand: Hand) -> np.ndarray:
+    """A hand target in the base frame."""
+    sign = 1.0 if side == "left" else -1.0
+    origin = body.shoulders[side] if hand.anchor == "shoulder" else body.head
+    return body.front @ np.array(
+        [
+            origin[0] + hand.forward * body.arm_length,
+            body.midline + sign * hand.across * body.shoulder_width / 2,
+            origin[2] + hand.up * body.arm_length,
+        ]
+    )
+
+
+def _rotation(down: float, left: float) -> np.ndarray:
+    cy, sy, cp, sp = np.cos(left), np.sin(left), np.cos(down), np.sin(down)
+    yaw = np.array([[cy, -sy, 0.0], [sy, cy, 0.0], [0.0, 0.0, 1.0]])
+    pitch = np.array([[cp, 0.0, sp], [0.0, 1.0, 0.0], [-sp, 0.0, cp]])
+    return yaw @ pitch
+
+
+class GestureSolver:
+    """Solves gestures for one robot with pink; the heading joint stays at 0 when it turns the base."""
+
+    def __init__(self, robot: RobotModel) -> None:
+        self.pinocchio = optional_import("pinocchio")
+        self.pink = optional_import("pink")
+        self.robot = robot
+        self.body = measure_body(robot)
+        pinocchio = self.pinocchio
+        model = robot._pinocchio[1]
+        full_rest = robot._configuration(robot.rest_pose)
+        # the base does not turn for a gesture, and the wrists keep their rest: the shoulder and the
+        # elbow place the hand, as a person's do, and a wrist bent by IK would fold into the forearm
+        held = {robot.heading_joint} if robot.heading_by == "base" else set()
+        for hand in robot.hands.values():
+            held.update(arm_chain(robot, hand)[ARM_JOINTS:])
+        self.names = [n for n in robot.joint_names if n not in held]
+        locked = [model.getJointId(n) for n in robot.joint_names if n in held]
+        self.model = pinocchio.buildReducedModel(model, locked, full_rest) if locked else model
+        self.index_q = np.array([self.model.joints[self.model.getJointId(n)].idx_q for n in self.names])
+        self.columns = np.array([robot.joint_names.index(n) for n in self.names])
+        self.rest_q = pinocchio.neutral(self.model)
+        self.rest_q[self.index_q] = robot.rest_pose[self.columns]
+        configuration = self.pink.Configuration(self.model, self.model.createData(), self.rest_q)
+        self.rest_rotation = {
+            link: configuration.get_transform_frame_to_world(link).rotation.copy()
+            for link in (robot.head, robot.torso)
+            if link is not None
+        }
+        self.limits = [self.pink.limits.ConfigurationLimit(self.model, config_limit_gain=0.6)]
+
+    def _tasks(self, targets: dict[str, Any]) -> list[Any]:
+        tasks = self.pink.tasks
+        pinocchio = self.pinocchio
+        posture = tasks.PostureTask(cost=POSTURE_COST)
+        posture.set_target(self.rest_q)
+        found = [posture]
+        for role, side in _sides(self.robot).items():
+            hand = targets.get(role)
+            if isinstance(hand, Hand):
+                task = tasks.FrameTask(self.robot.hands[side], position_cost=HAND_COST, orientation_cost=0.0)
+                task.set_target(pinocchio.SE3(np.eye(3), hand_target(self.body, side, hand)))
+                found.append(task)
+        gaze, lean = targets.get("gaze"), targets.get("lean")
+        if isinstance(gaze, tuple):
+            task = tasks.FrameTask(self.robot.head, position_cost=0.0, orientation_cost=GAZE_COST)
+            rotation = self._turn(*gaze) @ self.rest_rotation[self.robot.head]
+            task.set_target(pinocchio.SE3(rotation, np.zeros(3)))
+            found.append(task)
+        if isinstance(lean, float) and self.robot.torso is not None:
+            task = tasks.FrameTask(self.robot.torso, position_cost=0.0, orientation_cost=LEAN_COST)
+            rotation = self._turn(lean, 0.0) @ self.rest_rotation[self.robot.torso]
+            task.set_target(pinocchio.SE3(rotation, np.zeros(3)))
+            found.append(task)
+        return found
+
+    def _turn(self, down: float, left: float) -> np.ndarray:
+        """A rotation in the base frame that turns the body's front down and to its left."""
+        front = self.body.front
+        return front @ _rotation(down, left) @ front.T
+
+    def solve_pose(self, targets: dict[str, Any], start: np.ndarray) -> np.ndarray:
+        """Reduced joint positions reaching the targets as well as the joints allow, from `start`."""
+        configuration = self.pink.Configuration(self.model, self.model.createData(), start.copy())
+        tasks = self._tasks(targets)
+        for _ in range(IK_ITERATIONS):
+            velocity = self.pink.solve_ik(configuration, tasks, IK_STEP, solver="daqp", limits=self.limits)
+            configuration.integrate_inplace(velocity, IK_STEP)
+            if np.max(np.abs(velocity)) * IK_STEP < IK_TOLERANCE:
+                break
+        return np.asarray(configuration.q)
+
+    def full(self, q: np.ndarray) -> np.ndarray:
+        """The robot's joint vector for reduced IK positions."""
+        row = self.robot.rest_pose.copy()
+        row[self.columns] = q[self.index_q]
+        return row
+
+    def solve_clear(self, targets: dict[str, Any], start: np.ndarray) -> np.ndarray:
+        """`solve_pose`, with the hands' targets moved forward, away from the body, in steps while
+        the pose touches itself (a hand in the face, a forearm in the chest)."""
+        for push in CLEARING_PUSHES:
+            moved = {
+                name: replace(value, forward=value.forward + push) if isinstance(value, Hand) else value
+                for name, value in targets.items()
+            }
+            q = self.solve_pose(moved, start)
+            if not self.robot.collisions(self.full(q)):
+                break
+        return q
+
+    def solve(self, gesture: Gesture) -> Clip:
+        """The gesture as a clip of this robot: IK keyframes, kept inside the limits, time-scaled."""
+        robot = self.robot
+        targets: dict[str, Any] = {}
+        q = self.rest_q.copy()
+        rows, times, at_rest = [], [], []
+        for key in gesture.keys:
+            if key.rest:
+                targets = {}
+                q = self.rest_q.copy()
+            else:
+                before = dict(targets)
+                for name in ("main", "other", "gaze", "lean"):
+                    value = getattr(key, name)
+                    if value == REST:
+                        targets.pop(name, None)
+                    elif value is not None:
+                        targets[name] = value
+                if targets != before or not times:
+                    q = self.solve_clear(targets, q)  # else a hold: exactly the same pose
+            rows.append(self.full(q))
+            times.append(key.t)
+            at_rest.append(key.rest)
+        loop = gesture.loop_duration is not None
+        if gesture.loop_duration is not None:
+            times.append(gesture.loop_duration)
+            rows.append(rows[0])
+            at_rest.append(at_rest[0])
+        keyframes = np.array(rows)
+        source = "solved by IK from its body-term description"
+        for margin in LIMIT_MARGINS:
+            room = np.minimum(margin, (robot.upper - robot.lower) / 10)
+            inside = np.clip(keyframes, robot.lower + room, robot.upper - room)
+            inside[at_rest] = keyframes[at_rest]  # the rest pose as configured, even at a limit
+            try:
+                return Clip.fit(gesture.name, np.array(times), inside, robot, loop=loop, source=source)
+            except ValueError as error:
+                failure = error
+        raise ValueError(f"{gesture.name} on robot {robot.name}: {failure}")
+

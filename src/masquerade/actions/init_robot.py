@@ -1,0 +1,384 @@
+"""`masquerade actions init-robot URDF`: a working robot config guessed from a URDF alone.
+
+The guesses follow the URDF's tree and its geometry at the zero pose, with link names only as hints:
+
+- the head: the deepest link named like a head (else the highest link);
+- the torso: the first link above the head from which limbs of three or more moving joints branch;
+  those limbs are the arms, each ending at the link after its last joint in series (where fingers
+  branch off or the chain ends), or a fixed link below it named like a hand;
+- the moved joints: the arms', the head's and the torso's revolute joints (prismatic lifts, wheels,
+  fingers and legs are held);
+- the heading: a torso joint turning about the vertical (waist), else the mobile base when the URDF
+  has wheels (continuous joints), else a head joint turning about the vertical, else the base;
+- acceleration and jerk limits from the velocity limits (the URDF has none), the rest pose solved by
+  IK with the hands hanging beside the body, link pairs already touching at rest allowed, the arm
+  joint that turns each arm sideways as its collision repair, the camera at the head.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import re
+import xml.etree.ElementTree as ET
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import yaml
+
+from masquerade.actions.robot import Heading, JointLimits, RobotConfig, RobotModel, optional_import
+from masquerade.actions.urdf import prepared_urdf
+from masquerade.io import InputError
+
+ACCELERATION_PER_VELOCITY = 4.0  # 1/s: full speed in a quarter second
+JERK_PER_VELOCITY = 40.0  # 1/s²
+BASE_LIMITS = JointLimits(max_velocity=1.0, max_acceleration=2.0, max_jerk=10.0)  # rad/s…: a slow turn
+DEFAULT_VELOCITY = 1.0  # rad/s when the URDF gives none
+VERTICAL = 0.9  # |cos| of a yaw joint's axis with the vertical
+MIN_LIMB_JOINTS = 3
+HEAD = re.compile(r"head", re.IGNORECASE)
+HAND = re.compile(r"hand|palm|gripper", re.IGNORECASE)
+LEFT = re.compile(r"(^|[^a-z])(l|left)([^a-z]|$)|left", re.IGNORECASE)
+RIGHT = re.compile(r"(^|[^a-z])(r|right)([^a-z]|$)|right", re.IGNORECASE)
+# hands hanging at rest (forward, across, up; see actions.gestures), tried until they clear the body
+HANGING = ((0.1, 1.2, -0.85), (0.15, 1.5, -0.8), (0.3, 1.3, -0.75), (0.3, 1.8, -0.7), (0.4, 1.3, -0.55), (0.5, 1.3, -0.4))
+SCREEN = re.compile(r"screen|display", re.IGNORECASE)
+
+
+@dataclass
+class Guess:
+    """A config and what the user should check."""
+
+    config: RobotConfig
+    notes: list[str] = field(default_factory=list)
+
+
+@dataclass(frozen=True)
+class _Joint:
+    name: str
+    kind: str
+    parent: str
+    child: str
+    axis: np.ndarray
+    limited: bool
+    velocity: float
+    mimic: bool
+
+    @property
+    def moving(self) -> bool:
+        return self.kind in ("revolute", "prismatic") and self.limited and not self.mimic
+
+
+class _Tree:
+    def __init__(self, root: ET.Element) -> None:
+        self.joints: dict[str, _Joint] = {}
+        for element in root.findall("joint"):
+            limit, axis = element.find("limit"), element.find("axis")
+            self.joints[element.get("name", "")] = _Joint(
+                name=element.get("name", ""),
+                kind=element.get("type", "fixed"),
+                parent=element.find("parent").get("link", ""),  # type: ignore[union-attr]
+                child=element.find("child").get("link", ""),  # type: ignore[union-attr]
+                axis=np.array([float(v) for v in (axis.get("xyz", "1 0 0") if axis is not None else "1 0 0").split()]),
+                limited=limit is not None and limit.get("lower") is not None and limit.get("upper") is not None,
+                velocity=float(limit.get("velocity", 0) or 0) if limit is not None else 0.0,
+                mimic=element.find("mimic") is not None,
+            )
+        self.links = [link.get("name", "") for link in root.findall("link")]
+        self.parent = {j.child: j for j in self.joints.values()}
+        self.children: dict[str, list[_Joint]] = {}
+        for joint in self.joints.values():
+            self.children.setdefault(joint.parent, []).append(joint)
+
+    def path_up(self, link: str) -> list[_Joint]:
+        """Joints from a link up to the root, nearest first."""
+        path = []
+        while link in self.parent:
+            path.append(self.parent[link])
+            link = self.parent[link].parent
+        return path
+
+    def moving_depth(self, link: str) -> int:
+        return sum(j.moving for j in self.path_up(link))
+
+    def first_moving(self, link: str) -> list[_Joint]:
+        """The first non-fixed joints below a link, through fixed ones."""
+        found, stack = [], [link]
+        while stack:
+            for joint in self.children.get(stack.pop(), []):
+                if joint.kind == "fixed":
+                    stack.append(joint.child)
+                else:
+                    found.append(joint)
+        return found
+
+    def fixed_below(self, link: str) -> list[str]:
+        found, stack = [], [link]
+        while stack:
+            for joint in self.children.get(stack.pop(0), []):
+                if joint.kind == "fixed":
+                    found.append(joint.child)
+                    stack.append(joint.child)
+        return found
+
+    def serial_chain(self, joint: _Joint) -> list[_Joint]:
+        """Moving joints in series from `joint` down, until the tree branches or ends."""
+        chain = [joint]
+        while True:
+            below = self.first_moving(chain[-1].child)
+            if len(below) != 1 or not below[0].moving:
+                return chain
+            chain.append(below[0])
+
+
+def _positions(text: str, tree: _Tree) -> tuple[dict[str, np.ndarray], dict[str, np.ndarray]]:
+    """Every link's position and every joint's axis in the base frame at the zero pose (within limits)."""
+    pinocchio = optional_import("pinocchio")
+    moving = [j.name for j in tree.joints.values() if j.moving]
+    prepared = prepared_urdf(text, Path("."), moved=moving, held={})
+    model = pinocchio.buildModelFromXML(prepared.text)
+    data = model.createData()
+    q = np.clip(np.zeros(model.nq), model.lowerPositionLimit, model.upperPositionLimit)
+    pinocchio.framesForwardKinematics(model, data, q)
+    positions = {}
+    for link in tree.links:
+        frame = model.getFrameId(link)
+        if frame < model.nframes:
+            positions[link] = np.array(data.oMf[frame].translation)
+    axes = {}
+    for name in moving:
+        rotation = np.array(data.oMf[model.getFrameId(tree.joints[name].child)].rotation)
+        axes[name] = rotation @ (tree.joints[name].axis / np.linalg.norm(tree.joints[name].axis))
+    return positions, axes
+
+
+def guess_config(urdf: Path, output: Path) -> Guess:
+    """The robot config for a URDF, to be written at `output` (its `urdf` is relative to it)."""
+    try:
+        root = ET.parse(urdf).getroot()
+    except (ET.ParseError, OSError) as error:
+        raise InputError(f"{urdf}: not a URDF: {error}") from None
+    tree = _Tree(root)
+    positions, axes = _positions(urdf.read_text(), tree)
+    notes: list[str] = []
+
+    heads = [link for link in tree.links if HEAD.search(link)]
+    if heads:
+        head = max(heads, key=lambda link: (tree.moving_depth(link), -len(tree.path_up(link))))
+    else:
+        head = max(positions, key=lambda link: positions[link][2])
+        notes.append(f"head: no link is named like a head; took the highest, {head}")
+    above_head = tree.path_up(head)
+    torso, limbs = None, []
+    for joint in above_head:
+        link = joint.parent
+        starts = [j for j in tree.first_moving(link) if j.moving and j not in above_head]
+        limbs = [chain for chain in (tree.serial_chain(j) for j in starts) if len(chain) >= MIN_LIMB_JOINTS]
+        if limbs:
+            torso = link
+            break
+    if torso is None:
+        raise InputError(f"{urdf}: no arms found (limbs of {MIN_LIMB_JOINTS}+ joints in series near the head)")
+    hands: dict[str, str] = {}
+    arm_joints: list[str] = []
+    midline = float(positions[head][1])
+    arms = sorted(limbs, key=lambda c: -abs(float(positions[c[0].child][1]) - midline))[:2]
+    # REP-103 puts the left arm at +y; a base frame facing backwards (x to the back) shows as arms
+    # named left on the -y side, and the body's front is then -x
+    named = [(_side_in_name(chain[0].name), float(positions[chain[0].child][1]) - midline) for chain in arms]
+    backwards = bool(named) and all(side is not None and (side == "left") != (y > 0) for side, y in named)
+    if backwards:
+        notes.append("front: the arms named left lie on the -y side: the body's front is taken as -x (front: π)")
+    for chain in arms:
+        end = chain[-1].child
+        hand = next((link for link in tree.fixed_below(end) if HAND.search(link)), end)
+        side = "left" if (positions[chain[0].child][1] > midline) != backwards else "right"
+        if side in hands:  # two arms on one side of the head: the farther out keeps the side
+            continue
+        hands[side] = hand
+        arm_joints += [j.name for j in chain]
+    below_torso = {j.name for j in tree.path_up(torso)}
+    head_joints = [j.name for j in reversed(tree.path_up(head)) if j.moving and j.name not in below_torso]
+    torso_joints = [j for j in reversed(tree.path_up(torso)) if j.moving]  # root first
+    held_lifts = [j.name for j in torso_joints if j.kind == "prismatic"]
+    torso_names = [j.name for j in torso_joints if j.kind == "revolute"]
+    if held_lifts:
+        notes.append(f"joints held (prismatic lifts are slow and change the height): {', '.join(held_lifts)}")
+
+    def vertical(names: list[str]) -> str | None:
+        return next((n for n in names if abs(float(axes[n][2])) > VERTICAL), None)
+
+    waist = vertical(torso_names)
+    wheels = [j.name for j in tree.joints.values() if j.kind == "continuous"]
+    head_yaw = vertical(head_joints)
+    if waist is not None:
+        heading = Heading(by="waist", joint=waist)
+    elif wheels or head_yaw is None:
+        heading = Heading(by="base", joint="base_yaw")
+        why = f"it has wheels ({', '.join(wheels[:2])})" if wheels else "it has no waist or head yaw joint"
+        notes.append(f"heading: the mobile base turns ({why}); drivers send the base_yaw joint as a rotation")
+    else:
+        heading = Heading(by="head", joint=head_yaw)
+        notes.append(f"heading: no waist yaw and no wheels: the head turns alone ({head_yaw})")
+
+    moved = [*torso_names, *head_joints, *arm_joints]
+    limits: dict[str, JointLimits] = {}
+    guessed_velocity = []
+    for name in moved:
+        velocity = tree.joints[name].velocity
+        if velocity <= 0:
+            guessed_velocity.append(name)
+            velocity = DEFAULT_VELOCITY
+        limits[name] = JointLimits(
+            max_acceleration=round(ACCELERATION_PER_VELOCITY * velocity, 3),
+            max_jerk=round(JERK_PER_VELOCITY * velocity, 3),
+            max_velocity=DEFAULT_VELOCITY if name in guessed_velocity else None,
+        )
+    if heading.by == "base":
+        limits[heading.joint] = BASE_LIMITS
+    notes.append(
+        f"joints: acceleration and jerk limits derived from the URDF's velocity limits "
+        f"({ACCELERATION_PER_VELOCITY:g}× and {JERK_PER_VELOCITY:g}× per second): replace them by the robot's own"
+    )
+    if guessed_velocity:
+        notes.append(f"joints: no velocity limit in the URDF, {DEFAULT_VELOCITY} rad/s assumed: {', '.join(guessed_velocity)}")
+    screen = next((link for link in tree.links if SCREEN.search(link)), None)
+    if screen is None:
+        notes.append("face_screen: none found; the viewer draws a virtual screen in front of the head")
+    name = re.sub(r"[^A-Za-z0-9_\-]", "_", root.get("name") or urdf.stem) or "robot"
+    relative = os.path.relpath(urdf.resolve(), output.resolve().parent)
+    if relative.startswith(".."):  # not beside the config: where it is
+        relative = str(urdf.resolve())
+    config = RobotConfig(
+        name=name,
+        urdf=relative,
+        heading=heading,
+        head=head,
+        torso=torso,
+        face_screen=screen,
+        hands=hands,  # type: ignore[arg-type]
+        front=round(math.pi, 6) if backwards else 0.0,
+        joints=limits,
+    )
+    robot = RobotModel(config, output)
+    if robot.prepared.approximated_links:
+        notes.append(
+            f"meshes of {len(robot.prepared.approximated_links)} links do not resolve: collision shapes are "
+            "approximated by cylinders along the links; add package_dirs to use the real ones"
+        )
+    rest, touching = _rest_pose(robot)
+    repair = _repair_joints(robot, rest, arm_joints)
+    rest = _clear_when_turned(robot, rest, repair)
+    head_position = robot.link_pose(rest, head)[:3, 3]
+    config = config.model_copy(
+        update={
+            "rest_pose": {n: round(float(v), 3) for n, v in zip(robot.joint_names, rest, strict=True) if abs(v) > 1e-3},
+            "repair_joints": repair,
+            "allowed_collisions": touching,
+            "camera_position": tuple(round(float(v), 3) for v in head_position),
+        }
+    )
+    notes.append(f"camera_position: guessed at the head ({head}); put the body-tracking camera's real place")
+    notes.append("rest_pose: solved with the hands hanging beside the body; check it looks natural")
+    if touching:
+        pairs = ", ".join(f"{a}-{b}" for a, b in touching[:6])
+        notes.append(f"allowed_collisions: {len(touching)} link pairs touch at rest and are never checked: {pairs}")
+    return Guess(config, notes)
+
+
+def _side_in_name(name: str) -> str | None:
+    for side, pattern in (("left", LEFT), ("right", RIGHT)):
+        if pattern.search(name):
+            return side
+    return None
+
+
+def _rest_pose(robot: RobotModel) -> tuple[np.ndarray, list[tuple[str, str]]]:
+    """Hands hanging beside the body, by IK, spread out further until they clear the body (hips,
+    a mobile base); the link pairs that still touch there."""
+    from masquerade.actions.gestures import GestureSolver, Hand
+
+    solver = GestureSolver(robot)
+    found = []
+    for forward, across, up in HANGING:
+        hanging = Hand(forward, across, up)
+        upright = {"main": hanging, "other": hanging, "gaze": (0.0, 0.0), "lean": 0.0}
+        rest = solver.full(solver.solve_clear(upright, solver.rest_q))
+        rest = np.clip(np.round(rest, 3), robot.lower, robot.upper)
+        touching = sorted({(min(a, b), max(a, b)) for a, b, _ in robot.collisions(rest)})
+        turned = [] if touching else _turned_collisions(robot, rest)
+        if turned:  # clear at rest but not once turned toward a person: spread further
+            touching = [("turned", "")] * len(turned)
+        found.append((len(touching), rest, touching))
+        if not touching:
+            break
+    _, rest, touching = min(found, key=lambda f: f[0])
+    return rest, sorted({(min(a, b), max(a, b)) for a, b, _ in robot.collisions(rest)})
+
+
+def _clear_when_turned(robot: RobotModel, rest: np.ndarray, repair: dict[str, int]) -> np.ndarray:
+    """The rest pose with each arm turned out (by its repair joint) until it clears the body in every
+    heading variant: an arm that would swing into the hips once the waist turns is held a bit out."""
+    from masquerade.actions.library import REPAIR_LIFTS
+
+    for joint, sign in repair.items():
+        links = robot.links_below(joint)
+        column = robot.joint_names.index(joint)
+        for lift in (0.0, *REPAIR_LIFTS):
+            q = rest.copy()
+            q[column] = np.clip(rest[column] + sign * lift, robot.lower[column], robot.upper[column])
+            if not any(a in links or b in links for a, b, _ in _turned_collisions(robot, q)):
+                rest = q
+                break
+    return rest
+
+
+def _turned_collisions(robot: RobotModel, rest: np.ndarray) -> list[tuple[str, str, float]]:
+    """Collisions of the rest pose turned by the heading joint to each heading variant."""
+    from masquerade.actions.library import YAW_OFFSETS
+
+    found = []
+    column = robot.heading_index
+    for offset in YAW_OFFSETS:
+        q = rest.copy()
+        q[column] = np.clip(q[column] + offset, robot.lower[column], robot.upper[column])
+        found += robot.collisions(q)
+    return found
+
+
+def _repair_joints(robot: RobotModel, rest: np.ndarray, arm_joints: list[str]) -> dict[str, int]:
+    """For each hand, the arm joint that moves it farthest sideways, and the sign that moves it out."""
+    from masquerade.actions.gestures import measure_body
+
+    body = measure_body(robot)
+    repair: dict[str, int] = {}
+    for side, hand in robot.hands.items():
+        outward = 1.0 if side == "left" else -1.0
+        start = robot.link_pose(rest, hand)[:3, 3]
+        best: tuple[float, str, int] | None = None
+        for name in arm_joints:
+            if hand not in robot.links_below(name):
+                continue
+            column = robot.joint_names.index(name)
+            for sign in (1, -1):
+                q = rest.copy()
+                q[column] = np.clip(q[column] + sign * 0.2, robot.lower[column], robot.upper[column])
+                gain = outward * float(robot.link_pose(q, hand)[1, 3] - start[1])
+                if best is None or gain > best[0]:
+                    best = (gain, name, sign)
+        if best is not None and best[0] > 0.01 * body.arm_length:
+            repair[best[1]] = best[2]
+    return repair
+
+
+def config_yaml(guess: Guess) -> str:
+    """The config file, with what was guessed as comments on top."""
+    lines = ["# Written by `masquerade actions init-robot`; what to check:"]
+    lines += [f"# - {note}" for note in guess.notes]
+    data: dict[str, Any] = guess.config.model_dump(mode="json", exclude_none=True)
+    data["joints"] = {
+        name: {k: v for k, v in limits.items() if v is not None} for name, limits in data["joints"].items()
+    }
+    return "\n".join(lines) + "\n" + yaml.safe_dump(data, sort_keys=False, default_flow_style=None, width=110)

@@ -1,0 +1,226 @@
+"""The URDF the action library works on, derived from the robot's own file.
+
+A robot's URDF names meshes by `package://NAME/...` paths that only a ROS workspace resolves, moves
+joints the library never touches (wheels, fingers, legs) and may lack what the library needs (a
+joint turning the mobile base, a screen for the face). `prepared_urdf` rewrites it once, as text
+that pinocchio, yourdfpy and the viewer all read the same way:
+
+- mesh paths made absolute: `package://NAME/rest` is looked up in the given package folders, in
+  `ROS_PACKAGE_PATH` and `AMENT_PREFIX_PATH` (as ROS does) and in the URDF's own ancestors named NAME
+  (a URDF inside its package, the common case); relative paths against the URDF's folder;
+- a mesh that resolves nowhere replaced by a cylinder along the link (towards its child joints) or a
+  box at its origin, and reported, so a URDF without its meshes still loads and is collision-checked;
+- joints the robot config does not move frozen as fixed joints at their held position;
+- a virtual revolute `base_yaw` joint under the root link when the heading turns the mobile base;
+- (`with_screen`) a `face_screen` link, a thin box in front of the head, for a robot without a screen.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import xml.etree.ElementTree as ET
+from collections.abc import Iterable, Mapping
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+APPROXIMATE_RADIUS = (0.02, 0.05)  # m: a missing mesh becomes a cylinder this thick, by link length
+VIRTUAL_SCREEN = (0.01, 0.16, 0.12)  # m: depth, width, height of the face screen drawn at the head
+VIRTUAL_SCREEN_LINK = "face_screen"
+
+
+@dataclass(frozen=True)
+class PreparedUrdf:
+    """The rewritten URDF text and what was changed to make it."""
+
+    text: str
+    approximated_links: tuple[str, ...]  # links whose meshes did not resolve
+    changed: bool  # False: the original file says the same
+
+
+def package_roots(extra: Iterable[Path] = ()) -> list[Path]:
+    """Folders that may hold ROS packages: the given ones, then ROS_PACKAGE_PATH and AMENT_PREFIX_PATH."""
+    roots = [Path(p) for p in extra]
+    roots += [Path(p) for p in os.environ.get("ROS_PACKAGE_PATH", "").split(os.pathsep) if p]
+    roots += [Path(p) / "share" for p in os.environ.get("AMENT_PREFIX_PATH", "").split(os.pathsep) if p]
+    return roots
+
+
+def resolve_mesh(filename: str, urdf_dir: Path, roots: Iterable[Path]) -> Path | None:
+    """The file a URDF mesh reference names, or None when it is nowhere to be found."""
+    if filename.startswith("file://"):
+        filename = filename[len("file://") :]
+    if not filename.startswith("package://"):
+        path = urdf_dir / filename
+        return path.resolve() if path.is_file() else None
+    package, _, rest = filename[len("package://") :].lstrip("/").partition("/")
+    candidates = [root / package / rest for root in roots] + [root / rest for root in roots if root.name == package]
+    candidates += [parent / rest for parent in urdf_dir.resolve().parents if parent.name == package]
+    return next((path.resolve() for path in candidates if path.is_file()), None)
+
+
+def _vector(text: str | None, default: float = 0.0) -> np.ndarray:
+    return np.array([float(v) for v in text.split()]) if text else np.full(3, default)
+
+
+def _rotation(rpy: np.ndarray) -> np.ndarray:
+    """URDF's fixed-axis roll, pitch, yaw as a rotation matrix."""
+    (cr, cp, cy), (sr, sp, sy) = np.cos(rpy), np.sin(rpy)
+    return np.array(
+        [
+            [cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr],
+            [sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr],
+            [-sp, cp * sr, cp * cr],
+        ]
+    )
+
+
+def _rpy(rotation: np.ndarray) -> np.ndarray:
+    pitch = math.asin(max(-1.0, min(1.0, -rotation[2, 0])))
+    return np.array([math.atan2(rotation[2, 1], rotation[2, 2]), pitch, math.atan2(rotation[1, 0], rotation[0, 0])])
+
+
+def _origin(element: ET.Element) -> np.ndarray:
+    origin = element.find("origin")
+    pose = np.eye(4)
+    if origin is not None:
+        pose[:3, :3] = _rotation(_vector(origin.get("rpy")))
+        pose[:3, 3] = _vector(origin.get("xyz"))
+    return pose
+
+
+def _set_origin(element: ET.Element, pose: np.ndarray) -> None:
+    origin = element.find("origin")
+    if origin is None:
+        origin = ET.SubElement(element, "origin")
+    origin.set("xyz", " ".join(f"{v:.9g}" for v in pose[:3, 3]))
+    origin.set("rpy", " ".join(f"{v:.9g}" for v in _rpy(pose[:3, :3])))
+
+
+def _axis_angle(axis: np.ndarray, angle: float) -> np.ndarray:
+    axis = axis / np.linalg.norm(axis)
+    k = np.array([[0, -axis[2], axis[1]], [axis[2], 0, -axis[0]], [-axis[1], axis[0], 0]])
+    return np.eye(3) + math.sin(angle) * k + (1 - math.cos(angle)) * k @ k
+
+
+def _freeze(joint: ET.Element, position: float) -> None:
+    """Turn a moving joint into a fixed one at `position`."""
+    pose = _origin(joint)
+    axis_element = joint.find("axis")
+    axis = _vector(axis_element.get("xyz") if axis_element is not None else None, 0.0)
+    if not axis.any():
+        axis = np.array([1.0, 0.0, 0.0])  # URDF's default axis
+    motion = np.eye(4)
+    if joint.get("type") == "prismatic":
+        motion[:3, 3] = axis / np.linalg.norm(axis) * position
+    else:
+        motion[:3, :3] = _axis_angle(axis, position)
+    _set_origin(joint, pose @ motion)
+    joint.set("type", "fixed")
+    for tag in ("axis", "limit", "mimic", "dynamics", "safety_controller", "calibration"):
+        for child in joint.findall(tag):
+            joint.remove(child)
+
+
+def _approximate(link: ET.Element, element: ET.Element, child_offsets: list[np.ndarray]) -> None:
+    """Replace a missing mesh by a cylinder towards the link's farthest child joint, or a small box."""
+    geometry = element.find("geometry")
+    assert geometry is not None
+    for child in list(geometry):
+        geometry.remove(child)
+    far = max(child_offsets, key=lambda v: float(np.linalg.norm(v)), default=np.zeros(3))
+    length = float(np.linalg.norm(far))
+    radius = min(max(0.12 * length, APPROXIMATE_RADIUS[0]), APPROXIMATE_RADIUS[1])
+    pose = np.eye(4)
+    if length > 2 * radius:
+        # a cylinder's axis is its local z: turn z onto the segment, centred on it
+        z = far / length
+        helper = np.array([1.0, 0.0, 0.0]) if abs(z[0]) < 0.9 else np.array([0.0, 1.0, 0.0])
+        x = np.cross(helper, z)
+        x /= np.linalg.norm(x)
+        pose[:3, :3] = np.column_stack([x, np.cross(z, x), z])
+        pose[:3, 3] = far / 2
+        # shortened by a radius at each end so that it does not reach into the next link
+        ET.SubElement(geometry, "cylinder", radius=f"{radius:.4g}", length=f"{length - 2 * radius:.4g}")
+    else:
+        ET.SubElement(geometry, "box", size=" ".join([f"{2 * radius:.4g}"] * 3))
+    _set_origin(element, pose)
+
+
+def prepared_urdf(
+    text: str,
+    urdf_dir: Path,
+    moved: Iterable[str],
+    held: Mapping[str, float],
+    package_dirs: Iterable[Path] = (),
+    base_yaw: str | None = None,
+) -> PreparedUrdf:
+    """The URDF for the library (see the module docstring).
+
+    `moved`: joints kept moving; every other revolute, prismatic or continuous joint is frozen at
+    `held.get(name, 0)` (clipped to its limits). `base_yaw`: name of a virtual joint to add that
+    turns the whole robot about z.
+    """
+    root = ET.fromstring(text)
+    roots = package_roots(package_dirs)
+    moved = set(moved)
+    joints = root.findall("joint")
+    offsets: dict[str, list[np.ndarray]] = {}
+    for joint in joints:
+        parent = joint.find("parent")
+        if parent is not None:
+            offsets.setdefault(parent.get("link", ""), []).append(_origin(joint)[:3, 3])
+    approximated = []
+    changed = False
+    for link in root.findall("link"):
+        name = link.get("name", "")
+        missing = False
+        for element in link.findall("visual") + link.findall("collision"):
+            mesh = element.find("geometry/mesh")
+            if mesh is None:
+                continue
+            path = resolve_mesh(mesh.get("filename", ""), urdf_dir, roots)
+            if path is None:
+                missing = True
+                _approximate(link, element, offsets.get(name, []))
+            elif mesh.get("filename") != str(path):
+                mesh.set("filename", str(path))
+                changed = True
+        if missing:
+            approximated.append(name)
+    for joint in joints:
+        name = joint.get("name", "")
+        if joint.get("type") in ("revolute", "prismatic", "continuous") and name not in moved:
+            limit = joint.find("limit")
+            value = held.get(name, 0.0)
+            if limit is not None and joint.get("type") != "continuous":
+                value = min(max(value, float(limit.get("lower", 0))), float(limit.get("upper", 0)))
+            _freeze(joint, value)
+            changed = True
+    if base_yaw is not None and base_yaw not in {j.get("name") for j in joints}:
+        children = {j.find("child").get("link") for j in joints if j.find("child") is not None}  # type: ignore[union-attr]
+        base = next(link.get("name", "") for link in root.findall("link") if link.get("name") not in children)
+        ET.SubElement(root, "link", name="masquerade_ground")
+        joint = ET.SubElement(root, "joint", name=base_yaw, type="revolute")
+        ET.SubElement(joint, "parent", link="masquerade_ground")
+        ET.SubElement(joint, "child", link=base)
+        ET.SubElement(joint, "axis", xyz="0 0 1")
+        ET.SubElement(joint, "limit", lower=f"{-math.pi:.9g}", upper=f"{math.pi:.9g}", velocity="0", effort="0")
+        changed = True
+    changed = changed or bool(approximated)
+    return PreparedUrdf(ET.tostring(root, encoding="unicode"), tuple(approximated), changed)
+
+
+def with_screen(text: str, head: str, pose: np.ndarray) -> str:
+    """The URDF with a visual-only `face_screen` box fixed to the head at `pose` (4×4, head frame)."""
+    root = ET.fromstring(text)
+    link = ET.SubElement(root, "link", name=VIRTUAL_SCREEN_LINK)
+    geometry = ET.SubElement(ET.SubElement(link, "visual"), "geometry")
+    ET.SubElement(geometry, "box", size=" ".join(f"{v:g}" for v in VIRTUAL_SCREEN))
+    joint = ET.SubElement(root, "joint", name=f"{VIRTUAL_SCREEN_LINK}_joint", type="fixed")
+    ET.SubElement(joint, "parent", link=head)
+    ET.SubElement(joint, "child", link=VIRTUAL_SCREEN_LINK)
+    _set_origin(joint, pose)
+    return ET.tostring(root, encoding="unicode")
