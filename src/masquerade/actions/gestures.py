@@ -16,6 +16,7 @@ looks on it; the library then checks and repairs it as it does every clip.
 
 from __future__ import annotations
 
+import itertools
 from collections.abc import Mapping
 from dataclasses import dataclass, replace
 from typing import Any, Literal
@@ -23,7 +24,8 @@ from typing import Any, Literal
 import numpy as np
 
 from masquerade.actions.clips import Clip
-from masquerade.actions.robot import RobotModel, optional_import
+from masquerade.actions.robot import RobotModel
+from masquerade.errors import require_extra
 
 Anchor = Literal["shoulder", "head"]
 ARM_JOINTS = 4  # joints from the shoulder that IK moves: shoulder (3) and elbow; the rest are the wrist
@@ -51,10 +53,10 @@ class Key:
     """One keyframe: `None` keeps the previous target, `REST` releases it (the joints go back to rest)."""
 
     t: float
-    main: Hand | None | Literal["rest"] = None
-    other: Hand | None | Literal["rest"] = None
-    gaze: tuple[float, float] | None | Literal["rest"] = None
-    lean: float | None | Literal["rest"] = None
+    main: Hand | Literal["rest"] | None = None
+    other: Hand | Literal["rest"] | None = None
+    gaze: tuple[float, float] | Literal["rest"] | None = None
+    lean: float | Literal["rest"] | None = None
     rest: bool = False  # the whole robot at its rest pose
 
 
@@ -71,11 +73,13 @@ REST = "rest"
 
 def _swings(t0: float, period: float, count: int, hand: str, a: Hand, b: Hand, **extra: Any) -> list[Key]:
     """`count` half-swings of one hand between two targets, one every `period` s from t0."""
-    return [Key(t0 + i * period, **{hand: a if i % 2 == 0 else b}, **extra) for i in range(count)]
+    targets: list[dict[str, Any]] = [{hand: a, **extra}, {hand: b, **extra}]
+    return [Key(t0 + i * period, **targets[i % 2]) for i in range(count)]
 
 
-def _both(hand: Hand) -> dict[str, Hand]:
-    return {"main": hand, "other": hand}
+def _both(t: float, hand: Hand, **extra: Any) -> Key:
+    """A keyframe sending both hands to mirrored targets."""
+    return Key(t, main=hand, other=hand, **extra)
 
 
 GESTURES: tuple[Gesture, ...] = (
@@ -108,9 +112,9 @@ GESTURES: tuple[Gesture, ...] = (
         "push_away",
         (
             Key(0.0, rest=True),
-            Key(0.9, **_both(Hand(0.8, 0.75, 0.0)), lean=-0.1),
-            Key(1.4, **_both(Hand(0.45, 0.75, -0.05))),
-            Key(1.9, **_both(Hand(0.85, 0.75, 0.0))),
+            _both(0.9, Hand(0.8, 0.75, 0.0), lean=-0.1),
+            _both(1.4, Hand(0.45, 0.75, -0.05)),
+            _both(1.9, Hand(0.85, 0.75, 0.0)),
             Key(2.6),
             Key(3.8, rest=True),
         ),
@@ -130,7 +134,7 @@ GESTURES: tuple[Gesture, ...] = (
         "hide_away",
         (
             Key(0.0, rest=True),
-            Key(1.0, **_both(Hand(0.35, 0.4, -0.05, "head")), lean=-0.15, gaze=(0.2, 0.35)),
+            _both(1.0, Hand(0.35, 0.4, -0.05, "head"), lean=-0.15, gaze=(0.2, 0.35)),
             Key(2.0),
             Key(2.4, main=Hand(0.35, 1.0, -0.05, "head")),
             Key(2.9, main=Hand(0.35, 0.4, -0.05, "head")),
@@ -143,9 +147,9 @@ GESTURES: tuple[Gesture, ...] = (
         "cry",
         (
             Key(0.0, rest=True),
-            Key(1.0, **_both(Hand(0.35, 0.35, -0.1, "head")), lean=0.12, gaze=(0.4, 0.0)),
+            _both(1.0, Hand(0.35, 0.35, -0.1, "head"), lean=0.12, gaze=(0.4, 0.0)),
             *(
-                Key(1.4 + 0.3 * i, **_both(Hand(0.35, 0.35, -0.1 + (0.05 if i % 2 == 0 else 0.0), "head")))
+                _both(1.4 + 0.3 * i, Hand(0.35, 0.35, -0.1 + (0.05 if i % 2 == 0 else 0.0), "head"))
                 for i in range(6)
             ),
             Key(4.2, rest=True),
@@ -167,7 +171,7 @@ GESTURES: tuple[Gesture, ...] = (
     Gesture(
         "read_book",
         (
-            Key(0.0, **_both(Hand(0.45, 0.4, -0.3)), gaze=(0.55, 0.12)),
+            _both(0.0, Hand(0.45, 0.4, -0.3), gaze=(0.55, 0.12)),
             Key(1.8, gaze=(0.6, -0.12)),
             Key(2.4, gaze=(0.55, 0.12)),
             Key(4.2, gaze=(0.6, -0.12)),
@@ -188,11 +192,11 @@ GESTURES: tuple[Gesture, ...] = (
         "teasing",
         (
             Key(0.0, rest=True),
-            Key(1.0, **_both(Hand(0.05, 1.05, 0.1, "head"))),
+            _both(1.0, Hand(0.05, 1.05, 0.1, "head")),
             *(
-                Key(
+                _both(
                     1.4 + 0.35 * i,
-                    **_both(Hand(0.05 + (0.12 if i % 2 == 0 else 0.0), 1.05, 0.1, "head")),
+                    Hand(0.05 + (0.12 if i % 2 == 0 else 0.0), 1.05, 0.1, "head"),
                     gaze=(0.0, 0.15 if i % 2 == 0 else -0.15),
                 )
                 for i in range(6)
@@ -205,7 +209,7 @@ GESTURES: tuple[Gesture, ...] = (
         "yawn",
         (
             Key(0.0, rest=True),
-            Key(1.5, **_both(Hand(0.1, 1.2, 0.9)), gaze=(-0.35, 0.0), lean=-0.05),
+            _both(1.5, Hand(0.1, 1.2, 0.9), gaze=(-0.35, 0.0), lean=-0.05),
             Key(3.0),
             Key(4.8, rest=True),
         ),
@@ -229,7 +233,7 @@ class Body:
     """The robot's body measured at its rest pose, in its front frame (the base frame turned by the
     config's `front`, so x is where the body faces): what the targets scale by."""
 
-    shoulders: Mapping[str, np.ndarray]  # by side
+    shoulders: Mapping[Any, np.ndarray]  # by side
     arm_length: float
     shoulder_width: float
     midline: float  # y of the body's midline
@@ -268,7 +272,7 @@ def measure_body(robot: RobotModel) -> Body:
         points = [at(robot.urdf.joint_map[j].child) for j in chain]
         points.append(at(hand))
         shoulders[side] = points[0]
-        lengths.append(sum(float(np.linalg.norm(b - a)) for a, b in zip(points, points[1:], strict=False)))
+        lengths.append(sum(float(np.linalg.norm(b - a)) for a, b in itertools.pairwise(points)))
     if not shoulders:
         raise ValueError(f"robot {robot.name}: no arm joints between the torso and the hands")
     midline = float(head[1])
@@ -280,11 +284,11 @@ def measure_body(robot: RobotModel) -> Body:
     return Body(shoulders, arm, max(width, 0.25 * arm), midline, head, front)
 
 
-def _sides(robot: RobotModel) -> dict[str, str]:
+def _sides(robot: RobotModel) -> dict[str, Literal["left", "right"]]:
     """Which side plays the main and the other hand."""
-    main = "right" if "right" in robot.hands else "left"
+    main: Literal["left", "right"] = "right" if "right" in robot.hands else "left"
     roles = {"main": main}
-    other = "left" if main == "right" else "right"
+    other: Literal["left", "right"] = "left" if main == "right" else "right"
     if other in robot.hands:
         roles["other"] = other
     return roles
@@ -314,8 +318,8 @@ class GestureSolver:
     """Solves gestures for one robot with pink; the heading joint stays at 0 when it turns the base."""
 
     def __init__(self, robot: RobotModel) -> None:
-        self.pinocchio = optional_import("pinocchio")
-        self.pink = optional_import("pink")
+        self.pinocchio = require_extra("pinocchio", "robot", "inverse kinematics")
+        self.pink = require_extra("pink", "robot", "inverse kinematics")
         self.robot = robot
         self.body = measure_body(robot)
         pinocchio = self.pinocchio
@@ -406,7 +410,9 @@ class GestureSolver:
         robot = self.robot
         targets: dict[str, Any] = {}
         q = self.rest_q.copy()
-        rows, times, at_rest = [], [], []
+        rows: list[np.ndarray] = []
+        times: list[float] = []
+        at_rest: list[bool] = []
         for key in gesture.keys:
             if key.rest:
                 targets = {}
@@ -440,4 +446,3 @@ class GestureSolver:
             except ValueError as error:
                 failure = error
         raise ValueError(f"{gesture.name} on robot {robot.name}: {failure}")
-

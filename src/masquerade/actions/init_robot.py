@@ -28,8 +28,9 @@ from typing import Any
 import numpy as np
 import yaml
 
-from masquerade.actions.robot import Heading, JointLimits, RobotConfig, RobotModel, optional_import
+from masquerade.actions.robot import Heading, JointLimits, RobotConfig, RobotModel
 from masquerade.actions.urdf import prepared_urdf
+from masquerade.errors import require_extra
 from masquerade.io import InputError
 
 ACCELERATION_PER_VELOCITY = 4.0  # 1/s: full speed in a quarter second
@@ -43,7 +44,14 @@ HAND = re.compile(r"hand|palm|gripper", re.IGNORECASE)
 LEFT = re.compile(r"(^|[^a-z])(l|left)([^a-z]|$)|left", re.IGNORECASE)
 RIGHT = re.compile(r"(^|[^a-z])(r|right)([^a-z]|$)|right", re.IGNORECASE)
 # hands hanging at rest (forward, across, up; see actions.gestures), tried until they clear the body
-HANGING = ((0.1, 1.2, -0.85), (0.15, 1.5, -0.8), (0.3, 1.3, -0.75), (0.3, 1.8, -0.7), (0.4, 1.3, -0.55), (0.5, 1.3, -0.4))
+HANGING = (
+    (0.1, 1.2, -0.85),
+    (0.15, 1.5, -0.8),
+    (0.3, 1.3, -0.75),
+    (0.3, 1.8, -0.7),
+    (0.4, 1.3, -0.55),
+    (0.5, 1.3, -0.4),
+)
 SCREEN = re.compile(r"screen|display", re.IGNORECASE)
 
 
@@ -81,8 +89,12 @@ class _Tree:
                 kind=element.get("type", "fixed"),
                 parent=element.find("parent").get("link", ""),  # type: ignore[union-attr]
                 child=element.find("child").get("link", ""),  # type: ignore[union-attr]
-                axis=np.array([float(v) for v in (axis.get("xyz", "1 0 0") if axis is not None else "1 0 0").split()]),
-                limited=limit is not None and limit.get("lower") is not None and limit.get("upper") is not None,
+                axis=np.array(
+                    [float(v) for v in (axis.get("xyz", "1 0 0") if axis is not None else "1 0 0").split()]
+                ),
+                limited=limit is not None
+                and limit.get("lower") is not None
+                and limit.get("upper") is not None,
                 velocity=float(limit.get("velocity", 0) or 0) if limit is not None else 0.0,
                 mimic=element.find("mimic") is not None,
             )
@@ -135,7 +147,7 @@ class _Tree:
 
 def _positions(text: str, tree: _Tree) -> tuple[dict[str, np.ndarray], dict[str, np.ndarray]]:
     """Every link's position and every joint's axis in the base frame at the zero pose (within limits)."""
-    pinocchio = optional_import("pinocchio")
+    pinocchio = require_extra("pinocchio", "robot", "init-robot")
     moving = [j.name for j in tree.joints.values() if j.moving]
     prepared = prepared_urdf(text, Path("."), moved=moving, held={})
     model = pinocchio.buildModelFromXML(prepared.text)
@@ -180,7 +192,9 @@ def guess_config(urdf: Path, output: Path) -> Guess:
             torso = link
             break
     if torso is None:
-        raise InputError(f"{urdf}: no arms found (limbs of {MIN_LIMB_JOINTS}+ joints in series near the head)")
+        raise InputError(
+            f"{urdf}: no arms found (limbs of {MIN_LIMB_JOINTS}+ joints in series near the head)"
+        )
     hands: dict[str, str] = {}
     arm_joints: list[str] = []
     midline = float(positions[head][1])
@@ -190,7 +204,9 @@ def guess_config(urdf: Path, output: Path) -> Guess:
     named = [(_side_in_name(chain[0].name), float(positions[chain[0].child][1]) - midline) for chain in arms]
     backwards = bool(named) and all(side is not None and (side == "left") != (y > 0) for side, y in named)
     if backwards:
-        notes.append("front: the arms named left lie on the -y side: the body's front is taken as -x (front: π)")
+        notes.append(
+            "front: the arms named left lie on the -y side: the body's front is taken as -x (front: π)"
+        )
     for chain in arms:
         end = chain[-1].child
         hand = next((link for link in tree.fixed_below(end) if HAND.search(link)), end)
@@ -243,7 +259,9 @@ def guess_config(urdf: Path, output: Path) -> Guess:
         f"({ACCELERATION_PER_VELOCITY:g}× and {JERK_PER_VELOCITY:g}× per second): replace them by the robot's own"
     )
     if guessed_velocity:
-        notes.append(f"joints: no velocity limit in the URDF, {DEFAULT_VELOCITY} rad/s assumed: {', '.join(guessed_velocity)}")
+        notes.append(
+            f"joints: no velocity limit in the URDF, {DEFAULT_VELOCITY} rad/s assumed: {', '.join(guessed_velocity)}"
+        )
     screen = next((link for link in tree.links if SCREEN.search(link)), None)
     if screen is None:
         notes.append("face_screen: none found; the viewer draws a virtual screen in front of the head")
@@ -258,7 +276,7 @@ def guess_config(urdf: Path, output: Path) -> Guess:
         head=head,
         torso=torso,
         face_screen=screen,
-        hands=hands,  # type: ignore[arg-type]
+        hands=hands,
         front=round(math.pi, 6) if backwards else 0.0,
         joints=limits,
     )
@@ -274,7 +292,9 @@ def guess_config(urdf: Path, output: Path) -> Guess:
     head_position = robot.link_pose(rest, head)[:3, 3]
     config = config.model_copy(
         update={
-            "rest_pose": {n: round(float(v), 3) for n, v in zip(robot.joint_names, rest, strict=True) if abs(v) > 1e-3},
+            "rest_pose": {
+                n: round(float(v), 3) for n, v in zip(robot.joint_names, rest, strict=True) if abs(v) > 1e-3
+            },
             "repair_joints": repair,
             "allowed_collisions": touching,
             "camera_position": tuple(round(float(v), 3) for v in head_position),
@@ -284,7 +304,9 @@ def guess_config(urdf: Path, output: Path) -> Guess:
     notes.append("rest_pose: solved with the hands hanging beside the body; check it looks natural")
     if touching:
         pairs = ", ".join(f"{a}-{b}" for a, b in touching[:6])
-        notes.append(f"allowed_collisions: {len(touching)} link pairs touch at rest and are never checked: {pairs}")
+        notes.append(
+            f"allowed_collisions: {len(touching)} link pairs touch at rest and are never checked: {pairs}"
+        )
     return Guess(config, notes)
 
 

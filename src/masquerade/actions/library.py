@@ -115,7 +115,9 @@ def lift_arms_clear(robot: RobotModel, clip: Clip, index: int) -> tuple[Clip, li
                 repaired = lift, candidate
                 break
         if repaired is None:
-            repairs.append(Repair(clip.name, index, "unrepaired", f"{joint}: still touching at {hits[0]:.2f} s"))
+            repairs.append(
+                Repair(clip.name, index, "unrepaired", f"{joint}: still touching at {hits[0]:.2f} s")
+            )
             continue
         lift, clip = repaired
         touching = sampled_collisions(robot, clip)

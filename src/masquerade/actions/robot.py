@@ -12,7 +12,6 @@ pinocchio (with coal) does forward kinematics and self-collision on the same tex
 from __future__ import annotations
 
 import hashlib
-import importlib
 import io
 import os
 import warnings
@@ -26,17 +25,10 @@ from pydantic import BaseModel, ConfigDict, Field, PositiveFloat
 
 from masquerade.actions.commands import JointSpec
 from masquerade.actions.urdf import prepared_urdf, with_screen
+from masquerade.errors import require_extra
 from masquerade.io import InputError, atomic_write_text, load_model
 
 DEFAULT_ROBOT = "default"
-
-
-def optional_import(module: str) -> Any:
-    """Import a library of the `robot` extra, or say how to install it."""
-    try:
-        return importlib.import_module(module)
-    except ImportError:
-        raise InputError(f"the action library needs {module}: install masquerade[robot]") from None
 
 
 class JointLimits(BaseModel):
@@ -76,7 +68,8 @@ class RobotConfig(BaseModel):
         default_factory=dict, description="Hand links by side: left, right."
     )
     front: float = Field(
-        0.0, description="Yaw of the body's front in the base frame (rad): 0 when the base frame follows REP-103."
+        0.0,
+        description="Yaw of the body's front in the base frame (rad): 0 when the base frame follows REP-103.",
     )
     camera_position: tuple[float, float, float] = Field(
         (0.0, 0.0, 1.2),
@@ -127,7 +120,7 @@ class RobotModel:
     """
 
     def __init__(self, config: RobotConfig, config_path: Path) -> None:
-        yourdfpy = optional_import("yourdfpy")
+        yourdfpy = require_extra("yourdfpy", "robot", "the action library")
         self.config = config
         self.config_path = Path(config_path)
         self.name = config.name
@@ -169,7 +162,8 @@ class RobotModel:
         self.heading_joint = self._known_joint(config.heading.joint, f"{where}: heading.joint")
         self.heading_index = self.joint_names.index(self.heading_joint)
         self.repair_joints = {
-            self._known_joint(j, f"{where}: repair_joints"): float(sign) for j, sign in config.repair_joints.items()
+            self._known_joint(j, f"{where}: repair_joints"): float(sign)
+            for j, sign in config.repair_joints.items()
         }
         links = set(self.urdf.link_map)
         named = [("head", config.head), ("face_screen", config.face_screen), ("torso", config.torso)]
@@ -231,8 +225,14 @@ class RobotModel:
             shape.geometry.computeLocalAABB()
             box = shape.geometry.aabb_local
             placement = geometry_data.oMg[index]
-            corners = np.array([[x, y, z] for x in (box.min_[0], box.max_[0]) for y in (box.min_[1], box.max_[1])
-                                for z in (box.min_[2], box.max_[2])])
+            corners = np.array(
+                [
+                    [x, y, z]
+                    for x in (box.min_[0], box.max_[0])
+                    for y in (box.min_[1], box.max_[1])
+                    for z in (box.min_[2], box.max_[2])
+                ]
+            )
             world = corners @ np.asarray(placement.rotation).T + np.asarray(placement.translation)
             near = np.abs(world[:, 1] - head[1]) < 0.1
             if near.any():
@@ -277,10 +277,10 @@ class RobotModel:
 
     @cached_property
     def _pinocchio(self) -> tuple[Any, Any, Any, Any, Any, np.ndarray]:
-        pinocchio = optional_import("pinocchio")
+        pinocchio = require_extra("pinocchio", "robot", "the action library")
         model = pinocchio.buildModelFromXML(self.prepared.text)
         geometry = pinocchio.buildGeomFromUrdfString(model, self.prepared.text, pinocchio.COLLISION)
-        coal = optional_import("coal")
+        coal = require_extra("coal", "robot", "the action library")
         for shape in geometry.geometryObjects:
             if isinstance(shape.geometry, coal.BVHModelBase):
                 # a mesh's convex hull: twice as fast to test as the triangles, and on the safe side
@@ -360,7 +360,7 @@ class RobotModel:
             stack.extend(children.get(link, []))
         return frozenset(found)
 
-    def to_summary(self) -> dict[str, Any]:
+    def to_dict(self) -> dict[str, Any]:
         """The `masquerade actions robot --json` shape."""
         return {
             "name": self.name,

@@ -56,7 +56,9 @@ def resolve_mesh(filename: str, urdf_dir: Path, roots: Iterable[Path]) -> Path |
         path = urdf_dir / filename
         return path.resolve() if path.is_file() else None
     package, _, rest = filename[len("package://") :].lstrip("/").partition("/")
-    candidates = [root / package / rest for root in roots] + [root / rest for root in roots if root.name == package]
+    candidates = [root / package / rest for root in roots] + [
+        root / rest for root in roots if root.name == package
+    ]
     candidates += [parent / rest for parent in urdf_dir.resolve().parents if parent.name == package]
     return next((path.resolve() for path in candidates if path.is_file()), None)
 
@@ -79,7 +81,9 @@ def _rotation(rpy: np.ndarray) -> np.ndarray:
 
 def _rpy(rotation: np.ndarray) -> np.ndarray:
     pitch = math.asin(max(-1.0, min(1.0, -rotation[2, 0])))
-    return np.array([math.atan2(rotation[2, 1], rotation[2, 2]), pitch, math.atan2(rotation[1, 0], rotation[0, 0])])
+    return np.array(
+        [math.atan2(rotation[2, 1], rotation[2, 2]), pitch, math.atan2(rotation[1, 0], rotation[0, 0])]
+    )
 
 
 def _origin(element: ET.Element) -> np.ndarray:
@@ -207,7 +211,9 @@ def prepared_urdf(
         ET.SubElement(joint, "parent", link="masquerade_ground")
         ET.SubElement(joint, "child", link=base)
         ET.SubElement(joint, "axis", xyz="0 0 1")
-        ET.SubElement(joint, "limit", lower=f"{-math.pi:.9g}", upper=f"{math.pi:.9g}", velocity="0", effort="0")
+        ET.SubElement(
+            joint, "limit", lower=f"{-math.pi:.9g}", upper=f"{math.pi:.9g}", velocity="0", effort="0"
+        )
         changed = True
     changed = changed or bool(approximated)
     return PreparedUrdf(ET.tostring(root, encoding="unicode"), tuple(approximated), changed)

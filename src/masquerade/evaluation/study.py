@@ -25,23 +25,15 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from masquerade.evaluation import import_extra
+from masquerade.errors import require_extra
 from masquerade.io import InputError, atomic_write_bytes
+from masquerade.persona.presets import CHARACTERS as PAPER_CHARACTERS
 
 if TYPE_CHECKING:
     import pandas
 
-# The choices of question S5; Captain America and Sloth were never shown, only offered.
-CHARACTERS = ("Cowardly Lion", "Minion", "Scrooge", "Spock", "Captain America", "Sloth")
-# Other names a study sheet may use: the S5 option text and the two-letter codes of the paper's figure.
-CHARACTER_ALIASES = {
-    "Cowardly Lion": ("The Cowardly Lion from The Wizard of OZ", "The Cowardly Lion", "Lion", "LO"),
-    "Minion": ("A Minion from Despicable Me", "Minions", "MM"),
-    "Scrooge": ("Ebenezer Scrooge from A Christmas Carol", "Ebenezer Scrooge", "SC"),
-    "Spock": ("Spock from Star Trek", "SS"),
-    "Captain America": ("Captain America from The Avengers", "CA"),
-    "Sloth": ("Sloth from Zootopia", "SZ"),
-}
+# The choices of question S5, by the study's names (the table is `persona.presets.CHARACTERS`).
+CHARACTERS = tuple(character.label for character in PAPER_CHARACTERS)
 CONFUSION_COLUMNS = ("participant", "shown", "chosen", "fit")
 RATING_COLUMNS = ("participant", "extroversion", "agreeableness", "e_score", "a_score", "satisfaction")
 FACTORS = ("extroversion", "agreeableness")
@@ -147,7 +139,7 @@ def resolve_labels(
     A `shown` or `chosen` outside the labels is an unknown persona: an `InputError` naming its row.
     """
     names = [values[column] for _, values in rows for column in ("shown", "chosen")]
-    paper = {_label_key(alias): label for label, aliases in CHARACTER_ALIASES.items() for alias in aliases}
+    paper = {_label_key(alias): c.label for c in PAPER_CHARACTERS for alias in c.aliases}
     paper |= {_label_key(label): label for label in CHARACTERS}
     if labels is not None:
         declared = tuple(" ".join(label.split()) for label in labels)
@@ -259,7 +251,7 @@ def study_confusion(path: Path, labels: Sequence[str] | None = None) -> Confusio
 
 def plot_confusion(result: ConfusionMatrix, path: Path) -> None:
     """Write the confusion matrix as a PNG heat map (matplotlib's Agg canvas: no display needed)."""
-    import_extra("matplotlib")
+    require_extra("matplotlib", "evaluation", "the study")
     from matplotlib import colormaps
     from matplotlib.backends.backend_agg import FigureCanvasAgg
     from matplotlib.figure import Figure
@@ -295,7 +287,7 @@ def plot_confusion(result: ConfusionMatrix, path: Path) -> None:
 
 def read_ratings(path: Path) -> pandas.DataFrame:
     """A personality study CSV as a DataFrame, checked to be a complete two-way design."""
-    pandas = import_extra("pandas")
+    pandas = require_extra("pandas", "evaluation", "the study")
     path = Path(path)
     rows = read_table(path, RATING_COLUMNS)
     records = [
@@ -351,7 +343,7 @@ def two_way_anova(
     """
     if ss_type not in SS_TYPES:
         raise InputError(f"sum of squares type {ss_type} is not one of {', '.join(map(str, SS_TYPES))}")
-    import_extra("statsmodels")
+    require_extra("statsmodels", "evaluation", "the study")
     from statsmodels.formula.api import ols
     from statsmodels.stats.anova import anova_lm
 
@@ -385,7 +377,7 @@ def two_way_manova(
     statsmodels tests each term given all the others (with the sum-to-zero contrasts used here,
     the multivariate analogue of type III).
     """
-    import_extra("statsmodels")
+    require_extra("statsmodels", "evaluation", "the study")
     from statsmodels.multivariate.manova import MANOVA
 
     tests = MANOVA.from_formula(f"{' + '.join(scores)} ~ {_DESIGN}", data=frame).mv_test()
