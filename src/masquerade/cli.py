@@ -94,6 +94,10 @@ SeedOption = Annotated[
     int, typer.Option("--seed", help="Seeds the scenario's noise and the stochastic rows.")
 ]
 LogOption = Annotated[Path | None, typer.Option("--log", help="Write every event to this JSONL file.")]
+RobotModelOption = Annotated[
+    str,
+    typer.Option("--robot", help="A shipped robot name or a robot config (`actions init-robot` writes one)."),
+]
 SecondsOption = Annotated[float | None, typer.Option("--seconds", help="Stop after this many seconds.")]
 
 
@@ -167,6 +171,7 @@ def simulate(
     seed: SeedOption = 0,
     log: LogOption = None,
     as_json: JsonFlag = False,
+    robot: RobotModelOption = "default",
 ) -> None:
     """Run a scripted scenario headless on a simulated clock, as fast as the machine allows."""
     import time
@@ -174,7 +179,7 @@ def simulate(
     from masquerade.evaluation.metrics import BehaviorMetrics
     from masquerade.session import open_runtime
 
-    runtime = open_runtime(persona, f"sim:{scenario}", "sim", seed=seed)
+    runtime = open_runtime(persona, f"sim:{scenario}", "sim", seed=seed, robot=robot)
     metrics, record = BehaviorMetrics(), DecisionRecord()
     runtime.bus.subscribe(metrics)
     runtime.bus.subscribe(record)
@@ -204,9 +209,10 @@ def run(
     source: Annotated[
         str, typer.Option("--source", help="camera:N, video:F, realsense, zed, replay:F, sim:S")
     ],
-    robot: Annotated[
-        str, typer.Option("--robot", help="sim, record:FILE, stream:ws://HOST:PORT, ros2")
+    driver: Annotated[
+        str, typer.Option("--driver", help="sim, record:FILE, stream:ws://HOST:PORT, ros2")
     ] = "sim",
+    robot: RobotModelOption = "default",
     viewer: Annotated[bool, typer.Option("--viewer", help="Serve the live web view.")] = False,
     port: Annotated[int, typer.Option("--port", help="Port of the web view.")] = 8080,
     log: LogOption = None,
@@ -217,7 +223,7 @@ def run(
     from masquerade.runtime import RealTimeClock
     from masquerade.session import open_runtime
 
-    runtime = open_runtime(persona, source, robot, seed=seed, clock=RealTimeClock())
+    runtime = open_runtime(persona, source, driver, seed=seed, clock=RealTimeClock(), robot=robot)
     view = _open_view(runtime, port) if viewer else None
     try:
         _serve(runtime, seconds, log)
@@ -234,6 +240,7 @@ def demo(
     port: Annotated[int, typer.Option("--port", help="Port of the web view.")] = 8080,
     speed: Annotated[float, typer.Option("--speed", help="Simulation speed, × real time.")] = 1.0,
     seed: SeedOption = 0,
+    robot: RobotModelOption = "default",
 ) -> None:
     """The main job on the embedded default: a café of scripted visitors, a persona, the robot in the browser."""
     from masquerade.persona.presets import PRESETS
@@ -247,6 +254,7 @@ def demo(
         seed=seed,
         clock=RealTimeClock(speed),
         personas=[p.name for p in PRESETS],
+        robot=robot,
     )
     view = _open_view(runtime, port)
     try:

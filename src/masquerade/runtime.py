@@ -209,7 +209,7 @@ class Runtime:
             SessionStart(
                 t=t,
                 persona=self.database.persona.name,
-                robot_urdf=str(self.library.robot.urdf_path),
+                robot_urdf=str(self.library.robot.display_urdf_path),
                 source=self.source_name,
                 database=self.database.model_dump(mode="json"),
             )

@@ -32,8 +32,9 @@ ARM_JOINTS = 4  # joints from the shoulder that IK moves: shoulder (3) and elbow
 IK_STEP = 0.1  # s of the differential IK's time step: with unit gain, one Gauss-Newton step
 IK_ITERATIONS = 60
 IK_TOLERANCE = 1e-4  # rad (or m) of the largest joint change when a keyframe is solved
-LIMIT_MARGINS = (0.05, 0.1, 0.2, 0.3)  # rad kept free inside the joint limits, tried in turn until the
-# curve between keyframes (which may bulge past them) stays inside
+# rad kept free inside the joint limits (at most a share of the range), tried in turn until the curve
+# between keyframes (which may bulge past them) stays inside
+LIMIT_MARGINS = ((0.05, 0.1), (0.1, 0.1), (0.2, 0.15), (0.3, 0.2), (0.5, 0.25), (1.0, 0.3))
 CLEARING_PUSHES = (0.0, 0.05, 0.1, 0.15, 0.2, 0.3)  # arm lengths a touching hand target moves forward
 HAND_COST, GAZE_COST, LEAN_COST, POSTURE_COST = 1.0, 0.3, 0.5, 1e-2
 
@@ -437,8 +438,8 @@ class GestureSolver:
             at_rest.append(at_rest[0])
         keyframes = np.array(rows)
         source = "solved by IK from its body-term description"
-        for margin in LIMIT_MARGINS:
-            room = np.minimum(margin, (robot.upper - robot.lower) / 10)
+        for margin, share in LIMIT_MARGINS:
+            room = np.minimum(margin, (robot.upper - robot.lower) * share)
             inside = np.clip(keyframes, robot.lower + room, robot.upper - room)
             inside[at_rest] = keyframes[at_rest]  # the rest pose as configured, even at a limit
             try:

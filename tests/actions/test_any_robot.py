@@ -1,0 +1,202 @@
+"""Robots the project has never seen, from example-robot-data's URDFs: `init-robot` alone configures
+them, their 13 motions (solved by IK) pass the checks in all 7 heading variants, and forward
+kinematics shows each motion reads as its name. No robot is special-cased: one list of URDFs, one
+set of checks, the same thresholds for all."""
+
+from __future__ import annotations
+
+import json
+import math
+from importlib import metadata
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from masquerade.actions.check import limit_problems
+from masquerade.actions.gestures import measure_body
+from masquerade.actions.library import ActionLibrary, load_library, sampled_collisions
+from masquerade.actions.robot import load_robot
+
+from .conftest import run_cli
+
+pytestmark = pytest.mark.slow
+
+
+def robots_folder() -> Path:
+    """example-robot-data installs its URDFs and meshes as share/example-robot-data (a ROS package)."""
+    try:
+        files = metadata.files("example-robot-data") or []
+    except metadata.PackageNotFoundError:
+        pytest.skip("example-robot-data is not installed (a test dependency)")
+    package = next(f for f in files if f.name == "package.xml" and "example-robot-data" in str(f))
+    return Path(str(package.locate())).parent / "robots"
+
+
+URDFS = {
+    "tiago": "tiago_description/robots/tiago.urdf",
+    "talos": "talos_data/robots/talos_full_v2.urdf",
+    "icub": "icub_description/robots/icub.urdf",
+    "g1": "g1_description/urdf/g1_29dof_rev_1_0.urdf",
+}
+STRIPPED = "tiago_without_meshes"
+ROBOTS = [*URDFS, STRIPPED]
+
+
+@pytest.fixture(scope="session")
+def configs(tmp_path_factory: pytest.TempPathFactory) -> dict[str, Path]:
+    """Every robot configured by `masquerade actions init-robot` alone."""
+    folder = tmp_path_factory.mktemp("robots")
+    urdfs = {name: robots_folder() / path for name, path in URDFS.items()}
+    # the same robot with mesh references no ROS workspace resolves: shapes are approximated
+    stripped = folder / "stripped" / "tiago.urdf"
+    stripped.parent.mkdir()
+    stripped.write_text(urdfs["tiago"].read_text().replace("package://", "package://not_installed_"))
+    urdfs[STRIPPED] = stripped
+    found = {}
+    for name, urdf in urdfs.items():
+        config = folder / f"{name}.yaml"
+        assert run_cli(["actions", "init-robot", str(urdf), "-o", str(config)]) == 0
+        found[name] = config
+    return found
+
+
+_libraries: dict[str, ActionLibrary] = {}
+
+
+@pytest.fixture
+def library(request: pytest.FixtureRequest, configs: dict[str, Path]) -> ActionLibrary:
+    """The robot's library, solved once per test session."""
+    name = request.param
+    if name not in _libraries:
+        _libraries[name] = load_library(configs[name])
+    return _libraries[name]
+
+
+def test_init_robot_says_what_it_guessed(
+    configs: dict[str, Path], capsys: pytest.CaptureFixture[str]
+) -> None:
+    out = capsys.readouterr().out
+    assert "heading by base (base_yaw)" in out  # TIAGo has wheels and no waist
+    assert "check:" in out and "acceleration and jerk limits derived from the URDF's velocity limits" in out
+    assert "do not resolve" in configs[STRIPPED].read_text()
+    assert run_cli(["actions", "robot", "--robot", str(configs["talos"]), "--json"]) == 0
+    summary = json.loads(capsys.readouterr().out)
+    assert (
+        Path(summary["urdf"]).is_file() and summary["head"] and summary["hands"].keys() == {"left", "right"}
+    )
+    assert summary["heading"]["by"] == "waist" and len(summary["joints"]) >= 16
+
+
+def test_a_urdf_without_its_meshes_loads_with_approximated_shapes(configs: dict[str, Path]) -> None:
+    with pytest.warns(UserWarning, match="approximated"):
+        robot = load_robot(configs[STRIPPED])
+    assert len(robot.prepared.approximated_links) > 10
+    assert robot.collisions(robot.rest_pose) == []
+    assert robot.display_urdf_path.is_file() and "face_screen" in robot.display_urdf_path.read_text()
+
+
+@pytest.mark.parametrize("library", ROBOTS, indirect=True)
+def test_thirteen_motions_in_seven_variants_within_limits_and_collision_free(library: ActionLibrary) -> None:
+    assert len(library.clips) == 13 and len(library.variants) == 91
+    problems = []
+    for (motion, index), clip in library.variants.items():
+        problems += [
+            f"{motion}[{index}] {p}"
+            for p in limit_problems(library.robot, *clip.sample(clip.sample_times(100)))
+        ]
+        problems += [
+            f"{motion}[{index}] {a}-{b} at {t:.2f}" for t, a, b in sampled_collisions(library.robot, clip)[:1]
+        ]
+    assert problems == []
+
+
+def _reversals(signal: np.ndarray, amplitude: float) -> int:
+    """Direction changes of a signal, counting only swings of at least `amplitude`."""
+    count, direction, extreme = 0, 0.0, signal[0]
+    for value in signal[1:]:
+        step = value - extreme
+        if direction == 0:
+            if abs(step) >= amplitude:
+                direction, extreme = np.sign(step), value
+        elif step * direction > 0:
+            extreme = value  # further the same way
+        elif abs(step) >= amplitude:  # turned back by at least the amplitude
+            count, direction, extreme = count + 1, -direction, value
+    return count
+
+
+class Reading:
+    """What forward kinematics shows of one motion (heading straight ahead), in the body's front frame."""
+
+    def __init__(self, library: ActionLibrary, motion: str) -> None:
+        robot = library.robot
+        self.body = measure_body(robot)
+        clip = library.clip(motion, library.nearest_variant(0.0))
+        self.q = clip.sample(clip.sample_times(25.0))[0]
+        self.rest = robot.rest_pose
+        front = self.body.front
+        self.hands = {s: robot.link_positions(self.q, link) @ front for s, link in robot.hands.items()}
+        head_rest = robot.link_pose(self.rest, robot.head)[:3, :3]
+        forward = np.array(
+            [robot.link_pose(q, robot.head)[:3, :3] @ head_rest.T @ front[:, 0] for q in self.q]
+        )
+        forward = forward @ front
+        self.head_down = -np.arcsin(np.clip(forward[:, 2], -1, 1))
+        self.head_yaw = np.unwrap(np.arctan2(forward[:, 1], forward[:, 0]))
+        self.head = robot.link_positions(self.q, robot.head) @ front
+        self.main = "right" if "right" in self.hands else "left"
+        self.length = self.body.arm_length
+
+    def above_shoulder(self, side: str) -> np.ndarray:
+        return self.hands[side][:, 2] - self.body.shoulders[side][2]
+
+    def forward_of_shoulder(self, side: str) -> np.ndarray:
+        return self.hands[side][:, 0] - self.body.shoulders[side][0]
+
+    def to_face(self, side: str) -> np.ndarray:
+        return np.linalg.norm(self.hands[side] - self.body.head, axis=1)
+
+    def all_hands(self, values: dict[str, np.ndarray]) -> np.ndarray:
+        return np.min(np.stack(list(values.values())), axis=0)
+
+
+def _reads_as(motion: str, r: Reading) -> bool:
+    L, sides = r.length, list(r.hands)
+    if motion == "small_bow":
+        return r.head_down.max() > 0.2 or (r.head[:, 0] - r.head[0, 0]).max() > 0.05
+    if motion == "wave_hand_big":
+        high = r.above_shoulder(r.main) > 0.3 * L
+        return high.any() and _reversals(r.hands[r.main][high, 1], 0.1 * L) >= 3
+    if motion == "wave_hand_small":
+        return _reversals(r.hands[r.main][:, 1], 0.05 * L) >= 3
+    if motion == "push_away":
+        return bool((r.all_hands({s: r.forward_of_shoulder(s) for s in sides}) > 0.5 * L).any())
+    if motion == "cross_arms":
+        half = r.body.shoulder_width / 2
+        outward = {s: (1 if s == "left" else -1) * (r.hands[s][:, 1] - r.body.midline) for s in sides}
+        return all((outward[s] < 0.3 * half).any() for s in sides)
+    if motion in ("hide_away", "cry"):
+        return bool((-r.all_hands({s: -r.to_face(s) for s in sides}) < 0.6 * L).any())
+    if motion == "look_around":
+        return r.head_yaw.max() - r.head_yaw.min() >= math.radians(40)
+    if motion == "read_book":
+        ahead = r.all_hands({s: r.forward_of_shoulder(s) for s in sides}) > 0.25 * L
+        return bool((ahead & (r.head_down > 0.25)).any())
+    if motion == "attract_closer":
+        return _reversals(r.hands[r.main][:, 0], 0.15 * L) >= 3
+    if motion == "teasing":
+        near = -r.all_hands({s: -r.to_face(s) for s in sides}) < 0.6 * L
+        return near.any() and _reversals(r.hands[r.main][near, 0], 0.04 * L) >= 3
+    if motion == "yawn":
+        stretched = (r.all_hands({s: r.above_shoulder(s) for s in sides}) > 0.3 * L).any()
+        return bool(stretched or (r.to_face(r.main) < 0.4 * L).any())
+    if motion == "standstill":
+        return float(np.abs(r.q - r.rest).max()) <= 0.05
+    raise AssertionError(f"no reading for {motion}")
+
+
+@pytest.mark.parametrize("library", ROBOTS, indirect=True)
+def test_each_motion_reads_as_its_name(library: ActionLibrary) -> None:
+    unread = [motion for motion in library.motion_names if not _reads_as(motion, Reading(library, motion))]
+    assert unread == []
