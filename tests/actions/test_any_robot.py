@@ -74,8 +74,11 @@ def library(request: pytest.FixtureRequest, configs: dict[str, Path]) -> ActionL
 
 
 def test_init_robot_says_what_it_guessed(
-    configs: dict[str, Path], capsys: pytest.CaptureFixture[str]
+    configs: dict[str, Path], tmp_path: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:
+    capsys.readouterr()
+    tiago = robots_folder() / URDFS["tiago"]
+    assert run_cli(["actions", "init-robot", str(tiago), "-o", str(tmp_path / "tiago.yaml")]) == 0
     out = capsys.readouterr().out
     assert "heading by base (base_yaw)" in out  # TIAGo has wheels and no waist
     assert "check:" in out and "acceleration and jerk limits derived from the URDF's velocity limits" in out
