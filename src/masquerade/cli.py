@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import signal
 import sys
 from pathlib import Path
 from typing import TYPE_CHECKING, Annotated, Any
@@ -23,6 +24,7 @@ if TYPE_CHECKING:
     from pydantic import BaseModel
 
     from masquerade.evaluation.metrics import MetricsReport
+    from masquerade.ros2.events import EventPublisher
     from masquerade.runtime import Runtime
     from masquerade.viewer import Viewer
 
@@ -101,24 +103,37 @@ RobotModelOption = Annotated[
 SecondsOption = Annotated[float | None, typer.Option("--seconds", help="Stop after this many seconds.")]
 
 
-def _serve(runtime: Runtime, seconds: float | None, log: Path | None) -> float:
-    """Run with Ctrl-C as a clean stop: the first one sends the robot to rest, then files close."""
-    import signal
+STOP_SIGNALS = (signal.SIGINT, signal.SIGTERM, signal.SIGHUP)
+"""The signals that end a run cleanly."""
 
+
+def _serve(runtime: Runtime, seconds: float | None, log: Path | None) -> float:
+    """Run with SIGINT, SIGTERM and SIGHUP as a clean stop: the robot goes to rest within its
+    limits, files close, and the command exits with 128 + the signal's number, as shells expect."""
     from masquerade.events import EventLog
 
     event_log = EventLog(log) if log is not None else None
     if event_log is not None:
         runtime.bus.subscribe(event_log)
-    previous = signal.signal(signal.SIGINT, lambda *_: runtime.stop())
+    received: list[int] = []
+
+    def stop(signum: int, _: object) -> None:
+        received.append(signum)
+        runtime.stop()
+
+    previous = {number: signal.signal(number, stop) for number in STOP_SIGNALS}
     try:
-        return runtime.run(seconds)
+        end = runtime.run(seconds)
     finally:
-        signal.signal(signal.SIGINT, previous)
+        for number, handler in previous.items():
+            signal.signal(number, handler)
         runtime.driver.close()
         runtime.source.close()
         if event_log is not None:
             event_log.close()
+    if received:
+        raise typer.Exit(128 + received[0])
+    return end
 
 
 class DecisionRecord:
@@ -207,7 +222,11 @@ def simulate(
 def run(
     persona: PersonaOption,
     source: Annotated[
-        str, typer.Option("--source", help="camera:N, video:F, realsense, zed, replay:F, sim:S")
+        str,
+        typer.Option(
+            "--source",
+            help="camera:N, video:F, realsense, zed, replay:F, sim:S, rosbag:DIR[#TOPIC], ros2[:TOPIC]",
+        ),
     ],
     driver: Annotated[
         str, typer.Option("--driver", help="sim, record:FILE, stream:ws://HOST:PORT, ros2")
@@ -218,18 +237,46 @@ def run(
     log: LogOption = None,
     seconds: SecondsOption = None,
     seed: SeedOption = 0,
+    simulated: Annotated[
+        bool, typer.Option("--simulated", help="A simulated clock, as fast as possible (bags, recordings).")
+    ] = False,
+    ros2_events: Annotated[
+        bool,
+        typer.Option(
+            "--ros2-events", help="Publish perceptions and decisions on ROS 2 (/masquerade, /humans)."
+        ),
+    ] = False,
 ) -> None:
     """The real thing: a pose source, a persona and a robot driver on the wall clock."""
-    from masquerade.runtime import RealTimeClock
+    from masquerade.runtime import RealTimeClock, SimulatedClock
     from masquerade.session import open_runtime
 
-    runtime = open_runtime(persona, source, driver, seed=seed, clock=RealTimeClock(), robot=robot)
+    clock = SimulatedClock() if simulated else RealTimeClock()
+    runtime = open_runtime(persona, source, driver, seed=seed, clock=clock, robot=robot)
+    stream_url = getattr(runtime.driver, "url", None)
+    if stream_url is not None:
+        typer.echo(f"masquerade: the robot's stream is at {stream_url}")
     view = _open_view(runtime, port) if viewer else None
+    publisher = _open_ros2_events(runtime) if ros2_events else None
     try:
         _serve(runtime, seconds, log)
     finally:
         if view is not None:
             view.close()
+        if publisher is not None:
+            publisher.close()
+
+
+def _open_ros2_events(runtime: Runtime) -> EventPublisher:
+    from masquerade.errors import InputError, require_extra
+
+    events = require_extra("masquerade.ros2.events", "ros2", "--ros2-events")
+    try:
+        publisher: EventPublisher = events.EventPublisher()
+    except ValueError as error:  # ROS_DOMAIN_ID
+        raise InputError(f"--ros2-events: {error}") from None
+    runtime.bus.subscribe(publisher)
+    return publisher
 
 
 @app.command()
