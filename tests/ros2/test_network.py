@@ -148,7 +148,7 @@ def test_the_drivers_commands_stay_on_this_machine_unless_the_interface_is_opene
                     "scrooge",
                     "--source",
                     f"rosbag:{bag}",
-                    "--robot",
+                    "--driver",
                     "ros2",
                     "--seconds",
                     "3",
