@@ -11,13 +11,13 @@ import typer
 
 from masquerade.actions.cli import actions_app
 from masquerade.behavior.cli import check, observe, show
-from masquerade.cli_support import JsonFlag, echo_json
+from masquerade.cli_support import JsonFlag, echo_json, positive
 from masquerade.drivers.cli import app as drivers_app
 from masquerade.errors import MasqueradeError
 from masquerade.evaluation.cli import bench, evaluate, metrics, soak, study_app
-from masquerade.events import DecisionEvent, Event
-from masquerade.perception.cli import record
-from masquerade.persona.cli import infuse_command, personas_command
+from masquerade.events import DecisionEvent, Event, WarningEvent, WatchdogEvent
+from masquerade.perception.cli import PoseModelOption, pose_model_app, record
+from masquerade.persona.cli import infuse_command, persona_test_command, personas_command
 from masquerade.registry import Registry
 
 if TYPE_CHECKING:
@@ -81,6 +81,10 @@ def vocabulary(file: VocabularyOption = None, as_json: JsonFlag = False) -> None
     for factor in vocab.factors:
         factors.add_row(factor.name, " | ".join(factor.values), factor.description)
     console.print(factors)
+    for rule in vocab.impossible:
+        never = ", ".join(f"{name}={value}" for name, value in rule.when.items())
+        read_as = ", ".join(f"{name}={value}" for name, value in rule.read_as.items())
+        console.print(f"never observed: {never} ({rule.reason}); databases read it as {read_as}")
 
 
 @app.command()
@@ -100,7 +104,9 @@ RobotModelOption = Annotated[
     str,
     typer.Option("--robot", help="A shipped robot name or a robot config (`actions init-robot` writes one)."),
 ]
-SecondsOption = Annotated[float | None, typer.Option("--seconds", help="Stop after this many seconds.")]
+SecondsOption = Annotated[
+    float | None, typer.Option("--seconds", help="Stop after this many seconds.", callback=positive)
+]
 
 
 STOP_SIGNALS = (signal.SIGINT, signal.SIGTERM, signal.SIGHUP)
@@ -246,16 +252,26 @@ def run(
             "--ros2-events", help="Publish perceptions and decisions on ROS 2 (/masquerade, /humans)."
         ),
     ] = False,
+    pose_model: PoseModelOption = None,
 ) -> None:
     """The real thing: a pose source, a persona and a robot driver on the wall clock."""
     from masquerade.runtime import RealTimeClock, SimulatedClock
     from masquerade.session import open_runtime
 
     clock = SimulatedClock() if simulated else RealTimeClock()
-    runtime = open_runtime(persona, source, driver, seed=seed, clock=clock, robot=robot)
+    runtime = open_runtime(
+        persona, source, driver, seed=seed, clock=clock, robot=robot, pose_model=pose_model
+    )
+    console = RunConsole()
+    runtime.bus.subscribe(console)
     stream_url = getattr(runtime.driver, "url", None)
-    if stream_url is not None:
+    if stream_url is not None:  # first, so that a robot-side client started with us can read it
         typer.echo(f"masquerade: the robot's stream is at {stream_url}")
+    typer.echo(
+        f"masquerade run: {runtime.database.persona.name} watching {source}, commanding {driver}"
+        + (f", logging to {log}" if log is not None else "")
+        + ("" if viewer else "; Ctrl-C to stop")
+    )
     view = _open_view(runtime, port) if viewer else None
     publisher = _open_ros2_events(runtime) if ros2_events else None
     try:
@@ -265,6 +281,7 @@ def run(
             view.close()
         if publisher is not None:
             publisher.close()
+        typer.echo(console.summary())  # a signal's stop too
 
 
 def _open_ros2_events(runtime: Runtime) -> EventPublisher:
@@ -279,13 +296,43 @@ def _open_ros2_events(runtime: Runtime) -> EventPublisher:
     return publisher
 
 
+class RunConsole:
+    """What the terminal shows of a live run: watchdog and limit events as they come, counts at the
+    end (the event log has everything else)."""
+
+    def __init__(self) -> None:
+        self.decisions = 0
+        self.warnings = 0
+        self.watchdog: dict[str, int] = {"lost": 0, "resumed": 0}
+        self.seconds = 0.0
+
+    def on_event(self, event: Event) -> None:
+        self.seconds = max(self.seconds, event.t)
+        if isinstance(event, DecisionEvent):
+            self.decisions += 1
+        elif isinstance(event, WatchdogEvent):
+            self.watchdog[event.status] = self.watchdog.get(event.status, 0) + 1
+            typer.echo(f"  {event.t:8.2f} s  watchdog {event.status}: {event.message}", err=True)
+        elif isinstance(event, WarningEvent):
+            self.warnings += 1
+            typer.echo(f"  {event.t:8.2f} s  warning: {event.message}", err=True)
+
+    def summary(self) -> str:
+        return (
+            f"masquerade run: stopped after {self.seconds:.1f} s; {self.decisions} decisions, "
+            f"{self.warnings} warnings, watchdog lost {self.watchdog['lost']} / resumed {self.watchdog['resumed']}"
+        )
+
+
 @app.command()
 def demo(
     persona: PersonaOption = "minion",
     scenario: Annotated[str, typer.Option("--scenario", help="Scenario played in a loop.")] = "cafe",
     seconds: SecondsOption = None,
     port: Annotated[int, typer.Option("--port", help="Port of the web view.")] = 8080,
-    speed: Annotated[float, typer.Option("--speed", help="Simulation speed, × real time.")] = 1.0,
+    speed: Annotated[
+        float, typer.Option("--speed", help="Simulation speed, × real time.", callback=positive)
+    ] = 1.0,
     seed: SeedOption = 0,
     robot: RobotModelOption = "default",
 ) -> None:
@@ -314,7 +361,9 @@ def demo(
 def replay(
     log: Annotated[Path, typer.Argument(help="An event log written with --log.")],
     port: Annotated[int, typer.Option("--port", help="Port of the web view.")] = 8080,
-    speed: Annotated[float, typer.Option("--speed", help="Replay speed, × real time.")] = 1.0,
+    speed: Annotated[
+        float, typer.Option("--speed", help="Replay speed, × real time.", callback=positive)
+    ] = 1.0,
     stay: Annotated[
         bool, typer.Option("--stay/--exit", help="Keep the view open after the log ends.")
     ] = True,
@@ -360,8 +409,10 @@ app.command()(soak)
 app.command()(bench)
 app.command("infuse")(infuse_command)
 app.command("personas")(personas_command)
+app.command("persona-test")(persona_test_command)
 app.add_typer(actions_app, name="actions")
 app.add_typer(drivers_app, name="drivers")
+app.add_typer(pose_model_app, name="pose-model")
 app.add_typer(study_app, name="study")
 
 

@@ -8,11 +8,13 @@ from __future__ import annotations
 
 import json
 from collections.abc import Iterator
-from dataclasses import asdict, dataclass, fields
+from dataclasses import asdict, dataclass
 from pathlib import Path
 from typing import IO, Any, ClassVar, Protocol
 
-from masquerade.io import InputError
+from pydantic import TypeAdapter, ValidationError
+
+from masquerade.io import InputError, format_validation_error, jsonl_lines, open_output, write_line
 
 
 @dataclass(frozen=True, slots=True)
@@ -98,6 +100,10 @@ class JointsEvent:
     names: tuple[str, ...]
     positions: tuple[float, ...]
 
+    def __post_init__(self) -> None:
+        if len(self.names) != len(self.positions):
+            raise ValueError(f"{len(self.names)} joint names but {len(self.positions)} positions")
+
 
 @dataclass(frozen=True, slots=True)
 class FaceEvent:
@@ -175,60 +181,67 @@ def event_to_dict(event: Event) -> dict[str, Any]:
     return {"kind": event.kind, **asdict(event)}
 
 
-def event_from_dict(data: dict[str, Any]) -> Event:
-    """Rebuild an event from its log form; raises ValueError naming what is wrong."""
-    kind = data.get("kind")
-    cls = EVENT_TYPES.get(str(kind))
-    if cls is None:
-        raise ValueError(f"unknown event kind {kind!r}")
-    values = {f.name: data[f.name] for f in fields(cls) if f.name in data}
-    missing = [f.name for f in fields(cls) if f.name not in data]
-    if missing:
-        raise ValueError(f"{kind} event lacks {', '.join(missing)}")
-    if cls is FrameEvent:
-        values["people"] = tuple(
-            PersonFrame(**{**p, "keypoints": {k: tuple(v) for k, v in p["keypoints"].items()}})
-            for p in values["people"]
-        )
-    elif cls is JointsEvent:
-        values["names"] = tuple(values["names"])
-        values["positions"] = tuple(values["positions"])
-    event: Event = cls(**values)
+_ADAPTERS = {kind: TypeAdapter(cls) for kind, cls in EVENT_TYPES.items()}
+
+
+def event_from_json(line: str) -> Event:
+    """Rebuild an event from its log line, checking every field's type (pydantic, strict: a log is
+    written by the tool, so a string time or a short list is damage, not a format to guess at)."""
+    data = json.loads(line)
+    if not isinstance(data, dict):
+        raise ValueError(f"an event is a JSON object, got {type(data).__name__}")
+    adapter = _ADAPTERS.get(str(data.get("kind")))
+    if adapter is None:
+        raise ValueError(f"unknown event kind {data.get('kind')!r}")
+    event: Event = adapter.validate_json(line, strict=True)
     return event
 
 
 class EventLog:
-    """A subscriber writing one JSON object per line; joint events are thinned to `joint_rate` Hz
-    (0: none are written)."""
+    """A subscriber writing one JSON object per line, as it goes. Joint events are thinned to
+    `joint_rate` Hz (0: none are written), but the first one after each decision and the last one
+    of the run are always kept: metrics read motion starts and the run's end from them, so a log's
+    metrics equal the run's own."""
 
     def __init__(self, path: Path, joint_rate: float = 25.0) -> None:
         self.path = Path(path)
-        self.path.parent.mkdir(parents=True, exist_ok=True)
-        self._file: IO[str] = self.path.open("w", encoding="utf-8")
+        self._file: IO[str] = open_output(self.path)
         self._joint_period = 1.0 / joint_rate if joint_rate > 0 else float("inf")
         self._last_joint_t = float("-inf")
+        self._decided = False
+        self._unwritten: JointsEvent | None = None
 
     def on_event(self, event: Event) -> None:
         if isinstance(event, JointsEvent):
-            if self._joint_period == float("inf") or event.t - self._last_joint_t < self._joint_period - 1e-9:
+            if self._joint_period == float("inf"):
+                return
+            due = event.t - self._last_joint_t >= self._joint_period - 1e-9
+            if not (due or self._decided):
+                self._unwritten = event
                 return
             self._last_joint_t = event.t
-        self._file.write(json.dumps(event_to_dict(event), separators=(",", ":")) + "\n")
+            self._decided = False
+        elif isinstance(event, DecisionEvent):
+            self._decided = True
+        self._write(event)
+
+    def _write(self, event: Event) -> None:
+        self._unwritten = None
+        write_line(self._file, json.dumps(event_to_dict(event), separators=(",", ":")))
 
     def close(self) -> None:
+        if self._unwritten is not None:
+            self._write(self._unwritten)
         self._file.close()
 
 
 def read_event_log(path: Path) -> Iterator[Event]:
-    """Events of a JSONL log in order; a bad line is an `InputError` naming the file and line."""
-    path = Path(path)
-    if not path.is_file():
-        raise InputError(f"{path}: no such file")
-    with path.open(encoding="utf-8") as file:
-        for number, line in enumerate(file, start=1):
-            if not line.strip():
-                continue
-            try:
-                yield event_from_dict(json.loads(line))
-            except (ValueError, TypeError, KeyError) as error:
-                raise InputError(f"{path}:{number}: {error}") from None
+    """Events of a JSONL log in order; a bad line is an `InputError` naming the file, line and field
+    (a last line cut off by a crash is left out with a warning)."""
+    for where, line in jsonl_lines(Path(path)):
+        try:
+            yield event_from_json(line)
+        except ValidationError as error:
+            raise InputError(format_validation_error(error, where)) from None
+        except ValueError as error:
+            raise InputError(f"{where}: {error}") from None

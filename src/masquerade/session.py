@@ -8,15 +8,16 @@ of a generated scenario); a driver is a spec (`sim`, `record:FILE`, `stream:ws:/
 
 from __future__ import annotations
 
+import math
 from collections.abc import Sequence
 from dataclasses import replace
+from pathlib import Path
 
 import numpy as np
 
 from masquerade.actions.library import ActionLibrary, load_library
 from masquerade.drivers.registry import open_driver
 from masquerade.events import EventBus, WarningEvent
-from masquerade.perception.formats.camera import CameraPose
 from masquerade.perception.sources import PoseSource, open_source
 from masquerade.persona.presets import load_persona
 from masquerade.runtime import Clock, Runtime, RuntimeConfig
@@ -37,6 +38,7 @@ def open_runtime(
     bus: EventBus | None = None,
     library: ActionLibrary | None = None,
     source_name: str | None = None,
+    pose_model: Path | None = None,
 ) -> Runtime:
     """The runtime of one session.
 
@@ -61,9 +63,14 @@ def open_runtime(
     )
     if isinstance(source, str):
         source_name = source_name or source
-        # keypoints seen from the robot's camera reach the base frame through the robot config's camera pose
-        camera = CameraPose(position=library.robot.config.camera_position)
-        source = open_source(source, rng=np.random.default_rng(seed), camera=camera)
+        camera = library.robot.config.camera  # where the camera sits, and its field of view if known
+        source = open_source(
+            source,
+            rng=np.random.default_rng(seed),
+            camera=camera.pose(),
+            horizontal_fov=None if camera.horizontal_fov is None else math.radians(camera.horizontal_fov),
+            **({"pose_model": pose_model} if pose_model is not None else {}),
+        )
     return Runtime(
         source=source,
         source_name=source_name or type(source).__name__,

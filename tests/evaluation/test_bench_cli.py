@@ -3,13 +3,16 @@
 from __future__ import annotations
 
 import asyncio
+import io
 import json
 import random
 
 import pytest
+from rich.console import Console
 
 from masquerade.evaluation.behavior_observer import trace_features
 from masquerade.evaluation.bench import median_seconds
+from masquerade.evaluation.cli import bench_table
 from masquerade.evaluation.loopback_llm import LoopbackChatServer
 from masquerade.evaluation.traces import Case, Choice, Trace
 from masquerade.persona.llm import OpenAIChat, Request
@@ -48,8 +51,12 @@ def test_local_server_answers_a_valid_instance_of_the_schema():
 
 
 @pytest.mark.slow
-def test_bench_json_gives_every_figure(run_cli):
-    code, out, err = run_cli(["bench", "--json", "--quick"])
+def test_bench_json_gives_every_figure(run_cli, shared_data):
+    model = shared_data / "mediapipe" / "pose_landmarker_full.task"
+    photo = shared_data / "video" / "tfjs_pose.jpg"
+    code, out, err = run_cli(
+        ["bench", "--json", "--quick", "--pose-model", str(model), "--pose-image", str(photo)]
+    )
     assert code == 0, err
     figures = json.loads(out)
     assert figures["machine"]["cores"] >= 1 and figures["machine"]["python"]
@@ -60,18 +67,24 @@ def test_bench_json_gives_every_figure(run_cli):
     assert all(v > 1 for v in figures["simulation_speed_x_real_time"].values())  # faster than real time
     batched, paper = figures["infusion"]["batched"], figures["infusion"]["paper"]
     assert all(row["calls"] == row["states"] + 3 for row in batched["personas"])  # the batched plan
+    asked = len(default_vocabulary().possible_keys)  # |O|: the observations that can occur, and nobody
     assert all(
-        row["calls"] == 2 + row["states"] * 74 for row in paper["personas"]
-    )  # 2 + |s| + |s|·|O|, |O| = 73 with nobody
+        row["calls"] == 2 + row["states"] * (1 + asked) for row in paper["personas"]
+    )  # 2 + |s| + |s|·|O|
     slow = figures["infusion"]["latency_200ms"]
     assert set(slow["batched"]) == {"1", "8"} and set(slow["paper"]) == {"8"}
     one_at_a_time = slow["batched"]["1"]
     assert one_at_a_time["median_seconds"] >= 0.2 * one_at_a_time["median_calls"]  # each answer takes 200 ms
     mediapipe = figures["mediapipe"]
     if mediapipe["available"]:
-        assert mediapipe["fps"] > 0
+        assert mediapipe["ms_per_frame_1"] > 0 and mediapipe["ms_per_frame_4"] > 0
+        assert mediapipe["found_1"] == 1  # the photo's one person
     else:
         assert "install masquerade[camera]" in mediapipe["reason"] or "no pose model" in mediapipe["reason"]
+    printed = io.StringIO()
+    Console(file=printed, width=200).print(bench_table(figures))  # what `bench` without --json prints
+    assert "infusion, batched mode, 200 ms per answer, 8 in flight" in printed.getvalue()
+    assert "MediaPipe pose" in printed.getvalue()
 
 
 @pytest.mark.benchmark(group="recognition")

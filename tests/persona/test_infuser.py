@@ -17,7 +17,7 @@ from masquerade.vocabulary import Vocabulary
 from .conftest import RecordedSleep
 from .fake_llm import FakeLLMServer
 
-OBSERVATIONS = 73
+OBSERVATIONS = 61  # asked about: the 72 less the 12 impossible, and nobody
 
 
 def run_cli(args: list[str]) -> int:
@@ -111,7 +111,12 @@ def test_rate_limits_errors_drops_garbage_and_wrong_names_still_end_in_a_valid_d
     assert server.requests == planned + 6
     assert sleep.delays == [2.0, 2.0, 4.0]  # Retry-After: 2, then backoff 1·2^1, 1·2^2
     repairs = [b["messages"][-1]["content"] for b in server.bodies if len(b["messages"]) > 2]
-    assert any("state 'dance' is not one of: " in text for text in repairs)  # the initial state's answer
+    # the initial state's answer names a motion outside the states: pydantic's message, in one line
+    assert any(
+        text.startswith("That answer is not valid: initial_state: Input should be")
+        and "(got 'dance')" in text
+        for text in repairs
+    )
     assert any("not JSON" in text for text in repairs) and any("cut off" in text for text in repairs)
 
 
@@ -122,10 +127,13 @@ def test_a_model_that_keeps_answering_outside_the_vocabulary_fails_with_one_clea
     with pytest.raises(LLMError) as raised:
         build(server, sleep, vocab, AnswerCache(tmp_path))
     message = str(raised.value)
-    assert "motions: no valid answer after 3 tries" in message and "'dance' is not one of" in message
+    assert "motions: no valid answer after 3 tries" in message and "motions.0: Input should be" in message
+    assert "(got 'dance')" in message and "\n" not in message
 
 
-def test_a_server_refusing_json_schema_gets_plain_json_in_the_prompt(server, sleep, vocab, tmp_path):
+def test_a_server_refusing_json_schema_gets_a_short_plain_json_line_and_the_prompt_suffices(
+    server, sleep, vocab, tmp_path
+):
     server.refuse_schema = True
     llm = chat(server, sleep)
     result = infuse(
@@ -134,8 +142,11 @@ def test_a_server_refusing_json_schema_gets_plain_json_in_the_prompt(server, sle
     assert find_problems(result.database, vocab) == []
     assert llm.structured is False
     assert server.requests == planned_calls("batched", len(result.database.states), OBSERVATIONS) + 1
-    assert "JSON schema:" in server.bodies[-1]["messages"][-1]["content"]
-    assert "response_format" not in server.bodies[-1]
+    refused, retried = (body["messages"][-1]["content"] for body in server.bodies[:2])
+    assert "response_format" in server.bodies[0] and "response_format" not in server.bodies[1]
+    added = retried.removeprefix(refused)
+    assert added != retried and added.count("\n") == 2 and len(added) < 200 and "schema" not in added
+    assert all("response_format" not in body for body in server.bodies[1:])
 
 
 def test_a_hanging_server_times_out_and_is_retried(server, sleep, vocab, tmp_path):
@@ -230,3 +241,55 @@ def test_one_backend_serves_several_builds(server, sleep, vocab):
     second = infuse("sloth", vocab, llm=llm)
     assert find_problems(first.database, vocab) == find_problems(second.database, vocab) == []
     assert server.requests == first.summary.calls + second.summary.calls
+
+
+def test_an_invalid_answer_is_never_cached_and_a_rerun_asks_again(server, sleep, vocab, tmp_path):
+    server.faults.extend(["oov"] * 3)  # the motion step never gets a valid answer
+    with pytest.raises(LLMError, match="motions: no valid answer after 3 tries"):
+        build(server, sleep, vocab, AnswerCache(tmp_path))
+    assert len(AnswerCache(tmp_path)) == 0
+    before = server.requests
+    rerun = build(server, sleep, vocab, AnswerCache(tmp_path))
+    assert find_problems(rerun.database, vocab) == []
+    assert rerun.summary.cached == 0 and rerun.summary.calls == server.requests - before > 0
+
+
+def test_a_repaired_answer_is_cached_under_the_question_so_a_rerun_makes_no_call(
+    server, sleep, vocab, tmp_path
+):
+    server.faults.extend(["oov"])
+    first = build(server, sleep, vocab, AnswerCache(tmp_path))
+    assert first.summary.repairs == 1
+    again = build(server, sleep, vocab, AnswerCache(tmp_path))
+    assert again.summary.calls == 0 and again.database == first.database.model_copy(
+        update={"provenance": again.database.provenance}
+    )
+
+
+def test_a_deeply_nested_answer_is_sent_back_for_repair_in_one_line(server, sleep, vocab, tmp_path):
+    server.faults.extend(["nested"])
+    result = build(server, sleep, vocab, AnswerCache(tmp_path))
+    assert find_problems(result.database, vocab) == [] and result.summary.repairs == 1
+    repair = next(b["messages"][-1]["content"] for b in server.bodies if len(b["messages"]) > 2)
+    assert "not JSON (recursion limit exceeded" in repair and repair.count("\n") == 1
+
+
+@pytest.mark.parametrize(
+    ("faults", "expected"),
+    [
+        (["html"], "the server's answer (HTTP 200) is not a chat completion"),
+        (["nested"] * 3, "motions: no valid answer after 3 tries (the answer is not JSON (recursion limit"),
+    ],
+)
+def test_cli_reports_an_html_page_or_a_pathological_answer_in_one_line(
+    server, tmp_path, capsys, faults, expected
+):
+    server.faults.extend(faults)
+    output = tmp_path / "out.json"
+    args = ["infuse", "spock", "-o", str(output), "--base-url", server.url, "--model", "m", "--no-cache"]
+    assert run_cli(args) == 1
+    err = capsys.readouterr().err
+    assert err.startswith("error: m: ") and expected in err and err.count("\n") == 1
+    assert "Traceback" not in err and not output.exists()
+    if faults == ["html"]:
+        assert "'<!DOCTYPE html><html><head><title>Sign in</title>" in err and "--base-url" in err

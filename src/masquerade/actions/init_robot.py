@@ -32,6 +32,7 @@ from masquerade.actions.robot import Heading, JointLimits, RobotConfig, RobotMod
 from masquerade.actions.urdf import prepared_urdf
 from masquerade.errors import require_extra
 from masquerade.io import InputError
+from masquerade.perception.config import CameraConfig
 
 ACCELERATION_PER_VELOCITY = 4.0  # 1/s: full speed in a quarter second
 JERK_PER_VELOCITY = 40.0  # 1/s²
@@ -297,10 +298,10 @@ def guess_config(urdf: Path, output: Path) -> Guess:
             },
             "repair_joints": repair,
             "allowed_collisions": touching,
-            "camera_position": tuple(round(float(v), 3) for v in head_position),
+            "camera": CameraConfig(position=tuple(round(float(v), 3) for v in head_position)),
         }
     )
-    notes.append(f"camera_position: guessed at the head ({head}); put the body-tracking camera's real place")
+    notes.append(f"camera.position: guessed at the head ({head}); put the body-tracking camera's real place")
     notes.append("rest_pose: solved with the hands hanging beside the body; check it looks natural")
     if touching:
         pairs = ", ".join(f"{a}-{b}" for a, b in touching[:6])

@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import hashlib
 import io
+import math
 import os
 import warnings
 from functools import cached_property
@@ -27,6 +28,7 @@ from masquerade.actions.commands import JointSpec
 from masquerade.actions.urdf import prepared_urdf, with_screen
 from masquerade.errors import require_extra
 from masquerade.io import InputError, atomic_write_text, load_model
+from masquerade.perception.config import CameraConfig
 
 DEFAULT_ROBOT = "default"
 
@@ -34,7 +36,7 @@ DEFAULT_ROBOT = "default"
 class JointLimits(BaseModel):
     """Limits of one joint that URDF does not carry (per second); max_velocity overrides the URDF's."""
 
-    model_config = ConfigDict(frozen=True, extra="forbid")
+    model_config = ConfigDict(frozen=True, extra="forbid", allow_inf_nan=False)  # an infinite limit is none
     max_acceleration: PositiveFloat
     max_jerk: PositiveFloat
     max_velocity: PositiveFloat | None = None
@@ -71,9 +73,8 @@ class RobotConfig(BaseModel):
         0.0,
         description="Yaw of the body's front in the base frame (rad): 0 when the base frame follows REP-103.",
     )
-    camera_position: tuple[float, float, float] = Field(
-        (0.0, 0.0, 1.2),
-        description="Where the body-tracking camera sits in the base frame (m); gaze is measured from it.",
+    camera: CameraConfig = Field(
+        default_factory=CameraConfig, description="The body-tracking camera: its pose, and its field of view."
     )
     joints: dict[str, JointLimits] = Field(
         description="The joints the library moves; the URDF's other joints are held at 0 (within limits)."
@@ -256,13 +257,19 @@ class RobotModel:
                 raise InputError(f"{where}: joints: {name} has no acceleration and jerk limits")
             limits = self.config.joints[name]
             velocity = limits.max_velocity or joint.limit.velocity
-            if not velocity or velocity <= 0:
+            if not velocity or not 0 < velocity < math.inf:
                 raise InputError(f"{where}: joints.{name}: the URDF has no velocity limit; give max_velocity")
+            lower, upper = float(joint.limit.lower or 0.0), float(joint.limit.upper or 0.0)
+            if not (math.isfinite(lower) and math.isfinite(upper) and lower <= upper):
+                raise InputError(
+                    f"{self.urdf_path}: joint {name}: limit lower {lower:g} must be finite "
+                    f"and not above upper {upper:g}"
+                )
             specs.append(
                 JointSpec(
                     name=name,
-                    lower=float(joint.limit.lower),
-                    upper=float(joint.limit.upper),
+                    lower=lower,
+                    upper=upper,
                     max_velocity=float(velocity),
                     max_acceleration=limits.max_acceleration,
                     max_jerk=limits.max_jerk,

@@ -21,12 +21,15 @@ from email.message import Message
 from http.server import BaseHTTPRequestHandler, ThreadingHTTPServer
 from typing import Any
 
-Reply = tuple[int, dict[str, str], Any]  # status (0 drops the connection), headers, JSON payload
+Reply = tuple[int, dict[str, str], Any]  # status (0 drops the connection), headers, JSON payload or text
 
 
 def fill_schema(schema: Mapping[str, Any], rng: random.Random) -> Any:
-    """A valid instance of the JSON-schema subset the infuser asks for (objects, enum arrays, enums)."""
+    """A valid instance of the JSON-schema subset the infuser asks for (objects, enum arrays, enums,
+    free text)."""
     kind = schema.get("type")
+    if kind == "string" and "enum" not in schema:
+        return "The character behaves as its persona says."
     if kind == "object":
         return {name: fill_schema(sub, rng) for name, sub in schema["properties"].items()}
     if kind == "array":
@@ -151,9 +154,11 @@ class LoopbackChatServer:
                 self._send(status, headers, payload)
 
             def _send(self, status: int, headers: dict[str, str], payload: Any) -> None:
-                data = json.dumps(payload).encode()
+                # text is sent as it is (an HTML page, say), to test what a client makes of it
+                data = payload.encode() if isinstance(payload, str) else json.dumps(payload).encode()
                 self.send_response(status)
-                self.send_header("Content-Type", "application/json")
+                if "Content-Type" not in headers:
+                    self.send_header("Content-Type", "application/json")
                 self.send_header("Content-Length", str(len(data)))
                 for name, value in headers.items():
                     self.send_header(name, value)

@@ -19,8 +19,8 @@ Definitions (times are the events' `t`, seconds on the runtime's clock):
   `TransitionStart` to the decision's motion after the decision and before the next decision
   (exact: the runtime publishes it when the new motion begins). Without one (the motion did not
   change, or the runtime published no transitions) it is the first `JointsEvent` after the
-  decision, which the event log thins to 25 Hz by default, so it may be up to 40 ms late;
-  `motion_start` counts which source each reaction used. A decision followed by neither before
+  decision (the event log thins joints to 25 Hz but always keeps that one, so a log gives the
+  run's own figures); `motion_start` counts which source each reaction used. A decision followed by neither before
   the next decision (or the end) never moved the robot: its stimuli are counted `unexecuted`.
 - **Distinct states per minute**: the mean, over consecutive whole minutes from the first event,
   of the number of states the robot was in for some time during the minute (a log shorter than
@@ -63,6 +63,11 @@ from masquerade.events import (
 )
 
 MINUTE = 60.0
+
+
+SECONDS_DIGITS = 6
+"""Summed durations are reported to the microsecond: a run's live figures and its log's then agree
+although the log may split an interval at other event times (float sums differ in the last bit)."""
 
 
 @dataclass(frozen=True, slots=True)
@@ -288,9 +293,11 @@ class BehaviorMetrics:
             diversity=diversity(self._decisions, start, self._end),
             attention=Attention(
                 jain_index=jain_index(list(shares.values())),
-                shared_seconds=self._shared_seconds,
+                shared_seconds=round(self._shared_seconds, SECONDS_DIGITS),
                 attention_share=shares,
-                attended_seconds={p: self._attended.get(p, 0.0) for p in sorted(self._seen)},
+                attended_seconds={
+                    p: round(self._attended.get(p, 0.0), SECONDS_DIGITS) for p in sorted(self._seen)
+                },
             ),
             time_to_first_engagement=(
                 engagement - first_person if engagement is not None and first_person is not None else None

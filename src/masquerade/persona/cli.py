@@ -9,7 +9,7 @@ from typing import Annotated
 import typer
 
 from masquerade.cli_support import echo_json
-from masquerade.io import InputError
+from masquerade.io import InputError, check_writable
 
 SAMPLING_TEMPERATURE = 0.7  # the default when several samples are asked for and no temperature is
 
@@ -23,7 +23,10 @@ def infuse_command(
     ],
     backend: Annotated[
         str | None,
-        typer.Option(help="offline | openai (default: openai when --model or --base-url is given)."),
+        typer.Option(
+            help="offline | openai | manual: you (or any chat window) answer the prompts"
+            " (default: openai when --model or --base-url is given)."
+        ),
     ] = None,
     model: Annotated[str | None, typer.Option(help="Model name on the server (openai backend).")] = None,
     base_url: Annotated[
@@ -50,10 +53,22 @@ def infuse_command(
         Path | None, typer.Option(help="Folder of the answer cache (default: $XDG_CACHE_HOME/masquerade).")
     ] = None,
     no_cache: Annotated[bool, typer.Option("--no-cache", help="Keep answers in memory only.")] = False,
+    prompts: Annotated[
+        Path | None,
+        typer.Option(help="manual: write the prompts of the next step to this file instead of asking here."),
+    ] = None,
+    answers_file: Annotated[
+        Path | None,
+        typer.Option("--answers", help="manual: the answers so far, each under its prompt's '## id' line."),
+    ] = None,
     vocabulary: Annotated[Path | None, typer.Option(help="Vocabulary file (default: mask).")] = None,
     as_json: Annotated[bool, typer.Option("--json", help="Print the summary as one JSON object.")] = False,
     explain: Annotated[
-        bool, typer.Option(help="Print the traits and why each motion was chosen (offline).")
+        bool,
+        typer.Option(
+            help="Print why each choice was made: the evidence, words → cues and traits → reaction "
+            "(offline), or the model's reasoning."
+        ),
     ] = False,
 ) -> None:
     """Build a persona's behaviour database with a language model, or offline."""
@@ -65,12 +80,16 @@ def infuse_command(
     from masquerade.behavior.database import find_problems, save_database
     from masquerade.persona.cache import AnswerCache, default_cache_dir
     from masquerade.persona.infuser import BACKENDS, InfuseOptions, infuse
-    from masquerade.persona.llm import create_llm
+    from masquerade.persona.llm import LLM, create_llm
+    from masquerade.persona.manual import AnswersNeeded, ManualLLM
     from masquerade.vocabulary import load_vocabulary
 
+    check_writable(output)  # before the language model's calls, not after them
     chosen = backend or ("openai" if model or base_url else "offline")
     if chosen not in BACKENDS:
         raise InputError(f"unknown backend {chosen!r}; one of: {', '.join(BACKENDS)}")
+    if (prompts or answers_file) and chosen != "manual":
+        raise InputError("--prompts and --answers belong to --backend manual")
     if chosen == "offline" and samples > 1:
         raise InputError("--samples needs a language model; offline, --temperature gives probability rows")
     if temperature is None:
@@ -84,12 +103,16 @@ def infuse_command(
     )
     vocab = load_vocabulary(vocabulary)
     console = Console(stderr=True)
-    llm = None
+    llm: LLM | None = None
+    manual: ManualLLM | None = None
     answers = None
     if chosen == "openai":
         if not model:
             raise InputError("the openai backend needs --model")
         llm = create_llm("openai", model=model, base_url=base_url, api_key_env=api_key_env)
+    elif chosen == "manual":
+        llm = manual = ManualLLM(prompts=prompts, answers=answers_file)
+    if llm is not None:
         answers = AnswerCache(None if no_cache else (cache or default_cache_dir()))
     with Progress(
         TextColumn("{task.description}"),
@@ -98,7 +121,7 @@ def infuse_command(
         TimeElapsedColumn(),
         console=console,
         transient=True,
-        disable=llm is None,
+        disable=llm is None or chosen == "manual" or not console.is_terminal,
     ) as progress:
         task = progress.add_task("infusing", total=None)
 
@@ -115,6 +138,15 @@ def infuse_command(
                 on_progress=on_progress,
                 clock=time.perf_counter,
             )
+        except AnswersNeeded:
+            assert manual is not None and manual.prompts is not None
+            plural = "s" if manual.written > 1 else ""
+            console.print(
+                f"wrote {manual.written} prompt{plural} to {manual.prompts}: answer each under its '## id'"
+                f" line in {manual.answers or 'a file'}, then run the same command again"
+                + ("" if manual.answers else " with --answers FILE")
+            )
+            raise typer.Exit(2) from None  # not done yet, waiting for answers
         finally:
             if answers is not None:
                 answers.close()
@@ -133,12 +165,13 @@ def infuse_command(
             f"{summary['seconds']} s"
         )
     if explain:
-        if result.explanation is None:
-            console.print(
-                "--explain describes the offline backend's choices; a language model gives no reasons"
-            )
-        else:
-            console.print("\n".join(result.explanation.lines), markup=False, highlight=False)
+        if result.explanation is not None:
+            lines = list(result.explanation.lines)
+        else:  # a language model's reasoning, step by step
+            lines = [f"{step}: {reason}" for step, reason in result.reasoning.items()]
+        console.print("\n".join(lines), markup=False, highlight=False, soft_wrap=True)
+    elif result.explanation is not None:  # what the embedded model understood, in one line
+        console.print(result.explanation.summary, markup=False, highlight=False, soft_wrap=True)
 
 
 def personas_command(
@@ -155,9 +188,52 @@ def personas_command(
     from rich.table import Table
 
     table = Table(title=f"{len(PRESETS)} preset personas")
-    table.add_column("name")
+    table.add_column("name", no_wrap=True, min_width=max(len(p.name) for p in PRESETS))  # ids are typed
     table.add_column("persona")
     table.add_column("description")
     for p in PRESETS:
         table.add_row(p.name, p.title, p.description)
     Console().print(table)
+
+
+def persona_test_command(
+    test_set: Annotated[
+        Path, typer.Argument(help="A persona test set (YAML), e.g. tests/persona/persona_set.yaml.")
+    ],
+    vocabulary: Annotated[Path | None, typer.Option(help="Vocabulary file (default: mask).")] = None,
+    as_json: Annotated[bool, typer.Option("--json", help="Print the score as JSON.")] = False,
+) -> None:
+    """Score the embedded persona model on a test set: the share of expected key reactions that hold."""
+    from masquerade.persona.offline import build_offline
+    from masquerade.persona.testset import alike_pairs, load_test_set, score_test_set
+    from masquerade.vocabulary import load_vocabulary
+
+    vocab = load_vocabulary(vocabulary)
+    score = score_test_set(load_test_set(test_set, vocab), vocab, lambda p: build_offline(p, vocab)[0])
+    alike = alike_pairs([r.reactions for r in score.results])
+    if as_json:
+        echo_json(
+            {
+                "score": round(score.score, 4),
+                "held": score.held,
+                "expected": score.expected,
+                "alike_pairs": [[score.results[i].text, score.results[j].text] for i, j in alike],
+                "failed": [
+                    {"text": r.text, "situation": s, "reaction": r.reactions[s]}
+                    for r in score.results
+                    for s, ok in r.held.items()
+                    if not ok
+                ],
+            }
+        )
+        return
+    for result in score.results:
+        missed = [f"{s}: {result.reactions[s]}" for s, ok in result.held.items() if not ok]
+        typer.echo(
+            f"{'ok  ' if not missed else 'MISS'} {result.text}"
+            + (f"  ({'; '.join(missed)})" if missed else "")
+        )
+    typer.echo(
+        f"{score.held} of {score.expected} expected reactions hold ({score.score:.0%}) on {len(score.results)} "
+        f"personas; {len(alike)} pairs react alike in 5 of the 6 key situations"
+    )
