@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import re
 from pathlib import Path
 
 import pytest
@@ -95,7 +96,10 @@ def test_run_says_what_runs_its_watchdog_events_and_a_summary(capsys, tmp_path: 
         == f"masquerade run: A Minion (Despicable Me) watching sim:{scenario}, commanding sim; Ctrl-C to stop"
     )
     assert "watchdog lost: no frame for 0.5 s" in err and "watchdog resumed" in err
-    assert last.startswith("masquerade run: stopped after 2.") and "watchdog lost 1 / resumed 1" in last
+    # --seconds ends the run, then the robot goes to rest: it stops after 2.5 s, long before the scenario's end.
+    stopped = re.fullmatch(r"masquerade run: stopped after ([\d.]+) s; .*", last)
+    assert stopped is not None and 2.5 <= float(stopped[1]) < 10.0
+    assert "watchdog lost 1 / resumed 1" in last
 
 
 def test_help_shows_no_value_after_a_flag(capsys, monkeypatch):
