@@ -50,7 +50,7 @@ class Run:
 def running(tmp_path: Path, seconds: float, *options: str) -> Iterator[Run]:
     """`masquerade run` on a scripted greeting, driving a stream robot that a monitor listens to."""
     log = tmp_path / "events.jsonl"
-    arguments = ["--persona", "minion", "--source", "sim:greeting", "--robot", "stream:ws://127.0.0.1:0"]
+    arguments = ["--persona", "minion", "--source", "sim:greeting", "--driver", "stream:ws://127.0.0.1:0"]
     process = subprocess.Popen(
         [*CLI, "run", *arguments, "--seconds", str(seconds), "--log", str(log), *options],
         stdout=subprocess.PIPE,

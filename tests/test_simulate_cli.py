@@ -96,8 +96,9 @@ def test_run_says_what_runs_its_watchdog_events_and_a_summary(capsys, tmp_path: 
         == f"masquerade run: A Minion (Despicable Me) watching sim:{scenario}, commanding sim; Ctrl-C to stop"
     )
     assert "watchdog lost: no frame for 0.5 s" in err and "watchdog resumed" in err
-    stopped = re.match(r"masquerade run: stopped after (\d+\.\d) s", last)
-    assert stopped is not None and float(stopped.group(1)) >= 2.5  # wall clock: a loaded machine runs late
+    # --seconds ends the run, then the robot goes to rest: it stops after 2.5 s, long before the scenario's end.
+    stopped = re.fullmatch(r"masquerade run: stopped after ([\d.]+) s; .*", last)
+    assert stopped is not None and 2.5 <= float(stopped[1]) < 10.0
     assert "watchdog lost 1 / resumed 1" in last
 
 

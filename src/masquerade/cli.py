@@ -100,11 +100,9 @@ SeedOption = Annotated[
     int, typer.Option("--seed", help="Seeds the scenario's noise and the stochastic rows.")
 ]
 LogOption = Annotated[Path | None, typer.Option("--log", help="Write every event to this JSONL file.")]
-RobotConfigOption = Annotated[
+RobotModelOption = Annotated[
     str,
-    typer.Option(
-        "--robot-config", help="A shipped robot name or a robot config file (its URDF, limits and clips)."
-    ),
+    typer.Option("--robot", help="A shipped robot name or a robot config (`actions init-robot` writes one)."),
 ]
 SecondsOption = Annotated[
     float | None, typer.Option("--seconds", help="Stop after this many seconds.", callback=positive)
@@ -193,8 +191,8 @@ def simulate(
     seconds: SecondsOption = None,
     seed: SeedOption = 0,
     log: LogOption = None,
-    robot_config: RobotConfigOption = "default",
     as_json: JsonFlag = False,
+    robot: RobotModelOption = "default",
 ) -> None:
     """Run a scripted scenario headless on a simulated clock, as fast as the machine allows."""
     import time
@@ -202,7 +200,7 @@ def simulate(
     from masquerade.evaluation.metrics import BehaviorMetrics
     from masquerade.session import open_runtime
 
-    runtime = open_runtime(persona, f"sim:{scenario}", "sim", seed=seed, robot=robot_config)
+    runtime = open_runtime(persona, f"sim:{scenario}", "sim", seed=seed, robot=robot)
     metrics, record = BehaviorMetrics(), DecisionRecord()
     runtime.bus.subscribe(metrics)
     runtime.bus.subscribe(record)
@@ -236,9 +234,10 @@ def run(
             help="camera:N, video:F, realsense, zed, replay:F, sim:S, rosbag:DIR[#TOPIC], ros2[:TOPIC]",
         ),
     ],
-    robot: Annotated[
-        str, typer.Option("--robot", help="sim, record:FILE, stream:ws://HOST:PORT, ros2")
+    driver: Annotated[
+        str, typer.Option("--driver", help="sim, record:FILE, stream:ws://HOST:PORT, ros2")
     ] = "sim",
+    robot: RobotModelOption = "default",
     viewer: Annotated[bool, typer.Option("--viewer", help="Serve the live web view.")] = False,
     port: Annotated[int, typer.Option("--port", help="Port of the web view.")] = 8080,
     log: LogOption = None,
@@ -253,7 +252,6 @@ def run(
             "--ros2-events", help="Publish perceptions and decisions on ROS 2 (/masquerade, /humans)."
         ),
     ] = False,
-    robot_config: RobotConfigOption = "default",
     pose_model: PoseModelOption = None,
 ) -> None:
     """The real thing: a pose source, a persona and a robot driver on the wall clock."""
@@ -262,7 +260,7 @@ def run(
 
     clock = SimulatedClock() if simulated else RealTimeClock()
     runtime = open_runtime(
-        persona, source, robot, seed=seed, clock=clock, robot=robot_config, pose_model=pose_model
+        persona, source, driver, seed=seed, clock=clock, robot=robot, pose_model=pose_model
     )
     console = RunConsole()
     runtime.bus.subscribe(console)
@@ -270,7 +268,7 @@ def run(
     if stream_url is not None:  # first, so that a robot-side client started with us can read it
         typer.echo(f"masquerade: the robot's stream is at {stream_url}")
     typer.echo(
-        f"masquerade run: {runtime.database.persona.name} watching {source}, commanding {robot}"
+        f"masquerade run: {runtime.database.persona.name} watching {source}, commanding {driver}"
         + (f", logging to {log}" if log is not None else "")
         + ("" if viewer else "; Ctrl-C to stop")
     )
@@ -336,6 +334,7 @@ def demo(
         float, typer.Option("--speed", help="Simulation speed, × real time.", callback=positive)
     ] = 1.0,
     seed: SeedOption = 0,
+    robot: RobotModelOption = "default",
 ) -> None:
     """The main job on the embedded default: a café of scripted visitors, a persona, the robot in the browser."""
     from masquerade.persona.presets import PRESETS
@@ -349,6 +348,7 @@ def demo(
         seed=seed,
         clock=RealTimeClock(speed),
         personas=[p.name for p in PRESETS],
+        robot=robot,
     )
     view = _open_view(runtime, port)
     try:

@@ -115,7 +115,7 @@ def test_a_bvh_without_arms_is_an_input_error(robot: RobotModel, tmp_path: Path)
 @pytest.mark.slow
 def test_a_retargeted_clip_plays_in_a_run_through_a_robot_config(shared_data: Path, tmp_path: Path) -> None:
     """The README's recipe: the shipped clips copied, one replaced by a retargeted bow, a robot config
-    naming that folder, then `simulate --robot-config`."""
+    naming that folder, then `simulate --robot`."""
 
     motions = tmp_path / "motions"
     shutil.copytree(motions_folder() / "default", motions)
@@ -130,7 +130,4 @@ def test_a_retargeted_clip_plays_in_a_run_through_a_robot_config(shared_data: Pa
     )
     runtime = open_runtime("minion", "sim:greeting", robot=str(config))
     assert runtime.library.clips["small_bow"].source.startswith("retargeted")
-    assert (
-        run_cli(["simulate", "--persona", "minion", "--scenario", "greeting", "--robot-config", str(config)])
-        == 0
-    )
+    assert run_cli(["simulate", "--persona", "minion", "--scenario", "greeting", "--robot", str(config)]) == 0
