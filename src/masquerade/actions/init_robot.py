@@ -235,7 +235,10 @@ def guess_config(urdf: Path, output: Path) -> Guess:
     elif wheels or head_yaw is None:
         heading = Heading(by="base", joint="base_yaw")
         why = f"it has wheels ({', '.join(wheels[:2])})" if wheels else "it has no waist or head yaw joint"
-        notes.append(f"heading: the mobile base turns ({why}); drivers send the base_yaw joint as a rotation")
+        notes.append(
+            f"heading: the mobile base turns ({why}), as the virtual joint base_yaw; drivers send it among "
+            "the joints (no cmd_vel twist yet): map it to a base rotation on the robot's side"
+        )
     else:
         heading = Heading(by="head", joint=head_yaw)
         notes.append(f"heading: no waist yaw and no wheels: the head turns alone ({head_yaw})")
