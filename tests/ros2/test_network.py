@@ -19,7 +19,7 @@ from typing import Any
 
 import pytest
 from rosbags.rosbag2 import StoragePlugin
-from tests.ros2.test_ros2_source import CLI, PUBLISHER, environment
+from tests.ros2.test_ros2_source import CLI, environment, zed_publisher
 from tests.ros2.zed_data import walk_messages, write_bag
 
 from masquerade.perception.skeleton import Frame
@@ -77,34 +77,10 @@ def test_the_default_stays_on_this_machine_and_an_opened_interface_reaches_the_c
     domain = 60 + os.getpid() % 60
     topic = "/zed/zed_node/body_trk/skeletons"
     camera_env = environment(domain) | {"CYCLONEDDS_URI": network_config(f"{TAG}b", [HOST])}
-    publisher = subprocess.Popen(
-        [
-            "ip",
-            "netns",
-            "exec",
-            camera_namespace,
-            sys.executable,
-            str(PUBLISHER),
-            "--domain",
-            str(domain),
-            "--topic",
-            topic,
-            "--shared-data",
-            str(shared_data),
-        ],
-        stdout=subprocess.PIPE,
-        text=True,
-        env=camera_env,
-    )
-    try:
-        assert publisher.stdout is not None
-        assert publisher.stdout.readline().strip() == "ready"
+    with zed_publisher(domain, topic, shared_data, camera_env, ["ip", "netns", "exec", camera_namespace]):
         assert walkers(environment(domain), topic) == set()  # loopback only: the camera is not reached
         opened = environment(domain) | {"CYCLONEDDS_URI": network_config(f"{TAG}a", [CAMERA])}
         assert walkers(opened, topic) == {"7"}
-    finally:
-        publisher.kill()
-        publisher.wait()
 
 
 @pytest.mark.slow

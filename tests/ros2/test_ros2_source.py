@@ -6,6 +6,8 @@ import json
 import os
 import subprocess
 import sys
+from collections.abc import Iterator, Sequence
+from contextlib import contextmanager
 from pathlib import Path
 
 import pytest
@@ -25,29 +27,30 @@ def environment(domain: int) -> dict[str, str]:
     return env
 
 
+@contextmanager
+def zed_publisher(
+    domain: int, topic: str, shared_data: Path, env: dict[str, str], prefix: Sequence[str] = ()
+) -> Iterator[subprocess.Popen[str]]:
+    """The stand-in ZED wrapper in its own process (run under `prefix`, e.g. `ip netns exec NS`), ready."""
+    command = [*prefix, sys.executable, str(PUBLISHER), "--domain", str(domain), "--topic", topic]
+    publisher = subprocess.Popen(
+        [*command, "--shared-data", str(shared_data)], stdout=subprocess.PIPE, text=True, env=env
+    )
+    try:
+        assert publisher.stdout is not None
+        assert publisher.stdout.readline().strip() == "ready"
+        yield publisher
+    finally:
+        publisher.kill()
+        publisher.wait()
+
+
 @pytest.mark.slow
 def test_a_live_publisher_in_another_process_reaches_observe(shared_data: Path) -> None:
     domain = 130 + os.getpid() % 90  # apart from other test runs on this machine
     topic = f"/zed_test_{os.getpid()}/zed_node/body_trk/skeletons"
     env = environment(domain)
-    publisher = subprocess.Popen(
-        [
-            sys.executable,
-            str(PUBLISHER),
-            "--domain",
-            str(domain),
-            "--topic",
-            topic,
-            "--shared-data",
-            str(shared_data),
-        ],
-        stdout=subprocess.PIPE,
-        text=True,
-        env=env,
-    )
-    try:
-        assert publisher.stdout is not None
-        assert publisher.stdout.readline().strip() == "ready"
+    with zed_publisher(domain, topic, shared_data, env):
         observe = subprocess.run(
             [sys.executable, *CLI, "observe", f"ros2:{topic}", "--seconds", "4", "--json"],
             capture_output=True,
@@ -55,9 +58,6 @@ def test_a_live_publisher_in_another_process_reaches_observe(shared_data: Path) 
             env=env,
             timeout=60,
         )
-    finally:
-        publisher.kill()
-        publisher.wait()
     assert observe.returncode == 0, observe.stderr
     lines = [json.loads(line) for line in observe.stdout.splitlines()]
     seen = [line for line in lines if line["people"]]
