@@ -10,6 +10,9 @@ import pytest
 from browser_helpers import CHROMIUM, CHROMIUM_ARGS, VIEWPORT
 from playwright.sync_api import Page, sync_playwright
 
+from masquerade.viewer import RuntimeControls, open_viewer
+from masquerade.viewer.viser_view import ViserViewer
+
 
 @pytest.fixture
 def page(tmp_path: Path) -> Iterator[Page]:
@@ -30,3 +33,12 @@ def page(tmp_path: Path) -> Iterator[Page]:
             yield context.pages[0] if context.pages else context.new_page()
         finally:
             context.close()
+
+
+@pytest.fixture
+def viewer(controls: RuntimeControls) -> Iterator[ViserViewer]:
+    """A live viser view on a free loopback port, driving the test module's own `controls`."""
+    opened = open_viewer("viser", port=0, controls=controls)
+    assert isinstance(opened, ViserViewer)
+    yield opened
+    opened.close()

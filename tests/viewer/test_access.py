@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import contextlib
 import time
-from collections.abc import Callable, Iterator
+from collections.abc import Callable
 from dataclasses import dataclass, field
 
 import msgspec
@@ -46,14 +46,6 @@ class Controls:
 @pytest.fixture
 def controls() -> Controls:
     return Controls()
-
-
-@pytest.fixture
-def viewer(controls: Controls) -> Iterator[ViserViewer]:
-    opened = open_viewer("viser", port=0, controls=controls)
-    assert isinstance(opened, ViserViewer)
-    yield opened
-    opened.close()
 
 
 def client(viewer: ViserViewer, origin: str | None) -> ClientConnection:

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import sys
-from collections.abc import Iterator
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -49,14 +48,6 @@ class RecordingControls:
 @pytest.fixture
 def controls() -> RecordingControls:
     return RecordingControls()
-
-
-@pytest.fixture
-def viewer(controls: RecordingControls) -> Iterator[ViserViewer]:
-    opened = open_viewer("viser", port=0, controls=controls)
-    assert isinstance(opened, ViserViewer)
-    yield opened
-    opened.close()
 
 
 def test_open_viewer_serves_on_loopback_and_is_a_viewer(viewer: ViserViewer) -> None:
