@@ -60,6 +60,7 @@ def open_runtime(
         library.robot.joints,
         on_violation=lambda violation: bus.publish(WarningEvent(violation.t, str(violation))),
         rest=library.robot.rest_pose.tolist(),
+        robot=library.robot.config,
     )
     if isinstance(source, str):
         source_name = source_name or source

@@ -236,8 +236,8 @@ def guess_config(urdf: Path, output: Path) -> Guess:
         heading = Heading(by="base", joint="base_yaw")
         why = f"it has wheels ({', '.join(wheels[:2])})" if wheels else "it has no waist or head yaw joint"
         notes.append(
-            f"heading: the mobile base turns ({why}), as the virtual joint base_yaw; drivers send it among "
-            "the joints (no cmd_vel twist yet): map it to a base rotation on the robot's side"
+            f"heading: the mobile base turns ({why}), as the virtual joint base_yaw; the ros2 driver sends it "
+            "as a geometry_msgs/Twist on ros2.cmd_vel_topic: check the topic and the base's limits"
         )
     else:
         heading = Heading(by="head", joint=head_yaw)

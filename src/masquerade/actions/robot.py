@@ -53,6 +53,27 @@ class Heading(BaseModel):
     joint: str = Field("base_yaw", description="The yaw joint (for `base`, a URDF joint or the virtual one).")
 
 
+ROS_NAME = r"^/?[A-Za-z_][A-Za-z0-9_]*(/[A-Za-z_][A-Za-z0-9_]*)*$"
+
+
+class Ros2Topics(BaseModel):
+    """Where the ros2 driver sends this robot's commands: ROS topic names, absolute or relative to
+    the driver's namespace (`--driver ros2:/NAMESPACE`, default `/`), as ROS 2 resolves them."""
+
+    model_config = ConfigDict(frozen=True, extra="forbid")
+    trajectory_topic: str = Field(
+        "joint_trajectory_controller/joint_trajectory",
+        pattern=ROS_NAME,
+        description="trajectory_msgs/JointTrajectory of the joints (a ros2_control joint_trajectory_controller).",
+    )
+    cmd_vel_topic: str = Field(
+        "cmd_vel", pattern=ROS_NAME, description="geometry_msgs/Twist of the base turn (heading by the base)."
+    )
+    face_topic: str = Field(
+        "masquerade/face", pattern=ROS_NAME, description="std_msgs/String: the face's name."
+    )
+
+
 class RobotConfig(BaseModel):
     """The robot config file beside a URDF."""
 
@@ -94,6 +115,7 @@ class RobotConfig(BaseModel):
     allowed_collisions: list[tuple[str, str]] = Field(
         default_factory=list, description="Link pairs never checked against each other."
     )
+    ros2: Ros2Topics = Field(default_factory=Ros2Topics, description="The ros2 driver's topics.")
 
 
 def robot_config_path(name_or_path: str | Path) -> Path:

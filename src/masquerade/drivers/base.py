@@ -104,6 +104,7 @@ class Driver:
         self._require_open()
         safe = self.guard.check(command)
         if safe is None:
+            self._refused(command)
             return
         self._state = self._state.after(safe)
         self._forward(safe)
@@ -138,6 +139,10 @@ class Driver:
 
     def _forward(self, command: JointCommand) -> None:
         """Send a checked command to the robot (the base keeps only the state)."""
+
+    def _refused(self, command: JointCommand) -> None:
+        """The guard refused a command: the robot keeps its last one (a backend whose robot would
+        keep moving on a velocity command stops it here)."""
 
     def _show(self, face: FaceCommand) -> None:
         """Show a face on the robot's screen (the base keeps only the state)."""

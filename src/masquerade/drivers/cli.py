@@ -19,7 +19,7 @@ SPECS = {
     "sim": "kinematic robot in this process; reports its joint state",
     "record:FILE": "JSONL file of the checked joint commands and faces (masquerade.drivers/1)",
     "stream:ws://HOST:PORT": "WebSocket server of JSON messages, masquerade.drivers/1 (ws://127.0.0.1:8765)",
-    "ros2[:/NAMESPACE]": "trajectory_msgs/JointTrajectory and std_msgs/String over Cyclone DDS (/masquerade)",
+    "ros2[:/NAMESPACE]": "JointTrajectory, base Twist and face String over Cyclone DDS (robot config's ros2 topics)",
 }
 
 
@@ -64,7 +64,11 @@ def replay(
         typer.echo(f"warning: {recording}: its joint limits are not this robot's; {robot}'s apply", err=True)
     warnings: list[str] = []
     with open_driver(
-        driver, model.joints, lambda v: warnings.append(str(v)), rest=model.rest_pose.tolist()
+        driver,
+        model.joints,
+        lambda v: warnings.append(str(v)),
+        rest=model.rest_pose.tolist(),
+        robot=model.config,
     ) as target:
         start, t0 = time.monotonic(), session.commands[0].t
         for item in session.commands:

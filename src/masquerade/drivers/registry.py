@@ -1,15 +1,17 @@
 """Open a robot driver from a spec string, importing a backend's library only when it is used.
 
 Specs: `sim`, `record:FILE`, `stream` or `stream:ws://HOST:PORT` (default ws://127.0.0.1:8765;
-port 0 picks a free one), `ros2` or `ros2:/NAMESPACE` (default /masquerade). The stream driver
-listens on loopback unless given another address, and then warns. `stream` and `ros2` are real
-robots: their limits are judged on the wall clock.
+port 0 picks a free one), `ros2` or `ros2:/NAMESPACE` (the ROS namespace the robot config's relative
+`ros2` topics resolve in, default /). The stream driver listens on loopback unless given another
+address, and then warns. `stream` and `ros2` are real robots: their limits are judged on the wall
+clock.
 """
 
 from __future__ import annotations
 
 import time
 from collections.abc import Callable, Sequence
+from typing import TYPE_CHECKING
 from urllib.parse import urlsplit
 
 from masquerade.actions.commands import JointSpec
@@ -19,10 +21,17 @@ from masquerade.errors import InputError, require_extra
 from masquerade.network import warn_if_exposed
 from masquerade.registry import Registry
 
-Opener = Callable[[str, Sequence[JointSpec], ViolationCallback | None], Driver]
+if TYPE_CHECKING:
+    from masquerade.actions.robot import RobotConfig
+
+Opener = Callable[[str, Sequence[JointSpec], ViolationCallback | None, "RobotConfig | None"], Driver]
+"""Opens a driver from the spec's argument, the robot's joints, the violation callback and the
+robot config (None: a bare list of joints, the drivers' defaults)."""
 
 
-def _sim(argument: str, joints: Sequence[JointSpec], on_violation: ViolationCallback | None) -> Driver:
+def _sim(
+    argument: str, joints: Sequence[JointSpec], on_violation: ViolationCallback | None, _: object
+) -> Driver:
     from masquerade.drivers.sim import SimDriver
 
     if argument:
@@ -30,7 +39,9 @@ def _sim(argument: str, joints: Sequence[JointSpec], on_violation: ViolationCall
     return SimDriver(joints, on_violation)
 
 
-def _record(argument: str, joints: Sequence[JointSpec], on_violation: ViolationCallback | None) -> Driver:
+def _record(
+    argument: str, joints: Sequence[JointSpec], on_violation: ViolationCallback | None, _: object
+) -> Driver:
     from masquerade.drivers.record import RecordDriver
 
     if not argument:
@@ -41,7 +52,9 @@ def _record(argument: str, joints: Sequence[JointSpec], on_violation: ViolationC
         raise InputError(f"{argument}: cannot write: {error.strerror}") from None
 
 
-def _stream(argument: str, joints: Sequence[JointSpec], on_violation: ViolationCallback | None) -> Driver:
+def _stream(
+    argument: str, joints: Sequence[JointSpec], on_violation: ViolationCallback | None, _: object
+) -> Driver:
     stream = require_extra("masquerade.drivers.stream", "stream", "the stream driver")
     default_port = stream.DEFAULT_PORT
     url = urlsplit(argument or f"ws://127.0.0.1:{default_port}")
@@ -59,7 +72,12 @@ def _stream(argument: str, joints: Sequence[JointSpec], on_violation: ViolationC
         raise InputError(str(error)) from None
 
 
-def _ros2(argument: str, joints: Sequence[JointSpec], on_violation: ViolationCallback | None) -> Driver:
+def _ros2(
+    argument: str,
+    joints: Sequence[JointSpec],
+    on_violation: ViolationCallback | None,
+    robot: RobotConfig | None,
+) -> Driver:
     ros2 = require_extra("masquerade.drivers.ros2", "ros2", "the ros2 driver")
     from cyclonedds.core import DDSException
 
@@ -67,8 +85,15 @@ def _ros2(argument: str, joints: Sequence[JointSpec], on_violation: ViolationCal
     parts = [part for part in namespace.split("/") if part]
     if not namespace.startswith("/") or not all(part.isidentifier() for part in parts):
         raise InputError(f"driver ros2 wants a ROS namespace such as /masquerade, got {argument!r}")
+    base_yaw = robot.heading.joint if robot is not None and robot.heading.by == "base" else None
     try:
-        driver: Driver = ros2.Ros2Driver(joints, namespace, on_violation=on_violation)
+        driver: Driver = ros2.Ros2Driver(
+            joints,
+            namespace,
+            topics=None if robot is None else robot.ros2,
+            base_yaw=base_yaw,
+            on_violation=on_violation,
+        )
         return driver
     except DDSException as error:
         raise InputError(f"driver ros2: Cyclone DDS refused: {error}") from None
@@ -90,17 +115,19 @@ def open_driver(
     *,
     rest: Sequence[float] | None = None,
     clock: Clock = time.monotonic,
+    robot: RobotConfig | None = None,
 ) -> Driver:
     """The driver a spec names (`sim`, `record:FILE`, `stream:ws://HOST:PORT`, `ros2[:/NAMESPACE]`).
 
     `on_violation` is called with every `LimitViolation` (limited or rejected command); the
     driver's `guard` counts them either way. `rest` is where the robot stands before the first
-    command (default: zero); `clock` is the wall clock a real robot is judged on.
+    command (default: zero); `clock` is the wall clock a real robot is judged on; `robot` is the
+    config of the robot the joints are (the ros2 driver's topics and whether the base turns).
     """
     name, _, argument = spec.partition(":")
     opener = DRIVERS.get(name, spec)
     try:
-        driver = opener(argument, joints, on_violation)
+        driver = opener(argument, joints, on_violation, robot)
         driver.start(rest, clock if name in REAL_ROBOTS else None)
     except ValueError as error:
         raise InputError(f"driver {name}: {error}") from None

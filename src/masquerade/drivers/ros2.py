@@ -1,12 +1,31 @@
-"""The ROS 2 driver: joint commands as trajectory_msgs/msg/JointTrajectory and the face as
-std_msgs/msg/String, published over Cyclone DDS the way a ROS 2 node on rmw_cyclonedds does.
+"""The ROS 2 driver: the robot's joints as trajectory_msgs/msg/JointTrajectory, a turn of the
+mobile base as geometry_msgs/msg/Twist and the face as std_msgs/msg/String, published over Cyclone
+DDS the way a ROS 2 node on rmw_cyclonedds does.
 
-Topics (ROS names; on the wire `rt/...`): `NAMESPACE/joint_trajectory` and `NAMESPACE/face`,
-NAMESPACE `/masquerade` unless given. Each command is one JointTrajectory with one point: the
-header stamp is the command time t (the runtime's clock), the point holds positions, velocities
-and accelerations at time_from_start 0, i.e. the state at that stamp. The face String holds the
-vocabulary name (`masquerade.actions.faces` gives its emoji and drawing); it is published
-transient-local, so a screen that starts late still gets the current face.
+Topics come from the robot config's `ros2` section (`actions.robot.Ros2Topics`); relative names
+resolve under the driver's namespace (`ros2:/NAMESPACE`, default `/`) as a ROS 2 node's do. The
+defaults follow ros2_control: `/joint_trajectory_controller/joint_trajectory`, `/cmd_vel`, and
+`/masquerade/face` for the face.
+
+Each command is one JointTrajectory as a streaming joint_trajectory_controller (JTC) takes it, the
+way MoveIt Servo streams to one: header stamp 0, which the JTC reads as "start now" (a non-zero
+stamp is an absolute ROS time, and the runtime's clock is not the robot's: the JTC would drop
+every trajectory as ending in the past), and one point holding the positions only, reached at
+time_from_start = the step since the previous command (the control period), so the JTC
+interpolates from where it is to the point instead of jumping to it. Velocities and accelerations
+are left out: that single point is the trajectory's last, and a JTC refuses a last point that still
+moves unless `allow_nonzero_velocity_at_trajectory_end` is set (false by default since Jazzy).
+
+A robot whose heading is its mobile base (`heading: {by: base}`) has no base-yaw joint on the real
+machine: that joint is left out of the trajectory and its velocity (the checked command's, judged
+by the LimitGuard like any joint, so within the base's velocity and acceleration limits) goes out
+as the Twist's angular.z, rad/s, everything else 0. A base keeps turning on its last twist, so the
+driver sends a zero Twist when the guard refuses a command, when no command came for
+`safety.HOLD` seconds (its own watchdog, on the guard's clock), and on close. The base's heading
+is open loop: the twists integrate to the commanded heading, with no odometry read back.
+
+The face String holds the vocabulary name (`masquerade.actions.faces` gives its emoji and drawing);
+it is published transient-local, so a screen that starts late still gets the current face.
 
 QoS follows ROS 2's defaults (reliable, volatile, keep last 10) with XCDR1 data representation,
 which is what rmw_cyclonedds reads. The DDS domain is `ROS_DOMAIN_ID` (default 0). The driver
@@ -16,29 +35,36 @@ decides, as it does for rmw_cyclonedds.
 
 from __future__ import annotations
 
+import threading
 from collections.abc import Sequence
 
 from cyclonedds.core import Policy, Qos
 from cyclonedds.domain import DomainParticipant
 from cyclonedds.pub import DataWriter
 from cyclonedds.topic import Topic
+from cyclonedds.util import duration
 
 from masquerade.actions.commands import FaceCommand, JointCommand, JointSpec
+from masquerade.actions.robot import Ros2Topics
 from masquerade.drivers.base import Driver
-from masquerade.drivers.safety import ViolationCallback
+from masquerade.drivers.safety import HOLD, Clock, ViolationCallback
 from masquerade.ros2.dds import XCDR1, open_domain, ros_domain_id
 from masquerade.ros2.msgs import (
+    Duration,
     Header,
     JointTrajectory,
     JointTrajectoryPoint,
     String,
-    Time,
+    Twist,
+    Vector3,
     dds_topic,
 )
 
-DEFAULT_NAMESPACE = "/masquerade"
+DEFAULT_NAMESPACE = "/"
+CLOSE_TIMEOUT = 0.5
+"""Seconds close waits for the subscribers to acknowledge the last zero Twist."""
 
-TRAJECTORY_QOS = Qos(
+COMMAND_QOS = Qos(
     Policy.Reliability.Reliable(max_blocking_time=0),
     Policy.Durability.Volatile,
     Policy.History.KeepLast(10),
@@ -52,18 +78,23 @@ FACE_QOS = Qos(
 )
 
 
-def joint_trajectory(command: JointCommand, frame_id: str = "") -> JointTrajectory:
-    """One checked command as a one-point JointTrajectory stamped with the command time."""
+def resolve_topic(namespace: str, name: str) -> str:
+    """A ROS topic name as a node in `namespace` resolves it: absolute names stay as they are."""
+    return name if name.startswith("/") else f"{namespace.rstrip('/')}/{name}"
+
+
+def joint_trajectory(command: JointCommand, time_from_start: float, frame_id: str = "") -> JointTrajectory:
+    """One checked command as a JTC streams it: stamp 0 (start now), one point of positions
+    reached `time_from_start` seconds later (see the module docstring)."""
     point = JointTrajectoryPoint(
-        positions=list(command.positions),
-        velocities=list(command.velocities),
-        accelerations=list(command.accelerations),
+        positions=list(command.positions), time_from_start=Duration.of(time_from_start)
     )
-    return JointTrajectory(
-        header=Header(stamp=Time.of(command.t), frame_id=frame_id),
-        joint_names=list(command.names),
-        points=[point],
-    )
+    return JointTrajectory(header=Header(frame_id=frame_id), joint_names=list(command.names), points=[point])
+
+
+def base_twist(yaw_velocity: float) -> Twist:
+    """A turn of the base about its vertical axis at `yaw_velocity` rad/s, nothing else."""
+    return Twist(angular=Vector3(z=yaw_velocity))
 
 
 class Ros2Driver(Driver):
@@ -71,23 +102,39 @@ class Ros2Driver(Driver):
         self,
         joints: Sequence[JointSpec],
         namespace: str = DEFAULT_NAMESPACE,
+        topics: Ros2Topics | None = None,
+        base_yaw: str | None = None,
         domain_id: int | None = None,
         on_violation: ViolationCallback | None = None,
         frame_id: str = "",
     ) -> None:
         super().__init__(joints, on_violation)
+        topics = topics or Ros2Topics()
+        if base_yaw is not None and base_yaw not in {spec.name for spec in self.joints}:
+            raise ValueError(f"the base-yaw joint {base_yaw!r} is not among the robot's joints")
+        self.base_yaw = base_yaw
         self.domain_id = ros_domain_id() if domain_id is None else domain_id
-        self.trajectory_topic = f"/{namespace.strip('/')}/joint_trajectory".replace("//", "/")
-        self.face_topic = f"/{namespace.strip('/')}/face".replace("//", "/")
+        self.trajectory_topic = resolve_topic(namespace, topics.trajectory_topic)
+        self.cmd_vel_topic = resolve_topic(namespace, topics.cmd_vel_topic) if base_yaw else None
+        self.face_topic = resolve_topic(namespace, topics.face_topic)
         self.frame_id = frame_id
+        self._last: JointCommand | None = None  # the last forwarded command
+        self._turning = False  # the last twist sent was not zero
+        self._lock = threading.Lock()  # the control loop and the watchdog both send twists
+        self._closing = threading.Event()
+        self._watchdog: threading.Thread | None = None
         self._domain = open_domain(self.domain_id)
-        self._participant: DomainParticipant | None = DomainParticipant(self.domain_id)
-        trajectories = Topic(self._participant, dds_topic(self.trajectory_topic), JointTrajectory)
-        faces = Topic(self._participant, dds_topic(self.face_topic), String)
-        self._trajectory_writer: DataWriter | None = DataWriter(
-            self._participant, trajectories, TRAJECTORY_QOS
+        participant = DomainParticipant(self.domain_id)
+
+        def writer(ros_topic: str, kind: type, qos: Qos) -> DataWriter:
+            return DataWriter(participant, Topic(participant, dds_topic(ros_topic), kind), qos)
+
+        self._participant: DomainParticipant | None = participant
+        self._trajectory_writer: DataWriter | None = writer(
+            self.trajectory_topic, JointTrajectory, COMMAND_QOS
         )
-        self._face_writer: DataWriter | None = DataWriter(self._participant, faces, FACE_QOS)
+        self._twist_writer = writer(self.cmd_vel_topic, Twist, COMMAND_QOS) if self.cmd_vel_topic else None
+        self._face_writer: DataWriter | None = writer(self.face_topic, String, FACE_QOS)
 
     @property
     def subscribers(self) -> int:
@@ -96,16 +143,85 @@ class Ros2Driver(Driver):
             return 0
         return len(self._trajectory_writer.get_matched_subscriptions())
 
+    def start(self, pose: Sequence[float] | None, clock: Clock | None) -> None:
+        super().start(pose, clock)
+        if clock is not None and self._twist_writer is not None and self._watchdog is None:
+            self._watchdog = threading.Thread(
+                target=self._watch, name="masquerade-ros2-watchdog", daemon=True
+            )
+            self._watchdog.start()
+
+    def send(self, command: JointCommand) -> None:
+        with self._lock:
+            super().send(command)
+
     def _forward(self, command: JointCommand) -> None:
         assert self._trajectory_writer is not None
-        self._trajectory_writer.write(joint_trajectory(command, self.frame_id))
+        step = HOLD if self._last is None else min(command.t - self._last.t, HOLD)
+        joints = command
+        if self.base_yaw is not None:
+            self._twist(self._yaw_velocity(command))
+            keep = [i for i, name in enumerate(command.names) if name != self.base_yaw]
+            joints = JointCommand(
+                command.t,
+                tuple(command.names[i] for i in keep),
+                tuple(command.positions[i] for i in keep),
+                (),
+                (),
+            )
+        if joints.names:  # a JTC refuses a trajectory without joints
+            self._trajectory_writer.write(joint_trajectory(joints, step, self.frame_id))
+        self._last = command
+
+    def _yaw_velocity(self, command: JointCommand) -> float:
+        """The base's yaw velocity in a checked command: its declared velocity, else the step's (a
+        command without velocities); 0 when the command leaves the base out (it holds still)."""
+        if self.base_yaw not in command.names:
+            return 0.0
+        i = command.names.index(self.base_yaw)
+        if command.velocities:
+            return command.velocities[i]
+        if self._last is None or self.base_yaw not in self._last.names:
+            return 0.0
+        spec = self.guard.joints[self.base_yaw]
+        previous = self._last.positions[self._last.names.index(self.base_yaw)]
+        velocity = (command.positions[i] - previous) / (command.t - self._last.t)
+        return min(max(velocity, -spec.max_velocity), spec.max_velocity)
+
+    def _twist(self, yaw_velocity: float) -> None:
+        if self._twist_writer is not None:
+            self._twist_writer.write(base_twist(yaw_velocity))
+            self._turning = yaw_velocity != 0.0
+
+    def _stop_base(self) -> None:
+        if self.base_yaw is not None:
+            self._twist(0.0)
+            self.guard.stopped([self.base_yaw])
+
+    def _refused(self, command: JointCommand) -> None:
+        self._stop_base()
+
+    def _watch(self) -> None:
+        """Stop the base once the commands stop (`HOLD` s on the guard's clock): a position-
+        controlled joint holds its last point by itself, a base keeps turning."""
+        while not self._closing.wait(HOLD / 4):
+            with self._lock:
+                if self._turning and self.guard.holding():
+                    self._stop_base()
 
     def _show(self, face: FaceCommand) -> None:
         assert self._face_writer is not None
         self._face_writer.write(String(data=face.face))
 
     def _close(self) -> None:
-        # cyclonedds deletes a DDS entity (and its children) once Python drops the last reference.
-        self._trajectory_writer = self._face_writer = None
-        self._participant = None
-        self._domain = None
+        self._closing.set()
+        if self._watchdog is not None:
+            self._watchdog.join()
+        with self._lock:
+            if self._twist_writer is not None:
+                self._twist(0.0)
+                self._twist_writer.wait_for_acks(duration(seconds=CLOSE_TIMEOUT))
+            # cyclonedds deletes a DDS entity (and its children) once Python drops the last reference.
+            self._trajectory_writer = self._twist_writer = self._face_writer = None
+            self._participant = None
+            self._domain = None

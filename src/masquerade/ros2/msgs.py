@@ -3,8 +3,8 @@
 A ROS 2 message `pkg/msg/Name` travels over DDS as the IDL type `pkg::msg::dds_::Name_`, and a
 ROS topic `/a/b` as the DDS topic `rt/a/b`. With the same names and field layout as the ROS
 definitions (builtin_interfaces/Time and Duration, std_msgs/Header and String,
-trajectory_msgs/JointTrajectoryPoint and JointTrajectory), a node on rmw_cyclonedds reads these
-samples as its own messages, and no ROS installation is needed here.
+trajectory_msgs/JointTrajectoryPoint and JointTrajectory, geometry_msgs/Vector3 and Twist), a node
+on rmw_cyclonedds reads these samples as its own messages, and no ROS installation is needed here.
 """
 
 # No `from __future__ import annotations`: cyclonedds reads the field types at run time.
@@ -21,6 +21,12 @@ def dds_topic(ros_topic: str) -> str:
     return TOPIC_PREFIX + "/" + ros_topic.strip("/")
 
 
+def _split(seconds: float) -> tuple[int, int]:
+    """ROS times and durations split seconds into whole seconds and nanoseconds in [0, 1e9)."""
+    total = round(seconds * 1e9)
+    return total // 1_000_000_000, total % 1_000_000_000
+
+
 @dataclass
 class Time(IdlStruct, typename="builtin_interfaces::msg::dds_::Time_"):
     sec: int32 = 0
@@ -28,9 +34,7 @@ class Time(IdlStruct, typename="builtin_interfaces::msg::dds_::Time_"):
 
     @classmethod
     def of(cls, seconds: float) -> "Time":
-        """ROS time stamps split seconds into whole seconds and nanoseconds in [0, 1e9)."""
-        total = round(seconds * 1e9)
-        return cls(sec=total // 1_000_000_000, nanosec=total % 1_000_000_000)
+        return cls(*_split(seconds))
 
     def seconds(self) -> float:
         return self.sec + self.nanosec * 1e-9
@@ -40,6 +44,10 @@ class Time(IdlStruct, typename="builtin_interfaces::msg::dds_::Time_"):
 class Duration(IdlStruct, typename="builtin_interfaces::msg::dds_::Duration_"):
     sec: int32 = 0
     nanosec: uint32 = 0
+
+    @classmethod
+    def of(cls, seconds: float) -> "Duration":
+        return cls(*_split(seconds))
 
 
 @dataclass
@@ -67,3 +75,16 @@ class JointTrajectory(IdlStruct, typename="trajectory_msgs::msg::dds_::JointTraj
     header: Header = field(default_factory=Header)
     joint_names: sequence[str] = field(default_factory=list)
     points: sequence[JointTrajectoryPoint] = field(default_factory=list)
+
+
+@dataclass
+class Vector3(IdlStruct, typename="geometry_msgs::msg::dds_::Vector3_"):
+    x: float64 = 0.0
+    y: float64 = 0.0
+    z: float64 = 0.0
+
+
+@dataclass
+class Twist(IdlStruct, typename="geometry_msgs::msg::dds_::Twist_"):
+    linear: Vector3 = field(default_factory=Vector3)
+    angular: Vector3 = field(default_factory=Vector3)
