@@ -17,23 +17,26 @@ from cyclonedds.domain import DomainParticipant
 from cyclonedds.sub import DataReader
 from cyclonedds.topic import Topic
 
+from masquerade.actions.robot import Ros2Topics
+from masquerade.drivers.ros2 import resolve_topic
 from masquerade.ros2.dds import open_domain
-from masquerade.ros2.msgs import JointTrajectory, String
+from masquerade.ros2.msgs import JointTrajectory, String, dds_topic
 
 
 def main() -> int:
     parser = argparse.ArgumentParser()
     parser.add_argument("--domain", type=int, required=True)
-    parser.add_argument("--namespace", default="/masquerade")
+    defaults = Ros2Topics()  # the ros2 driver's topics in the root namespace
+    parser.add_argument("--trajectory-topic", default=resolve_topic("/", defaults.trajectory_topic))
+    parser.add_argument("--face-topic", default=resolve_topic("/", defaults.face_topic))
     parser.add_argument("--count", type=int, required=True)
     parser.add_argument("--timeout", type=float, default=20.0)
     args = parser.parse_args()
 
     domain = open_domain(args.domain)
     participant = DomainParticipant(args.domain)
-    ns = args.namespace.strip("/")
-    trajectories = Topic(participant, f"rt/{ns}/joint_trajectory", JointTrajectory)
-    faces = Topic(participant, f"rt/{ns}/face", String)
+    trajectories = Topic(participant, dds_topic(args.trajectory_topic), JointTrajectory)
+    faces = Topic(participant, dds_topic(args.face_topic), String)
     reliable = Policy.Reliability.Reliable(max_blocking_time=0)
     trajectory_reader = DataReader(participant, trajectories, Qos(reliable, Policy.History.KeepAll))
     face_reader = DataReader(

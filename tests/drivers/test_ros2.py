@@ -16,7 +16,8 @@ from driver_clock import ManualClock
 from masquerade.actions.commands import JointCommand, JointSpec
 from masquerade.actions.faces import face_command
 from masquerade.drivers import open_driver
-from masquerade.drivers.ros2 import Ros2Driver
+from masquerade.drivers.ros2 import Ros2Driver, resolve_topic
+from masquerade.drivers.safety import HOLD
 from masquerade.io import InputError
 from masquerade.ros2.msgs import Time, dds_topic
 
@@ -26,6 +27,12 @@ NAMES = ("waist_yaw", "head_pan", "r_shoulder")
 
 def test_ros_names_follow_ros2_on_dds() -> None:
     assert dds_topic("/masquerade/joint_trajectory") == "rt/masquerade/joint_trajectory"
+    assert resolve_topic("/", "cmd_vel") == "/cmd_vel"
+    assert (
+        resolve_topic("/lab/tiago", "arm_controller/joint_trajectory")
+        == "/lab/tiago/arm_controller/joint_trajectory"
+    )
+    assert resolve_topic("/lab/tiago", "/cmd_vel") == "/cmd_vel"
     assert Time.of(1.7) == Time(sec=1, nanosec=700_000_000)
     assert Time.of(-1.7) == Time(sec=-2, nanosec=300_000_000)
 
@@ -44,8 +51,10 @@ def test_a_subscriber_in_another_process_receives_trajectories_and_the_face(
             str(LISTENER),
             "--domain",
             str(domain),
-            "--namespace",
-            namespace,
+            "--trajectory-topic",
+            f"{namespace}/joint_trajectory_controller/joint_trajectory",
+            "--face-topic",
+            f"{namespace}/masquerade/face",
             "--count",
             str(count),
         ],
@@ -87,12 +96,13 @@ def test_a_subscriber_in_another_process_receives_trajectories_and_the_face(
     first = trajectories[0]
     assert first["type"] == "trajectory_msgs::msg::dds_::JointTrajectory_"
     assert first["joint_names"] == list(NAMES)
-    assert first["stamp"] == [0, 500_000_000]
+    # as a streaming joint_trajectory_controller takes it: start now, positions reached one step later
+    assert first["stamp"] == [0, 0]
     assert first["positions"] == [0.0, 0.0, -0.5]
-    assert first["velocities"] == [0.05, 0.0, 0.0]
-    assert first["accelerations"] == [0.0, 0.5, 0.0]
-    assert first["time_from_start"] == [0, 0]
+    assert first["velocities"] == [] and first["accelerations"] == []
+    assert first["time_from_start"] == [0, round(HOLD * 1e9)]
     assert trajectories[3]["positions"] == [0.0015, 0.0, -0.5]
+    assert trajectories[3]["time_from_start"] == [0, 10_000_000]
     limited = trajectories[-1]  # the jump of head_pan and r_shoulder, as a limit-respecting move
     assert limited["positions"][0] == 0.0025 and 0.0 < limited["positions"][1] < 0.01
     assert -0.5 < limited["positions"][2] < -0.49
@@ -106,7 +116,8 @@ def test_a_bad_namespace_is_refused(joints: tuple[JointSpec, ...]) -> None:
 def test_drivers_on_one_domain_share_it_and_reopen(joints: tuple[JointSpec, ...]) -> None:
     first = Ros2Driver(joints, domain_id=212)
     second = Ros2Driver(joints, namespace="/other_robot", domain_id=212)
-    assert second.trajectory_topic == "/other_robot/joint_trajectory"
+    assert second.trajectory_topic == "/other_robot/joint_trajectory_controller/joint_trajectory"
+    assert first.face_topic == "/masquerade/face" and first.cmd_vel_topic is None
     first.close()
     second.close()
     Ros2Driver(joints, domain_id=212).close()
@@ -124,22 +135,30 @@ def test_the_bytes_on_the_wire_are_ros2_cdr() -> None:
     """rosbags implements ROS 2's message definitions and CDR: our samples must be byte-identical."""
     from rosbags.typesys import Stores, get_typestore
 
-    from masquerade.drivers.ros2 import joint_trajectory
-    from masquerade.ros2.msgs import String
+    from masquerade.drivers.ros2 import base_twist, joint_trajectory
+    from masquerade.ros2.msgs import String, Twist
 
     store = get_typestore(Stores.ROS2_HUMBLE)
     command = JointCommand(12.25, NAMES, (0.1, -0.2, 0.3), (1.0, 0.0, -1.0), (0.5, 0.25, 0.0))
-    ours = joint_trajectory(command, frame_id="base_link").serialize()
+    ours = joint_trajectory(command, 1.25, frame_id="base_link").serialize()
     ros = store.deserialize_cdr(ours, "trajectory_msgs/msg/JointTrajectory")
-    assert (ros.header.stamp.sec, ros.header.stamp.nanosec, ros.header.frame_id) == (
-        12,
-        250_000_000,
-        "base_link",
-    )
+    assert (ros.header.stamp.sec, ros.header.stamp.nanosec, ros.header.frame_id) == (0, 0, "base_link")
     assert ros.joint_names == list(NAMES)
     assert ros.points[0].positions.tolist() == [0.1, -0.2, 0.3]
-    assert ros.points[0].accelerations.tolist() == [0.5, 0.25, 0.0]
-    assert ros.points[0].effort.tolist() == []
+    assert (ros.points[0].time_from_start.sec, ros.points[0].time_from_start.nanosec) == (1, 250_000_000)
+    assert ros.points[0].velocities.tolist() == ros.points[0].effort.tolist() == []
     assert store.serialize_cdr(ros, "trajectory_msgs/msg/JointTrajectory").tobytes() == ours
+    twist = base_twist(-0.75).serialize()
+    ros_twist = store.deserialize_cdr(twist, "geometry_msgs/msg/Twist")
+    assert [ros_twist.angular.x, ros_twist.angular.y, ros_twist.angular.z] == [0.0, 0.0, -0.75]
+    assert [ros_twist.linear.x, ros_twist.linear.y, ros_twist.linear.z] == [0.0, 0.0, 0.0]
+    assert store.serialize_cdr(ros_twist, "geometry_msgs/msg/Twist").tobytes() == twist
+    ros_vector, ros_twist_type = (
+        store.types["geometry_msgs/msg/Vector3"],
+        store.types["geometry_msgs/msg/Twist"],
+    )
+    written_by_ros = ros_twist_type(linear=ros_vector(1.5, 0.0, 0.0), angular=ros_vector(0.0, 0.0, 0.25))
+    read_here = Twist.deserialize(store.serialize_cdr(written_by_ros, "geometry_msgs/msg/Twist").tobytes())
+    assert (read_here.linear.x, read_here.angular.z, read_here.angular.x) == (1.5, 0.25, 0.0)
     text = store.deserialize_cdr(String(data="nod_head").serialize(), "std_msgs/msg/String")
     assert text.data == "nod_head"
