@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import os
+
 import pytest
 from driver_clock import ManualClock
 
@@ -20,3 +22,12 @@ def joints() -> tuple[JointSpec, ...]:
 @pytest.fixture
 def clock() -> ManualClock:
     return ManualClock()
+
+
+@pytest.fixture
+def domain(monkeypatch: pytest.MonkeyPatch) -> int:
+    """A DDS domain apart from other test runs on this machine, the ros2 driver's by ROS_DOMAIN_ID."""
+    domain = 120 + os.getpid() % 80
+    monkeypatch.setenv("ROS_DOMAIN_ID", str(domain))
+    monkeypatch.delenv("CYCLONEDDS_URI", raising=False)
+    return domain

@@ -12,14 +12,16 @@ from pathlib import Path
 
 import pytest
 from driver_clock import ManualClock
+from ros2_reader import Ros2Reader
 
 from masquerade.actions.commands import JointCommand, JointSpec
 from masquerade.actions.faces import face_command
+from masquerade.actions.robot import Ros2Topics, load_robot
 from masquerade.drivers import open_driver
 from masquerade.drivers.ros2 import Ros2Driver, resolve_topic
 from masquerade.drivers.safety import HOLD
 from masquerade.io import InputError
-from masquerade.ros2.msgs import Time, dds_topic
+from masquerade.ros2.msgs import JointTrajectory, Time, dds_topic
 
 LISTENER = Path(__file__).with_name("ros2_listener.py")
 NAMES = ("waist_yaw", "head_pan", "r_shoulder")
@@ -106,6 +108,30 @@ def test_a_subscriber_in_another_process_receives_trajectories_and_the_face(
     limited = trajectories[-1]  # the jump of head_pan and r_shoulder, as a limit-respecting move
     assert limited["positions"][0] == 0.0025 and 0.0 < limited["positions"][1] < 0.01
     assert -0.5 < limited["positions"][2] < -0.49
+
+
+def test_each_controller_gets_its_own_joints_and_a_wrong_joint_is_named(
+    joints: tuple[JointSpec, ...], domain: int
+) -> None:
+    robot = load_robot("default").config
+    arm = {"/arm_controller/joint_trajectory": ["r_shoulder"]}
+    config = robot.model_copy(
+        update={
+            "ros2": Ros2Topics(trajectory_topic="/body_controller/joint_trajectory", trajectory_topics=arm)
+        }
+    )
+    reader = Ros2Reader(domain, dict.fromkeys([*arm, "/body_controller/joint_trajectory"], JointTrajectory))
+    with open_driver("ros2", joints, robot=config) as driver:
+        reader.wait_matched(*reader.samples)
+        driver.send(JointCommand(0.0, NAMES, (0.0, 0.0, 0.0), (), ()))
+        (to_arm,) = reader.wait_for("/arm_controller/joint_trajectory", 1)
+        (to_body,) = reader.wait_for("/body_controller/joint_trajectory", 1)
+    assert to_arm.joint_names == ["r_shoulder"] and to_body.joint_names == ["waist_yaw", "head_pan"]
+    wrong = robot.model_copy(
+        update={"ros2": Ros2Topics(trajectory_topics={"arm/joint_trajectory": ["elbow"]})}
+    )
+    with pytest.raises(InputError, match=r"ros2\.trajectory_topics: elbow: not joints the robot moves"):
+        open_driver("ros2", joints, robot=wrong)
 
 
 def test_a_bad_namespace_is_refused(joints: tuple[JointSpec, ...]) -> None:

@@ -31,15 +31,6 @@ class Collect:
         self.seen.append(event)
 
 
-@pytest.fixture
-def domain(monkeypatch: pytest.MonkeyPatch) -> int:
-    """A DDS domain apart from other test runs on this machine, the ros2 driver's by ROS_DOMAIN_ID."""
-    domain = 120 + os.getpid() % 80
-    monkeypatch.setenv("ROS_DOMAIN_ID", str(domain))
-    monkeypatch.delenv("CYCLONEDDS_URI", raising=False)
-    return domain
-
-
 def test_the_base_turns_by_twist_and_stops_on_a_refusal_a_silence_and_close(
     joints: tuple[JointSpec, ...], domain: int, clock: ManualClock
 ) -> None:

@@ -19,7 +19,7 @@ import warnings
 from functools import cached_property
 from importlib import resources
 from pathlib import Path
-from typing import Any, Literal
+from typing import Annotated, Any, Literal
 
 import numpy as np
 from pydantic import BaseModel, ConfigDict, Field, PositiveFloat
@@ -71,6 +71,11 @@ class Ros2Topics(BaseModel):
     )
     face_topic: str = Field(
         "masquerade/face", pattern=ROS_NAME, description="std_msgs/String: the face's name."
+    )
+    trajectory_topics: dict[Annotated[str, Field(pattern=ROS_NAME)], list[str]] = Field(
+        default_factory=dict,
+        description="Further JointTrajectory topics, each with the joints its controller drives (TIAGo: "
+        "arm_controller/joint_trajectory, head_controller/joint_trajectory); the others go on trajectory_topic.",
     )
 
 

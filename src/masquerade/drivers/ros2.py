@@ -115,6 +115,7 @@ class Ros2Driver(Driver):
         self.base_yaw = base_yaw
         self.domain_id = ros_domain_id() if domain_id is None else domain_id
         self.trajectory_topic = resolve_topic(namespace, topics.trajectory_topic)
+        self.trajectories = self._controllers(namespace, topics)
         self.cmd_vel_topic = resolve_topic(namespace, topics.cmd_vel_topic) if base_yaw else None
         self.face_topic = resolve_topic(namespace, topics.face_topic)
         self.frame_id = frame_id
@@ -130,18 +131,31 @@ class Ros2Driver(Driver):
             return DataWriter(participant, Topic(participant, dds_topic(ros_topic), kind), qos)
 
         self._participant: DomainParticipant | None = participant
-        self._trajectory_writer: DataWriter | None = writer(
-            self.trajectory_topic, JointTrajectory, COMMAND_QOS
-        )
+        self._trajectory_writers = {
+            topic: writer(topic, JointTrajectory, COMMAND_QOS) for topic in self.trajectories
+        }
         self._twist_writer = writer(self.cmd_vel_topic, Twist, COMMAND_QOS) if self.cmd_vel_topic else None
         self._face_writer: DataWriter | None = writer(self.face_topic, String, FACE_QOS)
 
+    def _controllers(self, namespace: str, topics: Ros2Topics) -> dict[str, frozenset[str]]:
+        """Each trajectory topic with the joints its controller drives: those of
+        `trajectory_topics`, and every other joint but the base's on `trajectory_topic`."""
+        moved = [spec.name for spec in self.joints if spec.name != self.base_yaw]
+        groups = {resolve_topic(namespace, topic): names for topic, names in topics.trajectory_topics.items()}
+        grouped = [name for names in groups.values() for name in names]
+        unknown = sorted(set(grouped) - set(moved))
+        if unknown:
+            raise ValueError(f"ros2.trajectory_topics: {', '.join(unknown)}: not joints the robot moves")
+        if len(set(grouped)) < len(grouped) or self.trajectory_topic in groups:
+            raise ValueError("ros2.trajectory_topics: a joint or a topic is named twice")
+        groups[self.trajectory_topic] = [name for name in moved if name not in grouped]
+        return {topic: frozenset(names) for topic, names in groups.items() if names}
+
     @property
     def subscribers(self) -> int:
-        """How many DDS readers (ROS 2 subscriptions) match the trajectory topic now."""
-        if self._trajectory_writer is None:
-            return 0
-        return len(self._trajectory_writer.get_matched_subscriptions())
+        """How many DDS readers (ROS 2 subscriptions) match every trajectory topic now."""
+        counts = [len(w.get_matched_subscriptions()) for w in self._trajectory_writers.values()]
+        return min(counts, default=0)
 
     def start(self, pose: Sequence[float] | None, clock: Clock | None) -> None:
         super().start(pose, clock)
@@ -156,21 +170,20 @@ class Ros2Driver(Driver):
             super().send(command)
 
     def _forward(self, command: JointCommand) -> None:
-        assert self._trajectory_writer is not None
         step = HOLD if self._last is None else min(command.t - self._last.t, HOLD)
-        joints = command
         if self.base_yaw is not None:
             self._twist(self._yaw_velocity(command))
-            keep = [i for i, name in enumerate(command.names) if name != self.base_yaw]
-            joints = JointCommand(
-                command.t,
-                tuple(command.names[i] for i in keep),
-                tuple(command.positions[i] for i in keep),
-                (),
-                (),
-            )
-        if joints.names:  # a JTC refuses a trajectory without joints
-            self._trajectory_writer.write(joint_trajectory(joints, step, self.frame_id))
+        for topic, names in self.trajectories.items():
+            keep = [i for i, name in enumerate(command.names) if name in names]
+            if keep:  # a JTC refuses a trajectory without joints
+                joints = JointCommand(
+                    command.t,
+                    tuple(command.names[i] for i in keep),
+                    tuple(command.positions[i] for i in keep),
+                    (),
+                    (),
+                )
+                self._trajectory_writers[topic].write(joint_trajectory(joints, step, self.frame_id))
         self._last = command
 
     def _yaw_velocity(self, command: JointCommand) -> float:
@@ -222,6 +235,7 @@ class Ros2Driver(Driver):
                 self._twist(0.0)
                 self._twist_writer.wait_for_acks(duration(seconds=CLOSE_TIMEOUT))
             # cyclonedds deletes a DDS entity (and its children) once Python drops the last reference.
-            self._trajectory_writer = self._twist_writer = self._face_writer = None
+            self._trajectory_writers = {}
+            self._twist_writer = self._face_writer = None
             self._participant = None
             self._domain = None
