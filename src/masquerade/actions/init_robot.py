@@ -242,6 +242,10 @@ def guess_config(urdf: Path, output: Path) -> Guess:
     else:
         heading = Heading(by="head", joint=head_yaw)
         notes.append(f"heading: no waist yaw and no wheels: the head turns alone ({head_yaw})")
+    notes.append(
+        "ros2: the driver sends the moved joints as one JointTrajectory on ros2.trajectory_topic (one "
+        "joint_trajectory_controller of exactly those joints): name each controller's in ros2.trajectory_topics"
+    )
 
     moved = [*torso_names, *head_joints, *arm_joints]
     limits: dict[str, JointLimits] = {}
