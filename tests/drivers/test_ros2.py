@@ -162,7 +162,7 @@ def test_the_bytes_on_the_wire_are_ros2_cdr() -> None:
     from rosbags.typesys import Stores, get_typestore
 
     from masquerade.drivers.ros2 import base_twist, joint_trajectory
-    from masquerade.ros2.msgs import String, Twist
+    from masquerade.ros2.msgs import Header, String, Twist, TwistStamped
 
     store = get_typestore(Stores.ROS2_HUMBLE)
     command = JointCommand(12.25, NAMES, (0.1, -0.2, 0.3), (1.0, 0.0, -1.0), (0.5, 0.25, 0.0))
@@ -186,5 +186,10 @@ def test_the_bytes_on_the_wire_are_ros2_cdr() -> None:
     written_by_ros = ros_twist_type(linear=ros_vector(1.5, 0.0, 0.0), angular=ros_vector(0.0, 0.0, 0.25))
     read_here = Twist.deserialize(store.serialize_cdr(written_by_ros, "geometry_msgs/msg/Twist").tobytes())
     assert (read_here.linear.x, read_here.angular.z, read_here.angular.x) == (1.5, 0.25, 0.0)
+    stamped = TwistStamped(header=Header(frame_id="base_link"), twist=base_twist(0.5)).serialize()
+    ros_stamped = store.deserialize_cdr(stamped, "geometry_msgs/msg/TwistStamped")
+    assert (ros_stamped.header.stamp.sec, ros_stamped.header.frame_id) == (0, "base_link")
+    assert ros_stamped.twist.angular.z == 0.5
+    assert store.serialize_cdr(ros_stamped, "geometry_msgs/msg/TwistStamped").tobytes() == stamped
     text = store.deserialize_cdr(String(data="nod_head").serialize(), "std_msgs/msg/String")
     assert text.data == "nod_head"

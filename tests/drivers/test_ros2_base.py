@@ -14,11 +14,11 @@ from ros2_reader import Ros2Reader
 from tests.conftest import CliRunner
 
 from masquerade.actions.commands import JointCommand, JointSpec
-from masquerade.actions.robot import load_robot
+from masquerade.actions.robot import Ros2Topics, load_robot
 from masquerade.drivers import open_driver
 from masquerade.drivers.ros2 import Ros2Driver
 from masquerade.drivers.safety import HOLD
-from masquerade.ros2.msgs import JointTrajectory, Twist
+from masquerade.ros2.msgs import JointTrajectory, Time, Twist, TwistStamped
 
 BASE = JointSpec("base_yaw", -math.pi, math.pi, max_velocity=1.0, max_acceleration=2.0, max_jerk=10.0)
 
@@ -67,6 +67,19 @@ def test_the_base_turns_by_twist_and_stops_on_a_refusal_a_silence_and_close(
     driver.close()
     final = reader.wait_for(driver.cmd_vel_topic, 9)
     assert final[-1].angular.z == 0.0 and len(reader.take()[driver.trajectory_topic]) == 6
+
+
+def test_a_stamped_base_twist_for_a_diff_drive_controller(joints: tuple[JointSpec, ...], domain: int) -> None:
+    robot = (BASE, *joints[1:])
+    topics = Ros2Topics(cmd_vel_topic="/diff_drive_controller/cmd_vel", cmd_vel_stamped=True)
+    with Ros2Driver(robot, topics=topics, base_yaw="base_yaw", domain_id=domain) as driver:
+        reader = Ros2Reader(domain, {"/diff_drive_controller/cmd_vel": TwistStamped})
+        reader.wait_matched(*reader.samples)
+        driver.send(JointCommand(0.0, ("base_yaw",), (0.0,), (0.0,), (1.0,)))
+        driver.send(JointCommand(0.01, ("base_yaw",), (0.00005,), (0.01,), (1.0,)))
+        sent = reader.wait_for("/diff_drive_controller/cmd_vel", 2)
+    assert [m.twist.angular.z for m in sent] == [0.0, 0.01]
+    assert sent[-1].header.stamp == Time(sec=0, nanosec=0)  # the controller stamps it on arrival
 
 
 def test_a_robot_facing_people_with_its_waist_sends_no_twist(domain: int) -> None:

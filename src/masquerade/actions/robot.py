@@ -69,6 +69,11 @@ class Ros2Topics(BaseModel):
     cmd_vel_topic: str = Field(
         "cmd_vel", pattern=ROS_NAME, description="geometry_msgs/Twist of the base turn (heading by the base)."
     )
+    cmd_vel_stamped: bool = Field(
+        False,
+        description="Send geometry_msgs/TwistStamped (stamp 0: the receiver stamps it on arrival), as "
+        "ros2_control's diff_drive_controller takes from Jazzy on.",
+    )
     face_topic: str = Field(
         "masquerade/face", pattern=ROS_NAME, description="std_msgs/String: the face's name."
     )

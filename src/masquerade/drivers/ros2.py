@@ -19,7 +19,8 @@ moves unless `allow_nonzero_velocity_at_trajectory_end` is set (false by default
 A robot whose heading is its mobile base (`heading: {by: base}`) has no base-yaw joint on the real
 machine: that joint is left out of the trajectory and its velocity (the checked command's, judged
 by the LimitGuard like any joint, so within the base's velocity and acceleration limits) goes out
-as the Twist's angular.z, rad/s, everything else 0. A base keeps turning on its last twist, so the
+as the Twist's angular.z, rad/s, everything else 0 (a TwistStamped stamped 0 with `cmd_vel_stamped`,
+for ros2_control's diff_drive_controller, which stamps it on arrival). A base keeps turning on its last twist, so the
 driver sends a zero Twist when the guard refuses a command, when no command came for
 `safety.HOLD` seconds (its own watchdog, on the guard's clock), and on close. The base's heading
 is open loop: the twists integrate to the commanded heading, with no odometry read back.
@@ -56,6 +57,7 @@ from masquerade.ros2.msgs import (
     JointTrajectoryPoint,
     String,
     Twist,
+    TwistStamped,
     Vector3,
     dds_topic,
 )
@@ -134,7 +136,11 @@ class Ros2Driver(Driver):
         self._trajectory_writers = {
             topic: writer(topic, JointTrajectory, COMMAND_QOS) for topic in self.trajectories
         }
-        self._twist_writer = writer(self.cmd_vel_topic, Twist, COMMAND_QOS) if self.cmd_vel_topic else None
+        self._stamped = topics.cmd_vel_stamped
+        twist_type = TwistStamped if self._stamped else Twist
+        self._twist_writer = (
+            writer(self.cmd_vel_topic, twist_type, COMMAND_QOS) if self.cmd_vel_topic else None
+        )
         self._face_writer: DataWriter | None = writer(self.face_topic, String, FACE_QOS)
 
     def _controllers(self, namespace: str, topics: Ros2Topics) -> dict[str, frozenset[str]]:
@@ -203,7 +209,10 @@ class Ros2Driver(Driver):
 
     def _twist(self, yaw_velocity: float) -> None:
         if self._twist_writer is not None:
-            self._twist_writer.write(base_twist(yaw_velocity))
+            twist = base_twist(yaw_velocity)
+            self._twist_writer.write(
+                TwistStamped(header=Header(frame_id=self.frame_id), twist=twist) if self._stamped else twist
+            )
             self._turning = yaw_velocity != 0.0
 
     def _stop_base(self) -> None:

@@ -3,8 +3,9 @@
 A ROS 2 message `pkg/msg/Name` travels over DDS as the IDL type `pkg::msg::dds_::Name_`, and a
 ROS topic `/a/b` as the DDS topic `rt/a/b`. With the same names and field layout as the ROS
 definitions (builtin_interfaces/Time and Duration, std_msgs/Header and String,
-trajectory_msgs/JointTrajectoryPoint and JointTrajectory, geometry_msgs/Vector3 and Twist), a node
-on rmw_cyclonedds reads these samples as its own messages, and no ROS installation is needed here.
+trajectory_msgs/JointTrajectoryPoint and JointTrajectory, geometry_msgs/Vector3, Twist and
+TwistStamped), a node on rmw_cyclonedds reads these samples as its own messages, and no ROS
+installation is needed here.
 """
 
 # No `from __future__ import annotations`: cyclonedds reads the field types at run time.
@@ -88,3 +89,9 @@ class Vector3(IdlStruct, typename="geometry_msgs::msg::dds_::Vector3_"):
 class Twist(IdlStruct, typename="geometry_msgs::msg::dds_::Twist_"):
     linear: Vector3 = field(default_factory=Vector3)
     angular: Vector3 = field(default_factory=Vector3)
+
+
+@dataclass
+class TwistStamped(IdlStruct, typename="geometry_msgs::msg::dds_::TwistStamped_"):
+    header: Header = field(default_factory=Header)
+    twist: Twist = field(default_factory=Twist)
