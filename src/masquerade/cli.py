@@ -102,7 +102,9 @@ SeedOption = Annotated[
 LogOption = Annotated[Path | None, typer.Option("--log", help="Write every event to this JSONL file.")]
 RobotModelOption = Annotated[
     str,
-    typer.Option("--robot", help="A shipped robot name or a robot config (`actions init-robot` writes one)."),
+    typer.Option(
+        "--robot", help="A robot name (`actions robots`) or a config file (`actions init-robot` writes one)."
+    ),
 ]
 SecondsOption = Annotated[
     float | None, typer.Option("--seconds", help="Stop after this many seconds.", callback=positive)

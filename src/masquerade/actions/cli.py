@@ -14,7 +14,9 @@ actions_app = typer.Typer(
     help="The action library: robot model, motion clips, transitions.", no_args_is_help=True
 )
 
-RobotOption = Annotated[str, typer.Option("--robot", help="A shipped robot name or a robot config file.")]
+RobotOption = Annotated[
+    str, typer.Option("--robot", help="A robot name (`masquerade actions robots`) or a robot config file.")
+]
 
 
 @actions_app.command()
@@ -39,6 +41,30 @@ def robot(robot: RobotOption = "default", as_json: JsonFlag = False) -> None:
     heading = f"heading: {model.heading_by} ({model.heading_joint})"
     screen = model.face_screen or "none (a virtual screen at the head)"
     typer.echo(f"{heading}; head: {model.head}; hands: {model.hands}; face screen: {screen}")
+
+
+@actions_app.command()
+def robots(as_json: JsonFlag = False) -> None:
+    """List the robot names `--robot` accepts here: the project's, and example-robot-data's when installed
+    (configured by init-robot into the user cache on first use)."""
+    from masquerade.actions.robot_names import named_robots
+
+    rows = [
+        {
+            "name": r.name,
+            "from": r.origin,
+            "path": str(r.path),
+            "config": str(r.path if r.origin == "masquerade" else r.cached_config),
+            "configured": r.configured,
+        }
+        for r in named_robots().values()
+    ]
+    if as_json:
+        echo_json(rows)
+        return
+    for row in rows:
+        state = "" if row["configured"] else " (configured on first use)"
+        typer.echo(f"{row['name']:<18} {row['from']:<20} {row['path']}{state}")
 
 
 @actions_app.command("init-robot")
@@ -70,10 +96,11 @@ def init_robot(
 @actions_app.command("list")
 def list_clips(robot: RobotOption = "default", as_json: JsonFlag = False) -> None:
     """List the motion clips: duration, loop, time scale, source."""
-    from masquerade.actions.clips import load_clips
+    from masquerade.actions.clips import load_clips, override_clips
     from masquerade.actions.robot import load_robot
 
-    clips = load_clips(load_robot(robot))
+    model = load_robot(robot)
+    clips = load_clips(model) | override_clips(model)
     rows = [
         {
             "name": c.name,
