@@ -14,6 +14,7 @@ nor does anything retargeted from it.
 
 from __future__ import annotations
 
+import dataclasses
 import itertools
 from dataclasses import dataclass, field
 from importlib import resources
@@ -258,6 +259,27 @@ def load_clips(robot: RobotModel, folder: Path | None = None) -> dict[str, Clip]
     for path in sorted(folder.glob("*.yaml")):
         clip = load_clip(path, robot)
         clips[clip.name] = clip
+    return clips
+
+
+def override_clips(robot: RobotModel) -> dict[str, Clip]:
+    """The motions the robot config's `motion_overrides` name, each from its clip file or retargeted
+    from its BVH; a missing or bad file is one line naming the config field."""
+    from masquerade.actions.retarget import retarget_bvh
+
+    clips = {}
+    for motion, override in robot.config.motion_overrides.items():
+        kind, file = ("clip", override.clip) if override.clip is not None else ("bvh", override.bvh)
+        assert file is not None  # the model takes exactly one
+        field = f"{robot.config_path}: motion_overrides.{motion}.{kind}"
+        path = robot.config_path.parent / file
+        if not path.is_file():
+            raise InputError(f"{field}: no such file {path}")
+        try:
+            clip = load_clip(path, robot) if kind == "clip" else retarget_bvh(path, robot, motion)[0]
+        except (InputError, ValueError) as error:  # ValueError: a retargeted curve leaving the limits
+            raise InputError(f"{field}: {error}") from None
+        clips[motion] = dataclasses.replace(clip, name=motion)
     return clips
 
 

@@ -7,7 +7,8 @@ the person's heading picks the nearest variant. Here the offset goes to the robo
 limits (an offset that would leave them is clamped) and for self-collision with the URDF collision
 geometry (an arm that touches the body is turned away from it over the touching stretch).
 
-A motion comes from the robot's own clip file when it has one (the default robot's are hand-keyed),
+A motion comes from the file its robot config's `motion_overrides` names (a clip or a BVH to
+retarget), else from the robot's own clip file when it has one (the default robot's are hand-keyed),
 else it is solved for the robot by inverse kinematics from its body-term description
 (`actions.gestures`).
 """
@@ -21,7 +22,7 @@ from pathlib import Path
 
 import numpy as np
 
-from masquerade.actions.clips import Clip, load_clips
+from masquerade.actions.clips import Clip, load_clips, override_clips
 from masquerade.actions.robot import RobotModel, load_robot
 from masquerade.io import InputError
 
@@ -166,16 +167,23 @@ def load_library(
     folder: Path | None = None,
     motion_names: Sequence[str] | None = None,
 ) -> ActionLibrary:
-    """The library of a robot: its own clips, and the other motions of `motion_names` (default: the
-    default vocabulary's) solved by IK from their body-term descriptions."""
+    """The library of a robot: its own clips, its config's `motion_overrides` over them, and the other
+    motions of `motion_names` (default: the default vocabulary's) solved by IK from their body-term
+    descriptions."""
     from masquerade.actions.gestures import GestureSolver, gesture
 
     model = robot if isinstance(robot, RobotModel) else load_robot(robot)
-    clips = load_clips(model, folder)
     if motion_names is None:
         from masquerade.vocabulary import default_vocabulary
 
         motion_names = default_vocabulary().motion_names
+    unknown_overrides = sorted(set(model.config.motion_overrides) - set(motion_names))
+    if unknown_overrides:
+        raise InputError(
+            f"{model.config_path}: motion_overrides: {', '.join(unknown_overrides)} not a motion "
+            f"(one of: {', '.join(motion_names)})"
+        )
+    clips = load_clips(model, folder) | override_clips(model)
     missing = [name for name in motion_names if name not in clips]
     unknown = [name for name in missing if gesture(name) is None]
     if unknown:

@@ -17,12 +17,11 @@ import math
 import os
 import warnings
 from functools import cached_property
-from importlib import resources
 from pathlib import Path
 from typing import Any, Literal
 
 import numpy as np
-from pydantic import BaseModel, ConfigDict, Field, PositiveFloat
+from pydantic import BaseModel, ConfigDict, Field, PositiveFloat, model_validator
 
 from masquerade.actions.commands import JointSpec
 from masquerade.actions.urdf import prepared_urdf, with_screen
@@ -51,6 +50,26 @@ class Heading(BaseModel):
         "added to the model when the URDF has none; drivers send it as a base rotation); head: the head alone."
     )
     joint: str = Field("base_yaw", description="The yaw joint (for `base`, a URDF joint or the virtual one).")
+
+
+class MotionOverride(BaseModel):
+    """One motion played from a file of its own instead of the robot's clips or its IK gesture."""
+
+    model_config = ConfigDict(frozen=True, extra="forbid")
+    clip: str | None = Field(
+        None, description="A clip file (`masquerade.clip/1`), relative to the robot config."
+    )
+    bvh: str | None = Field(
+        None,
+        description="Motion capture retargeted onto the robot as the library loads (`actions retarget`), "
+        "relative to the robot config.",
+    )
+
+    @model_validator(mode="after")
+    def _one_source(self) -> MotionOverride:
+        if (self.clip is None) == (self.bvh is None):
+            raise ValueError("give either clip or bvh")
+        return self
 
 
 class RobotConfig(BaseModel):
@@ -90,6 +109,11 @@ class RobotConfig(BaseModel):
     motions: str | None = Field(
         None, description="Folder of this robot's clips, relative to this config (default: the shipped ones)."
     )
+    motion_overrides: dict[str, MotionOverride] = Field(
+        default_factory=dict,
+        description="Motions by name played from their own clip or BVH file; they win over `motions` "
+        "and the motions solved by IK.",
+    )
     collision_margin: float = Field(0.005, ge=0.0, description="Closer than this (m) counts as collision.")
     allowed_collisions: list[tuple[str, str]] = Field(
         default_factory=list, description="Link pairs never checked against each other."
@@ -97,15 +121,14 @@ class RobotConfig(BaseModel):
 
 
 def robot_config_path(name_or_path: str | Path) -> Path:
-    """A shipped robot by name (`default`) or any config file by path."""
+    """A robot by name (the project's `default`, or an example-robot-data robot such as `tiago`,
+    configured by init-robot on first use: `actions.robot_names`) or any config file by path."""
     text = str(name_or_path)
     if "/" in text or text.endswith((".yaml", ".yml", ".json")):
         return Path(text)
-    resource = resources.files("masquerade") / "data" / "robots" / f"{text}.yaml"
-    with resources.as_file(resource) as path:
-        if not path.is_file():
-            raise InputError(f"unknown robot {text!r}: give a shipped name or a path to a robot config")
-        return path
+    from masquerade.actions.robot_names import named_robot_config
+
+    return named_robot_config(text)
 
 
 def load_robot(name_or_path: str | Path = DEFAULT_ROBOT) -> RobotModel:
