@@ -225,16 +225,22 @@ class RobotModel:
             atomic_write_text(path, text)
         return path
 
+    def _front_rotation(self) -> np.ndarray:
+        """The body's front frame in the base frame: x forward (the config's `front` yaw), z up."""
+        c, s = math.cos(self.config.front), math.sin(self.config.front)
+        return np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
+
     def screen_pose(self) -> np.ndarray:
         """Where a virtual face screen goes in the head's frame: in front of the head at rest, upright
-        and facing forward (+x of the base) whatever the head link's own axes are."""
+        and facing the body's front whatever the head link's own axes are."""
         head = self.link_pose(self.rest_pose, self.head)
         target = np.eye(4)
-        target[:3, 3] = head[:3, 3] + np.array([self.head_radius() + 0.01, 0.0, 0.0])
+        target[:3, :3] = self._front_rotation()
+        target[:3, 3] = head[:3, 3] + target[:3, 0] * (self.head_radius() + 0.01)
         return np.linalg.inv(head) @ target
 
     def head_radius(self) -> float:
-        """How far the head's collision shapes reach in front of the head link's origin at rest (m)."""
+        """How far the head's collision shapes reach ahead of the head link's origin at rest (m)."""
         pinocchio, model, data, geometry, geometry_data, _ = self._pinocchio
         frame = model.getFrameId(self.head)
         joint = model.frames[frame].parentJoint
@@ -258,9 +264,10 @@ class RobotModel:
                 ]
             )
             world = corners @ np.asarray(placement.rotation).T + np.asarray(placement.translation)
-            near = np.abs(world[:, 1] - head[1]) < 0.1
+            ahead, beside = ((world - head) @ self._front_rotation())[:, :2].T  # in the body's front frame
+            near = np.abs(beside) < 0.1
             if near.any():
-                reach = max(reach, float(np.max(world[near, 0] - head[0])))
+                reach = max(reach, float(np.max(ahead[near])))
         return min(reach, 0.3)
 
     def _known_joint(self, name: str, field: str) -> str:
