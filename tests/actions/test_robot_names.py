@@ -125,3 +125,15 @@ def test_the_commands_take_a_name(examples: Path, tmp_path: Path, capsys: pytest
     assert run_cli(args) == 0
     assert out.read_text().splitlines()[0].split(",")[1:] == list(load_robot("tiago").joint_names)
     assert run_cli(["simulate", "--persona", "minion", "--scenario", "greeting", "--robot", "tiago"]) == 0
+
+
+def test_the_listing_loads_each_robot_on_request(
+    examples: Path, monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFixture[str]
+) -> None:
+    found = robot_names._example_robots()
+    chosen = [r for r in found if r.name in ("tiago", "a1")]  # a robot with arms and a head, a quadruped
+    monkeypatch.setattr(robot_names, "_example_robots", lambda: chosen)
+    capsys.readouterr()
+    assert run_cli(["actions", "robots", "--load", "--json"]) == 0
+    loads = {row["name"]: row["loads"] for row in json.loads(capsys.readouterr().out)}
+    assert loads["default"] == loads["tiago"] == "yes" and "no arms found" in loads["a1"]

@@ -44,27 +44,41 @@ def robot(robot: RobotOption = "default", as_json: JsonFlag = False) -> None:
 
 
 @actions_app.command()
-def robots(as_json: JsonFlag = False) -> None:
+def robots(
+    load: Annotated[
+        bool, typer.Option("--load", help="Configure and load each robot, saying which ones work here.")
+    ] = False,
+    as_json: JsonFlag = False,
+) -> None:
     """List the robot names `--robot` accepts here: the project's, and example-robot-data's when installed
     (configured by init-robot into the user cache on first use)."""
+    import warnings
+
+    from masquerade.actions.robot import load_robot
     from masquerade.actions.robot_names import named_robots
 
-    rows = [
-        {
-            "name": r.name,
-            "from": r.origin,
-            "path": str(r.path),
-            "config": str(r.path if r.origin == "masquerade" else r.cached_config),
-            "configured": r.configured,
-        }
-        for r in named_robots().values()
-    ]
+    rows = []
+    for r in named_robots().values():
+        row: dict[str, object] = {"name": r.name, "from": r.origin, "path": str(r.path)}
+        if load:
+            try:
+                with warnings.catch_warnings():
+                    warnings.simplefilter("ignore")  # approximated meshes: `actions robot` tells
+                    load_robot(r.name)
+                row["loads"] = "yes"
+            except InputError as error:
+                row["loads"] = str(error)
+        row["config"] = str(r.path if r.origin == "masquerade" else r.cached_config)
+        row["configured"] = r.configured
+        rows.append(row)
     if as_json:
         echo_json(rows)
         return
     for row in rows:
         state = "" if row["configured"] else " (configured on first use)"
         typer.echo(f"{row['name']:<18} {row['from']:<20} {row['path']}{state}")
+        if row.get("loads", "yes") != "yes":
+            typer.echo(f"  does not load: {row['loads']}")
 
 
 @actions_app.command("init-robot")
