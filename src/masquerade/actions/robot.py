@@ -17,12 +17,11 @@ import math
 import os
 import warnings
 from functools import cached_property
-from importlib import resources
 from pathlib import Path
 from typing import Annotated, Any, Literal
 
 import numpy as np
-from pydantic import BaseModel, ConfigDict, Field, PositiveFloat
+from pydantic import BaseModel, ConfigDict, Field, PositiveFloat, model_validator
 
 from masquerade.actions.commands import JointSpec
 from masquerade.actions.urdf import prepared_urdf, with_screen
@@ -84,6 +83,26 @@ class Ros2Topics(BaseModel):
     )
 
 
+class MotionOverride(BaseModel):
+    """One motion played from a file of its own instead of the robot's clips or its IK gesture."""
+
+    model_config = ConfigDict(frozen=True, extra="forbid")
+    clip: str | None = Field(
+        None, description="A clip file (`masquerade.clip/1`), relative to the robot config."
+    )
+    bvh: str | None = Field(
+        None,
+        description="Motion capture retargeted onto the robot as the library loads (`actions retarget`), "
+        "relative to the robot config.",
+    )
+
+    @model_validator(mode="after")
+    def _one_source(self) -> MotionOverride:
+        if (self.clip is None) == (self.bvh is None):
+            raise ValueError("give either clip or bvh")
+        return self
+
+
 class RobotConfig(BaseModel):
     """The robot config file beside a URDF."""
 
@@ -121,6 +140,11 @@ class RobotConfig(BaseModel):
     motions: str | None = Field(
         None, description="Folder of this robot's clips, relative to this config (default: the shipped ones)."
     )
+    motion_overrides: dict[str, MotionOverride] = Field(
+        default_factory=dict,
+        description="Motions by name played from their own clip or BVH file; they win over `motions` "
+        "and the motions solved by IK.",
+    )
     collision_margin: float = Field(0.005, ge=0.0, description="Closer than this (m) counts as collision.")
     allowed_collisions: list[tuple[str, str]] = Field(
         default_factory=list, description="Link pairs never checked against each other."
@@ -129,15 +153,14 @@ class RobotConfig(BaseModel):
 
 
 def robot_config_path(name_or_path: str | Path) -> Path:
-    """A shipped robot by name (`default`) or any config file by path."""
+    """A robot by name (the project's `default`, or an example-robot-data robot such as `tiago`,
+    configured by init-robot on first use: `actions.robot_names`) or any config file by path."""
     text = str(name_or_path)
     if "/" in text or text.endswith((".yaml", ".yml", ".json")):
         return Path(text)
-    resource = resources.files("masquerade") / "data" / "robots" / f"{text}.yaml"
-    with resources.as_file(resource) as path:
-        if not path.is_file():
-            raise InputError(f"unknown robot {text!r}: give a shipped name or a path to a robot config")
-        return path
+    from masquerade.actions.robot_names import named_robot_config
+
+    return named_robot_config(text)
 
 
 def load_robot(name_or_path: str | Path = DEFAULT_ROBOT) -> RobotModel:
@@ -234,16 +257,22 @@ class RobotModel:
             atomic_write_text(path, text)
         return path
 
+    def _front_rotation(self) -> np.ndarray:
+        """The body's front frame in the base frame: x forward (the config's `front` yaw), z up."""
+        c, s = math.cos(self.config.front), math.sin(self.config.front)
+        return np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
+
     def screen_pose(self) -> np.ndarray:
         """Where a virtual face screen goes in the head's frame: in front of the head at rest, upright
-        and facing forward (+x of the base) whatever the head link's own axes are."""
+        and facing the body's front whatever the head link's own axes are."""
         head = self.link_pose(self.rest_pose, self.head)
         target = np.eye(4)
-        target[:3, 3] = head[:3, 3] + np.array([self.head_radius() + 0.01, 0.0, 0.0])
+        target[:3, :3] = self._front_rotation()
+        target[:3, 3] = head[:3, 3] + target[:3, 0] * (self.head_radius() + 0.01)
         return np.linalg.inv(head) @ target
 
     def head_radius(self) -> float:
-        """How far the head's collision shapes reach in front of the head link's origin at rest (m)."""
+        """How far the head's collision shapes reach ahead of the head link's origin at rest (m)."""
         pinocchio, model, data, geometry, geometry_data, _ = self._pinocchio
         frame = model.getFrameId(self.head)
         joint = model.frames[frame].parentJoint
@@ -267,9 +296,10 @@ class RobotModel:
                 ]
             )
             world = corners @ np.asarray(placement.rotation).T + np.asarray(placement.translation)
-            near = np.abs(world[:, 1] - head[1]) < 0.1
+            ahead, beside = ((world - head) @ self._front_rotation())[:, :2].T  # in the body's front frame
+            near = np.abs(beside) < 0.1
             if near.any():
-                reach = max(reach, float(np.max(world[near, 0] - head[0])))
+                reach = max(reach, float(np.max(ahead[near])))
         return min(reach, 0.3)
 
     def _known_joint(self, name: str, field: str) -> str:
