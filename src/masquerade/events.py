@@ -39,6 +39,7 @@ class SessionStart:
     robot_urdf: str
     source: str
     database: dict[str, Any]
+    robot_front: float = 0.0  # the robot config's `front`: the viewer turns the URDF so the body faces +x
 
 
 @dataclass(frozen=True, slots=True)

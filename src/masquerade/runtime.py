@@ -303,6 +303,7 @@ class Runtime:
                 robot_urdf=str(self.library.robot.display_urdf_path),
                 source=self.source_name,
                 database=self.database.model_dump(mode="json"),
+                robot_front=self.library.robot.config.front,
             )
         )
 

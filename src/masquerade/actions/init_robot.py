@@ -297,7 +297,8 @@ def guess_config(urdf: Path, output: Path) -> Guess:
     rest, touching = _rest_pose(robot)
     repair = _repair_joints(robot, rest, arm_joints)
     rest = _clear_when_turned(robot, rest, repair)
-    head_position = robot.link_pose(rest, head)[:3, 3]
+    # in the body frame, as perception reads it: at the front of the head, where eyes or a camera are
+    camera = robot.to_body(robot.link_pose(rest, head)[:3, 3]) + (robot.head_radius(), 0.0, 0.0)
     config = config.model_copy(
         update={
             "rest_pose": {
@@ -305,10 +306,13 @@ def guess_config(urdf: Path, output: Path) -> Guess:
             },
             "repair_joints": repair,
             "allowed_collisions": touching,
-            "camera": CameraConfig(position=tuple(round(float(v), 3) for v in head_position)),
+            "camera": CameraConfig(position=tuple(round(float(v), 3) for v in camera)),
         }
     )
-    notes.append(f"camera.position: guessed at the head ({head}); put the body-tracking camera's real place")
+    notes.append(
+        f"camera.position: guessed at the front of the head ({head}), in the body frame (x the body's "
+        "front); put the body-tracking camera's real place"
+    )
     notes.append("rest_pose: solved with the hands hanging beside the body; check it looks natural")
     if touching:
         pairs = ", ".join(f"{a}-{b}" for a, b in touching[:6])

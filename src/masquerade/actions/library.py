@@ -157,9 +157,12 @@ class ActionLibrary:
         return self.variants[motion, yaw_index]
 
     def nearest_variant(self, heading: float) -> int:
-        """The yaw variant closest to a heading (rad, base frame, 0 = straight ahead, + = left)."""
+        """The yaw variant turning the body closest to a heading (rad, body frame: 0 = straight
+        ahead of the body, + = its left); the offsets count the other way when the heading joint's
+        positive direction turns the body right."""
         wrapped = math.atan2(math.sin(heading), math.cos(heading))
-        return min(range(len(self.yaw_offsets)), key=lambda i: abs(self.yaw_offsets[i] - wrapped))
+        turn = self.robot.heading_turn
+        return min(range(len(self.yaw_offsets)), key=lambda i: abs(turn * self.yaw_offsets[i] - wrapped))
 
 
 def load_library(

@@ -262,6 +262,20 @@ class RobotModel:
         c, s = math.cos(self.config.front), math.sin(self.config.front)
         return np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
 
+    def to_body(self, points: np.ndarray) -> np.ndarray:
+        """(…, 3) points in the URDF base frame → the body frame, where perception, the people, their
+        headings, the camera config and the viewer's world live: x the body's front, z up, the same
+        origin. Only the robot model and the action library work in the base frame."""
+        return np.asarray(points, dtype=float) @ self._front_rotation()
+
+    @cached_property
+    def heading_turn(self) -> float:
+        """Which way the body turns per radian of heading-joint offset, about the body's z: +1 to the
+        left (the joint's axis points up), -1 to the right (it points down, as iCub's torso yaw)."""
+        joint = self.urdf.joint_map[self.heading_joint]
+        axis = self.link_pose(self.rest_pose, joint.child)[:3, :3] @ np.asarray(joint.axis, dtype=float)
+        return 1.0 if axis[2] >= 0 else -1.0
+
     def screen_pose(self) -> np.ndarray:
         """Where a virtual face screen goes in the head's frame: in front of the head at rest, upright
         and facing the body's front whatever the head link's own axes are."""
