@@ -15,6 +15,7 @@ import yaml
 from masquerade.actions.init_robot import guess_config
 from masquerade.actions.library import ActionLibrary
 from masquerade.actions.robot import RobotModel, load_robot
+from masquerade.actions.robot_names import example_robots_folder
 from masquerade.events import FrameEvent, JointsEvent
 from masquerade.session import open_runtime
 
@@ -50,10 +51,14 @@ def _config(folder: Path, urdf: Path, front: float) -> Path:
     return path
 
 
+def turned_default(folder: Path) -> RobotModel:
+    """The default robot described in a base frame facing backwards, with front π."""
+    return load_robot(_config(folder, _turned_urdf(folder, turn=math.pi), math.pi))
+
+
 @pytest.fixture
 def turned(tmp_path: Path) -> RobotModel:
-    """The default robot described in a base frame facing backwards, with front π."""
-    return load_robot(_config(tmp_path, _turned_urdf(tmp_path, turn=math.pi), math.pi))
+    return turned_default(tmp_path)
 
 
 def _body_turn(robot: RobotModel, yaw_index: int, library: ActionLibrary) -> float:
@@ -125,7 +130,6 @@ def _visit(robot: str | Path) -> tuple[list[FrameEvent], list[JointsEvent]]:
     return frames, joints
 
 
-@pytest.mark.slow
 def test_the_same_visit_moves_the_turned_robot_as_the_default(turned: RobotModel) -> None:
     frames, joints = _visit("default")
     turned_frames, turned_joints = _visit(turned.config_path)
@@ -133,3 +137,24 @@ def test_the_same_visit_moves_the_turned_robot_as_the_default(turned: RobotModel
     assert [j.names for j in joints] == [j.names for j in turned_joints]
     assert np.allclose([j.positions for j in joints], [j.positions for j in turned_joints], atol=1e-9)
     assert np.ptp([j.positions for j in joints], axis=0).max() > 0.1  # the robot did move
+
+
+@pytest.mark.slow
+def test_icub_faces_a_visitor_on_either_side_and_sees_from_its_face(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """iCub's base frame faces backwards (front π) and its torso yaw turns the body right."""
+    if example_robots_folder() is None:
+        pytest.skip("example-robot-data is not installed (a test dependency)")
+    monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path / "cache"))
+    robot = load_robot("icub")
+    assert robot.config.front == pytest.approx(math.pi, abs=1e-5) and robot.heading_turn == -1.0
+    library = ActionLibrary(robot, {})
+    assert library.nearest_variant(0.0) == len(library.yaw_offsets) // 2  # straight ahead: the middle
+    for heading in (-0.7, -0.35, 0.35, 0.7):
+        assert (
+            abs(_body_turn(robot, library.nearest_variant(heading), library) - heading) <= math.pi / 18 + 1e-6
+        )
+    head = robot.to_body(robot.link_pose(robot.rest_pose, robot.head)[:3, 3])
+    camera = np.array(robot.config.camera.position)
+    assert camera[0] > head[0] + 0.03 and np.allclose(camera[1:], head[1:], atol=0.01)

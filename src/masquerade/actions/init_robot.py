@@ -298,7 +298,7 @@ def guess_config(urdf: Path, output: Path) -> Guess:
     repair = _repair_joints(robot, rest, arm_joints)
     rest = _clear_when_turned(robot, rest, repair)
     # in the body frame, as perception reads it: at the front of the head, where eyes or a camera are
-    camera = robot.to_body(robot.link_pose(rest, head)[:3, 3]) + (robot.head_radius(), 0.0, 0.0)
+    camera = robot.to_body(robot.link_pose(rest, head)[:3, 3]) + np.array([robot.head_radius(), 0.0, 0.0])
     config = config.model_copy(
         update={
             "rest_pose": {
