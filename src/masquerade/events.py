@@ -19,7 +19,7 @@ from masquerade.io import InputError, format_validation_error, jsonl_lines, open
 
 @dataclass(frozen=True, slots=True)
 class PersonFrame:
-    """One person in one frame: keypoints (robot base frame, metres), observation and curiosity."""
+    """One person in one frame: keypoints (the robot's body frame, metres), observation and curiosity."""
 
     id: str
     keypoints: dict[str, tuple[float, float, float]]

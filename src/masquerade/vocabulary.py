@@ -73,8 +73,8 @@ class Guest:
     """One tracked person at one instant, as perception gives them to the behaviour engine.
 
     `curiosity` is the raw Φ(p) of equation (5), habituation included; turn-taking refines it.
-    `heading` is atan2(y, x) of the person in the robot base frame (REP-103: 0 straight ahead,
-    positive to the robot's left), the direction the robot turns its waist to face them.
+    `heading` is atan2(y, x) of the person in the robot's body frame (REP-103: 0 straight ahead of
+    the body, positive to its left), the direction the robot turns to face them.
     """
 
     id: str

@@ -121,7 +121,8 @@ class RobotConfig(BaseModel):
     )
     front: float = Field(
         0.0,
-        description="Yaw of the body's front in the base frame (rad): 0 when the base frame follows REP-103.",
+        description="Yaw of the body's front in the URDF's base frame (rad): 0 when the base frame follows "
+        "REP-103. People, headings and the camera are given in the body frame, x the body's front.",
     )
     camera: CameraConfig = Field(
         default_factory=CameraConfig, description="The body-tracking camera: its pose, and its field of view."

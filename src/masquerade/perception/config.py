@@ -28,7 +28,8 @@ class CameraConfig(BaseModel):
 
     position: tuple[float, float, float] = Field(
         (0.0, 0.0, 1.2),
-        description="The camera link's position in the base frame (m); gaze is measured from it.",
+        description="The camera link's position in the robot's body frame (m: x the body's front, z up, "
+        "from the URDF base); gaze is measured from it.",
     )
     rpy: tuple[float, float, float] = Field(
         (0.0, 0.0, 0.0), description="Its roll, pitch, yaw (rad, URDF convention); positive pitch looks down."
@@ -51,7 +52,8 @@ class PerceptionConfig(BaseModel):
     model_config = ConfigDict(frozen=True, extra="forbid")
 
     camera_position: tuple[float, float, float] = Field(
-        (0.0, 0.0, 1.2), description="Camera position in the robot base frame (m); gaze is measured from it."
+        (0.0, 0.0, 1.2),
+        description="Camera position in the robot's body frame (m); gaze is measured from it.",
     )
     close_distance: float = Field(
         1.5, gt=0, description="t_d (m): horizontal distance of the nose from the robot below which 'close'."

@@ -1,8 +1,10 @@
 """The one body type of perception: named keypoints in the robot base frame.
 
 Every converter (ZED, MediaPipe, COCO, BVH, recordings, the simulator) produces `Skeleton`s in
-ROS REP-103 (x forward, y left, z up), metres, from the robot base. A keypoint the source did not
-see is absent from the mapping, never NaN: `Skeleton.from_points` drops non-finite values.
+ROS REP-103 (x forward, y left, z up), metres, from the robot base: the robot's body frame, whose
+x is the body's front whichever way its URDF's base frame faces (`RobotModel.to_body`). A keypoint
+the source did not see is absent from the mapping, never NaN: `Skeleton.from_points` drops
+non-finite values.
 """
 
 from __future__ import annotations

@@ -13,7 +13,8 @@ OPTICAL_TO_LINK = np.array([[0.0, 0.0, 1.0], [-1.0, 0.0, 0.0], [0.0, -1.0, 0.0]]
 
 @dataclass(frozen=True, slots=True)
 class CameraPose:
-    """The camera link's pose in the robot base frame: position (m) and roll, pitch, yaw (rad)."""
+    """The camera link's pose in the robot base frame (the body frame: x the body's front):
+    position (m) and roll, pitch, yaw (rad)."""
 
     position: tuple[float, float, float] = (0.0, 0.0, 1.2)
     rpy: tuple[float, float, float] = (0.0, 0.0, 0.0)
