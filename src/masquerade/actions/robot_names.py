@@ -5,8 +5,8 @@ package of real URDFs with meshes, laid out as ROS packages under `share/example
 gives one name per description folder: the folder's name without `_description` or `_data`
 (`tiago_description` → `tiago`). Its URDF is the folder's only one, else the one named after the
 robot, else the one `CHOSEN_URDFS` names; a folder with several URDFs and no choice gets no name.
-A name resolves by running `init-robot` on that URDF into the user cache, once per URDF and
-masquerade version (the file name carries their digest), so what `--robot tiago` plays is exactly
+A name resolves by running `init-robot` on that URDF into the user cache, once per URDF, masquerade
+version and init-robot code (the file name carries their digest), so what `--robot tiago` plays is exactly
 what `masquerade actions init-robot tiago.urdf` writes.
 """
 
@@ -40,11 +40,17 @@ class NamedRobot:
 
     @property
     def cached_config(self) -> Path:
-        """Where init-robot's config for this URDF and masquerade version goes."""
+        """Where init-robot's config for this URDF, masquerade version and init-robot code goes (the
+        code too: a development checkout keeps its version while its guesses improve)."""
         import platformdirs
 
-        digest = hashlib.sha256(__version__.encode() + b"\0" + self.path.read_bytes()).hexdigest()[:16]
-        return platformdirs.user_cache_path("masquerade") / "robots" / f"{self.name}-{digest}.yaml"
+        guesser = resources.files("masquerade.actions").joinpath("init_robot.py").read_bytes()
+        digest = hashlib.sha256(b"\0".join((__version__.encode(), guesser, self.path.read_bytes())))
+        return (
+            platformdirs.user_cache_path("masquerade")
+            / "robots"
+            / f"{self.name}-{digest.hexdigest()[:16]}.yaml"
+        )
 
     @property
     def configured(self) -> bool:
