@@ -12,6 +12,7 @@ import typer
 from masquerade.actions.cli import actions_app
 from masquerade.behavior.cli import check, observe, show
 from masquerade.cli_support import JsonFlag, echo_json, positive
+from masquerade.drivers.cli import AssumeRestOption
 from masquerade.drivers.cli import app as drivers_app
 from masquerade.errors import MasqueradeError
 from masquerade.evaluation.cli import bench, evaluate, metrics, soak, study_app
@@ -255,6 +256,7 @@ def run(
         ),
     ] = False,
     pose_model: PoseModelOption = None,
+    assume_rest: AssumeRestOption = False,
 ) -> None:
     """The real thing: a pose source, a persona and a robot driver on the wall clock."""
     from masquerade.runtime import RealTimeClock, SimulatedClock
@@ -262,7 +264,14 @@ def run(
 
     clock = SimulatedClock() if simulated else RealTimeClock()
     runtime = open_runtime(
-        persona, source, driver, seed=seed, clock=clock, robot=robot, pose_model=pose_model
+        persona,
+        source,
+        driver,
+        seed=seed,
+        clock=clock,
+        robot=robot,
+        pose_model=pose_model,
+        assume_rest=assume_rest,
     )
     console = RunConsole()
     runtime.bus.subscribe(console)

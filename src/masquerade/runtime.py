@@ -229,6 +229,7 @@ class Runtime:
         end = math.inf if seconds is None else seconds
         source_end = math.inf if self.source.duration is None else self.source.duration
         self._publish_start(0.0)
+        self._start_from_robot(0.0)
         next_frame_t = 0.0
         tick = 0
         resting_until: float | None = None
@@ -277,6 +278,26 @@ class Runtime:
         if self._failure is not None:
             raise self._failure
         return t
+
+    def _start_from_robot(self, t: float) -> None:
+        """A real robot may not stand at its rest pose (its driver measured it elsewhere): the first
+        commands are then a planned, limit-respecting move from where it stands, never a jump."""
+        robot = self.library.robot
+        state = self.driver.state()
+        positions = np.array([state.position(name) for name in robot.joint_names])
+        offset = positions - robot.rest_pose
+        if np.allclose(offset, 0.0, rtol=0.0, atol=1e-9):
+            return
+        zeros = np.zeros_like(offset)
+        duration = self.actions.player.replan(t, (positions, zeros, zeros))
+        farthest = int(np.argmax(np.abs(offset)))
+        self.bus.publish(
+            WarningEvent(
+                t,
+                f"the robot starts away from its rest pose ({robot.joint_names[farthest]} "
+                f"{offset[farthest]:+.2f} rad): moving there in {duration:.2f} s",
+            )
+        )
 
     def _after_gap(self, t: float, skipped: float) -> float | None:
         """The loop was held `skipped` s (a frozen process, a blocked read, a loaded machine): the

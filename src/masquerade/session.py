@@ -39,6 +39,7 @@ def open_runtime(
     library: ActionLibrary | None = None,
     source_name: str | None = None,
     pose_model: Path | None = None,
+    assume_rest: bool = False,
 ) -> Runtime:
     """The runtime of one session.
 
@@ -46,6 +47,7 @@ def open_runtime(
     the scenario's noise (of a source opened here) and the engine's stochastic rows. Pass a loaded
     `library` to run many sessions without checking the robot's motion variants again each time.
     `source_name` labels a source given as an object in the log (default: its spec or class).
+    A real robot starts from where its driver measures it, unless `assume_rest` (see `open_driver`).
     """
     vocab = vocabulary or default_vocabulary()
     database = load_persona(persona, vocab)
@@ -61,6 +63,7 @@ def open_runtime(
         on_violation=lambda violation: bus.publish(WarningEvent(violation.t, str(violation))),
         rest=library.robot.rest_pose.tolist(),
         robot=library.robot.config,
+        assume_rest=assume_rest,
     )
     if isinstance(source, str):
         source_name = source_name or source

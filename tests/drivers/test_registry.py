@@ -17,7 +17,7 @@ from masquerade.io import InputError
     "spec", ["sim", "record:{tmp}/r.jsonl", "stream:ws://127.0.0.1:0", "ros2:/lab/robot"]
 )
 def test_every_spec_opens_a_robot_driver(spec: str, joints: tuple[JointSpec, ...], tmp_path: Path) -> None:
-    with open_driver(spec.format(tmp=tmp_path), joints) as driver:
+    with open_driver(spec.format(tmp=tmp_path), joints, assume_rest=True) as driver:
         assert isinstance(driver, RobotDriver)
         assert driver.state().positions == (0.0, 0.0, 0.0)
     with pytest.raises(RuntimeError, match="closed"):

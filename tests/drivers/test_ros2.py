@@ -68,7 +68,9 @@ def test_a_subscriber_in_another_process_receives_trajectories_and_the_face(
     try:
         assert listener.stdout is not None
         assert listener.stdout.readline().strip() == "ready"
-        with open_driver(f"ros2:{namespace}", joints, rest=(0.0, 0.0, -0.5), clock=clock) as driver:
+        with open_driver(
+            f"ros2:{namespace}", joints, rest=(0.0, 0.0, -0.5), clock=clock, assume_rest=True
+        ) as driver:
             assert isinstance(driver, Ros2Driver)
             deadline = time.monotonic() + 15.0
             while driver.subscribers < 1:
@@ -121,7 +123,7 @@ def test_each_controller_gets_its_own_joints_and_a_wrong_joint_is_named(
         }
     )
     reader = Ros2Reader(domain, dict.fromkeys([*arm, "/body_controller/joint_trajectory"], JointTrajectory))
-    with open_driver("ros2", joints, robot=config) as driver:
+    with open_driver("ros2", joints, robot=config, assume_rest=True) as driver:
         reader.wait_matched(*reader.samples)
         driver.send(JointCommand(0.0, NAMES, (0.0, 0.0, 0.0), (), ()))
         (to_arm,) = reader.wait_for("/arm_controller/joint_trajectory", 1)

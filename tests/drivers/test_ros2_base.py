@@ -90,7 +90,9 @@ def test_a_robot_facing_people_with_its_waist_sends_no_twist(domain: int) -> Non
     trajectory = f"{namespace}/joint_trajectory_controller/joint_trajectory"
     reader = Ros2Reader(domain, {trajectory: JointTrajectory, cmd_vel: Twist})
     rest = robot.rest_pose.tolist()
-    with open_driver(f"ros2:{namespace}", robot.joints, rest=rest, robot=robot.config) as driver:
+    with open_driver(
+        f"ros2:{namespace}", robot.joints, rest=rest, robot=robot.config, assume_rest=True
+    ) as driver:
         assert isinstance(driver, Ros2Driver) and driver.cmd_vel_topic is None
         reader.wait_matched(trajectory)
         zeros = (0.0,) * len(rest)
@@ -122,7 +124,9 @@ def test_tiago_turns_its_base_by_twists_that_add_up_to_the_heading_the_runtime_c
     assert robot.heading_by == "base"
     cmd_vel, trajectory = "/cmd_vel", "/joint_trajectory_controller/joint_trajectory"  # the defaults
     reader = Ros2Reader(domain, {trajectory: JointTrajectory, cmd_vel: Twist})
-    runtime: Runtime = open_runtime("minion", "sim:greeting", "ros2", robot=str(config), library=library)
+    runtime: Runtime = open_runtime(
+        "minion", "sim:greeting", "ros2", robot=str(config), library=library, assume_rest=True
+    )
     driver = runtime.driver
     assert isinstance(driver, Ros2Driver)
     driver.start(robot.rest_pose.tolist(), lambda: runtime.t)  # the guard on the simulated clock: no waiting

@@ -235,7 +235,7 @@ def test_every_driver_checks_its_commands(
 ) -> None:
     monkeypatch.setenv("ROS_DOMAIN_ID", "211")
     reports: list[LimitViolation] = []
-    with open_driver(spec.format(tmp=tmp_path), joints, reports.append) as driver:
+    with open_driver(spec.format(tmp=tmp_path), joints, reports.append, assume_rest=True) as driver:
         driver.send(command(0.0, (5.0, 0.0, 0.0)))
         driver.send(command(0.1, (math.nan, 0.0, 0.0)))
         driver.send(command(0.2, (0.5, 0.0, 0.0)))

@@ -126,6 +126,7 @@ def test_the_drivers_commands_stay_on_this_machine_unless_the_interface_is_opene
                     f"rosbag:{bag}",
                     "--driver",
                     "ros2",
+                    "--assume-rest",  # no robot here publishes joint_states
                     "--seconds",
                     "3",
                 ],

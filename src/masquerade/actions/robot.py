@@ -76,6 +76,12 @@ class Ros2Topics(BaseModel):
     face_topic: str = Field(
         "masquerade/face", pattern=ROS_NAME, description="std_msgs/String: the face's name."
     )
+    joint_states_topic: str = Field(
+        "joint_states",
+        pattern=ROS_NAME,
+        description="sensor_msgs/JointState read at start: where the robot stands (ros2_control's "
+        "joint_state_broadcaster).",
+    )
     trajectory_topics: dict[Annotated[str, Field(pattern=ROS_NAME)], list[str]] = Field(
         default_factory=dict,
         description="Further JointTrajectory topics, each with the joints its controller drives (TIAGo: "

@@ -92,9 +92,15 @@ class Driver:
         self._state = RobotState.at_rest(self.joints)
         self._closed = False
 
+    def measure(self) -> tuple[float, ...] | None:
+        """Where the robot stands now, read from the robot itself (raises ValueError when it cannot
+        be read, or stands outside its limits); None: this backend cannot read its robot, which is
+        taken to stand at its rest pose (docs/safety.md)."""
+        return None
+
     def start(self, pose: Sequence[float] | None, clock: Clock | None) -> None:
-        """Before the first command: where the robot is (its rest pose), and the wall clock a real
-        robot is judged on (None: the commands' own time, for the simulator)."""
+        """Before the first command: where the robot is (measured, or its rest pose), and the wall
+        clock a real robot is judged on (None: the commands' own time, for the simulator)."""
         self._state = RobotState.at_rest(self.joints, pose)
         self.guard = LimitGuard(
             self.joints, self.guard.on_violation, clock=clock, start=self._state.positions

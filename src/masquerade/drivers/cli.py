@@ -13,6 +13,15 @@ from masquerade.io import InputError
 
 SHOWN_WARNINGS = 20
 
+AssumeRestOption = Annotated[
+    bool,
+    typer.Option(
+        "--assume-rest",
+        help="Start a real robot as if it stood at its rest pose, without reading where it stands "
+        "(ros2: no joint_states). Only when it does stand there: else its first commands jump.",
+    ),
+]
+
 app = typer.Typer(help="Robot drivers: sim, record:FILE, stream:ws://HOST:PORT, ros2.", no_args_is_help=True)
 
 SPECS = {
@@ -41,6 +50,7 @@ def replay(
         str, typer.Option("--robot", help="This robot's config (name or file): its limits apply.")
     ] = "default",
     speed: Annotated[float, typer.Option(help="Playback speed; 0 sends as fast as possible.")] = 1.0,
+    assume_rest: AssumeRestOption = False,
 ) -> None:
     """Send a recorded session to a driver at its recorded pace, through the same limit check.
 
@@ -69,6 +79,7 @@ def replay(
         lambda v: warnings.append(str(v)),
         rest=model.rest_pose.tolist(),
         robot=model.config,
+        assume_rest=assume_rest,
     ) as target:
         start, t0 = time.monotonic(), session.commands[0].t
         for item in session.commands:

@@ -116,19 +116,27 @@ def open_driver(
     rest: Sequence[float] | None = None,
     clock: Clock = time.monotonic,
     robot: RobotConfig | None = None,
+    assume_rest: bool = False,
 ) -> Driver:
     """The driver a spec names (`sim`, `record:FILE`, `stream:ws://HOST:PORT`, `ros2[:/NAMESPACE]`).
 
     `on_violation` is called with every `LimitViolation` (limited or rejected command); the
-    driver's `guard` counts them either way. `rest` is where the robot stands before the first
-    command (default: zero); `clock` is the wall clock a real robot is judged on; `robot` is the
-    config of the robot the joints are (the ros2 driver's topics and whether the base turns).
+    driver's `guard` counts them either way. The robot starts where the driver measures it
+    (`Driver.measure`: ros2 reads it, and refuses to start a robot it cannot read); a driver that
+    cannot measure, or `assume_rest`, takes it to stand at `rest` (default: zero). `clock` is the
+    wall clock a real robot is judged on; `robot` is the config of the robot the joints are (the
+    ros2 driver's topics and whether the base turns).
     """
     name, _, argument = spec.partition(":")
     opener = DRIVERS.get(name, spec)
     try:
         driver = opener(argument, joints, on_violation, robot)
-        driver.start(rest, clock if name in REAL_ROBOTS else None)
     except ValueError as error:
+        raise InputError(f"driver {name}: {error}") from None
+    try:
+        measured = None if assume_rest else driver.measure()
+        driver.start(rest if measured is None else measured, clock if name in REAL_ROBOTS else None)
+    except ValueError as error:
+        driver.close()
         raise InputError(f"driver {name}: {error}") from None
     return driver

@@ -25,6 +25,15 @@ driver sends a zero Twist when the guard refuses a command, when no command came
 `safety.HOLD` seconds (its own watchdog, on the guard's clock), and on close. The base's heading
 is open loop: the twists integrate to the commanded heading, with no odometry read back.
 
+Before the first command the driver reads where the robot stands (`measure`): the first
+sensor_msgs/msg/JointState on `joint_states_topic` (default `/joint_states`, ros2_control's
+joint_state_broadcaster) naming every joint it moves, within `STATE_TIMEOUT` seconds; the guard and
+the runtime start from those positions (a base's virtual yaw from 0), so the first commands move
+the robot from there, not from the rest pose it might not be at. No such message, or a position
+outside the joint's limits, and the driver does not start (`open_driver(assume_rest=True)`, the
+command line's `--assume-rest`, takes the robot to stand at rest unread). Measured velocities are
+not used: a position-controlled joint holds where it is once the first trajectory arrives.
+
 The face String holds the vocabulary name (`masquerade.actions.faces` gives its emoji and drawing);
 it is published transient-local, so a screen that starts late still gets the current face.
 
@@ -36,12 +45,15 @@ decides, as it does for rmw_cyclonedds.
 
 from __future__ import annotations
 
+import math
 import threading
+import time
 from collections.abc import Sequence
 
-from cyclonedds.core import Policy, Qos
+from cyclonedds.core import Policy, Qos, ReadCondition, SampleState, WaitSet
 from cyclonedds.domain import DomainParticipant
 from cyclonedds.pub import DataWriter
+from cyclonedds.sub import DataReader
 from cyclonedds.topic import Topic
 from cyclonedds.util import duration
 
@@ -53,6 +65,7 @@ from masquerade.ros2.dds import XCDR1, open_domain, ros_domain_id
 from masquerade.ros2.msgs import (
     Duration,
     Header,
+    JointState,
     JointTrajectory,
     JointTrajectoryPoint,
     String,
@@ -65,12 +78,18 @@ from masquerade.ros2.msgs import (
 DEFAULT_NAMESPACE = "/"
 CLOSE_TIMEOUT = 0.5
 """Seconds close waits for the subscribers to acknowledge the last zero Twist."""
+STATE_TIMEOUT = 2.0
+"""Wall seconds `measure` waits for a JointState: discovery takes well under a second on one
+machine, and a joint_state_broadcaster publishes tens of times a second."""
 
 COMMAND_QOS = Qos(
     Policy.Reliability.Reliable(max_blocking_time=0),
     Policy.Durability.Volatile,
     Policy.History.KeepLast(10),
     XCDR1,
+)
+STATE_QOS = Qos(  # best effort matches a reliable and a best-effort publisher alike
+    Policy.Reliability.BestEffort, Policy.Durability.Volatile, Policy.History.KeepLast(10), XCDR1
 )
 FACE_QOS = Qos(
     Policy.Reliability.Reliable(max_blocking_time=0),
@@ -120,6 +139,7 @@ class Ros2Driver(Driver):
         self.trajectories = self._controllers(namespace, topics)
         self.cmd_vel_topic = resolve_topic(namespace, topics.cmd_vel_topic) if base_yaw else None
         self.face_topic = resolve_topic(namespace, topics.face_topic)
+        self.joint_states_topic = resolve_topic(namespace, topics.joint_states_topic)
         self.frame_id = frame_id
         self._last: JointCommand | None = None  # the last forwarded command
         self._turning = False  # the last twist sent was not zero
@@ -162,6 +182,53 @@ class Ros2Driver(Driver):
         """How many DDS readers (ROS 2 subscriptions) match every trajectory topic now."""
         counts = [len(w.get_matched_subscriptions()) for w in self._trajectory_writers.values()]
         return min(counts, default=0)
+
+    def measure(self) -> tuple[float, ...]:
+        """The robot's joints as the first JointState naming all it moves gives them (the base's
+        virtual yaw at 0); ValueError if none comes within `STATE_TIMEOUT` s or one is out of range."""
+        moved = [spec.name for spec in self.joints if spec.name != self.base_yaw]
+        measured, missing = self._joint_state(moved)
+        if measured is None:
+            lacking = f" (those there lack {', '.join(missing)})" if missing else ""
+            raise ValueError(
+                f"no sensor_msgs/JointState on {self.joint_states_topic} in {STATE_TIMEOUT:g} s{lacking}: "
+                "where the robot stands is unknown, so it is not started (--assume-rest starts it as if "
+                "it stood at its rest pose)"
+            )
+        if self.base_yaw is not None:  # no joint on the real robot: the heading starts here
+            measured[self.base_yaw] = 0.0
+        return self._checked(measured)
+
+    def _joint_state(self, moved: Sequence[str]) -> tuple[dict[str, float] | None, list[str]]:
+        """The positions of the first JointState naming every joint in `moved`, or None and the
+        joints the last one lacked. Its reader lives only here: the robot is read once, at start."""
+        assert self._participant is not None
+        topic = Topic(self._participant, dds_topic(self.joint_states_topic), JointState)
+        reader = DataReader(self._participant, topic, STATE_QOS)
+        waitset = WaitSet(self._participant)
+        waitset.attach(ReadCondition(reader, SampleState.NotRead))
+        missing: list[str] = []
+        deadline = time.monotonic() + STATE_TIMEOUT  # a network timeout at the boundary, not core logic
+        while (left := deadline - time.monotonic()) > 0:
+            waitset.wait(duration(seconds=left))
+            for sample in reader.take(N=64):
+                if not isinstance(sample, JointState) or len(sample.position) != len(sample.name):
+                    continue  # a writer's notice, or a JointState of efforts only
+                measured = dict(zip(sample.name, sample.position, strict=True))
+                missing = [name for name in moved if name not in measured]
+                if not missing:
+                    return measured, []
+        return None, missing
+
+    def _checked(self, measured: dict[str, float]) -> tuple[float, ...]:
+        for spec in self.joints:
+            value = measured[spec.name]
+            if not (math.isfinite(value) and spec.lower <= value <= spec.upper):
+                raise ValueError(
+                    f"{self.joint_states_topic}: {spec.name} stands at {value:g}, outside its limits "
+                    f"[{spec.lower:g}, {spec.upper:g}]: move it inside before starting"
+                )
+        return tuple(measured[spec.name] for spec in self.joints)
 
     def start(self, pose: Sequence[float] | None, clock: Clock | None) -> None:
         super().start(pose, clock)

@@ -4,7 +4,7 @@ A ROS 2 message `pkg/msg/Name` travels over DDS as the IDL type `pkg::msg::dds_:
 ROS topic `/a/b` as the DDS topic `rt/a/b`. With the same names and field layout as the ROS
 definitions (builtin_interfaces/Time and Duration, std_msgs/Header and String,
 trajectory_msgs/JointTrajectoryPoint and JointTrajectory, geometry_msgs/Vector3, Twist and
-TwistStamped), a node on rmw_cyclonedds reads these samples as its own messages, and no ROS
+TwistStamped, sensor_msgs/JointState), a node on rmw_cyclonedds reads these samples as its own messages, and no ROS
 installation is needed here.
 """
 
@@ -95,3 +95,12 @@ class Twist(IdlStruct, typename="geometry_msgs::msg::dds_::Twist_"):
 class TwistStamped(IdlStruct, typename="geometry_msgs::msg::dds_::TwistStamped_"):
     header: Header = field(default_factory=Header)
     twist: Twist = field(default_factory=Twist)
+
+
+@dataclass
+class JointState(IdlStruct, typename="sensor_msgs::msg::dds_::JointState_"):
+    header: Header = field(default_factory=Header)
+    name: sequence[str] = field(default_factory=list)
+    position: sequence[float64] = field(default_factory=list)
+    velocity: sequence[float64] = field(default_factory=list)
+    effort: sequence[float64] = field(default_factory=list)
