@@ -244,7 +244,8 @@ def guess_config(urdf: Path, output: Path) -> Guess:
         notes.append(f"heading: no waist yaw and no wheels: the head turns alone ({head_yaw})")
     notes.append(
         "ros2: the driver sends the moved joints as one JointTrajectory on ros2.trajectory_topic (one "
-        "joint_trajectory_controller of exactly those joints): name each controller's in ros2.trajectory_topics"
+        "joint_trajectory_controller of exactly those joints): name each controller's in ros2.trajectory_topics; "
+        "it starts from the sensor_msgs/JointState on ros2.joint_states_topic"
     )
 
     moved = [*torso_names, *head_joints, *arm_joints]
