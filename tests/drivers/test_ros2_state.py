@@ -164,7 +164,8 @@ def test_a_joint_state_without_every_joint_is_no_reading(joints: tuple[JointSpec
         open_driver("ros2", joints)
 
 
-def test_run_refuses_a_robot_it_cannot_read_unless_told_it_stands_at_rest(
+@pytest.mark.slow
+def test_run_refuses_a_robot_it_cannot_read_unless_told_it_stands_at_rest_and_starts_one_it_reads(
     domain: int, run_cli: CliRunner
 ) -> None:
     namespace = f"/unread_{os.getpid()}"
@@ -178,4 +179,11 @@ def test_run_refuses_a_robot_it_cannot_read_unless_told_it_stands_at_rest(
     )
     code, out, err = run_cli([*arguments, "--seconds", "0.2", "--assume-rest"])
     assert code == 0, err
-    assert "stopped after" in out
+    assert "stopped after" in out and "starts away" not in err
+    measured, raised = raised_arm()
+    with JointStateBroadcaster(
+        domain, f"{namespace}/joint_states", load_robot("default").joint_names, measured
+    ):
+        code, out, err = run_cli([*arguments, "--seconds", "0.2"])
+    assert code == 0, err
+    assert f"warning: the robot starts away from its rest pose ({RAISED} +{measured[raised]:.2f} rad)" in err
