@@ -1,7 +1,17 @@
-"""The runtime on an injected wall clock: a blocked source is neither caught up nor unwatched, and a
-failing source ends with the robot at rest. Time is driven by the test, so this is exact and quick."""
+"""The runtime on the wall clock: a held loop is neither caught up nor unwatched, a failing source
+ends with the robot at rest, and a blocking source never holds the loop.
+
+The first tests drive an injected wall clock, so they are exact and quick. The stalling source's
+run on the real wall clock, with its reader on a real thread: a read that stalls (for a while, or
+for good) leaves the commands at the tick rate and takes the robot to rest within the watchdog
+timeout, and the loop ends at rest even while the read never returns."""
 
 from __future__ import annotations
+
+import logging
+import threading
+import time
+from collections.abc import Callable
 
 import numpy as np
 import pytest
@@ -11,7 +21,7 @@ from masquerade.actions.library import load_library
 from masquerade.drivers.monitor import Arrival, speed_ratio
 from masquerade.drivers.sim import SimDriver
 from masquerade.errors import SourceError
-from masquerade.events import Event, WarningEvent, WatchdogEvent
+from masquerade.events import Event, FrameEvent, TransitionStart, WarningEvent, WatchdogEvent
 from masquerade.perception.skeleton import Frame
 from masquerade.perception.sources import PoseSource, open_source
 from masquerade.runtime import RealTimeClock, Runtime
@@ -35,7 +45,7 @@ class Wall:
 class RobotOnTheWall(SimDriver):
     """A simulated robot judged as a real one (on the wall clock), keeping what reaches it and when."""
 
-    def __init__(self, runtime: Runtime, wall: Wall) -> None:
+    def __init__(self, runtime: Runtime, wall: Callable[[], float]) -> None:
         robot = runtime.library.robot
         super().__init__(robot.joints, lambda v: runtime.bus.publish(WarningEvent(v.t, str(v))))
         self.start(robot.rest_pose.tolist(), wall)
@@ -43,11 +53,13 @@ class RobotOnTheWall(SimDriver):
         self.arrivals: list[Arrival] = []
 
     def _forward(self, command: JointCommand) -> None:
-        self.arrivals.append(Arrival(self.wall.now, command))
+        self.arrivals.append(Arrival(self.wall(), command))
 
 
 class Misbehaving:
     """A pose source that, once at `at` seconds, blocks for `block` s of the wall clock or raises."""
+
+    blocking = False  # read on the loop, so that the injected wall clock sees the block
 
     def __init__(self, inner: PoseSource, wall: Wall, at: float, block: float = 0.0) -> None:
         self.inner, self.wall, self.at, self.block = inner, wall, at, block
@@ -127,3 +139,122 @@ def test_no_control_changes_the_clock_of_a_real_robot(library) -> None:
     simulated.set_speed(float("nan"))
     assert isinstance(simulated.clock, RealTimeClock) and simulated.clock.speed == 1000.0
     assert "not a positive number" in simulated._notices[0]
+
+
+class Stalling:
+    """A blocking pose source: a scenario's frames until `at` s, then one read that waits on the wall
+    clock for `stall` s (None: until `release` is set), or raises."""
+
+    blocking = True
+
+    def __init__(self, inner: PoseSource, at: float, stall: float | None = None, fail: bool = False) -> None:
+        self.inner, self.at, self.stall, self.fail = inner, at, stall, fail
+        self.frame_rate, self.duration = inner.frame_rate, None
+        self.release = threading.Event()
+        self.stalled = False
+
+    def read(self, t: float) -> Frame | None:
+        if t >= self.at and not self.stalled:
+            self.stalled = True
+            if self.fail:
+                raise RuntimeError("Frame didn't arrive within 5000")
+            self.release.wait(self.stall)
+        return self.inner.read(t)
+
+    def close(self) -> None:
+        self.inner.close()
+
+
+def on_the_wall(library, source: Stalling) -> tuple[Runtime, RobotOnTheWall, list[Event]]:
+    runtime = open_runtime(
+        "minion", source, seed=0, clock=RealTimeClock(), library=library, source_name="stall"
+    )
+    robot = RobotOnTheWall(runtime, time.monotonic)
+    runtime.driver = robot
+    events: list[Event] = []
+    runtime.bus.subscribe(type("Collect", (), {"on_event": staticmethod(events.append)})())
+    return runtime, robot, events
+
+
+def at_rest(library, command: JointCommand) -> bool:
+    rest = tuple(library.robot.rest_pose.tolist())
+    return command.positions == rest and not any(command.velocities)
+
+
+def rest_seconds(event: WatchdogEvent) -> float:
+    """How long the watchdog said the way to rest takes ("... robot to its rest pose in 1.23 s")."""
+    return float(event.message.rsplit(" in ", 1)[1].removesuffix(" s"))
+
+
+@pytest.mark.slow
+def test_a_stalled_read_leaves_the_ticks_alone_and_the_robot_rests_until_frames_are_back(library) -> None:
+    inner = open_source("sim:greeting", rng=np.random.default_rng(0))
+    runtime, robot, events = on_the_wall(library, Stalling(inner, at=3.0, stall=2.5))
+    runtime.run(seconds=7.0)
+    runtime.source.close()
+    gaps = np.diff([arrival.at for arrival in robot.arrivals])
+    assert gaps.max() < 0.1  # a command every tick (10 ms), the stall or not: never `HOLD` of silence
+    assert len(robot.arrivals) > 0.9 * 7.0 * runtime.config.control_rate
+    watchdog = [e for e in events if isinstance(e, WatchdogEvent)]
+    assert [e.status for e in watchdog] == ["lost", "resumed"]
+    lost, resumed = watchdog
+    last_frame = max(e.t for e in events if isinstance(e, FrameEvent) and e.t < lost.t)
+    assert last_frame < 3.1 and lost.t - last_frame == pytest.approx(0.5, abs=0.02)  # the staleness bound
+    assert "no frame for 0.5 s" in lost.message
+    arrived = lost.t + 0.01 + rest_seconds(lost) + 0.01  # from the next tick, give or take the rounding
+    rested = [a.command for a in robot.arrivals if arrived < a.command.t < resumed.t]
+    moving = [c.t for c in rested if not at_rest(library, c)]
+    assert rested and not moving, f"lost at {lost.t}, moving at {moving[:5]}"
+    assert 5.5 <= resumed.t < 6.0  # the read returned at 5.5 s of the wall clock: frames are back
+    assert any(isinstance(e, TransitionStart) and e.t > resumed.t for e in events)  # the motion resumes
+    assert not any(isinstance(e, WarningEvent) for e in events)  # nothing was held, skipped, or limited
+    assert speed_ratio(robot.arrivals, robot.joints) <= 1.1
+
+
+@pytest.mark.slow
+def test_a_read_that_never_returns_still_ends_at_rest_in_bounded_time(library, caplog) -> None:
+    inner = open_source("sim:greeting", rng=np.random.default_rng(0))
+    source = Stalling(inner, at=2.0)
+    runtime, robot, events = on_the_wall(library, source)
+    stop = threading.Timer(3.5, runtime.stop)  # a signal, 1.5 s into the stall
+    stop.start()
+    try:
+        started = time.monotonic()
+        end = runtime.run()
+        ran = time.monotonic() - started
+        with caplog.at_level(logging.WARNING, logger="masquerade"):
+            closing = time.monotonic()
+            runtime.source.close()
+            closed = time.monotonic() - closing
+    finally:
+        source.release.set()
+    assert at_rest(library, robot.arrivals[-1].command)
+    assert ran < 3.5 + 2.0 and end == pytest.approx(ran, abs=0.1)  # rest reached, the loop returned
+    assert 0.9 < closed < 1.5  # `CLOSE_TIMEOUT`, not forever
+    assert "a read is still blocked; the source is left to the process's exit" in caplog.text
+    assert [e.status for e in events if isinstance(e, WatchdogEvent)] == ["lost"]
+    assert np.diff([arrival.at for arrival in robot.arrivals]).max() < 0.1
+    assert speed_ratio(robot.arrivals, robot.joints) <= 1.1
+
+
+@pytest.mark.slow
+def test_a_read_that_raises_on_its_thread_brings_the_robot_to_rest_then_one_error(library) -> None:
+    inner = open_source("sim:greeting", rng=np.random.default_rng(0))
+    runtime, robot, events = on_the_wall(library, Stalling(inner, at=2.0, fail=True))
+    with pytest.raises(SourceError, match="pose source stall failed: Frame didn't arrive within 5000"):
+        runtime.run(seconds=6.0)
+    runtime.source.close()
+    assert at_rest(library, robot.arrivals[-1].command)
+    failed = [e for e in events if isinstance(e, WarningEvent) and "failed" in e.message]
+    assert len(failed) == 1 and failed[0].t < 2.1
+    assert speed_ratio(robot.arrivals, robot.joints) <= 1.1
+
+
+def test_a_simulated_run_reads_even_a_blocking_source_on_the_loop(library) -> None:
+    inner = open_source("sim:greeting", rng=np.random.default_rng(0))
+    source = Stalling(inner, at=2.0, stall=0.0)
+    threads = threading.active_count()
+    runtime = open_runtime("minion", source, seed=0, library=library, source_name="stall")
+    assert runtime.source is source  # no reader thread: time is the loop's argument, exactly
+    runtime.run(seconds=3.0)
+    assert threading.active_count() == threads

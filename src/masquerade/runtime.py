@@ -4,8 +4,11 @@ The loop runs at the control rate. Frames are read at the source's frame rate; a
 at tick t starts its motion at the next tick, as on a real robot where the command for t is
 already out. The clock decides what a tick costs: `SimulatedClock` runs as fast as the machine
 allows and gives the same result twice; `RealTimeClock` paces the loop against the wall clock
-(with a speed factor and pause, for the demo's view). Everything the loop does is published as
-events (`masquerade.events`) for the viewer, the event log and the metrics.
+(with a speed factor and pause, for the demo's view). On the wall clock the loop never waits on a
+source: a blocking one (a camera, a pipe, a ROS 2 topic) is read on its own thread and its newest
+frame taken at the first tick after it arrived; a source silent for the watchdog timeout takes the
+robot to rest. Everything the loop does is published as events (`masquerade.events`) for the
+viewer, the event log and the metrics.
 """
 
 from __future__ import annotations
@@ -46,6 +49,7 @@ from masquerade.perception.config import PerceptionConfig
 from masquerade.perception.engine import Perception
 from masquerade.perception.skeleton import Frame
 from masquerade.perception.sources import PoseSource
+from masquerade.perception.sources.newest import OffLoopSource
 from masquerade.vocabulary import Guest, Vocabulary
 
 
@@ -113,7 +117,9 @@ class RuntimeConfig:
     """How the loop runs.
 
     control_rate      joint commands per second.
-    watchdog_timeout  seconds without a frame before the robot goes to its safe idle pose.
+    watchdog_timeout  seconds without a frame before the robot goes to its safe idle pose: 15
+                      frames of a 30 fps camera, past a pose model's slowest frame (~0.1 s), and
+                      as far as a visitor walks (~0.7 m) while the robot does not see.
     seed              seeds the behaviour engine's RNG (stochastic rows).
     """
 
@@ -143,13 +149,15 @@ class Runtime:
         personas: dict[str, BehaviorDatabase] | None = None,
     ) -> None:
         self.config = config or RuntimeConfig()
-        self.source = source
+        self.clock = clock or SimulatedClock()
+        # on the wall clock a blocking read must not hold the loop; a simulated run stays exact
+        wall = isinstance(self.clock, RealTimeClock)
+        self.source = OffLoopSource(source, source_name) if wall and source.blocking else source
         self.source_name = source_name
         self.vocabulary = vocabulary
         self.library = library
         self.driver = driver
         self.bus = bus or EventBus()
-        self.clock = clock or SimulatedClock()
         # gaze is measured from the robot's camera, whose place the robot config gives
         camera = {"camera_position": library.robot.config.camera.position}
         self.perception = Perception(vocabulary, self.config.perception.model_copy(update=camera))
@@ -225,7 +233,8 @@ class Runtime:
         source that raises is a `SourceError`, raised once the robot is at rest.
         """
         rate = self.config.control_rate
-        frame_period = 1.0 / self.source.frame_rate
+        # a source read off the loop is asked every tick: its frame is taken as soon as it is there
+        frame_period = 1.0 / (rate if isinstance(self.source, OffLoopSource) else self.source.frame_rate)
         end = math.inf if seconds is None else seconds
         source_end = math.inf if self.source.duration is None else self.source.duration
         self._publish_start(0.0)
@@ -279,7 +288,7 @@ class Runtime:
         return t
 
     def _after_gap(self, t: float, skipped: float) -> float | None:
-        """The loop was held `skipped` s (a frozen process, a blocked read, a loaded machine): the
+        """The loop was held `skipped` s (a frozen process, a loaded machine): the
         commands of that time are not sent. A robot that stood still meanwhile gets its motion
         re-planned from where it is (and a warning); a gap past the watchdog timeout trips the
         watchdog. Returns the re-planned duration, if any."""
@@ -292,7 +301,7 @@ class Runtime:
             message = f"the loop was held {skipped:.2f} s: not caught up, motion re-planned from the robot"
             self.bus.publish(WarningEvent(t, message))
         if not self._lost and skipped > self.config.watchdog_timeout:
-            self._trip(t, f"the loop was held {skipped:.2f} s (a frozen process or a blocked source)")
+            self._trip(t, f"the loop was held {skipped:.2f} s (a frozen or overloaded process)")
         return duration
 
     def _publish_start(self, t: float) -> None:

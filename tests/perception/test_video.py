@@ -171,18 +171,27 @@ def test_a_recorded_video_replays_to_the_same_observations(
 def test_a_live_capture_hands_over_the_newest_frame_and_counts_the_dropped(shared_data: Path) -> None:
     import cv2
 
-    from masquerade.perception.sources.camera import LatestFrame
+    from masquerade.perception.sources.newest import Newest
 
     video = str(shared_data / "video" / "intel_asl_thanks.mkv")  # decodes far faster than 30 fps
     expected = cv2.VideoCapture(video)
     frames = []
     while (frame := expected.read())[0]:
         frames.append(frame[1])
-    latest = LatestFrame(cv2.VideoCapture(video))
+    capture = cv2.VideoCapture(video)
+
+    def grab() -> np.ndarray:
+        ok, frame = capture.read()
+        if not ok:
+            raise EOFError("the capture ended")
+        return frame
+
+    latest = Newest(grab, name="capture")
     taken = []
-    while (frame := latest.take(timeout=5.0)) is not None:  # None: the capture ended, nothing new
-        taken.append(frame)
-    latest.close()
+    with pytest.raises(EOFError):  # the end comes once every frame before it was handed over
+        while (frame := latest.take(timeout=5.0)) is not None:
+            taken.append(frame)
+    assert latest.close()
     assert np.array_equal(taken[-1], frames[-1])  # the newest frame is always the one handed over
-    assert latest.captured == len(frames) and latest.processed == len(taken)
+    assert latest.produced == len(frames) and latest.taken == len(taken)
     assert latest.dropped == len(frames) - len(taken)  # whatever came between two takes: counted

@@ -2,8 +2,10 @@
 
 `open_source("sim:greeting")`, `open_source("replay:visit.jsonl")`, `open_source("camera:0")`, ...
 The runtime drives time: it calls `read(t)` with its clock and gets the frame for that moment, or
-None when there is no new frame (or the source has ended). Hardware sources import their libraries
-only when opened and name the extra to install when they are missing.
+None when there is no new frame (or the source has ended). A `blocking` source (a device, a network,
+a pipe, a pose model) may take longer than a control tick to read: on the wall clock the runtime
+reads it on its own thread (`newest.OffLoopSource`). Hardware sources import their libraries only
+when opened and name the extra to install when they are missing.
 """
 
 from __future__ import annotations
@@ -22,6 +24,7 @@ class PoseSource(Protocol):
 
     frame_rate: float
     duration: float | None  # seconds; None for a live source
+    blocking: bool  # a read may wait on the world or on a pose model (False: computed from data)
 
     def read(self, t: float) -> Frame | None:
         """The newest frame at time t, or None when none is new (or the source has ended)."""

@@ -4,27 +4,28 @@ Several people per frame (`num_poses`), in VIDEO running mode, where MediaPipe t
 frame to frame and runs its detector only when it loses one. A webcam has no depth, so each body is
 placed at the depth its metric size implies (see `formats.mediapipe`), through the camera's
 intrinsics: the robot config's `camera.horizontal_fov` when it gives one, else a guess said once.
-A live camera is read on its own thread and the newest frame is processed first: frames that
-arrived while the last one was processed are dropped, counted, and reported at close, so the
-robot reacts to now, never to a queue.
+A live capture (a camera, or a video pipe: `video:FIFO`) is read on its own thread (`Newest`) and
+the newest frame is processed first: frames that arrived while the last one was processed are
+dropped, counted, and reported at close, so the robot reacts to now, never to a queue.
 """
 
 from __future__ import annotations
 
 import logging
 import math
-import threading
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
+from masquerade.errors import SourceError
 from masquerade.io import InputError
 from masquerade.perception.formats.camera import CameraPose, Intrinsics
 from masquerade.perception.formats.mediapipe import from_world_landmarks, plausible
 from masquerade.perception.pose_model import find_pose_model
 from masquerade.perception.skeleton import Frame
 from masquerade.perception.sources import require
+from masquerade.perception.sources.newest import Newest
 
 log = logging.getLogger("masquerade")
 
@@ -57,51 +58,11 @@ class PoseLandmarker:
         self._landmarker.close()
 
 
-class LatestFrame:
-    """Reads a live capture on its own thread and keeps only the newest frame."""
-
-    def __init__(self, capture: Any) -> None:
-        self._capture = capture
-        self._frame: np.ndarray | None = None
-        self._new = threading.Condition()
-        self._running = True
-        self.captured = 0
-        self.processed = 0
-        self._thread = threading.Thread(target=self._run, name="camera", daemon=True)
-        self._thread.start()
-
-    def _run(self) -> None:
-        while self._running:
-            ok, frame = self._capture.read()
-            with self._new:
-                if not ok:
-                    self._running = False
-                else:
-                    self._frame = frame
-                    self.captured += 1
-                self._new.notify_all()
-
-    def take(self, timeout: float = 1.0) -> np.ndarray | None:
-        """The newest frame not taken yet, waiting up to `timeout` for one; None when none came."""
-        with self._new:
-            if self._frame is None and self._running:
-                self._new.wait(timeout)
-            frame, self._frame = self._frame, None
-        if frame is not None:
-            self.processed += 1
-        return frame
-
-    @property
-    def dropped(self) -> int:
-        return self.captured - self.processed - (self._frame is not None)
-
-    def close(self) -> None:
-        self._running = False
-        self._thread.join(timeout=2.0)
-
-
 class OpenCvSource:
-    """Frames from a webcam (live: `duration` None) or a video file, turned into skeletons."""
+    """Frames from a webcam or a video pipe (live: `duration` None) or a video file, turned into
+    skeletons."""
+
+    blocking = True  # a capture waits on the device or the pipe, and the pose model takes ~25 ms a frame
 
     def __init__(
         self,
@@ -117,7 +78,7 @@ class OpenCvSource:
         self._capture = self._cv2.VideoCapture(device)
         if not self._capture.isOpened():
             raise InputError(f"{self.name}: cannot open it")
-        self._live = isinstance(device, int)
+        self._live = isinstance(device, int) or Path(device).is_fifo()
         fps = self._capture.get(self._cv2.CAP_PROP_FPS)
         self.frame_rate = float(fps) if fps and fps > 0 else 30.0
         count = self._capture.get(self._cv2.CAP_PROP_FRAME_COUNT)
@@ -135,7 +96,7 @@ class OpenCvSource:
         self.intrinsics = Intrinsics.from_fov(width, height, horizontal_fov)
         self._camera = camera or CameraPose()
         self._landmarker = PoseLandmarker(pose_model, num_poses)
-        self._latest = LatestFrame(self._capture) if self._live else None
+        self._latest = Newest(self._capture_frame, name=self.name) if self._live else None
         self._index = -1  # last video frame read
 
     def read(self, t: float) -> Frame | None:
@@ -150,9 +111,15 @@ class OpenCvSource:
         )
         return Frame(t, tuple(s for s in skeletons if s.keypoints))
 
+    def _capture_frame(self) -> np.ndarray:
+        ok, bgr = self._capture.read()
+        if not ok:
+            raise SourceError("no more frames: the capture ended")
+        return bgr
+
     def _live_frame(self) -> np.ndarray | None:
         assert self._latest is not None
-        return self._latest.take()
+        return self._latest.take(timeout=1.0)
 
     def _video_frame(self, t: float) -> np.ndarray | None:
         """The frame showing time t: frames the loop had no time for are skipped, none is read twice."""
@@ -169,13 +136,16 @@ class OpenCvSource:
 
     def close(self) -> None:
         if self._latest is not None:
-            self._latest.close()
+            if not self._latest.close():
+                log.warning("%s: the capture is still blocked; left to the process's exit", self.name)
+                self._landmarker.close()
+                return
             if self._latest.dropped:
                 log.warning(
                     "%s: %d of %d frames dropped (processing was slower than the camera)",
                     self.name,
                     self._latest.dropped,
-                    self._latest.captured,
+                    self._latest.produced,
                 )
         self._capture.release()
         self._landmarker.close()
@@ -204,7 +174,8 @@ def open_video(
     horizontal_fov: float | None = None,
     **_: object,
 ) -> OpenCvSource:
-    """A video file (or a still image): frames at the file's rate, each shown at its own time."""
-    if not argument or not Path(argument).is_file():
-        raise InputError(f"video:{argument}: no such video file")
+    """A video file (or a still image): frames at the file's rate, each shown at its own time; or a
+    named pipe (a FIFO an encoder writes, e.g. y4m), read live like a camera."""
+    if not argument or not (Path(argument).is_file() or Path(argument).is_fifo()):
+        raise InputError(f"video:{argument}: no such video file or pipe")
     return OpenCvSource(argument, pose_model=pose_model, camera=camera, horizontal_fov=horizontal_fov)

@@ -14,6 +14,8 @@ class LoopingSource:
     """Reopens the inner source at each end; frames keep the outer time and ids get the round number,
     so the tracker sees new visitors, not the same ones jumping back to the door."""
 
+    blocking = False  # its inner source has an end: a scenario or a replay
+
     def __init__(self, opener: Callable[[], PoseSource]) -> None:
         self._opener = opener
         self._inner = opener()

@@ -18,6 +18,7 @@ class RealSenseSource:
     """Live colour + depth (aligned to colour) at 640×480, 30 fps."""
 
     duration: float | None = None
+    blocking = True  # `wait_for_frames` waits on the camera (up to 5 s), then the pose model runs
 
     def __init__(
         self, *, pose_model: Path | str | None = None, camera: CameraPose | None = None, num_poses: int = 4

@@ -17,6 +17,8 @@ from masquerade.perception.skeleton import Frame
 class ReplaySource:
     """Frames of a finished recording; its first frame is at t = 0."""
 
+    blocking = False
+
     def __init__(self, frames: Sequence[Frame], frame_rate: float | None = None) -> None:
         if not frames:
             raise InputError("nothing to replay: the recording has no frames")

@@ -24,6 +24,8 @@ FRAME_RATE = 30.0  # the wrapper publishes body tracking at its grab rate, 30 Hz
 class Ros2Source:
     """The newest ObjectsStamped at each read; `read` waits up to one frame period for one to arrive."""
 
+    blocking = True
+
     def __init__(self, topic: str = DEFAULT_TOPIC, *, camera: CameraPose | None = None) -> None:
         require("cyclonedds", "ros2")
         from cyclonedds.core import DDSException, Policy, Qos, ReadCondition, SampleState, WaitSet

@@ -24,6 +24,8 @@ from masquerade.ros2.definitions import OBJECTS_STAMPED, typestore
 class RosbagSource:
     """Frames of one ObjectsStamped topic of a bag; `read(t)` gives the newest frame stamped by t."""
 
+    blocking = False  # a local file, decoded a message at a time
+
     def __init__(self, path: Path, topic: str = "", *, camera: CameraPose | None = None) -> None:
         highlevel = require("rosbags.highlevel", "rosbag")
         self.path = path

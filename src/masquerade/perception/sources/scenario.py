@@ -328,6 +328,8 @@ def _side_point(side: str) -> tuple[float, float]:
 class SimSource:
     """Frames of a scenario at its frame rate; `read(t)` gives the newest frame at or before t."""
 
+    blocking = False
+
     def __init__(self, scenario: Scenario, rng: np.random.Generator | None = None) -> None:
         self.scenario = scenario
         self.frame_rate = scenario.frame_rate

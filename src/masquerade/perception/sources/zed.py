@@ -12,6 +12,8 @@ from masquerade.perception.sources import require
 class ZedSource:
     """Live bodies from the ZED SDK, asked for in ROS axes and metres; `argument` may be an .svo file."""
 
+    blocking = True  # `grab` waits on the camera and its body tracker
+
     def __init__(
         self, svo: str = "", *, camera: CameraPose | None = None, min_confidence: float = 40.0
     ) -> None:
