@@ -3,33 +3,42 @@
 A `masquerade run` subprocess drives a stream robot on 127.0.0.1; a `SpeedMonitor` client takes
 every joint command with its arrival time. Frozen (SIGSTOP for 3 s, then SIGCONT) or stopped by
 SIGTERM or SIGHUP, the robot never sees more than 1.1 × a joint's max velocity, and a stopped run
-ends at the rest pose at zero velocity. A hostile recording replayed to a stream robot forwards
+ends at the rest pose at zero velocity. Watching a video pipe that freezes (a FIFO kept open, nothing
+written), the robot keeps getting a command every tick, goes to rest and back, and SIGTERM during
+the freeze still ends at rest. A hostile recording replayed to a stream robot forwards
 nothing outside this robot's limits. A page from another site cannot reach the live view.
 """
 
 from __future__ import annotations
 
 import contextlib
+import itertools
 import json
+import math
+import os
 import signal
 import socket
 import subprocess
 import sys
+import threading
 import time
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
 from contextlib import contextmanager
 from dataclasses import dataclass
 from pathlib import Path
 
 import msgspec
+import numpy as np
 import pytest
 import viser
 import zstandard
+from tests.ros2.test_ros2_source import environment, zed_publisher
+from tests.test_safety_runtime import rest_seconds
 from websockets.exceptions import ConnectionClosed
 from websockets.sync.client import ClientConnection, connect
 
 from masquerade.actions.robot import load_robot
-from masquerade.drivers.monitor import WINDOW, SpeedMonitor, window_speeds
+from masquerade.drivers.monitor import WINDOW, Arrival, SpeedMonitor, window_speeds
 from masquerade.drivers.record import read_recording
 from masquerade.events import WarningEvent, WatchdogEvent, read_event_log
 
@@ -47,15 +56,22 @@ class Run:
 
 
 @contextmanager
-def running(tmp_path: Path, seconds: float, *options: str) -> Iterator[Run]:
-    """`masquerade run` on a scripted greeting, driving a stream robot that a monitor listens to."""
+def running(
+    tmp_path: Path,
+    seconds: float,
+    *options: str,
+    source: str = "sim:greeting",
+    env: dict[str, str] | None = None,
+) -> Iterator[Run]:
+    """`masquerade run` (on a scripted greeting), driving a stream robot that a monitor listens to."""
     log = tmp_path / "events.jsonl"
-    arguments = ["--persona", "minion", "--source", "sim:greeting", "--driver", "stream:ws://127.0.0.1:0"]
+    arguments = ["--persona", "minion", "--source", source, "--driver", "stream:ws://127.0.0.1:0"]
     process = subprocess.Popen(
         [*CLI, "run", *arguments, "--seconds", str(seconds), "--log", str(log), *options],
         stdout=subprocess.PIPE,
         stderr=subprocess.PIPE,
         text=True,
+        env=env,
     )
     try:
         assert process.stdout is not None
@@ -244,3 +260,139 @@ def test_a_hostile_replay_forwards_nothing_outside_this_robots_limits(tmp_path: 
         for spec, position in zip(robot.joints, arrival.command.positions, strict=True):
             assert spec.lower <= position <= spec.upper
     assert monitor.ratio(robot.joints) <= 1.1
+
+
+class VideoPipe:
+    """An encoder writing a clip as y4m into a FIFO at the clip's rate, again and again; cleared,
+    `flowing` freezes it: the pipe stays open and nothing more is written."""
+
+    def __init__(self, path: Path, clip: Path, size: tuple[int, int] = (320, 240)) -> None:
+        import cv2
+
+        capture = cv2.VideoCapture(str(clip))
+        self.frame_rate = capture.get(cv2.CAP_PROP_FPS)
+        self._frames = []
+        while (read := capture.read())[0]:
+            self._frames.append(cv2.cvtColor(cv2.resize(read[1], size), cv2.COLOR_BGR2YUV_I420).tobytes())
+        self._header = f"YUV4MPEG2 W{size[0]} H{size[1]} F{round(self.frame_rate)}:1 Ip A1:1 C420jpeg\n"
+        os.mkfifo(path)
+        self.path = path
+        self.flowing = threading.Event()
+        self.flowing.set()
+        self.last_write = math.inf
+        self._closed = threading.Event()
+        threading.Thread(target=self._write, name="encoder", daemon=True).start()
+
+    def _write(self) -> None:
+        with contextlib.suppress(OSError), self.path.open("wb") as pipe:  # waits for the reader
+            pipe.write(self._header.encode())
+            for k in itertools.count():
+                while not self.flowing.wait(0.05):
+                    if self._closed.is_set():
+                        return
+                if self._closed.is_set():
+                    return
+                pipe.write(b"FRAME\n" + self._frames[k % len(self._frames)])
+                pipe.flush()
+                self.last_write = time.monotonic()
+                time.sleep(1.0 / self.frame_rate)
+
+    def freeze(self) -> float:
+        """Stop writing; returns when the last frame went in (monotonic)."""
+        self.flowing.clear()
+        time.sleep(2.0 / self.frame_rate)
+        return self.last_write
+
+    def close(self) -> None:
+        self._closed.set()
+
+
+@dataclass
+class Frozen:
+    """What a robot-side client saw of a run whose source froze twice, the second time until SIGTERM."""
+
+    frozen: float  # when the first freeze began (monotonic)
+    stopped: float  # seconds from SIGTERM to the process's end
+    stderr: str
+    arrivals: list[Arrival]
+
+
+def freeze_twice_then_stop(run: Run, freeze: Callable[[], float], thaw: Callable[[], None]) -> Frozen:
+    """A source frozen for 3 s while the robot plays, thawed for 3 s, frozen again: SIGTERM 1 s in."""
+    wait_for_motion(run.monitor)
+    time.sleep(2.0)  # the person seen and answered
+    frozen = freeze()
+    time.sleep(3.0)
+    thaw()
+    time.sleep(3.0)
+    freeze()
+    time.sleep(1.0)  # into the second freeze: the robot stands at rest, the source says nothing
+    stopping = time.monotonic()
+    run.process.send_signal(signal.SIGTERM)
+    run.process.wait(timeout=30)
+    stopped = time.monotonic() - stopping
+    assert run.process.stderr is not None
+    return Frozen(frozen, stopped, run.process.stderr.read(), list(run.monitor.arrivals))
+
+
+# from the last frame sent to the frame handed to the loop: reading, decoding and the pose model
+# (~25 ms a frame on a quiet machine; far more on a loaded one)
+PIPELINE = 0.5
+
+
+def assert_at_rest_through_the_freezes(run: Run, seen: Frozen) -> None:
+    """Commands every tick through the freeze, the rest pose within the staleness bound plus the way
+    to rest, said once a freeze; SIGTERM during the freeze still ends at rest, within the limits."""
+    robot = load_robot("default")
+    rest = tuple(robot.rest_pose.tolist())
+    assert run.process.returncode == 128 + signal.SIGTERM, seen.stderr
+    assert "Traceback" not in seen.stderr
+    assert seen.stopped < 5.0  # the rest pose is already held: what is left is closing
+    last = seen.arrivals[-1].command
+    assert last.positions == rest and not any(last.velocities) and not any(last.accelerations)
+    during = [a.at for a in seen.arrivals if seen.frozen <= a.at <= seen.frozen + 3.0]
+    assert len(during) > 0.8 * 3.0 * 100 and max(np.diff(during)) < 0.1  # every tick, freeze or not
+    watchdog = [e for e in read_event_log(run.log) if isinstance(e, WatchdogEvent)]
+    assert [e.status for e in watchdog] == ["lost", "resumed", "lost"]
+    assert all("no frame for 0.5 s" in e.message for e in watchdog if e.status == "lost")
+    assert seen.stderr.count("watchdog lost") == 2 and seen.stderr.count("watchdog resumed") == 1
+    at_rest_by = seen.frozen + PIPELINE + 0.5 + rest_seconds(watchdog[0]) + 0.02
+    rested = [a.command for a in seen.arrivals if at_rest_by <= a.at <= seen.frozen + 3.0]
+    assert rested and all(c.positions == rest for c in rested)
+    for arrival in seen.arrivals:
+        for spec, position in zip(robot.joints, arrival.command.positions, strict=True):
+            assert spec.lower <= position <= spec.upper
+    assert run.monitor.ratio(robot.joints) <= 1.1
+
+
+@pytest.mark.skipif(not hasattr(os, "mkfifo"), reason="needs named pipes")
+def test_a_frozen_video_pipe_never_holds_the_loop_and_sigterm_still_ends_at_rest(
+    tmp_path: Path, shared_data: Path
+) -> None:
+    pytest.importorskip("mediapipe", reason="the camera extra (opencv, mediapipe) is not installed")
+    pipe = VideoPipe(tmp_path / "camera.y4m", shared_data / "video" / "tfjs_pose_1.mp4")
+    model = shared_data / "mediapipe" / "pose_landmarker_full.task"
+    try:
+        with running(tmp_path, 120.0, "--pose-model", str(model), source=f"video:{pipe.path}") as run:
+            seen = freeze_twice_then_stop(run, pipe.freeze, pipe.flowing.set)
+    finally:
+        pipe.close()
+    assert_at_rest_through_the_freezes(run, seen)
+    assert "the capture is still blocked; left to the process's exit" in seen.stderr  # never joined
+
+
+def test_a_ros2_topic_that_goes_silent_never_holds_the_loop(tmp_path: Path, shared_data: Path) -> None:
+    pytest.importorskip("cyclonedds", reason="the ros2 extra (cyclonedds) is not installed")
+    domain = 40 + os.getpid() % 90  # apart from other test runs on this machine
+    topic = f"/zed_silent_{os.getpid()}/zed_node/body_trk/skeletons"
+    env = environment(domain)
+    with zed_publisher(domain, topic, shared_data, env) as publisher:
+
+        def freeze() -> float:  # the wrapper stopped (SIGSTOP): its topic goes silent
+            publisher.send_signal(signal.SIGSTOP)
+            return time.monotonic()
+
+        with running(tmp_path, 120.0, source=f"ros2:{topic}", env=env) as run:
+            seen = freeze_twice_then_stop(run, freeze, lambda: publisher.send_signal(signal.SIGCONT))
+        publisher.send_signal(signal.SIGCONT)
+    assert_at_rest_through_the_freezes(run, seen)
