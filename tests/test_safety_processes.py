@@ -12,6 +12,7 @@ nothing outside this robot's limits. A page from another site cannot reach the l
 from __future__ import annotations
 
 import contextlib
+import http.server
 import itertools
 import json
 import math
@@ -26,6 +27,7 @@ from collections.abc import Callable, Iterator
 from contextlib import contextmanager
 from dataclasses import dataclass
 from pathlib import Path
+from typing import BinaryIO
 
 import msgspec
 import numpy as np
@@ -262,11 +264,11 @@ def test_a_hostile_replay_forwards_nothing_outside_this_robots_limits(tmp_path: 
     assert monitor.ratio(robot.joints) <= 1.1
 
 
-class VideoPipe:
-    """An encoder writing a clip as y4m into a FIFO at the clip's rate, again and again; cleared,
-    `flowing` freezes it: the pipe stays open and nothing more is written."""
+class Encoder:
+    """Writes a clip as y4m at the clip's rate, again and again, to each stream it is given (a pipe,
+    an HTTP response); cleared, `flowing` freezes it: the stream stays open and nothing is written."""
 
-    def __init__(self, path: Path, clip: Path, size: tuple[int, int] = (320, 240)) -> None:
+    def __init__(self, clip: Path, size: tuple[int, int] = (320, 240)) -> None:
         import cv2
 
         capture = cv2.VideoCapture(str(clip))
@@ -275,36 +277,68 @@ class VideoPipe:
         while (read := capture.read())[0]:
             self._frames.append(cv2.cvtColor(cv2.resize(read[1], size), cv2.COLOR_BGR2YUV_I420).tobytes())
         self._header = f"YUV4MPEG2 W{size[0]} H{size[1]} F{round(self.frame_rate)}:1 Ip A1:1 C420jpeg\n"
-        os.mkfifo(path)
-        self.path = path
         self.flowing = threading.Event()
         self.flowing.set()
         self.last_write = math.inf
         self._closed = threading.Event()
-        threading.Thread(target=self._write, name="encoder", daemon=True).start()
 
-    def _write(self) -> None:
-        with contextlib.suppress(OSError), self.path.open("wb") as pipe:  # waits for the reader
-            pipe.write(self._header.encode())
+    def write_to(self, stream: BinaryIO) -> None:
+        with contextlib.suppress(OSError):  # the reader went away
+            stream.write(self._header.encode())
             for k in itertools.count():
                 while not self.flowing.wait(0.05):
                     if self._closed.is_set():
                         return
                 if self._closed.is_set():
                     return
-                pipe.write(b"FRAME\n" + self._frames[k % len(self._frames)])
-                pipe.flush()
+                stream.write(b"FRAME\n" + self._frames[k % len(self._frames)])
+                stream.flush()
                 self.last_write = time.monotonic()
                 time.sleep(1.0 / self.frame_rate)
 
     def freeze(self) -> float:
-        """Stop writing; returns when the last frame went in (monotonic)."""
+        """Stop writing; returns when the last frame went out (monotonic)."""
         self.flowing.clear()
         time.sleep(2.0 / self.frame_rate)
         return self.last_write
 
     def close(self) -> None:
         self._closed.set()
+
+
+@contextmanager
+def video_feed(kind: str, encoder: Encoder, folder: Path) -> Iterator[str]:
+    """The `video:` source spec of the encoder's output: a named pipe, or a stream over HTTP."""
+    if kind == "pipe":
+        path = folder / "camera.y4m"
+        os.mkfifo(path)
+
+        def feed() -> None:
+            with path.open("wb") as pipe:  # waits for the reader
+                encoder.write_to(pipe)
+
+        threading.Thread(target=feed, name="pipe", daemon=True).start()
+        yield f"video:{path}"
+        return
+
+    class Camera(http.server.BaseHTTPRequestHandler):
+        def do_GET(self) -> None:
+            self.send_response(200)
+            self.send_header("Content-Type", "video/x-yuv4mpeg")
+            self.end_headers()
+            encoder.write_to(self.wfile)
+
+        def log_message(self, *_: object) -> None:
+            return None
+
+    server = http.server.ThreadingHTTPServer(("127.0.0.1", 0), Camera)
+    threading.Thread(target=server.serve_forever, name="http", daemon=True).start()
+    try:
+        yield f"video:http://127.0.0.1:{server.server_address[1]}/camera.y4m"
+    finally:
+        encoder.close()
+        server.shutdown()
+        server.server_close()
 
 
 @dataclass
@@ -365,18 +399,24 @@ def assert_at_rest_through_the_freezes(run: Run, seen: Frozen) -> None:
     assert run.monitor.ratio(robot.joints) <= 1.1
 
 
-@pytest.mark.skipif(not hasattr(os, "mkfifo"), reason="needs named pipes")
-def test_a_frozen_video_pipe_never_holds_the_loop_and_sigterm_still_ends_at_rest(
-    tmp_path: Path, shared_data: Path
+@pytest.mark.parametrize("kind", ["pipe", "http"])
+def test_a_frozen_video_feed_never_holds_the_loop_and_sigterm_still_ends_at_rest(
+    tmp_path: Path, shared_data: Path, kind: str
 ) -> None:
+    """A video pipe (a FIFO kept open) or a network stream (an HTTP response kept open) that freezes."""
     pytest.importorskip("mediapipe", reason="the camera extra (opencv, mediapipe) is not installed")
-    pipe = VideoPipe(tmp_path / "camera.y4m", shared_data / "video" / "tfjs_pose_1.mp4")
+    if kind == "pipe" and not hasattr(os, "mkfifo"):
+        pytest.skip("needs named pipes")
+    encoder = Encoder(shared_data / "video" / "tfjs_pose_1.mp4")
     model = shared_data / "mediapipe" / "pose_landmarker_full.task"
     try:
-        with running(tmp_path, 120.0, "--pose-model", str(model), source=f"video:{pipe.path}") as run:
-            seen = freeze_twice_then_stop(run, pipe.freeze, pipe.flowing.set)
+        with (
+            video_feed(kind, encoder, tmp_path) as source,
+            running(tmp_path, 120.0, "--pose-model", str(model), source=source) as run,
+        ):
+            seen = freeze_twice_then_stop(run, encoder.freeze, encoder.flowing.set)
     finally:
-        pipe.close()
+        encoder.close()
     assert_at_rest_through_the_freezes(run, seen)
     assert "the capture is still blocked; left to the process's exit" in seen.stderr  # never joined
 

@@ -4,7 +4,8 @@ Several people per frame (`num_poses`), in VIDEO running mode, where MediaPipe t
 frame to frame and runs its detector only when it loses one. A webcam has no depth, so each body is
 placed at the depth its metric size implies (see `formats.mediapipe`), through the camera's
 intrinsics: the robot config's `camera.horizontal_fov` when it gives one, else a guess said once.
-A live capture (a camera, or a video pipe: `video:FIFO`) is read on its own thread (`Newest`) and
+A live capture (a camera, a video pipe `video:FIFO`, a network stream `video:rtsp://…`) is read on
+its own thread (`Newest`) and
 the newest frame is processed first: frames that arrived while the last one was processed are
 dropped, counted, and reported at close, so the robot reacts to now, never to a queue.
 """
@@ -30,6 +31,13 @@ from masquerade.perception.sources.newest import Newest
 log = logging.getLogger("masquerade")
 
 GUESSED_FOV = math.radians(60)  # a typical webcam's horizontal field of view
+NETWORK_SCHEMES = ("rtsp", "rtsps", "rtmp", "http", "https", "udp", "tcp", "srt")  # what FFmpeg streams
+
+
+def is_network_stream(spec: str) -> bool:
+    """Whether `spec` is a stream's URL (`rtsp://camera.local/live`), not a file name."""
+    scheme, separator, _ = spec.partition("://")
+    return bool(separator) and scheme.lower() in NETWORK_SCHEMES
 
 
 class PoseLandmarker:
@@ -59,8 +67,8 @@ class PoseLandmarker:
 
 
 class OpenCvSource:
-    """Frames from a webcam or a video pipe (live: `duration` None) or a video file, turned into
-    skeletons."""
+    """Frames from a webcam, a video pipe or a network stream (live: `duration` None) or a video
+    file, turned into skeletons."""
 
     blocking = True  # a capture waits on the device or the pipe, and the pose model takes ~25 ms a frame
 
@@ -78,7 +86,7 @@ class OpenCvSource:
         self._capture = self._cv2.VideoCapture(device)
         if not self._capture.isOpened():
             raise InputError(f"{self.name}: cannot open it")
-        self._live = isinstance(device, int) or Path(device).is_fifo()
+        self._live = isinstance(device, int) or is_network_stream(device) or Path(device).is_fifo()
         fps = self._capture.get(self._cv2.CAP_PROP_FPS)
         self.frame_rate = float(fps) if fps and fps > 0 else 30.0
         count = self._capture.get(self._cv2.CAP_PROP_FRAME_COUNT)
@@ -174,8 +182,9 @@ def open_video(
     horizontal_fov: float | None = None,
     **_: object,
 ) -> OpenCvSource:
-    """A video file (or a still image): frames at the file's rate, each shown at its own time; or a
-    named pipe (a FIFO an encoder writes, e.g. y4m), read live like a camera."""
-    if not argument or not (Path(argument).is_file() or Path(argument).is_fifo()):
-        raise InputError(f"video:{argument}: no such video file or pipe")
+    """A video file (or a still image): frames at the file's rate, each shown at its own time; or,
+    read live like a camera, a named pipe an encoder writes (e.g. y4m) or a network stream's URL."""
+    path = Path(argument)
+    if not argument or not (is_network_stream(argument) or path.is_file() or path.is_fifo()):
+        raise InputError(f"video:{argument}: no such video file, pipe or stream URL")
     return OpenCvSource(argument, pose_model=pose_model, camera=camera, horizontal_fov=horizontal_fov)
