@@ -5,9 +5,9 @@ frame to frame and runs its detector only when it loses one. A webcam has no dep
 placed at the depth its metric size implies (see `formats.mediapipe`), through the camera's
 intrinsics: the robot config's `camera.horizontal_fov` when it gives one, else a guess said once.
 A live capture (a camera, a video pipe `video:FIFO`, a network stream `video:rtsp://…`) is read on
-its own thread (`Newest`) and
-the newest frame is processed first: frames that arrived while the last one was processed are
-dropped, counted, and reported at close, so the robot reacts to now, never to a queue.
+its own thread (`Newest`) and the newest frame is processed first: frames that arrived while the
+last one was processed are dropped, counted, and reported at close, so the robot reacts to now,
+never to a queue.
 """
 
 from __future__ import annotations
