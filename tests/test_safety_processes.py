@@ -436,3 +436,36 @@ def test_a_ros2_topic_that_goes_silent_never_holds_the_loop(tmp_path: Path, shar
             seen = freeze_twice_then_stop(run, freeze, lambda: publisher.send_signal(signal.SIGCONT))
         publisher.send_signal(signal.SIGCONT)
     assert_at_rest_through_the_freezes(run, seen)
+
+
+@pytest.mark.parametrize("kind", ["pipe", "http"])
+def test_a_video_feed_that_ends_brings_the_robot_to_rest_then_one_error(
+    tmp_path: Path, shared_data: Path, kind: str
+) -> None:
+    """The encoder goes away (the pipe or the connection closes): for a live feed that is a failed
+    source, not the end of a file: the robot goes to rest, then one line and exit status 1."""
+    pytest.importorskip("mediapipe", reason="the camera extra (opencv, mediapipe) is not installed")
+    if kind == "pipe" and not hasattr(os, "mkfifo"):
+        pytest.skip("needs named pipes")
+    robot = load_robot("default")
+    encoder = Encoder(shared_data / "video" / "tfjs_pose_1.mp4")
+    model = shared_data / "mediapipe" / "pose_landmarker_full.task"
+    with (
+        video_feed(kind, encoder, tmp_path) as source,
+        running(tmp_path, 120.0, "--pose-model", str(model), source=source) as run,
+    ):
+        wait_for_motion(run.monitor)
+        closing = time.monotonic()
+        encoder.close()
+        run.process.wait(timeout=30)
+        ended = time.monotonic() - closing
+        assert run.process.stderr is not None
+        stderr = run.process.stderr.read()
+        arrivals = list(run.monitor.arrivals)
+    assert run.process.returncode == 1, stderr
+    assert ended < 5.0
+    errors = [line for line in stderr.splitlines() if line.startswith("error:")]
+    assert errors == [f"error: pose source {source} failed: no more frames: the capture ended"]
+    last = arrivals[-1].command
+    assert last.positions == tuple(robot.rest_pose.tolist()) and not any(last.velocities)
+    assert run.monitor.ratio(robot.joints) <= 1.1
