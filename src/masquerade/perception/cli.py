@@ -21,7 +21,7 @@ if TYPE_CHECKING:
 SourceArgument = Annotated[
     str,
     typer.Argument(
-        help="sim:NAME|FILE.yaml, replay:FILE.jsonl|FILE.bvh, camera:N, video:FILE, realsense, zed, "
+        help="sim:NAME|FILE.yaml, replay:FILE.jsonl|FILE.bvh, camera:N, video:FILE|FIFO|URL, realsense, zed, "
         "rosbag:DIR[#TOPIC], ros2[:TOPIC]"
     ),
 ]
