@@ -40,6 +40,7 @@ class SessionStart:
     source: str
     database: dict[str, Any]
     robot_front: float = 0.0  # the robot config's `front`: the viewer turns the URDF so the body faces +x
+    robot_base_height: float = 0.0  # the config's `base_height`: the viewer lifts the URDF onto the floor
 
 
 @dataclass(frozen=True, slots=True)

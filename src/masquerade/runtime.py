@@ -334,6 +334,7 @@ class Runtime:
                 source=self.source_name,
                 database=self.database.model_dump(mode="json"),
                 robot_front=self.library.robot.config.front,
+                robot_base_height=self.library.robot.config.base_height,
             )
         )
 

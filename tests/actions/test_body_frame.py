@@ -1,6 +1,7 @@
 """The body frame: the people, their headings, the camera config and the viewer's world have x at the
-body's front (z up, the origin at the URDF base) whichever way the URDF's base frame faces; only the
-robot model and the action library turn that into the base frame by the config's `front`."""
+body's front (z up, the origin on the floor below the URDF base) whichever way the URDF's base frame
+faces and however high it is; only the robot model and the action library turn that into the base
+frame by the config's `front` and `base_height`."""
 
 from __future__ import annotations
 
@@ -97,6 +98,7 @@ def test_init_robot_finds_the_front_and_guesses_the_camera_in_the_body_frame(tmp
         guesses[turn] = guess_config(_turned_urdf(folder, turn=turn), folder / "robot.yaml").config
     assert guesses[0.0].front == 0.0 and guesses[math.pi].front == pytest.approx(math.pi, abs=1e-5)
     assert guesses[0.0].camera == guesses[math.pi].camera
+    assert guesses[0.0].base_height == guesses[math.pi].base_height == 0.0  # its base stands on the floor
     robot = load_robot("default")
     head = robot.link_pose(robot.rest_pose, robot.head)[:3, 3]
     camera = np.array(guesses[math.pi].camera.position)
@@ -158,3 +160,9 @@ def test_icub_faces_a_visitor_on_either_side_and_sees_from_its_face(
     head = robot.to_body(robot.link_pose(robot.rest_pose, robot.head)[:3, 3])
     camera = np.array(robot.config.camera.position)
     assert camera[0] > head[0] + 0.03 and np.allclose(camera[1:], head[1:], atol=0.01)
+    # its base is its pelvis: the body frame's floor is under its feet, where the visitors stand
+    assert robot.config.base_height > 0.5
+    assert robot.to_body(np.array([0.0, 0.0, robot.lowest_point(robot.rest_pose)]))[2] == pytest.approx(
+        0.0, abs=2e-3
+    )
+    assert 0.7 < camera[2] < 1.2  # a child-sized robot's eyes

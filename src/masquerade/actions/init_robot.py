@@ -298,6 +298,9 @@ def guess_config(urdf: Path, output: Path) -> Guess:
     rest, touching = _rest_pose(robot)
     repair = _repair_joints(robot, rest, arm_joints)
     rest = _clear_when_turned(robot, rest, repair)
+    # the floor under the lowest shape at rest: the body frame's origin, as perception reads heights
+    base_height = max(-robot.lowest_point(rest), 0.0)
+    robot = RobotModel(config.model_copy(update={"base_height": round(base_height, 3)}), output)
     # in the body frame, as perception reads it: at the front of the head, where eyes or a camera are
     camera = robot.to_body(robot.link_pose(rest, head)[:3, 3]) + np.array([robot.head_radius(), 0.0, 0.0])
     config = config.model_copy(
@@ -308,8 +311,14 @@ def guess_config(urdf: Path, output: Path) -> Guess:
             "repair_joints": repair,
             "allowed_collisions": touching,
             "camera": CameraConfig(position=tuple(round(float(v), 3) for v in camera)),
+            "base_height": round(base_height, 3),
         }
     )
+    if base_height > 0:
+        notes.append(
+            f"base_height: the base is {base_height:.3f} m above the floor under the robot's lowest part "
+            "at rest; check it"
+        )
     notes.append(
         f"camera.position: guessed at the front of the head ({head}), in the body frame (x the body's "
         "front); put the body-tracking camera's real place"

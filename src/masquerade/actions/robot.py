@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import hashlib
 import io
+import itertools
 import math
 import os
 import warnings
@@ -129,6 +130,12 @@ class RobotConfig(BaseModel):
         0.0,
         description="Yaw of the body's front in the URDF's base frame (rad): 0 when the base frame follows "
         "REP-103. People, headings and the camera are given in the body frame, x the body's front.",
+    )
+    base_height: float = Field(
+        0.0,
+        ge=0.0,
+        description="Height of the URDF's base frame above the floor (m): 0 for a base on the floor, the "
+        "pelvis height for a humanoid whose base is its pelvis. The body frame's origin is on the floor.",
     )
     camera: CameraConfig = Field(
         default_factory=CameraConfig, description="The body-tracking camera: its pose, and its field of view."
@@ -271,9 +278,12 @@ class RobotModel:
 
     def to_body(self, points: np.ndarray) -> np.ndarray:
         """(…, 3) points in the URDF base frame → the body frame, where perception, the people, their
-        headings, the camera config and the viewer's world live: x the body's front, z up, the same
-        origin. Only the robot model and the action library work in the base frame."""
-        return np.asarray(points, dtype=float) @ self._front_rotation()
+        headings, the camera config and the viewer's world live: x the body's front, z up, the origin
+        on the floor below the base (`base_height`). Only the robot model and the action library work
+        in the base frame."""
+        return np.asarray(points, dtype=float) @ self._front_rotation() + np.array(
+            [0.0, 0.0, self.config.base_height]
+        )
 
     @cached_property
     def heading_turn(self) -> float:
@@ -292,36 +302,39 @@ class RobotModel:
         target[:3, 3] = head[:3, 3] + target[:3, 0] * (self.head_radius() + 0.01)
         return np.linalg.inv(head) @ target
 
-    def head_radius(self) -> float:
-        """How far the head's collision shapes reach ahead of the head link's origin at rest (m)."""
+    def _shape_corners(self, q: np.ndarray) -> list[tuple[int, np.ndarray]]:
+        """(parent joint, 8×3 corners of the bounding box in the base frame) of every collision shape."""
         pinocchio, model, data, geometry, geometry_data, _ = self._pinocchio
-        frame = model.getFrameId(self.head)
-        joint = model.frames[frame].parentJoint
-        pinocchio.updateGeometryPlacements(
-            model, data, geometry, geometry_data, self._configuration(self.rest_pose)
-        )
-        head = self.link_pose(self.rest_pose, self.head)[:3, 3]
-        reach = 0.05
+        pinocchio.updateGeometryPlacements(model, data, geometry, geometry_data, self._configuration(q))
+        found = []
         for index, shape in enumerate(geometry.geometryObjects):
-            if shape.parentJoint != joint:
-                continue
             shape.geometry.computeLocalAABB()
             box = shape.geometry.aabb_local
             placement = geometry_data.oMg[index]
-            corners = np.array(
-                [
-                    [x, y, z]
-                    for x in (box.min_[0], box.max_[0])
-                    for y in (box.min_[1], box.max_[1])
-                    for z in (box.min_[2], box.max_[2])
-                ]
-            )
+            corners = np.array(list(itertools.product(*zip(box.min_, box.max_, strict=True))), dtype=float)
             world = corners @ np.asarray(placement.rotation).T + np.asarray(placement.translation)
+            found.append((int(shape.parentJoint), world))
+        return found
+
+    def head_radius(self) -> float:
+        """How far the head's collision shapes reach ahead of the head link's origin at rest (m)."""
+        model = self._pinocchio[1]
+        joint = model.frames[model.getFrameId(self.head)].parentJoint
+        head = self.link_pose(self.rest_pose, self.head)[:3, 3]
+        reach = 0.05
+        for parent, world in self._shape_corners(self.rest_pose):
+            if parent != joint:
+                continue
             ahead, beside = ((world - head) @ self._front_rotation())[:, :2].T  # in the body's front frame
             near = np.abs(beside) < 0.1
             if near.any():
                 reach = max(reach, float(np.max(ahead[near])))
         return min(reach, 0.3)
+
+    def lowest_point(self, q: np.ndarray) -> float:
+        """The lowest z of the robot's collision shapes (bounding boxes) in the base frame (m): where
+        the floor is, for a robot standing at q."""
+        return min(float(world[:, 2].min()) for _, world in self._shape_corners(q))
 
     def _known_joint(self, name: str, field: str) -> str:
         if name not in self.urdf.actuated_joint_names:

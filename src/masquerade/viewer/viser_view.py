@@ -176,8 +176,9 @@ class ViserViewer:
         scene.add_grid("/floor", width=8.0, height=8.0, position=(2.0, 0.0, 0.0))
         camera = self._server.initial_camera
         camera.position, camera.look_at, camera.fov = CAMERA_POSITION, CAMERA_LOOK_AT, CAMERA_FOV
-        # the world is the robot's body frame (x its front): the URDF goes under this root, turned by
-        # the robot config's `front` so the body faces +x, the people's side
+        # the world is the robot's body frame (x its front, z = 0 the floor): the URDF goes under this
+        # root, turned by the robot config's `front` so the body faces +x, the people's side, and lifted
+        # by its `base_height` onto the floor
         self.robot_root = scene.add_frame("/robot", show_axes=False)
         neutral = face_image(face_shape("neutral"))
         self.face_screen = scene.add_image("/robot/face", neutral, 0.16, 0.12, visible=False)
@@ -275,6 +276,7 @@ class ViserViewer:
         if event.robot_urdf != self._urdf_path:
             self._load_robot(event.robot_urdf)
         self.robot_root.wxyz = vtf.SO3.from_z_radians(-event.robot_front).wxyz
+        self.robot_root.position = (0.0, 0.0, event.robot_base_height)
         if self.persona_control is not None and event.persona in self._controls_personas:
             # viser declares `value` with a setter that mypy reads as read-only through its generics.
             self.persona_control.value = event.persona  # type: ignore[misc]
