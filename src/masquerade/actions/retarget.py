@@ -25,6 +25,7 @@ from scipy.signal import butter, filtfilt
 from masquerade.actions.clips import Clip
 from masquerade.actions.library import Repair, lift_arms_clear
 from masquerade.actions.robot import RobotModel
+from masquerade.bvh import BvhClip, read_bvh
 from masquerade.io import InputError
 
 # BVH joint names of the skeletons we know, by role.
@@ -42,6 +43,9 @@ ALIASES = {
 CUTOFF_HZ = 2.0  # human gestures live below this; mocap jitter above it
 KEYFRAME_RATE = 5.0  # keyframes per second kept from the filtered motion
 LIMIT_MARGIN = 0.05  # rad kept free inside every joint limit (the curve between keyframes may bulge)
+ARM_JOINTS = ("shoulder_pitch", "shoulder_roll", "shoulder_yaw", "elbow")
+ARMS = tuple(f"{side}_{joint}" for side in ("left", "right") for joint in ARM_JOINTS)
+CLOSED_FORM_JOINTS = ("waist_pitch", "waist_yaw", "head_pan", "head_tilt", *ARMS)
 TWIST_FADE = (0.3, 0.8)  # rad of elbow bend: below, the upper-arm twist is ill-defined and fades to 0
 
 
@@ -49,7 +53,7 @@ def _unit(vectors: np.ndarray) -> np.ndarray:
     return vectors / np.linalg.norm(vectors, axis=-1, keepdims=True)
 
 
-def _role_indices(joint_names: tuple[str, ...], path: Path) -> dict[str, int]:
+def role_indices(joint_names: tuple[str, ...], path: Path) -> dict[str, int]:
     found = {}
     for role, names in ALIASES.items():
         match = next((joint_names.index(n) for n in names if n in joint_names), None)
@@ -61,13 +65,24 @@ def _role_indices(joint_names: tuple[str, ...], path: Path) -> dict[str, int]:
     return found
 
 
-def _chest_frames(positions: np.ndarray, roles: dict[str, int]) -> np.ndarray:
+def chest_frames(positions: np.ndarray, roles: dict[str, int]) -> np.ndarray:
     """(F, 3, 3) rotations whose columns are the person's forward, left and up in file axes."""
     up = _unit(positions[:, roles["neck"]] - positions[:, roles["hips"]])
     left = positions[:, roles["left_upper_arm"]] - positions[:, roles["right_upper_arm"]]
     left = _unit(left - np.sum(left * up, axis=1, keepdims=True) * up)
     forward = np.cross(left, up)
     return np.stack([forward, left, up], axis=2)
+
+
+def keyframes_of(values: np.ndarray, rate: float) -> tuple[np.ndarray, np.ndarray]:
+    """The frames kept as keyframes (indices, the last one included) and the (F, N) per-frame values
+    there, low-pass filtered."""
+    frames = len(values)
+    b, a = butter(2, CUTOFF_HZ / (rate / 2))
+    smooth = filtfilt(b, a, values, axis=0) if frames > 3 * max(len(a), len(b)) else values
+    step = max(1, round(rate / KEYFRAME_RATE))
+    keep = np.unique(np.r_[np.arange(0, frames, step), frames - 1])
+    return keep, smooth[keep]
 
 
 def _rx(angle: float) -> np.ndarray:
@@ -105,20 +120,30 @@ def arm_angles(upper: np.ndarray, fore: np.ndarray, lower: np.ndarray, high: np.
 
 
 def retarget_bvh(path: Path, robot: RobotModel, name: str) -> tuple[Clip, list[Repair]]:
-    """A clip for `robot` from a BVH file, and the collision repairs it needed."""
-    from masquerade.bvh import read_bvh
+    """A clip for `robot` from a BVH file, and the collision repairs it needed: in closed form on a
+    robot with the default robot's joints, by the gestures' IK (`actions.capture`) on any other."""
+    from masquerade.actions.capture import retarget_by_ik  # which builds on this module's skeleton
 
+    path = Path(path)
     bvh = read_bvh(path)
-    roles = _role_indices(bvh.joint_names, Path(path))
+    roles = role_indices(bvh.joint_names, path)
+    if set(CLOSED_FORM_JOINTS) <= set(robot.joint_names):
+        clip = closed_form(bvh, roles, path, robot, name)
+    else:
+        clip = retarget_by_ik(bvh, path, robot, name)
+    return lift_arms_clear(robot, clip, index=-1)
+
+
+def closed_form(bvh: BvhClip, roles: dict[str, int], path: Path, robot: RobotModel, name: str) -> Clip:
+    """The joint mapping of the module docstring, for a robot with the default robot's joints."""
     positions = bvh.world_positions()
-    chest = _chest_frames(positions, roles)
+    chest = chest_frames(positions, roles)
     start = chest[0]
     names = robot.joint_names
     frames = np.tile(robot.rest_pose, (bvh.n_frames, 1))
 
     def put(joint: str, values: np.ndarray) -> None:
-        if joint in names:
-            frames[:, names.index(joint)] = values
+        frames[:, names.index(joint)] = values
 
     # waist: the chest's up and forward in the person's starting frame, relative to the first frame
     up = np.einsum("ij,fi->fj", start, chest[:, :, 2])
@@ -136,9 +161,7 @@ def retarget_bvh(path: Path, robot: RobotModel, name: str) -> tuple[Clip, list[R
     put("head_tilt", np.arctan2(-facing[:, 2], np.hypot(facing[:, 0], facing[:, 1])))
     # arms, the right one mirrored onto the left's conventions
     for side, mirror in (("left", 1.0), ("right", -1.0)):
-        joints = [f"{side}_shoulder_pitch", f"{side}_shoulder_roll", f"{side}_shoulder_yaw", f"{side}_elbow"]
-        if not all(j in names for j in joints):
-            continue
+        joints = [joint for joint in ARMS if joint.startswith(side)]
         shoulder, elbow, wrist = (
             positions[:, roles[f"{side}_{part}"]] for part in ("upper_arm", "forearm", "hand")
         )
@@ -151,12 +174,7 @@ def retarget_bvh(path: Path, robot: RobotModel, name: str) -> tuple[Clip, list[R
         for column, values in zip(columns, angles.T, strict=True):
             frames[:, column] = values
 
-    rate = bvh.frame_rate
-    b, a = butter(2, CUTOFF_HZ / (rate / 2))
-    smooth = filtfilt(b, a, frames, axis=0) if bvh.n_frames > 3 * max(len(a), len(b)) else frames
-    step = max(1, round(rate / KEYFRAME_RATE))
-    keep = np.unique(np.r_[np.arange(0, bvh.n_frames, step), bvh.n_frames - 1])
-    keyframes = np.clip(smooth[keep], robot.lower + LIMIT_MARGIN, robot.upper - LIMIT_MARGIN)
-    source = f"retargeted from {Path(path).name}"
-    clip = Clip.fit(name, keep * bvh.frame_time, keyframes, robot, loop=False, source=source)
-    return lift_arms_clear(robot, clip, index=-1)
+    keep, rows = keyframes_of(frames, bvh.frame_rate)
+    keyframes = np.clip(rows, robot.lower + LIMIT_MARGIN, robot.upper - LIMIT_MARGIN)
+    source = f"retargeted from {path.name}"
+    return Clip.fit(name, keep * bvh.frame_time, keyframes, robot, loop=False, source=source)

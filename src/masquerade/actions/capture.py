@@ -1,0 +1,153 @@
+"""Motion capture (BVH) as a gesture in body terms, solved for any robot by the gestures' IK.
+
+The person's skeleton is read in the units `actions.gestures` describes its motions in, measured on
+the person: each hand relative to its shoulder (forward and up in the person's arm lengths, across in
+half their shoulder widths from their midline), the head's gaze and the chest's lean, all in the
+person's own base frame (their chest frame in the first frame, which stands for the rest pose) and
+relative to their pelvis, so stepping or swaying on the spot does not move the hands. Low-pass
+filtered and thinned to keyframes as the closed-form retargeting does, these become a `Gesture` that
+`GestureSolver` solves like the hand-described motions: each robot's own arm length, joint axes and
+limits decide how the captured motion looks on it, and the IK, the time scaling and the collision
+clearing are the ones every IK motion gets.
+
+The person's right hand plays the gesture's main hand and the left the other, so a two-armed robot
+moves its arms as the person does; a one-armed robot plays the hand that moves more.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from pathlib import Path
+
+import numpy as np
+
+from masquerade.actions.clips import Clip
+from masquerade.actions.gestures import Gesture, GestureSolver, Hand, Key, measure_body
+from masquerade.actions.retarget import chest_frames, keyframes_of, role_indices
+from masquerade.actions.robot import RobotModel
+from masquerade.bvh import BvhClip
+
+HANG_TO_RAISED = 0.5  # arm lengths a hand rises from hanging before it goes where the person's goes
+
+
+def _in_base(base: np.ndarray, vectors: np.ndarray) -> np.ndarray:
+    """(F, 3) file-axis vectors in the person's base frame (forward, left, up)."""
+    return vectors @ base
+
+
+def _unit(vectors: np.ndarray) -> np.ndarray:
+    return vectors / np.linalg.norm(vectors, axis=-1, keepdims=True)
+
+
+def body_terms(bvh: BvhClip, path: Path) -> dict[str, np.ndarray]:
+    """Per frame, in the gestures' units: `left` and `right` hands (F, 3: forward, across, up),
+    `gaze` (F, 2: down, left, rad) and `lean` (F,: rad forward), all 0 change at the first frame
+    for the gaze and lean."""
+    roles = role_indices(bvh.joint_names, path)
+    positions = bvh.world_positions()
+    chest = chest_frames(positions, roles)
+    base = chest[0]
+    # everything relative to the pelvis: the person stepping on the spot is not a gesture
+    relative = positions - positions[:, roles["hips"]][:, None] + positions[0, roles["hips"]]
+    shoulders = {side: relative[0, roles[f"{side}_upper_arm"]] for side in ("left", "right")}
+    arm_length = float(
+        np.mean(
+            [
+                np.linalg.norm(positions[0, roles[f"{side}_{a}"]] - positions[0, roles[f"{side}_{b}"]])
+                for side in ("left", "right")
+                for a, b in (("upper_arm", "forearm"), ("forearm", "hand"))
+            ]
+        )
+        * 2
+    )
+    half_width = float(abs(_in_base(base, shoulders["left"] - shoulders["right"])[1])) / 2
+    midline = float(_in_base(base, (shoulders["left"] + shoulders["right"]) / 2)[1])
+    terms = {}
+    for side, sign in (("left", 1.0), ("right", -1.0)):
+        hand = _in_base(base, relative[:, roles[f"{side}_hand"]])
+        shoulder = _in_base(base, shoulders[side])
+        terms[side] = np.stack(
+            [
+                (hand[:, 0] - shoulder[0]) / arm_length,
+                sign * (hand[:, 1] - midline) / half_width,
+                (hand[:, 2] - shoulder[2]) / arm_length,
+            ],
+            axis=1,
+        )
+    # the gaze: where the head's first-frame forward (the chest's) points now, in the base frame
+    head = bvh.world_rotations()[:, roles["head"]]
+    turned = np.einsum("fij,kj->fik", head, head[0])  # the head's turn since the first frame
+    facing = _in_base(base, np.einsum("fij,j->fi", turned, base[:, 0]))
+    terms["gaze"] = np.stack(
+        [
+            np.arctan2(-facing[:, 2], np.hypot(facing[:, 0], facing[:, 1])),
+            np.arctan2(facing[:, 1], facing[:, 0]),
+        ],
+        axis=1,
+    )
+    up = _in_base(base, _unit(chest[:, :, 2]))
+    terms["lean"] = np.arctan2(up[:, 0], up[:, 2])
+    return terms
+
+
+def rest_hands(robot: RobotModel) -> dict[str, np.ndarray]:
+    """Where each of the robot's hands is at its rest pose, in the gestures' units."""
+    body = measure_body(robot)
+    found = {}
+    for side, shoulder in body.shoulders.items():
+        hand = body.front.T @ robot.link_pose(robot.rest_pose, robot.hands[side])[:3, 3]
+        sign = 1.0 if side == "left" else -1.0
+        found[side] = np.array(
+            [
+                (hand[0] - shoulder[0]) / body.arm_length,
+                sign * (hand[1] - body.midline) / (body.shoulder_width / 2),
+                (hand[2] - shoulder[2]) / body.arm_length,
+            ]
+        )
+    return found
+
+
+def hand_targets(person: np.ndarray, robot_rest: np.ndarray) -> np.ndarray:
+    """(F, 3) targets for one robot hand from the person's (F, 3): a hanging hand hangs as the robot's
+    does at rest, a raised one goes where the person's is, and in between they blend by height."""
+    hanging = person[int(np.argmin(person[:, 2]))]
+    raised = np.clip((person[:, 2] - hanging[2]) / HANG_TO_RAISED, 0.0, 1.0)[:, None]
+    return person + (1.0 - raised) * (robot_rest - hanging)
+
+
+def captured_gesture(bvh: BvhClip, path: Path, robot: RobotModel, name: str) -> Gesture:
+    """The capture as a gesture for this robot: a keyframe at each thinned frame, every target given."""
+    terms = body_terms(bvh, path)
+    rest = rest_hands(robot)
+    sides = ["right", "left"]
+    if len(rest) == 1 and np.ptp(terms["left"], axis=0).sum() > np.ptp(terms["right"], axis=0).sum():
+        sides.reverse()
+    # the robot's main hand is its right when it has one, as in the gestures
+    robot_sides = sorted(rest, reverse=True)
+    hands = [hand_targets(terms[person], rest[own]) for person, own in zip(sides, robot_sides, strict=False)]
+    columns = np.column_stack([terms["gaze"], terms["lean"], *hands])
+    keep, rows = keyframes_of(columns, bvh.frame_rate)
+
+    def hand(values: np.ndarray) -> Hand | None:
+        if len(values) == 0:
+            return None
+        forward, across, up = (float(v) for v in values)
+        return Hand(forward, across, up)
+
+    keys = tuple(
+        Key(
+            float(t),
+            gaze=(float(row[0]), float(row[1])),
+            lean=float(row[2]),
+            main=hand(row[3:6]),
+            other=hand(row[6:9]),
+        )
+        for t, row in zip(keep * bvh.frame_time, rows, strict=True)
+    )
+    return Gesture(name, keys, description=f"captured in {path.name}")
+
+
+def retarget_by_ik(bvh: BvhClip, path: Path, robot: RobotModel, name: str) -> Clip:
+    """The capture solved for any robot by the gestures' IK."""
+    clip = GestureSolver(robot).solve(captured_gesture(bvh, path, robot, name))
+    return dataclasses.replace(clip, source=f"retarget from {path.name} by IK")
