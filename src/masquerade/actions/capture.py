@@ -27,7 +27,7 @@ from masquerade.actions.retarget import chest_frames, keyframes_of, role_indices
 from masquerade.actions.robot import RobotModel
 from masquerade.bvh import BvhClip
 
-HANG_TO_RAISED = 0.5  # arm lengths a hand rises from hanging before it goes where the person's goes
+HANG_TO_RAISED = 1.0  # arm lengths a hand rises from hanging before it goes where the person's goes
 
 
 def _in_base(base: np.ndarray, vectors: np.ndarray) -> np.ndarray:
@@ -150,4 +150,4 @@ def captured_gesture(bvh: BvhClip, path: Path, robot: RobotModel, name: str) -> 
 def retarget_by_ik(bvh: BvhClip, path: Path, robot: RobotModel, name: str) -> Clip:
     """The capture solved for any robot by the gestures' IK."""
     clip = GestureSolver(robot).solve(captured_gesture(bvh, path, robot, name))
-    return dataclasses.replace(clip, source=f"retarget from {path.name} by IK")
+    return dataclasses.replace(clip, source=f"retargeted from {path.name} by IK")
