@@ -10,6 +10,11 @@ filtered and thinned to keyframes as the closed-form retargeting does, these bec
 limits decide how the captured motion looks on it, and the IK, the time scaling and the collision
 clearing are the ones every IK motion gets.
 
+A hand hanging at the person's side goes to the robot's own rest, not to where the person's hangs:
+the robot's rest is inside its limits and clear of its body, where a hand hanging straight down at the
+person's shoulder width may be inside the robot's base (TIAGo's). As the hand rises from hanging the
+target blends, by height, into the person's hand position, which it reaches an arm length up.
+
 The person's right hand plays the gesture's main hand and the left the other, so a two-armed robot
 moves its arms as the person does; a one-armed robot plays the hand that moves more.
 """
@@ -30,62 +35,54 @@ from masquerade.bvh import BvhClip
 HANG_TO_RAISED = 1.0  # arm lengths a hand rises from hanging before it goes where the person's goes
 
 
-def _in_base(base: np.ndarray, vectors: np.ndarray) -> np.ndarray:
-    """(F, 3) file-axis vectors in the person's base frame (forward, left, up)."""
-    return vectors @ base
-
-
-def _unit(vectors: np.ndarray) -> np.ndarray:
-    return vectors / np.linalg.norm(vectors, axis=-1, keepdims=True)
+def _in_units(
+    points: np.ndarray, shoulder: np.ndarray, midline: float, arm_length: float, width: float, side: str
+) -> np.ndarray:
+    """(..., 3) hand positions (forward, left, up) as the gestures' forward, across and up."""
+    sign = 1.0 if side == "left" else -1.0
+    offset = points - shoulder
+    return np.stack(
+        [
+            offset[..., 0] / arm_length,
+            sign * (points[..., 1] - midline) / (width / 2),
+            offset[..., 2] / arm_length,
+        ],
+        axis=-1,
+    )
 
 
 def body_terms(bvh: BvhClip, path: Path) -> dict[str, np.ndarray]:
-    """Per frame, in the gestures' units: `left` and `right` hands (F, 3: forward, across, up),
-    `gaze` (F, 2: down, left, rad) and `lean` (F,: rad forward), all 0 change at the first frame
-    for the gaze and lean."""
+    """Per frame, in the gestures' units: `left` and `right` hands (F, 3: forward, across, up), and
+    the change since the first frame of the `gaze` (F, 2: down, left, rad) and the `lean` (F,: rad
+    forward)."""
     roles = role_indices(bvh.joint_names, path)
-    positions = bvh.world_positions()
-    chest = chest_frames(positions, roles)
-    base = chest[0]
-    # everything relative to the pelvis: the person stepping on the spot is not a gesture
-    relative = positions - positions[:, roles["hips"]][:, None] + positions[0, roles["hips"]]
-    shoulders = {side: relative[0, roles[f"{side}_upper_arm"]] for side in ("left", "right")}
-    arm_length = float(
-        np.mean(
-            [
-                np.linalg.norm(positions[0, roles[f"{side}_{a}"]] - positions[0, roles[f"{side}_{b}"]])
-                for side in ("left", "right")
-                for a, b in (("upper_arm", "forearm"), ("forearm", "hand"))
-            ]
-        )
-        * 2
-    )
-    half_width = float(abs(_in_base(base, shoulders["left"] - shoulders["right"])[1])) / 2
-    midline = float(_in_base(base, (shoulders["left"] + shoulders["right"]) / 2)[1])
-    terms = {}
-    for side, sign in (("left", 1.0), ("right", -1.0)):
-        hand = _in_base(base, relative[:, roles[f"{side}_hand"]])
-        shoulder = _in_base(base, shoulders[side])
-        terms[side] = np.stack(
-            [
-                (hand[:, 0] - shoulder[0]) / arm_length,
-                sign * (hand[:, 1] - midline) / half_width,
-                (hand[:, 2] - shoulder[2]) / arm_length,
-            ],
-            axis=1,
-        )
-    # the gaze: where the head's first-frame forward (the chest's) points now, in the base frame
-    head = bvh.world_rotations()[:, roles["head"]]
-    turned = np.einsum("fij,kj->fik", head, head[0])  # the head's turn since the first frame
-    facing = _in_base(base, np.einsum("fij,j->fi", turned, base[:, 0]))
-    terms["gaze"] = np.stack(
+    world = bvh.world_positions()
+    chest = chest_frames(world, roles)
+    base = chest[0]  # columns: the person's forward, left and up at the start, in file axes
+    # relative to the pelvis (the person stepping on the spot is no gesture), in the base frame
+    positions = (world - world[:, roles["hips"]][:, None] + world[0, roles["hips"]]) @ base
+    at_start = {role: positions[0, index] for role, index in roles.items()}
+    arm_length = np.mean(
         [
-            np.arctan2(-facing[:, 2], np.hypot(facing[:, 0], facing[:, 1])),
-            np.arctan2(facing[:, 1], facing[:, 0]),
-        ],
-        axis=1,
+            np.linalg.norm(at_start[f"{side}_forearm"] - at_start[f"{side}_upper_arm"])
+            + np.linalg.norm(at_start[f"{side}_hand"] - at_start[f"{side}_forearm"])
+            for side in ("left", "right")
+        ]
     )
-    up = _in_base(base, _unit(chest[:, :, 2]))
+    shoulders = {side: at_start[f"{side}_upper_arm"] for side in ("left", "right")}
+    width = abs(shoulders["left"][1] - shoulders["right"][1])
+    midline = (shoulders["left"][1] + shoulders["right"][1]) / 2
+    terms = {
+        side: _in_units(positions[:, roles[f"{side}_hand"]], shoulder, midline, arm_length, width, side)
+        for side, shoulder in shoulders.items()
+    }
+    # the gaze: where the head's turn since the first frame points the person's first forward
+    head = bvh.world_rotations()[:, roles["head"]]
+    turned = np.einsum("fij,kj->fik", head, head[0])
+    facing = np.einsum("fij,j->fi", turned, base[:, 0]) @ base
+    down = np.arctan2(-facing[:, 2], np.hypot(facing[:, 0], facing[:, 1]))
+    terms["gaze"] = np.stack([down, np.arctan2(facing[:, 1], facing[:, 0])], axis=1)
+    up = chest[:, :, 2] @ base
     terms["lean"] = np.arctan2(up[:, 0], up[:, 2])
     return terms
 
@@ -93,18 +90,17 @@ def body_terms(bvh: BvhClip, path: Path) -> dict[str, np.ndarray]:
 def rest_hands(robot: RobotModel) -> dict[str, np.ndarray]:
     """Where each of the robot's hands is at its rest pose, in the gestures' units."""
     body = measure_body(robot)
-    found = {}
-    for side, shoulder in body.shoulders.items():
-        hand = body.front.T @ robot.link_pose(robot.rest_pose, robot.hands[side])[:3, 3]
-        sign = 1.0 if side == "left" else -1.0
-        found[side] = np.array(
-            [
-                (hand[0] - shoulder[0]) / body.arm_length,
-                sign * (hand[1] - body.midline) / (body.shoulder_width / 2),
-                (hand[2] - shoulder[2]) / body.arm_length,
-            ]
+    return {
+        side: _in_units(
+            body.front.T @ robot.link_pose(robot.rest_pose, robot.hands[side])[:3, 3],
+            shoulder,
+            body.midline,
+            body.arm_length,
+            body.shoulder_width,
+            side,
         )
-    return found
+        for side, shoulder in body.shoulders.items()
+    }
 
 
 def hand_targets(person: np.ndarray, robot_rest: np.ndarray) -> np.ndarray:

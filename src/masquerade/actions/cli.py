@@ -198,7 +198,7 @@ def retarget(
     output: Annotated[Path, typer.Option("-o", "--output", help="Clip file to write (YAML).")],
     robot: RobotOption = "default",
 ) -> None:
-    """Map a BVH clip's arm, spine and head motion onto the robot's joints and write a clip file."""
+    """Map a BVH clip's arm, spine and head motion onto any robot's joints and write a clip file."""
     from masquerade.actions.clips import save_clip
     from masquerade.actions.retarget import retarget_bvh
     from masquerade.actions.robot import load_robot

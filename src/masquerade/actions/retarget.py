@@ -1,4 +1,4 @@
-"""Retargeting human motion capture (BVH) onto the robot's joints.
+"""Retargeting human motion capture (BVH) onto any robot's joints.
 
 A joint mapping, solved in closed form: the person's chest frame comes from the skeleton itself
 (up from hips to neck, left from right to left shoulder), so any BVH axes and units work. The
@@ -10,8 +10,12 @@ This closed form is exact for that arm, so it needs no iterative IK and cannot f
 The result is low-pass filtered, thinned to keyframes, clamped inside the joint limits, time-scaled
 to the velocity, acceleration and jerk limits, and any arm that touches the body is lifted clear.
 
-Robots that follow the default robot's joint names and sign conventions (see its URDF) can be
-retargeted; joints a robot lacks are skipped.
+The closed form needs the default robot's joints (names and sign conventions, see its URDF); any
+other robot is retargeted through the gestures' IK instead (`actions.capture`: where the hands, the
+gaze and the lean go, in body terms, solved by pink like the hand-described motions). Both work on
+the default robot, but the closed form stays there: it reproduces the person's arm directions
+exactly, where the IK only places the hands, and its clips play nearer the capture's speed (on the
+Bandai Namco bow, goodbyes and answer, time scale 1.1-1.8 against 1.2-3.4 by IK).
 """
 
 from __future__ import annotations
