@@ -12,7 +12,7 @@ import pytest
 
 from masquerade.actions.check import limit_problems
 from masquerade.actions.clips import Clip, load_clip
-from masquerade.actions.gestures import arm_chain
+from masquerade.actions.gestures import arm_chain, measure_body
 from masquerade.actions.library import load_library, sampled_collisions
 from masquerade.actions.retarget import retarget_bvh
 from masquerade.actions.robot import RobotModel, load_robot, robot_config_path
@@ -33,18 +33,11 @@ CASES = [
     ("tiago", "dataset-1_bye_happy_001.bvh"),
     ("tiago", "dataset-1_respond_normal_001.bvh"),
     ("g1", "dataset-1_bye_happy_001.bvh"),
-    pytest.param(
-        "g1",
-        "dataset-1_respond_normal_001.bvh",
-        marks=pytest.mark.xfail(
-            reason="seen on this branch: the straight-ahead variant's left wrist touches the hip as the "
-            "hand comes down at the end, and the library's arm lifting does not clear it",
-            strict=False,
-        ),
-    ),
+    ("g1", "dataset-1_respond_normal_001.bvh"),
 ]
-RAISED = 0.05  # m above the shoulder that counts as raised, for the person and for the robot
-DOWN = 0.2  # m below the shoulder: the person's hand is down, the robot's must not be raised
+# heights of a hand above its shoulder, in arm lengths (the person's or the robot's own)
+RAISED = 0.1  # raised, for the person and for the robot
+DOWN = -0.3  # the person's hand is down: the robot's must not be raised
 
 
 def with_override(robot: str, bvh: Path, folder: Path) -> Path:
@@ -58,23 +51,26 @@ def with_override(robot: str, bvh: Path, folder: Path) -> Path:
 
 
 def person_height(bvh: Path, side: str, times: np.ndarray) -> np.ndarray:
-    """At clip keyframe times (as authored): the person's hand above their shoulder (m; the capture's
-    y axis is up, in centimetres)."""
+    """At clip keyframe times (as authored): the person's hand above their shoulder, in their arm
+    lengths (the capture's y axis is up)."""
     capture = read_bvh(bvh)
     positions = capture.world_positions()
-    height = positions[:, capture.index(f"Hand_{side[0].upper()}"), 1]
-    shoulder = positions[:, capture.index(f"UpperArm_{side[0].upper()}"), 1]
+    shoulder, elbow, hand = (
+        positions[:, capture.index(f"{part}_{side[0].upper()}")] for part in ("UpperArm", "LowerArm", "Hand")
+    )
+    arm_length = np.linalg.norm(elbow[0] - shoulder[0]) + np.linalg.norm(hand[0] - elbow[0])
     frames = np.minimum(np.round(times / capture.frame_time).astype(int), capture.n_frames - 1)
-    return (height - shoulder)[frames] / 100
+    return (hand[:, 1] - shoulder[:, 1])[frames] / arm_length
 
 
 def robot_raised(robot: RobotModel, clip: Clip) -> dict[str, np.ndarray]:
     """At each keyframe, by side: is the robot's hand above its shoulder (the first joint of its arm)?"""
+    arm_length = measure_body(robot).arm_length
     raised = {}
     for side, hand in robot.hands.items():
         shoulder = robot.urdf.joint_map[arm_chain(robot, hand)[0]].child
         height = robot.link_positions(clip.keyframes, hand)[:, 2]
-        raised[side] = height > robot.link_positions(clip.keyframes, shoulder)[:, 2] + RAISED
+        raised[side] = height > robot.link_positions(clip.keyframes, shoulder)[:, 2] + RAISED * arm_length
     return raised
 
 
@@ -93,7 +89,7 @@ def test_a_bvh_override_raises_the_hand_the_person_raises(
     # the robot's hand on the person's side, or its only hand, goes up when the person's does
     side = CAPTURES[capture] if CAPTURES[capture] in robot.hands else next(iter(robot.hands))
     assert raised[side][person > RAISED].mean() > 0.8
-    assert not raised[side][person < -DOWN].any()
+    assert not raised[side][person < DOWN].any()
     for other in set(robot.hands) - {side}:
         assert not raised[other].any()  # the hand the person keeps down stays down
     problems = []

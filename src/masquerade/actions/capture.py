@@ -27,12 +27,13 @@ from pathlib import Path
 import numpy as np
 
 from masquerade.actions.clips import Clip
-from masquerade.actions.gestures import Gesture, GestureSolver, Hand, Key, measure_body
+from masquerade.actions.gestures import Body, Gesture, GestureSolver, Hand, Key, measure_body
 from masquerade.actions.retarget import chest_frames, keyframes_of, role_indices
 from masquerade.actions.robot import RobotModel
 from masquerade.bvh import BvhClip
 
 HANG_TO_RAISED = 1.0  # arm lengths a hand rises from hanging before it goes where the person's goes
+REACH = 0.9  # arm lengths from the shoulder a hand target goes at most
 
 
 def _in_units(
@@ -87,9 +88,8 @@ def body_terms(bvh: BvhClip, path: Path) -> dict[str, np.ndarray]:
     return terms
 
 
-def rest_hands(robot: RobotModel) -> dict[str, np.ndarray]:
+def rest_hands(robot: RobotModel, body: Body) -> dict[str, np.ndarray]:
     """Where each of the robot's hands is at its rest pose, in the gestures' units."""
-    body = measure_body(robot)
     return {
         side: _in_units(
             body.front.T @ robot.link_pose(robot.rest_pose, robot.hands[side])[:3, 3],
@@ -111,16 +111,44 @@ def hand_targets(person: np.ndarray, robot_rest: np.ndarray) -> np.ndarray:
     return person + (1.0 - raised) * (robot_rest - hanging)
 
 
+def within_reach(targets: np.ndarray, body: Body, side: str) -> np.ndarray:
+    """(F, 3) hand targets moved toward the robot's shoulder to at most `REACH` arm lengths from it:
+    the person leaning while reaching out puts a hand further from where their shoulder was at rest
+    than the robot's arm reaches, and the IK chasing an unreachable target swings the arm about."""
+    sign = 1.0 if side == "left" else -1.0
+    shoulder, half_width, length = body.shoulders[side], body.shoulder_width / 2, body.arm_length
+    offsets = np.column_stack(
+        [
+            targets[:, 0] * length,
+            body.midline + sign * targets[:, 1] * half_width - shoulder[1],
+            targets[:, 2] * length,
+        ]
+    )
+    distance = np.linalg.norm(offsets, axis=1, keepdims=True)
+    offsets *= np.minimum(1.0, REACH * length / np.maximum(distance, 1e-9))
+    return np.column_stack(
+        [
+            offsets[:, 0] / length,
+            sign * (offsets[:, 1] + shoulder[1] - body.midline) / half_width,
+            offsets[:, 2] / length,
+        ]
+    )
+
+
 def captured_gesture(bvh: BvhClip, path: Path, robot: RobotModel, name: str) -> Gesture:
     """The capture as a gesture for this robot: a keyframe at each thinned frame, every target given."""
     terms = body_terms(bvh, path)
-    rest = rest_hands(robot)
+    body = measure_body(robot)
+    rest = rest_hands(robot, body)
     sides = ["right", "left"]
     if len(rest) == 1 and np.ptp(terms["left"], axis=0).sum() > np.ptp(terms["right"], axis=0).sum():
         sides.reverse()
     # the robot's main hand is its right when it has one, as in the gestures
     robot_sides = sorted(rest, reverse=True)
-    hands = [hand_targets(terms[person], rest[own]) for person, own in zip(sides, robot_sides, strict=False)]
+    hands = [
+        within_reach(hand_targets(terms[person], rest[own]), body, own)
+        for person, own in zip(sides, robot_sides, strict=False)
+    ]
     columns = np.column_stack([terms["gaze"], terms["lean"], *hands])
     keep, rows = keyframes_of(columns, bvh.frame_rate)
 

@@ -13,9 +13,10 @@ to the velocity, acceleration and jerk limits, and any arm that touches the body
 The closed form needs the default robot's joints (names and sign conventions, see its URDF); any
 other robot is retargeted through the gestures' IK instead (`actions.capture`: where the hands, the
 gaze and the lean go, in body terms, solved by pink like the hand-described motions). Both work on
-the default robot, but the closed form stays there: it reproduces the person's arm directions
-exactly, where the IK only places the hands, and its clips play nearer the capture's speed (on the
-Bandai Namco bow, goodbyes and answer, time scale 1.1-1.8 against 1.2-3.4 by IK).
+the default robot (its bow and wave checks pass either way, at similar time scales), but the closed
+form stays there: it copies the person's whole arm pose in the chest frame exactly, where the IK only
+places the hands in the base frame (on the Bandai Namco bow the IK's hands are a median 21-26 cm
+from the closed form's, the bowing arms hanging from the rest shoulders rather than the leaning chest).
 """
 
 from __future__ import annotations
