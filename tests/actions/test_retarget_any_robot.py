@@ -10,6 +10,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from masquerade.actions.capture import body_terms
 from masquerade.actions.check import limit_problems
 from masquerade.actions.clips import Clip, load_clip
 from masquerade.actions.gestures import arm_chain, measure_body
@@ -127,3 +128,17 @@ def test_a_bad_bvh_is_one_input_error_line_on_any_robot(
     assert run_cli(["actions", "check", "--robot", str(config)]) == 1
     err = capsys.readouterr().err.strip()
     assert len(err.splitlines()) == 1 and "motion_overrides.wave_hand_big.bvh" in err and "stick.bvh" in err
+
+
+def test_the_person_is_read_in_body_terms(shared_data: Path) -> None:
+    """A bow leans the chest and drops the gaze further; a goodbye raises one hand above the shoulder
+    while the other hangs about an arm length below it, out beside the body."""
+    path = shared_data / MOCAP / "dataset-1_bow_normal_001.bvh"
+    bow = body_terms(read_bvh(path), path)
+    deepest = int(np.argmax(bow["lean"]))
+    assert bow["lean"][deepest] > 0.3 and bow["gaze"][deepest, 0] > bow["lean"][deepest]
+    assert abs(bow["lean"][-1]) < 0.1
+    path = shared_data / MOCAP / "dataset-1_bye_happy_001.bvh"
+    bye = body_terms(read_bvh(path), path)
+    assert bye["right"][:, 2].max() > 0.1
+    assert np.all(bye["left"][:, 2] < -0.8) and np.all(bye["left"][:, 1] > 1.0)
