@@ -126,13 +126,7 @@ def within_reach(targets: np.ndarray, body: Body, side: str) -> np.ndarray:
     )
     distance = np.linalg.norm(offsets, axis=1, keepdims=True)
     offsets *= np.minimum(1.0, REACH * length / np.maximum(distance, 1e-9))
-    return np.column_stack(
-        [
-            offsets[:, 0] / length,
-            sign * (offsets[:, 1] + shoulder[1] - body.midline) / half_width,
-            offsets[:, 2] / length,
-        ]
-    )
+    return _in_units(offsets + shoulder, shoulder, body.midline, length, body.shoulder_width, side)
 
 
 def captured_gesture(bvh: BvhClip, path: Path, robot: RobotModel, name: str) -> Gesture:
