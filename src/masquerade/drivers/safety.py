@@ -31,6 +31,7 @@ import math
 from collections import Counter
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
+from typing import NamedTuple
 
 from masquerade.actions.commands import FaceCommand, JointCommand, JointSpec
 
@@ -81,20 +82,39 @@ class LimitViolation:
 ViolationCallback = Callable[[LimitViolation], None]
 
 
-@dataclass(frozen=True, slots=True)
-class _Joint:
-    """One joint of a checked command: where it goes, at what speed over its step (implied by the
-    positions), and the velocity and acceleration the forwarded command declares."""
-
-    name: str
-    position: float
-    velocity: float
-    declared_velocity: float
-    declared_acceleration: float
-
-
 def _clamp(value: float, low: float, high: float) -> float:
     return min(max(value, low), high)
+
+
+class _Limits(NamedTuple):
+    """One joint's limits as the per-command checks compare them, worked out once per guard (a
+    command is checked every control tick: the products are not recomputed for every joint). A
+    tuple, so that the loop over a command's joints unpacks it at once."""
+
+    lower: float
+    upper: float
+    slack: float  # rounding allowed past a position limit
+    max_velocity: float
+    max_acceleration: float
+    declared_velocity: float  # the most a command may declare (rounding allowed)
+    declared_acceleration: float
+    step_velocity: float  # the most a step between commands may imply (sampling allowed)
+    step_acceleration: float
+
+    @classmethod
+    def of(cls, spec: JointSpec) -> _Limits:
+        vmax, amax = spec.max_velocity, spec.max_acceleration
+        return cls(
+            spec.lower,
+            spec.upper,
+            ROUNDING * max(1.0, spec.upper - spec.lower),
+            vmax,
+            amax,
+            vmax * (1.0 + ROUNDING),
+            amax * (1.0 + ROUNDING),
+            vmax * (1.0 + TOLERANCE),
+            amax * (1.0 + TOLERANCE),
+        )
 
 
 class LimitGuard:
@@ -130,8 +150,13 @@ class LimitGuard:
         self.counts: Counter[str] = Counter()
         self.limited = 0
         self.rejected = 0
-        self._position = {spec.name: float(p) for spec, p in zip(joints, rest, strict=True)}
-        self._velocity = dict.fromkeys(self.joints, 0.0)
+        self._names = tuple(self.joints)
+        self._limits = [_Limits.of(spec) for spec in joints]
+        # The robot's state per joint, in the order of `joints`; commands name their joints, and the
+        # joint indices of each list of names seen are kept (a driver sends the same few lists).
+        self._position = [float(p) for p in rest]
+        self._velocity = [0.0] * len(joints)
+        self._indices: dict[tuple[str, ...], tuple[int, ...]] = {}
         self._stamp: float | None = None  # the last forwarded command's own time
         self._timeline: float | None = None  # its time on the execution timeline
         self._arrival: float | None = None  # the clock when it was forwarded
@@ -153,7 +178,8 @@ class LimitGuard:
 
     def check(self, command: JointCommand) -> JointCommand | None:
         """The command as it may be forwarded (itself, or the limited move toward it), or None."""
-        if not self._valid(command):
+        indices = self._valid(command)
+        if indices is None:
             return None
         t = command.t
         now = self.clock() if self.clock is not None else t
@@ -168,9 +194,8 @@ class LimitGuard:
             if ahead > LEAP:
                 self._reject(t, "", "leap", ahead, LEAP)
                 return None
-        silent = self._arrival is None or now - self._arrival > HOLD
-        if silent:
-            self._velocity = dict.fromkeys(self._velocity, 0.0)  # the robot stands still after a silence
+        if self._arrival is None or now - self._arrival > HOLD:
+            self._velocity = [0.0] * len(self._velocity)  # the robot stands still after a silence
         # the time this command gets: its stamp's step (at most HOLD), on a timeline that follows the
         # stamps but is kept within JITTER of the clock, so commands neither bank time that passed
         # without them (a burst after a gap) nor run ahead of the clock
@@ -180,46 +205,70 @@ class LimitGuard:
         else:
             base = max(self._timeline, now - step - JITTER)
         dt = max(0.0, min(base + step, now + JITTER) - base)
-        joints, violation = self._limited(command, dt)
+        if len(indices) < len(self._velocity):
+            velocity = [0.0] * len(self._velocity)  # joints a command leaves out hold still
+            for i in indices:
+                velocity[i] = self._velocity[i]
+            self._velocity = velocity
+        forwarded, violation = self._limited(command, indices, dt)
         self._timeline, self._stamp, self._arrival = base + dt, t, now
-        for name in self.joints.keys() - set(command.names):
-            self._velocity[name] = 0.0  # joints a command leaves out hold still
-        for joint in joints:
-            self._position[joint.name], self._velocity[joint.name] = joint.position, joint.velocity
         if violation is not None:
             self.limited += 1
             self._report(violation)
-        forwarded = JointCommand(
-            t,
-            command.names,
-            tuple(joint.position for joint in joints),
-            tuple(joint.declared_velocity for joint in joints) if command.velocities else (),
-            tuple(joint.declared_acceleration for joint in joints) if command.accelerations else (),
-        )
-        return command if forwarded == command else forwarded  # unchanged, or limited (or rounded)
+        return forwarded
 
-    def _valid(self, command: JointCommand) -> bool:
-        """The structural and static checks: a command failing one is refused whole."""
+    def _valid(self, command: JointCommand) -> tuple[int, ...] | None:
+        """The joint indices of the command's names, or None when it fails a structural or static
+        check (and is refused whole). A command within every limit is accepted in one pass; any
+        other is judged check by check (`_refuse`), so the first problem is the one reported."""
+        indices = self._indices.get(command.names)
+        n = len(command.names)
+        if (
+            indices is None
+            or len(command.positions) != n
+            or len(command.velocities) not in (0, n)
+            or len(command.accelerations) not in (0, n)
+            or not math.isfinite(command.t)
+        ):
+            return self._refuse(command)
+        limits = self._limits
+        # the comparisons fail for NaN and infinities too: a non-finite value is judged by `_refuse`
+        for i, position in zip(indices, command.positions, strict=True):
+            joint = limits[i]
+            if not joint.lower - joint.slack <= position <= joint.upper + joint.slack:
+                return self._refuse(command)
+        for i, velocity in zip(indices, command.velocities, strict=False):
+            cap = limits[i].declared_velocity
+            if not -cap <= velocity <= cap:
+                return self._refuse(command)
+        for i, acceleration in zip(indices, command.accelerations, strict=False):
+            cap = limits[i].declared_acceleration
+            if not -cap <= acceleration <= cap:
+                return self._refuse(command)
+        return indices
+
+    def _refuse(self, command: JointCommand) -> tuple[int, ...] | None:
+        """Each check in turn, reporting the first failed one; the indices when none fails."""
         t = command.t
         n = len(command.names)
         if len(command.positions) != n or len(command.velocities) not in (0, n):
             self._reject(t, "", "malformed", float(len(command.positions)), float(n))
-            return False
+            return None
         if len(command.accelerations) not in (0, n) or len(set(command.names)) != n:
             self._reject(t, "", "malformed", float(len(command.accelerations)), float(n))
-            return False
+            return None
         if not math.isfinite(t):
             self._reject(t, "", "not_finite", t, 0.0)
-            return False
+            return None
         for name in command.names:
             if name not in self.joints:
                 self._reject(t, name, "unknown_joint", math.nan, math.nan)
-                return False
+                return None
         for values in (command.positions, command.velocities, command.accelerations):
             for name, value in zip(command.names, values, strict=False):
                 if not math.isfinite(value):
                     self._reject(t, name, "not_finite", value, 0.0)
-                    return False
+                    return None
         for i, name in enumerate(command.names):
             spec = self.joints[name]
             slack = ROUNDING * max(1.0, spec.upper - spec.lower)
@@ -228,67 +277,95 @@ class LimitGuard:
                 self._reject(
                     t, name, "position", position, spec.upper if position > spec.upper else spec.lower
                 )
-                return False
+                return None
             for kind, values, limit in (
                 ("velocity", command.velocities, spec.max_velocity),
                 ("acceleration", command.accelerations, spec.max_acceleration),
             ):
                 if values and abs(values[i]) > limit * (1.0 + ROUNDING):
                     self._reject(t, name, kind, values[i], limit)
-                    return False
-        return True
+                    return None
+        indices = self._indices[command.names] = tuple(map(self._names.index, command.names))
+        return indices
 
-    def _limited(self, command: JointCommand, dt: float) -> tuple[list[_Joint], LimitViolation | None]:
-        """Every joint as forwarded, and the first violation, if any: a joint whose step fits its
-        limits keeps its command; the others take the limit-respecting move toward it."""
-        out: list[_Joint] = []
+    def _limited(
+        self, command: JointCommand, indices: tuple[int, ...], dt: float
+    ) -> tuple[JointCommand, LimitViolation | None]:
+        """The command as forwarded, and the first violation, if any: a joint whose step fits its
+        limits keeps its command; the others take the limit-respecting move toward it. The robot's
+        state follows the forwarded command."""
+        limits, state, speeds = self._limits, self._position, self._velocity
+        declares_v, declares_a = bool(command.velocities), bool(command.accelerations)
+        positions: list[float] = []
+        velocities: list[float] = []
+        accelerations: list[float] = []
         first: LimitViolation | None = None
-        for i, name in enumerate(command.names):
-            spec = self.joints[name]
-            target = _clamp(command.positions[i], spec.lower, spec.upper)  # rounding only (checked above)
-            start, previous = self._position[name], self._velocity[name]
-            vmax, amax = spec.max_velocity, spec.max_acceleration  # declared values: rounding only
-            declared_v = _clamp(command.velocities[i], -vmax, vmax) if command.velocities else 0.0
-            declared_a = _clamp(command.accelerations[i], -amax, amax) if command.accelerations else 0.0
+        for k, i in enumerate(indices):
+            lower, upper, slack, vmax, amax, _, _, step_v, step_a = limits[i]
+            # declared values past a limit are past it by rounding only (checked above): clamped
+            target = command.positions[k]
+            if not lower <= target <= upper:
+                target = _clamp(target, lower, upper)
+            declared_v = command.velocities[k] if declares_v else 0.0
+            if not -vmax <= declared_v <= vmax:
+                declared_v = _clamp(declared_v, -vmax, vmax)
+            declared_a = command.accelerations[k] if declares_a else 0.0
+            if not -amax <= declared_a <= amax:
+                declared_a = _clamp(declared_a, -amax, amax)
+            start, previous = state[i], speeds[i]
             if dt > 0:
                 velocity = (target - start) / dt
-                over_v = abs(velocity) - spec.max_velocity * (1.0 + TOLERANCE)
-                over_a = abs(velocity - previous) - spec.max_acceleration * (1.0 + TOLERANCE) * dt
+                over_v = abs(velocity) - step_v
+                over_a = abs(velocity - previous) - step_a * dt
                 if over_v <= 1e-9 and over_a <= 1e-9:
-                    out.append(_Joint(name, target, velocity, declared_v, declared_a))
+                    state[i], speeds[i] = target, velocity
+                    positions.append(target)
+                    velocities.append(declared_v)
+                    accelerations.append(declared_a)
                     continue
                 kind, value, limit = (
-                    ("velocity", velocity, spec.max_velocity)
+                    ("velocity", velocity, vmax)
                     if over_v > 1e-9
-                    else ("acceleration", (velocity - previous) / dt, spec.max_acceleration)
+                    else ("acceleration", (velocity - previous) / dt, amax)
                 )
-            elif abs(target - start) <= ROUNDING * max(1.0, spec.upper - spec.lower):
-                out.append(_Joint(name, start, previous, declared_v, declared_a))
+            elif abs(target - start) <= slack:
+                positions.append(start)
+                velocities.append(declared_v)
+                accelerations.append(declared_a)
                 continue
             else:  # a command with no time at all (a burst): the robot cannot move
-                kind, value, limit = "velocity", math.inf, spec.max_velocity
+                kind, value, limit = "velocity", math.inf, vmax
             if first is None:
-                first = LimitViolation(command.t, name, kind, value, limit, "limited")
-            position, velocity = self._move_toward(spec, start, previous, target, dt)
-            acceleration = _clamp((velocity - previous) / dt, -amax, amax) if dt > 0 else 0.0
-            out.append(_Joint(name, position, velocity, velocity, acceleration))
-        return out, first
+                first = LimitViolation(command.t, self._names[i], kind, value, limit, "limited")
+            position, velocity = self._move_toward(limits[i], start, previous, target, dt)
+            state[i], speeds[i] = position, velocity
+            positions.append(position)
+            velocities.append(velocity)
+            accelerations.append(_clamp((velocity - previous) / dt, -amax, amax) if dt > 0 else 0.0)
+        forwarded = (
+            tuple(positions),
+            tuple(velocities) if declares_v else (),
+            tuple(accelerations) if declares_a else (),
+        )
+        if forwarded == (command.positions, command.velocities, command.accelerations):
+            return command, first  # unchanged (or changed by no more than rounding)
+        return JointCommand(command.t, command.names, *forwarded), first
 
     @staticmethod
     def _move_toward(
-        spec: JointSpec, start: float, velocity: float, target: float, dt: float
+        joint: _Limits, start: float, velocity: float, target: float, dt: float
     ) -> tuple[float, float]:
         """One step of dt from (start, velocity) toward target: velocity and acceleration at most
         their maxima, and no faster than lets the joint brake to a stop at the target."""
         if dt <= 0:
             return start, velocity
         error = target - start
-        braking = math.sqrt(2.0 * spec.max_acceleration * abs(error))
+        braking = math.sqrt(2.0 * joint.max_acceleration * abs(error))
         wanted = math.copysign(min(abs(error) / dt, braking), error)
-        low = max(-spec.max_velocity, velocity - spec.max_acceleration * dt)
-        high = min(spec.max_velocity, velocity + spec.max_acceleration * dt)
+        low = max(-joint.max_velocity, velocity - joint.max_acceleration * dt)
+        high = min(joint.max_velocity, velocity + joint.max_acceleration * dt)
         step = _clamp(wanted, min(low, high), max(low, high))
-        position = _clamp(start + step * dt, spec.lower, spec.upper)
+        position = _clamp(start + step * dt, joint.lower, joint.upper)
         return position, (position - start) / dt
 
     def check_face(self, face: FaceCommand) -> FaceCommand | None:
