@@ -98,7 +98,8 @@ class BehaviorEngine:
             # at now) and the initial trigger (a person in view on the first frame is answered).
             self._pending = PERSON
         elif self._pending is None:
-            if observation != self.observation:
+            # perception hands over the same object for the same observation: == only when it does not
+            if observation is not self.observation and observation != self.observation:
                 self._pending = OBSERVATION
             elif t - self._last_query_t >= self.config.idle_timeout:
                 self._pending = IDLE
@@ -125,7 +126,8 @@ class BehaviorEngine:
             reason = f"{_TRIGGER_TEXT[trigger]}: {who}, {self.observation.key} → {chosen.name}"
             if len(row) > 1:
                 reason += f" (p={row[chosen.name]:.2f})"
-        if chosen != previous or trigger == INITIAL:
+        # the states are the database's own, told apart by name (pydantic's == compares every field)
+        if chosen.name != previous.name or trigger == INITIAL:
             self._last_change_t = t
         self.state = chosen
         self._pending = None
@@ -146,6 +148,8 @@ class BehaviorEngine:
         if len(row) == 1:
             return next(iter(row))
         penalty = self.config.repetition_penalty
+        if penalty == 0.0:  # no weight lost to repeats: the row's own probabilities
+            return self.rng.choices(list(row), weights=list(row.values()))[0]
         weights = [
             p * (1.0 - penalty) ** sum(m == self._states[name].motion for m in self._recent)
             for name, p in row.items()

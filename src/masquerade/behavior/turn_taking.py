@@ -91,27 +91,30 @@ class TurnTaking:
         best = -math.inf
         current_score = -math.inf
         tracks = self._tracks
+        memory, cap = config.memory, config.max_curiosity
+        log_floor, log_increase = self._log_floor, self._log_increase
         for guest in guests:
-            track = tracks.get(guest.id)
+            guest_id = guest.id
+            track = tracks.get(guest_id)
             if track is None:
-                track = tracks[guest.id] = _Track()
-            elif t - track.last_seen > config.memory:
+                track = tracks[guest_id] = _Track()
+            elif t - track.last_seen > memory:
                 track.log_multiplier = 0.0
             track.last_seen = t
             curiosity = max(guest.curiosity, 0.0)
-            if guest.id == current:
-                track.log_multiplier -= dt * math.log(config.decrease_rate(curiosity))
+            log_multiplier = track.log_multiplier
+            if guest_id == current:
+                log_multiplier -= dt * math.log(config.decrease_rate(curiosity))
             else:
-                track.log_multiplier += dt * self._log_increase
+                log_multiplier += dt * log_increase
             if curiosity > 0.0:
-                ceiling = math.log(config.max_curiosity / curiosity)
-                track.log_multiplier = min(track.log_multiplier, max(ceiling, self._log_floor))
-            track.log_multiplier = max(track.log_multiplier, self._log_floor)
-            track.refined = min(curiosity * math.exp(track.log_multiplier), config.max_curiosity)
-            if guest.id == current:
-                current_score = track.refined
-            if track.refined > best:
-                best, best_id = track.refined, guest.id
+                log_multiplier = min(log_multiplier, max(math.log(cap / curiosity), log_floor))
+            log_multiplier = track.log_multiplier = max(log_multiplier, log_floor)
+            refined = track.refined = min(curiosity * math.exp(log_multiplier), cap)
+            if guest_id == current:
+                current_score = refined
+            if refined > best:
+                best, best_id = refined, guest_id
         if current_score > -math.inf:
             held = t - self._turn_start < config.min_turn
             needed = config.interrupt_ratio if held else config.switch_margin
