@@ -40,6 +40,16 @@ class RobotState:
 
     def after(self, command: JointCommand) -> RobotState:
         """This state with the command's joints set; joints the command leaves out keep their values."""
+        if command.names == self.names:  # every joint, in order: what a driver is sent each tick
+            zeros = (0.0,) * len(self.names)
+            return RobotState(
+                command.t,
+                self.names,
+                tuple(command.positions),
+                tuple(command.velocities) or zeros,
+                tuple(command.accelerations) or zeros,
+                self.face,
+            )
         index = {name: i for i, name in enumerate(self.names)}
         positions, velocities, accelerations = (
             list(self.positions),
