@@ -59,10 +59,11 @@ class Skeleton:
     def from_points(cls, id: str | None, points: Iterable[tuple[str, Iterable[float]]]) -> Skeleton:
         """Build from (name, xyz) pairs, dropping any point that is not three finite numbers."""
         kept: dict[str, Point] = {}
+        isfinite = math.isfinite
         for name, xyz in points:
-            values = tuple(float(v) for v in xyz)
-            if len(values) == 3 and all(math.isfinite(v) for v in values):
-                kept[name] = (values[0], values[1], values[2])
+            values = tuple(map(float, xyz))
+            if len(values) == 3 and isfinite(values[0]) and isfinite(values[1]) and isfinite(values[2]):
+                kept[name] = values
         return cls(id, MappingProxyType(kept))
 
     def anchor(self) -> Point | None:

@@ -353,7 +353,8 @@ class SimSource:
             if noise.sigma > 0:
                 xyz = xyz + rng.normal(0.0, noise.sigma, xyz.shape)
             keep = rng.random(len(names)) >= noise.dropout if noise.dropout > 0 else np.ones(len(names), bool)
-            kept = [(n, p) for n, p, k in zip(names, xyz, keep, strict=True) if k]
+            # rows as lists of floats: numpy's scalars would cost from_points a conversion each
+            kept = [(n, p) for n, p, k in zip(names, xyz.tolist(), keep, strict=True) if k]
             skeletons.append(Skeleton.from_points(body.id if self.scenario.report_ids else None, kept))
         return Frame(t, tuple(skeletons))
 
