@@ -30,6 +30,7 @@ from masquerade.perception.config import PerceptionConfig
 from masquerade.perception.skeleton import Point
 
 HANDS = ("left", "right")
+_HAND_KEYPOINTS = tuple((f"{side}_wrist", f"{side}_elbow", f"{side}_hand") for side in HANDS)
 
 __all__ = ["Features", "PerceptionConfig", "PersonFeatures", "gaze_function", "hysteresis"]
 
@@ -134,12 +135,11 @@ def _torso(kp: Mapping[str, Point]) -> Point | None:
     return kp.get("neck") or kp.get("nose")
 
 
-def _wave_reference(kp: Mapping[str, Point], side: str) -> Point | None:
+def _wave_reference(kp: Mapping[str, Point], elbow: Point | None) -> Point | None:
     """The body point a wave is measured against: the elbow the forearm turns about, else the torso.
 
     Relative motion, so that walking past or bowing (the whole arm moving with the body) is no wave.
     """
-    elbow = kp.get(f"{side}_elbow")
     if elbow is not None:
         return elbow
     if "neck" in kp:
@@ -216,29 +216,29 @@ class PersonFeatures:
                 self._gaze = hysteresis(g, c.gaze_threshold, c.gaze_band, self._gaze)
                 seen[1] = t
 
-        for i, side in enumerate(HANDS):
-            wrist = kp.get(f"{side}_wrist")
+        for i, (wrist_key, elbow_key, hand_key) in enumerate(_HAND_KEYPOINTS):
+            wrist = kp.get(wrist_key)
             if wrist is None:
                 continue
+            elbow = kp.get(elbow_key)
             if nose is not None:
-                self._raised[i] = self._raise_test(wrist, kp.get(f"{side}_elbow"), nose, self._raised[i])
+                self._raised[i] = self._raise_test(wrist, elbow, nose, self._raised[i])
                 seen[2 + i] = t
-            reference = _wave_reference(kp, side)
+            reference = _wave_reference(kp, elbow)
             if reference is not None:
                 # The hand when the source has it (a wave turns the hand about the wrist), else the wrist.
-                moving = kp.get(f"{side}_hand") or wrist
+                moving = kp.get(hand_key) or wrist
                 relative = (moving[0] - reference[0], moving[1] - reference[1], moving[2] - reference[2])
                 self._update_hand_speed(i, t, relative)
                 seen[4 + i] = t
 
         self._expire(t)
-        raised = self._raised
-        waving = [raised[i] and self._hand_waving[i] for i in range(2)]
+        raised, waving = self._raised, self._hand_waving
         return Features(
             raised_hands=raised[0] + raised[1],
             close=self._close,
             gaze=self._gaze,
-            waving=waving[0] or waving[1],
+            waving=(raised[0] and waving[0]) or (raised[1] and waving[1]),
             approaching=self._approaching,
             distance=self._distance,
             hands_raised=(raised[0], raised[1]),
@@ -322,6 +322,8 @@ class PersonFeatures:
         """Fall back to the defaults for measures not computed for longer than hold_seconds."""
         limit = t - self._config.hold_seconds
         seen = self._seen
+        if min(seen) >= limit:
+            return  # everything measured recently (the usual frame)
         if seen[0] < limit:
             self._close, self._distance = False, math.inf
             self._depth.reset()
