@@ -73,7 +73,8 @@ class ActionPlayer:
         self._now = t
         position, velocity, acceleration = self.state(t)
         # a last guard: the planner and the library checks keep commands inside; this never moves one
-        position = np.clip(position, self.robot.lower, self.robot.upper)
+        # (np.clip's wrapper costs more than the two ufuncs it runs, every control tick)
+        position = np.minimum(np.maximum(position, self.robot.lower), self.robot.upper)
         return JointCommand(
             t=t,
             names=self.robot.joint_names,

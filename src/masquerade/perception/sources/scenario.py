@@ -251,7 +251,7 @@ class _Body:
     def present(self, t: float) -> bool:
         return self.enter <= t < self.exit
 
-    def keypoints(self, t: float) -> dict[str, np.ndarray]:
+    def keypoints(self, t: float) -> dict[str, tuple[float, float, float]]:
         s = self.scale
         walk = next((w for w in self.walks if w.start <= t < w.end), None)
         if walk is not None:
@@ -306,7 +306,7 @@ class _Body:
             local[f"{side}_hand"] = _lerp(wrist, elbow, -_HAND_LENGTH / forearm)  # on along the forearm
         cos, sin = math.cos(yaw), math.sin(yaw)
         return {
-            name: np.array((x + s * (cos * px - sin * py), y + s * (sin * px + cos * py), s * pz))
+            name: (x + s * (cos * px - sin * py), y + s * (sin * px + cos * py), s * pz)
             for name, (px, py, pz) in local.items()
         }
 
@@ -349,7 +349,7 @@ class SimSource:
                 continue
             points = body.keypoints(t)
             names = list(points)
-            xyz = np.stack([points[n] for n in names])
+            xyz = np.array([points[n] for n in names])
             if noise.sigma > 0:
                 xyz = xyz + rng.normal(0.0, noise.sigma, xyz.shape)
             keep = rng.random(len(names)) >= noise.dropout if noise.dropout > 0 else np.ones(len(names), bool)
