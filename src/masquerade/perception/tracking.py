@@ -71,7 +71,8 @@ def _pair(
     if heights is not None:
         cost[np.abs(np.subtract.outer(np.asarray(heights[0]), np.asarray(heights[1]))) > height_gate] = _FAR
     r, c = linear_sum_assignment(cost)
-    return [(int(i), int(j)) for i, j in zip(r, c, strict=True) if cost[i, j] < _FAR]
+    pairs = zip(r.tolist(), c.tolist(), cost[r, c].tolist(), strict=True)  # Python numbers: no numpy scalars
+    return [(i, j) for i, j, pair_cost in pairs if pair_cost < _FAR]
 
 
 def _pair_one(
