@@ -269,23 +269,22 @@ class LimitGuard:
                 if not math.isfinite(value):
                     self._reject(t, name, "not_finite", value, 0.0)
                     return None
-        for i, name in enumerate(command.names):
-            spec = self.joints[name]
-            slack = ROUNDING * max(1.0, spec.upper - spec.lower)
-            position = command.positions[i]
-            if not spec.lower - slack <= position <= spec.upper + slack:
-                self._reject(
-                    t, name, "position", position, spec.upper if position > spec.upper else spec.lower
-                )
+        indices = tuple(map(self._names.index, command.names))
+        for k, (i, name) in enumerate(zip(indices, command.names, strict=True)):
+            joint = self._limits[i]
+            position = command.positions[k]
+            if not joint.lower - joint.slack <= position <= joint.upper + joint.slack:
+                limit = joint.upper if position > joint.upper else joint.lower
+                self._reject(t, name, "position", position, limit)
                 return None
-            for kind, values, limit in (
-                ("velocity", command.velocities, spec.max_velocity),
-                ("acceleration", command.accelerations, spec.max_acceleration),
+            for kind, values, cap, limit in (
+                ("velocity", command.velocities, joint.declared_velocity, joint.max_velocity),
+                ("acceleration", command.accelerations, joint.declared_acceleration, joint.max_acceleration),
             ):
-                if values and abs(values[i]) > limit * (1.0 + ROUNDING):
-                    self._reject(t, name, kind, values[i], limit)
+                if values and abs(values[k]) > cap:
+                    self._reject(t, name, kind, values[k], limit)
                     return None
-        indices = self._indices[command.names] = tuple(map(self._names.index, command.names))
+        self._indices[command.names] = indices
         return indices
 
     def _limited(
