@@ -176,6 +176,12 @@ class LimitGuard:
             return False
         return self.clock() - self._arrival > HOLD
 
+    def stopped(self, names: Sequence[str]) -> None:
+        """These joints were stopped by the driver (a base told to stand still): the next command
+        is judged from rest for them."""
+        for name in names:
+            self._velocity[self._names.index(name)] = 0.0
+
     def check(self, command: JointCommand) -> JointCommand | None:
         """The command as it may be forwarded (itself, or the limited move toward it), or None."""
         indices = self._valid(command)
