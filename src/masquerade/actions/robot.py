@@ -386,9 +386,11 @@ class RobotModel:
         coal = require_extra("coal", "robot", "the action library")
         for shape in geometry.geometryObjects:
             if isinstance(shape.geometry, coal.BVHModelBase):
-                # a mesh's convex hull: twice as fast to test as the triangles, and on the safe side
-                shape.geometry.buildConvexRepresentation(False)
-                shape.geometry = shape.geometry.convex
+                # a mesh's convex hull (qhull): faster to test than the triangles, on the safe side, and
+                # with smooth distances for the IK's collision barrier. Not buildConvexRepresentation:
+                # its hulls answer differently with the previous query (missing half the contacts)
+                vertices = list(np.asarray(shape.geometry.vertices()))
+                shape.geometry = coal.ConvexBase.convexHull(vertices, False, "")
         allowed = {frozenset(pair) for pair in self.config.allowed_collisions}
         parents = model.parents
         objects = geometry.geometryObjects
