@@ -17,7 +17,7 @@ from masquerade.drivers.cli import app as drivers_app
 from masquerade.errors import MasqueradeError
 from masquerade.evaluation.cli import bench, evaluate, metrics, soak, study_app
 from masquerade.events import DecisionEvent, Event, WarningEvent, WatchdogEvent
-from masquerade.perception.cli import PoseModelOption, pose_model_app, record
+from masquerade.perception.cli import MaxPeopleOption, PoseModelOption, pose_model_app, record
 from masquerade.persona.cli import infuse_command, persona_test_command, personas_command
 from masquerade.registry import Registry
 
@@ -256,6 +256,7 @@ def run(
         ),
     ] = False,
     pose_model: PoseModelOption = None,
+    max_people: MaxPeopleOption = None,
     assume_rest: AssumeRestOption = False,
 ) -> None:
     """The real thing: a pose source, a persona and a robot driver on the wall clock."""
@@ -271,6 +272,7 @@ def run(
         clock=clock,
         robot=robot,
         pose_model=pose_model,
+        max_people=max_people,
         assume_rest=assume_rest,
     )
     console = RunConsole()

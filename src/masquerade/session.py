@@ -18,7 +18,7 @@ import numpy as np
 from masquerade.actions.library import ActionLibrary, load_library
 from masquerade.drivers.registry import open_driver
 from masquerade.events import EventBus, WarningEvent
-from masquerade.perception.sources import PoseSource, open_source
+from masquerade.perception.sources import PoseSource, open_source, pose_options
 from masquerade.persona.presets import load_persona
 from masquerade.runtime import Clock, Runtime, RuntimeConfig
 from masquerade.vocabulary import Vocabulary, default_vocabulary
@@ -39,6 +39,7 @@ def open_runtime(
     library: ActionLibrary | None = None,
     source_name: str | None = None,
     pose_model: Path | None = None,
+    max_people: int | None = None,
     assume_rest: bool = False,
 ) -> Runtime:
     """The runtime of one session.
@@ -73,7 +74,7 @@ def open_runtime(
             rng=np.random.default_rng(seed),
             camera=camera.pose(),
             horizontal_fov=None if camera.horizontal_fov is None else math.radians(camera.horizontal_fov),
-            **({"pose_model": pose_model} if pose_model is not None else {}),
+            **pose_options(pose_model, max_people),
         )
     return Runtime(
         source=source,

@@ -77,8 +77,8 @@ def test_bench_json_gives_every_figure(run_cli, shared_data):
     assert one_at_a_time["median_seconds"] >= 0.2 * one_at_a_time["median_calls"]  # each answer takes 200 ms
     mediapipe = figures["mediapipe"]
     if mediapipe["available"]:
-        assert mediapipe["ms_per_frame_1"] > 0 and mediapipe["ms_per_frame_4"] > 0
-        assert mediapipe["found_1"] == 1  # the photo's one person
+        assert all(mediapipe[f"ms_per_frame_{people}"] > 0 for people in ("1", "1_default", "4"))
+        assert mediapipe["found_1"] == mediapipe["found_1_default"] == 1  # the photo's one person
     else:
         assert "install masquerade[camera]" in mediapipe["reason"] or "no pose model" in mediapipe["reason"]
     printed = io.StringIO()

@@ -16,11 +16,14 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from tests.conftest import CliRunner
 
 from masquerade.cli import main
+from masquerade.errors import InputError
 from masquerade.perception.config import PerceptionConfig
 from masquerade.perception.engine import Perception
 from masquerade.perception.features import PersonFeatures
+from masquerade.perception.formats.jsonl import read_recording
 from masquerade.perception.sources import open_source
 from masquerade.vocabulary import NOBODY, Observation
 
@@ -120,6 +123,43 @@ def test_an_empty_scene_reads_as_nobody(tmp_path: Path, model: Path) -> None:
         source.close()
     assert frame is not None and frame.skeletons == ()
     assert Perception().update(frame) == ()
+
+
+@pytest.mark.parametrize("max_people", [1, 2])
+def test_the_camera_tracks_at_most_the_people_asked_for(
+    shared_data: Path, model: Path, tmp_path: Path, max_people: int
+) -> None:
+    """Two people side by side (the photo and its mirror image), recorded with --max-people."""
+    import cv2
+
+    photo = cv2.imread(str(shared_data / "video" / "tfjs_pose.jpg"))
+    two = tmp_path / "two.png"
+    cv2.imwrite(str(two), np.hstack([photo, photo[:, ::-1]]))
+    recording = tmp_path / "two.jsonl"
+    with pytest.raises(SystemExit) as done:
+        main(
+            [
+                "record",
+                f"video:{two}",
+                "-o",
+                str(recording),
+                "--pose-model",
+                str(model),
+                "--max-people",
+                f"{max_people}",
+            ]
+        )
+    assert done.value.code == 0
+    (frame,) = read_recording(recording)
+    assert len(frame.skeletons) == max_people
+
+
+def test_max_people_below_one_is_refused(run_cli: CliRunner, shared_data: Path, model: Path) -> None:
+    video = shared_data / "video" / "tfjs_pose.jpg"
+    code, _, err = run_cli(["observe", f"video:{video}", "--pose-model", str(model), "--max-people", "0"])
+    assert code != 0 and "--max-people" in err
+    with pytest.raises(InputError, match="max people must be at least 1, got 0"):
+        open_source(f"video:{video}", pose_model=model, max_people=0)
 
 
 @pytest.mark.slow

@@ -12,7 +12,14 @@ import typer
 
 from masquerade.cli_support import echo_json
 from masquerade.io import InputError, atomic_write_text
-from masquerade.perception.cli import PoseModelOption, SecondsOption, SourceArgument, source_frames
+from masquerade.perception.cli import (
+    MaxPeopleOption,
+    PoseModelOption,
+    SecondsOption,
+    SourceArgument,
+    source_frames,
+)
+from masquerade.perception.sources import pose_options
 
 
 class DrawingFormat(StrEnum):
@@ -98,6 +105,7 @@ def observe(
     as_json: Annotated[bool, typer.Option("--json", help="One JSON object per frame.")] = False,
     seconds: SecondsOption = None,
     pose_model: PoseModelOption = None,
+    max_people: MaxPeopleOption = None,
 ) -> None:
     """Print, per frame and person, the observation, the curiosity and the person of interest."""
     from masquerade.behavior.turn_taking import TurnTaking
@@ -105,7 +113,7 @@ def observe(
 
     perception = Perception()
     turns = TurnTaking()
-    for frame in source_frames(source, seconds, pose_model):
+    for frame in source_frames(source, seconds, pose_options(pose_model, max_people)):
         guests = perception.update(frame)
         interest = turns.update(frame.t, guests)
         people = [

@@ -3,7 +3,7 @@
 Figures: behaviour engine step per guest (1, 10, 100 guests), perception per person (1, 10, 100
 people), one full-robot transition solve, simulation speed (× real time) with 1 and 10 visitors,
 persona infusion calls and seconds against a local OpenAI-compatible server (both modes), and
-MediaPipe pose frames per second when mediapipe and its pose model are installed (the model is
+MediaPipe pose milliseconds per frame when mediapipe and its pose model are installed (the model is
 never downloaded here; otherwise the figure is reported unavailable, with the reason).
 
 Each figure is timed with `time.perf_counter` over a batch of calls, `repeats` times; the median
@@ -282,8 +282,9 @@ def bench_infusion(config: BenchConfig) -> dict[str, Any]:
 
 
 def bench_mediapipe(config: BenchConfig, pose_model: Path | None, pose_image: Path | None) -> dict[str, Any]:
-    """Pose milliseconds per frame with 1 and 4 people (the photo, and the photo tiled 2×2 at its
-    size), in VIDEO mode as a live camera runs it; or why it cannot be measured here."""
+    """Pose milliseconds per frame, in VIDEO mode as a live camera runs it: one person (the photo) with
+    `max_people` 1 and with the sources' default, four people (the photo tiled 2×2 at its size) with
+    `max_people` 4; or why it cannot be measured here."""
     import importlib.util
 
     if importlib.util.find_spec("mediapipe") is None or importlib.util.find_spec("cv2") is None:
@@ -293,6 +294,7 @@ def bench_mediapipe(config: BenchConfig, pose_model: Path | None, pose_image: Pa
     import cv2
 
     from masquerade.io import InputError
+    from masquerade.perception.sources import DEFAULT_MAX_PEOPLE
     from masquerade.perception.sources.camera import PoseLandmarker
 
     ok, photo = cv2.VideoCapture(str(pose_image)).read()  # a photo, or a video's first frame
@@ -300,11 +302,15 @@ def bench_mediapipe(config: BenchConfig, pose_model: Path | None, pose_image: Pa
         raise InputError(f"{pose_image}: not an image or a video")
     one = cv2.cvtColor(photo, cv2.COLOR_BGR2RGB)
     four = np.vstack([np.hstack([one, one])] * 2)
-    result: dict[str, Any] = {"available": True, "image": f"{one.shape[1]}×{one.shape[0]}"}
-    for people, image in (("1", one), ("4", four)):
-        found, seconds = _pose_timing(PoseLandmarker(pose_model, num_poses=int(people)), image, config)
-        result[f"ms_per_frame_{people}"] = seconds * 1000.0
-        result[f"found_{people}"] = found
+    result: dict[str, Any] = {
+        "available": True,
+        "image": f"{one.shape[1]}×{one.shape[0]}",
+        "default_max_people": DEFAULT_MAX_PEOPLE,
+    }
+    for name, image, max_people in (("1", one, 1), ("1_default", one, DEFAULT_MAX_PEOPLE), ("4", four, 4)):
+        found, seconds = _pose_timing(PoseLandmarker(pose_model, max_people), image, config)
+        result[f"ms_per_frame_{name}"] = seconds * 1000.0
+        result[f"found_{name}"] = found
     return result
 
 

@@ -391,8 +391,9 @@ def bench_table(figures: dict[str, Any]) -> Table:
             )
     mediapipe = figures["mediapipe"]
     table.add_row(
-        "MediaPipe pose, 1 / 4 people (ms per frame)",
-        f"{mediapipe['ms_per_frame_1']:.1f} / {mediapipe['ms_per_frame_4']:.1f}"
+        "MediaPipe pose, 1 person at --max-people 1 / 1 at the default / 4 at 4 (ms per frame)",
+        f"{mediapipe['ms_per_frame_1']:.1f} / {mediapipe['ms_per_frame_1_default']:.1f} / "
+        f"{mediapipe['ms_per_frame_4']:.1f}"
         if mediapipe["available"]
         else escape(f"unavailable: {mediapipe['reason']}"),
     )

@@ -9,11 +9,12 @@ from __future__ import annotations
 import signal
 from collections.abc import Callable, Iterator
 from pathlib import Path
-from typing import TYPE_CHECKING, Annotated
+from typing import TYPE_CHECKING, Annotated, Any
 
 import typer
 
 from masquerade.cli_support import positive
+from masquerade.perception.sources import DEFAULT_MAX_PEOPLE, pose_options
 
 if TYPE_CHECKING:
     from masquerade.perception.skeleton import Frame
@@ -35,15 +36,23 @@ PoseModelOption = Annotated[
     Path | None,
     typer.Option("--pose-model", help="MediaPipe .task model for camera/video/realsense sources."),
 ]
+MaxPeopleOption = Annotated[
+    int | None,
+    typer.Option(
+        "--max-people",
+        min=1,
+        help=f"At most this many people tracked by camera/video/realsense sources (default "
+        f"{DEFAULT_MAX_PEOPLE}); 1 costs about half as much a frame, for one visitor at a time.",
+    ),
+]
 
 
 def source_frames(
-    source: str, seconds: float | None, pose_model: Path | None, stopped: Callable[[], bool] = bool
+    source: str, seconds: float | None, options: dict[str, Any], stopped: Callable[[], bool] = bool
 ) -> Iterator[Frame]:
     """The source's frames on a simulated clock stepping at its frame rate, until `stopped()`."""
     from masquerade.perception.sources import open_source
 
-    options = {"pose_model": pose_model} if pose_model is not None else {}
     stream = open_source(source, **options)
     end = seconds if seconds is not None else stream.duration
     if end is None:
@@ -65,6 +74,7 @@ def record(
     output: Annotated[Path, typer.Option("--output", "-o", help="The JSONL recording to write.")],
     seconds: SecondsOption = None,
     pose_model: PoseModelOption = None,
+    max_people: MaxPeopleOption = None,
 ) -> None:
     """Write a source's skeletons to a JSONL recording as they come; Ctrl-C or SIGTERM ends it cleanly."""
     from masquerade.perception.formats.jsonl import write_recording
@@ -75,7 +85,8 @@ def record(
         for number in (signal.SIGINT, signal.SIGTERM)
     }
     try:
-        count = write_recording(output, source_frames(source, seconds, pose_model, lambda: bool(stop)))
+        frames = source_frames(source, seconds, pose_options(pose_model, max_people), lambda: bool(stop))
+        count = write_recording(output, frames)
     finally:
         for number, handler in previous.items():
             signal.signal(number, handler)

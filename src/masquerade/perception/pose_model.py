@@ -18,6 +18,7 @@ import zipfile
 from pathlib import Path
 
 from masquerade.io import InputError, atomic_write_bytes
+from masquerade.perception.native_logs import quiet_native_logs
 from masquerade.perception.sources import require
 
 MODEL_NAME = "pose_landmarker_full.task"
@@ -143,7 +144,7 @@ def check_loads(task: bytes) -> None:
     vision = mp.tasks.vision
     options = vision.PoseLandmarkerOptions(base_options=mp.tasks.BaseOptions(model_asset_buffer=task))
     try:
-        with vision.PoseLandmarker.create_from_options(options) as landmarker:
+        with quiet_native_logs(), vision.PoseLandmarker.create_from_options(options) as landmarker:
             landmarker.detect(
                 mp.Image(image_format=mp.ImageFormat.SRGB, data=np.zeros((64, 64, 3), np.uint8))
             )

@@ -11,6 +11,7 @@ when opened and name the extra to install when they are missing.
 from __future__ import annotations
 
 from collections.abc import Callable
+from pathlib import Path
 from typing import Any, Protocol, runtime_checkable
 
 from masquerade.errors import require_extra
@@ -57,9 +58,19 @@ def open_source(spec: str, **options: Any) -> PoseSource:
     return _OPENERS.get(kind, spec)(argument, **options)
 
 
+DEFAULT_MAX_PEOPLE = 2  # people a pose model tracks at most: at a café counter a guest and a companion
+
+
+def pose_options(pose_model: Path | None, max_people: int | None) -> dict[str, Any]:
+    """The options of the sources that run a pose model (camera, video, realsense), as given; a source
+    ignores the options it has no use for, and an option not given keeps its default."""
+    given = {"pose_model": pose_model, "max_people": max_people}
+    return {name: value for name, value in given.items() if value is not None}
+
+
 def require(module: str, extra: str) -> Any:
     """Import an optional library of a source, or fail with the extra that provides it."""
     return require_extra(module, extra, "this source")
 
 
-__all__ = ["SOURCES", "Frame", "PoseSource", "open_source", "require"]
+__all__ = ["DEFAULT_MAX_PEOPLE", "SOURCES", "Frame", "PoseSource", "open_source", "pose_options", "require"]

@@ -1,7 +1,9 @@
 """`camera:N` and `video:FILE`: OpenCV frames through MediaPipe's Pose Landmarker (Tasks API).
 
-Several people per frame (`num_poses`), in VIDEO running mode, where MediaPipe tracks each pose from
-frame to frame and runs its detector only when it loses one. A webcam has no depth, so each body is
+Up to `max_people` people per frame, in VIDEO running mode, where MediaPipe tracks each pose from
+frame to frame and runs its person detector only while it tracks fewer than `max_people`: one
+person costs about half as much with `max_people` 1 as with 2 or more (the README's figures), so
+a set-up that serves one visitor at a time says so. A webcam has no depth, so each body is
 placed at the depth its metric size implies (see `formats.mediapipe`), through the camera's
 intrinsics: the robot config's `camera.horizontal_fov` when it gives one, else a guess said once.
 A live capture (a camera, a video pipe `video:FIFO`, a network stream `video:rtsp://…`) is read on
@@ -14,6 +16,7 @@ from __future__ import annotations
 
 import logging
 import math
+from contextlib import nullcontext
 from pathlib import Path
 from typing import Any
 
@@ -23,9 +26,10 @@ from masquerade.errors import SourceError
 from masquerade.io import InputError
 from masquerade.perception.formats.camera import CameraPose, Intrinsics
 from masquerade.perception.formats.mediapipe import from_world_landmarks, plausible
+from masquerade.perception.native_logs import quiet_native_logs
 from masquerade.perception.pose_model import find_pose_model
 from masquerade.perception.skeleton import Frame
-from masquerade.perception.sources import require
+from masquerade.perception.sources import DEFAULT_MAX_PEOPLE, require
 from masquerade.perception.sources.newest import Newest
 
 log = logging.getLogger("masquerade")
@@ -41,29 +45,37 @@ def is_network_stream(spec: str) -> bool:
 
 
 class PoseLandmarker:
-    """MediaPipe's Pose Landmarker in video mode: RGB image + time → per person (image, world) landmarks."""
+    """MediaPipe's Pose Landmarker in video mode: RGB image + time → per person (image, world) landmarks.
 
-    def __init__(self, pose_model: Path | str | None, num_poses: int = 4) -> None:
+    MediaPipe's native start-up lines (loading, first frame, closing) are kept quiet, errors aside."""
+
+    def __init__(self, pose_model: Path | str | None, max_people: int = DEFAULT_MAX_PEOPLE) -> None:
+        if max_people < 1:
+            raise InputError(f"max people must be at least 1, got {max_people}")
         mp = require("mediapipe", "camera")
         vision = mp.tasks.vision
         options = vision.PoseLandmarkerOptions(
             base_options=mp.tasks.BaseOptions(model_asset_path=str(find_pose_model(pose_model))),
             running_mode=vision.RunningMode.VIDEO,
-            num_poses=num_poses,
+            num_poses=max_people,
         )
         self._mp = mp
-        self._landmarker = vision.PoseLandmarker.create_from_options(options)
+        with quiet_native_logs():
+            self._landmarker = vision.PoseLandmarker.create_from_options(options)
         self._last_ms = -1
 
     def detect(self, rgb: np.ndarray, t: float) -> list[tuple[Any, Any]]:
+        first = self._last_ms < 0
         stamp = max(int(t * 1000), self._last_ms + 1)  # MediaPipe needs increasing time stamps
         self._last_ms = stamp
         image = self._mp.Image(image_format=self._mp.ImageFormat.SRGB, data=np.ascontiguousarray(rgb))
-        result = self._landmarker.detect_for_video(image, stamp)
+        with quiet_native_logs() if first else nullcontext():  # the graph warns once, at its first run
+            result = self._landmarker.detect_for_video(image, stamp)
         return list(zip(result.pose_landmarks, result.pose_world_landmarks, strict=True))
 
     def close(self) -> None:
-        self._landmarker.close()
+        with quiet_native_logs():
+            self._landmarker.close()
 
 
 class OpenCvSource:
@@ -79,7 +91,7 @@ class OpenCvSource:
         pose_model: Path | str | None = None,
         camera: CameraPose | None = None,
         horizontal_fov: float | None = None,
-        num_poses: int = 4,
+        max_people: int = DEFAULT_MAX_PEOPLE,
     ) -> None:
         self._cv2 = require("cv2", "camera")
         self.name = f"camera:{device}" if isinstance(device, int) else f"video:{device}"
@@ -103,7 +115,7 @@ class OpenCvSource:
             )
         self.intrinsics = Intrinsics.from_fov(width, height, horizontal_fov)
         self._camera = camera or CameraPose()
-        self._landmarker = PoseLandmarker(pose_model, num_poses)
+        self._landmarker = PoseLandmarker(pose_model, max_people)
         self._latest = Newest(self._capture_frame, name=self.name) if self._live else None
         self._index = -1  # last video frame read
 
@@ -165,13 +177,16 @@ def open_camera(
     pose_model: Path | str | None = None,
     camera: CameraPose | None = None,
     horizontal_fov: float | None = None,
+    max_people: int = DEFAULT_MAX_PEOPLE,
     **_: object,
 ) -> OpenCvSource:
     try:
         device = int(argument or 0)
     except ValueError:
         raise InputError(f"camera:{argument}: expected a camera number, e.g. camera:0") from None
-    return OpenCvSource(device, pose_model=pose_model, camera=camera, horizontal_fov=horizontal_fov)
+    return OpenCvSource(
+        device, pose_model=pose_model, camera=camera, horizontal_fov=horizontal_fov, max_people=max_people
+    )
 
 
 def open_video(
@@ -180,6 +195,7 @@ def open_video(
     pose_model: Path | str | None = None,
     camera: CameraPose | None = None,
     horizontal_fov: float | None = None,
+    max_people: int = DEFAULT_MAX_PEOPLE,
     **_: object,
 ) -> OpenCvSource:
     """A video file (or a still image): frames at the file's rate, each shown at its own time; or,
@@ -187,4 +203,6 @@ def open_video(
     path = Path(argument)
     if not argument or not (is_network_stream(argument) or path.is_file() or path.is_fifo()):
         raise InputError(f"video:{argument}: no such video file, pipe or stream URL")
-    return OpenCvSource(argument, pose_model=pose_model, camera=camera, horizontal_fov=horizontal_fov)
+    return OpenCvSource(
+        argument, pose_model=pose_model, camera=camera, horizontal_fov=horizontal_fov, max_people=max_people
+    )

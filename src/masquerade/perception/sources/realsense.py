@@ -10,7 +10,7 @@ import numpy as np
 from masquerade.perception.formats.camera import CameraPose, Intrinsics
 from masquerade.perception.formats.mediapipe import from_image_landmarks, plausible
 from masquerade.perception.skeleton import Frame
-from masquerade.perception.sources import require
+from masquerade.perception.sources import DEFAULT_MAX_PEOPLE, require
 from masquerade.perception.sources.camera import PoseLandmarker
 
 
@@ -21,7 +21,11 @@ class RealSenseSource:
     blocking = True  # `wait_for_frames` waits on the camera (up to 5 s), then the pose model runs
 
     def __init__(
-        self, *, pose_model: Path | str | None = None, camera: CameraPose | None = None, num_poses: int = 4
+        self,
+        *,
+        pose_model: Path | str | None = None,
+        camera: CameraPose | None = None,
+        max_people: int = DEFAULT_MAX_PEOPLE,
     ) -> None:
         rs = require("pyrealsense2", "realsense")
         self.frame_rate = 30.0
@@ -35,7 +39,7 @@ class RealSenseSource:
         color = profile.get_stream(rs.stream.color).as_video_stream_profile().get_intrinsics()
         self.intrinsics = Intrinsics(color.fx, color.fy, color.ppx, color.ppy, color.width, color.height)
         self._camera = camera or CameraPose()
-        self._landmarker = PoseLandmarker(pose_model, num_poses)
+        self._landmarker = PoseLandmarker(pose_model, max_people)
 
     def read(self, t: float) -> Frame | None:
         frames = self._align.process(self._pipeline.wait_for_frames())
@@ -58,6 +62,11 @@ class RealSenseSource:
 
 
 def open_realsense(
-    argument: str, *, pose_model: Path | str | None = None, camera: CameraPose | None = None, **_: object
+    argument: str,
+    *,
+    pose_model: Path | str | None = None,
+    camera: CameraPose | None = None,
+    max_people: int = DEFAULT_MAX_PEOPLE,
+    **_: object,
 ) -> RealSenseSource:
-    return RealSenseSource(pose_model=pose_model, camera=camera)
+    return RealSenseSource(pose_model=pose_model, camera=camera, max_people=max_people)

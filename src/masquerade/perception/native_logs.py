@@ -1,0 +1,48 @@
+"""MediaPipe's native start-up chatter, kept off the user's terminal; its errors still reach it.
+
+Loading the Pose Landmarker prints about 50 lines to the process's stderr from C++: LiteRT and
+TFLite (`INFO: …`, `WARNING: [model_load.cc:462] Sparsity tensors…` per tensor) and absl
+(`W0000 00:00:… file.cc:81] …`). mediapipe 1.4 reads none of GLOG_minloglevel,
+TF_CPP_MIN_LOG_LEVEL or an absl level from the environment and exports no log-level setter
+(its one logging hook, `MpSetLoggingCallback`, adds an absl sink without silencing stderr, and the
+LiteRT lines do not pass through absl), so the lines are filtered where they go: file descriptor
+2 is captured while MediaPipe loads, runs its first frame and closes, and every line but those
+INFO and WARNING ones is written on. Set MASQUERADE_NATIVE_LOGS=1 to see everything.
+"""
+
+from __future__ import annotations
+
+import os
+import re
+import sys
+import tempfile
+from collections.abc import Iterator
+from contextlib import contextmanager
+
+SHOW_ALL = "MASQUERADE_NATIVE_LOGS"
+# LiteRT / TFLite's logger ("INFO: …", "WARNING: …") and absl's ("I1216 21:45:00.123456 42 file.cc:81] …",
+# or "W0000 00:00:1797457859.399607 …" before absl is initialised), at INFO and WARNING severity only.
+CHATTER = re.compile(rb"(?:INFO|WARNING): |[IW]\d{4} [\d:.]+ +\d+ [\w./-]+:\d+\] ")
+
+
+@contextmanager
+def quiet_native_logs() -> Iterator[None]:
+    """Within the block, native INFO and WARNING lines on stderr are dropped; any other line, an
+    error, a Python warning, is written to stderr when the block ends (or fails)."""
+    if os.environ.get(SHOW_ALL):
+        yield
+        return
+    sys.stderr.flush()
+    saved = os.dup(2)
+    with tempfile.TemporaryFile() as capture:
+        os.dup2(capture.fileno(), 2)
+        try:
+            yield
+        finally:
+            sys.stderr.flush()
+            os.dup2(saved, 2)
+            os.close(saved)
+            capture.seek(0)
+            kept = b"".join(line for line in capture if not CHATTER.match(line))
+            if kept:
+                os.write(2, kept)
