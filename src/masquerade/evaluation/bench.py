@@ -281,10 +281,14 @@ def bench_infusion(config: BenchConfig) -> dict[str, Any]:
     return result
 
 
+POSE_FRAMES = 150  # of a --pose-image video: 5 s at 30 fps, tracked from frame to frame as a camera's are
+
+
 def bench_mediapipe(config: BenchConfig, pose_model: Path | None, pose_image: Path | None) -> dict[str, Any]:
-    """Pose milliseconds per frame, in VIDEO mode as a live camera runs it: one person (the photo) with
-    `max_people` 1 and with the sources' default, four people (the photo tiled 2×2 at its size) with
-    `max_people` 4; or why it cannot be measured here."""
+    """Pose milliseconds per frame, in VIDEO mode as a live camera runs it, over the frames of
+    `pose_image` (a photo: its one frame again and again; a video: its first frames in turn): one
+    person with `max_people` 1 and with the sources' default, four people (each frame tiled 2×2 at
+    its size) with `max_people` 4; or why it cannot be measured here."""
     import importlib.util
 
     if importlib.util.find_spec("mediapipe") is None or importlib.util.find_spec("cv2") is None:
@@ -297,29 +301,46 @@ def bench_mediapipe(config: BenchConfig, pose_model: Path | None, pose_image: Pa
     from masquerade.perception.sources import DEFAULT_MAX_PEOPLE
     from masquerade.perception.sources.camera import PoseLandmarker
 
-    ok, photo = cv2.VideoCapture(str(pose_image)).read()  # a photo, or a video's first frame
-    if not ok:
+    capture = cv2.VideoCapture(str(pose_image))
+    ones: list[np.ndarray] = []
+    while len(ones) < POSE_FRAMES:
+        ok, bgr = capture.read()
+        if not ok:
+            break
+        ones.append(cv2.cvtColor(bgr, cv2.COLOR_BGR2RGB))
+    capture.release()
+    if not ones:
         raise InputError(f"{pose_image}: not an image or a video")
-    one = cv2.cvtColor(photo, cv2.COLOR_BGR2RGB)
-    four = np.vstack([np.hstack([one, one])] * 2)
+    fours = [np.vstack([np.hstack([one, one])] * 2) for one in ones]
     result: dict[str, Any] = {
         "available": True,
-        "image": f"{one.shape[1]}×{one.shape[0]}",
+        "image": f"{ones[0].shape[1]}×{ones[0].shape[0]}",
+        "frames": len(ones),
         "default_max_people": DEFAULT_MAX_PEOPLE,
     }
-    for name, image, max_people in (("1", one, 1), ("1_default", one, DEFAULT_MAX_PEOPLE), ("4", four, 4)):
-        found, seconds = _pose_timing(PoseLandmarker(pose_model, max_people), image, config)
+    for name, frames, max_people in (
+        ("1", ones, 1),
+        ("1_default", ones, DEFAULT_MAX_PEOPLE),
+        ("4", fours, 4),
+    ):
+        found, seconds = _pose_timing(PoseLandmarker(pose_model, max_people), frames, config)
         result[f"ms_per_frame_{name}"] = seconds * 1000.0
         result[f"found_{name}"] = found
     return result
 
 
-def _pose_timing(landmarker: Any, image: np.ndarray, config: BenchConfig) -> tuple[int, float]:
-    """People found in the image, and the median seconds per frame of showing it again and again."""
+def _pose_timing(landmarker: Any, frames: list[np.ndarray], config: BenchConfig) -> tuple[int, float]:
+    """People found in the first frame, and the median seconds per frame of showing the frames in
+    turn (at 30 fps time stamps), a batch of at least one pass over them."""
     clock = itertools.count()
+
+    def show() -> int:
+        k = next(clock)
+        return len(landmarker.detect(frames[k % len(frames)], k / 30))
+
     try:
-        found = len(landmarker.detect(image, next(clock) / 30))
-        return found, median_seconds(lambda: landmarker.detect(image, next(clock) / 30), 10, config.repeats)
+        found = show()
+        return found, median_seconds(show, max(10, len(frames)), config.repeats)
     finally:
         landmarker.close()
 

@@ -342,7 +342,8 @@ def bench(
     pose_image: Annotated[
         Path | None,
         typer.Option(
-            "--pose-image", help="A photo (or a video's first frame) of one person, for the pose figure."
+            "--pose-image",
+            help="A photo or a video (its first 150 frames) of one person, for the pose figure.",
         ),
     ] = None,
     as_json: JsonFlag = False,

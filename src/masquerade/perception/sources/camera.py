@@ -82,7 +82,7 @@ class OpenCvSource:
     """Frames from a webcam, a video pipe or a network stream (live: `duration` None) or a video
     file, turned into skeletons."""
 
-    blocking = True  # a capture waits on the device or the pipe, and the pose model takes ~25 ms a frame
+    blocking = True  # a capture waits on the device or the pipe, and the pose model takes 20–35 ms a frame
 
     def __init__(
         self,
