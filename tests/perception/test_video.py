@@ -25,6 +25,7 @@ from masquerade.perception.engine import Perception
 from masquerade.perception.features import PersonFeatures
 from masquerade.perception.formats.jsonl import read_recording
 from masquerade.perception.sources import open_source
+from masquerade.session import open_runtime
 from masquerade.vocabulary import NOBODY, Observation
 
 pytest.importorskip("cv2", reason="the camera extra (opencv, mediapipe) is not installed")
@@ -129,7 +130,8 @@ def test_an_empty_scene_reads_as_nobody(tmp_path: Path, model: Path) -> None:
 def test_the_camera_tracks_at_most_the_people_asked_for(
     shared_data: Path, model: Path, tmp_path: Path, max_people: int
 ) -> None:
-    """Two people side by side (the photo and its mirror image), recorded with --max-people."""
+    """Two people side by side (the photo and its mirror image), recorded with --max-people and seen
+    by a runtime opened with it."""
     import cv2
 
     photo = cv2.imread(str(shared_data / "video" / "tfjs_pose.jpg"))
@@ -152,6 +154,12 @@ def test_the_camera_tracks_at_most_the_people_asked_for(
     assert done.value.code == 0
     (frame,) = read_recording(recording)
     assert len(frame.skeletons) == max_people
+    runtime = open_runtime("minion", f"video:{two}", pose_model=model, max_people=max_people)  # as `run` does
+    try:
+        seen = runtime.source.read(0.0)
+    finally:
+        runtime.source.close()
+    assert seen is not None and len(seen.skeletons) == max_people
 
 
 def test_max_people_below_one_is_refused(run_cli: CliRunner, shared_data: Path, model: Path) -> None:
