@@ -16,6 +16,7 @@ import os
 import re
 import sys
 import tempfile
+import threading
 from collections.abc import Iterator
 from contextlib import contextmanager
 
@@ -23,6 +24,8 @@ SHOW_ALL = "MASQUERADE_NATIVE_LOGS"
 # LiteRT / TFLite's logger ("INFO: …", "WARNING: …") and absl's ("I1216 21:45:00.123456 42 file.cc:81] …",
 # or "W0000 00:00:1797457859.399607 …" before absl is initialised), at INFO and WARNING severity only.
 CHATTER = re.compile(rb"(?:INFO|WARNING): |[IW]\d{4} [\d:.]+ +\d+ [\w./-]+:\d+\] ")
+# One capture at a time: two threads swapping fd 2 at once could leave it on a closed capture file.
+_CAPTURING = threading.RLock()
 
 
 @contextmanager
@@ -32,9 +35,9 @@ def quiet_native_logs() -> Iterator[None]:
     if os.environ.get(SHOW_ALL):
         yield
         return
-    sys.stderr.flush()
-    saved = os.dup(2)
-    with tempfile.TemporaryFile() as capture:
+    with _CAPTURING, tempfile.TemporaryFile() as capture:
+        sys.stderr.flush()
+        saved = os.dup(2)
         os.dup2(capture.fileno(), 2)
         try:
             yield
