@@ -122,6 +122,13 @@ def test_decision_text_gives_the_transition_and_its_reason() -> None:
     assert model.decision_markdown(None) == "*No decision yet.*"
 
 
+def test_a_rest_face_after_the_decision_is_the_last_face_the_text_names() -> None:
+    event = decision(4.0, "read_book", "greet", "wave_hand_big", "smile")
+    text = model.decision_markdown(event, (9.5, "neutral"))
+    assert text.startswith(model.decision_markdown(event))
+    assert text.endswith("**At 9.5 s** the robot went to rest, face `neutral` (no decision).")
+
+
 def test_status_shows_each_alert_only_when_there_is_one() -> None:
     quiet = model.status_markdown(model.Status("Scrooge", "sim:cafe", "read_book", "`read_book`", 1.0))
     assert "⚠" not in quiet and "**State** `read_book`" in quiet

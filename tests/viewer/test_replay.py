@@ -3,16 +3,22 @@
 from __future__ import annotations
 
 import math
+import re
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
 
+import numpy as np
 import pytest
 from viewer_synthetic import decision, face, frame, joints, session_start
 
+from masquerade.actions.faces import BLEND_SECONDS, face_shape
 from masquerade.events import Event, EventLog, SessionStart
 from masquerade.io import InputError
+from masquerade.session import open_runtime
 from masquerade.viewer import Replay, RuntimeControls, open_viewer, replay_log
+from masquerade.viewer.face import face_image
+from masquerade.viewer.model import decision_markdown
 from masquerade.viewer.viser_view import ViserViewer
 
 
@@ -184,3 +190,41 @@ def test_a_logs_robot_is_resolved_like_robot_and_what_is_no_robot_is_refused(tmp
         event_log.close()
         with pytest.raises(InputError, match="is not a URDF robot model"):
             Replay(path, clock=clock, sleep=clock.sleep).run(Recorder(clock))
+
+
+def test_in_a_replayed_run_the_panels_face_is_the_one_its_decision_line_names(tmp_path: Path) -> None:
+    """At every event of a replayed run, the face the panel names is the face the decision line names
+    (the decision's state's face, or the rest face shown since); once its blend is over, the panel's
+    picture is that face's."""
+    path = tmp_path / "run.jsonl"
+    runtime = open_runtime("minion", "sim:two_people", seed=1)
+    event_log = EventLog(path)
+    runtime.bus.subscribe(event_log)
+    runtime.run()
+    event_log.close()
+    viewer = open_viewer(port=0)
+    assert isinstance(viewer, ViserViewer)
+    named_since: list[tuple[str, float]] = []  # each face the line names, from when
+    checked = 0
+
+    def check(event: Event) -> None:
+        nonlocal checked
+        viewer.on_event(event)
+        if viewer.decision_text.content == decision_markdown(None):
+            return
+        named = re.findall(r"face `([^`]+)`", viewer.decision_text.content)[-1]
+        shown = viewer.face_panel.label.split()[1]
+        assert shown == named, f"at {event.t:.2f} s ({event.kind}): the panel shows {shown}, the line {named}"
+        if not named_since or named_since[-1][0] != named:
+            named_since.append((named, event.t))
+        if event.t >= named_since[-1][1] + BLEND_SECONDS:
+            assert np.array_equal(viewer.face_panel.image, face_image(face_shape(named))), (
+                f"at {event.t:.2f} s"
+            )
+        checked += 1
+
+    try:
+        replay_log(path, Recorder(FakeClock(), on_receive=check), speed=math.inf)
+    finally:
+        viewer.close()
+    assert len(named_since) >= 4 and checked > 1000, "several face changes, checked at every event"

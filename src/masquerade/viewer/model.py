@@ -198,16 +198,24 @@ def status_markdown(status: Status) -> str:
     return "\n\n".join(lines)
 
 
-def decision_markdown(decision: DecisionEvent | None) -> str:
+def decision_markdown(decision: DecisionEvent | None, rest_face: tuple[float, str] | None = None) -> str:
+    """The last decision and why; `rest_face` (time, face) is a face shown since without a decision
+    (the runtime shows its idle face when the robot goes to rest), so the line names the face shown."""
     if decision is None:
         return "*No decision yet.*"
     person = decision.person if decision.person is not None else "nobody"
+    since = (
+        f"\n\n**At {rest_face[0]:.1f} s** the robot went to rest, face `{rest_face[1]}` (no decision)."
+        if rest_face is not None
+        else ""
+    )
     return (
         f"**{decision.previous_state} → {decision.state}** at {decision.t:.1f} s "
         f"(motion `{decision.motion}`, face `{decision.face}`)\n\n"
         f"Trigger: {decision.trigger}; person {person}, {observation_text(decision.observation)}\n\n"
         # the key has no spaces, so it would run past the panel's edge: shown as words that wrap
         f"> {decision.reason.replace(decision.observation, observation_text(decision.observation))}"
+        f"{since}"
     )
 
 

@@ -21,7 +21,7 @@ import viser.transforms as vtf
 import yourdfpy
 from viser.extras import ViserUrdf
 
-from masquerade.actions.faces import FaceTransition, face_shape
+from masquerade.actions.faces import FaceTransition, emoji, face_shape
 from masquerade.events import (
     DecisionEvent,
     Event,
@@ -144,6 +144,7 @@ class ViserViewer:
         self._session: SessionStart | None = None
         self._state: str | None = None
         self._previous_state: str | None = None
+        self._decision: DecisionEvent | None = None
         self._alerts: tuple[str, ...] = ()
         self._motion: str | None = None
         self._t = 0.0
@@ -253,7 +254,7 @@ class ViserViewer:
         elif isinstance(event, FrameEvent):
             self._show_people(event)
         elif isinstance(event, FaceEvent):
-            self._change_face(event)
+            self._change_face(event.t, event.face, event.emoji)
         elif isinstance(event, DecisionEvent):
             self._show_decision(event)
         elif isinstance(event, TransitionStart):
@@ -272,6 +273,7 @@ class ViserViewer:
         self._database = event.database
         self._state = event.database.get("initial_state")
         self._previous_state = None
+        self._decision = None
         self._face = None
         if event.robot_urdf != self._urdf_path:
             self._load_robot(event.robot_urdf)
@@ -405,11 +407,18 @@ class ViserViewer:
         )
         self._plot_shape = (ids, top)
 
-    def _change_face(self, event: FaceEvent) -> None:
+    def _change_face(self, t: float, face: str, face_emoji: str) -> None:
+        """Blend to `face` unless it is already shown. A decision names its state's face, which the
+        runtime shows at once (its `FaceEvent` follows, after the motion's start): the view takes the
+        face from the decision so the panel never shows the previous state's face beside it. A face
+        without a decision (the robot going to rest) is told below the decision it replaces."""
         previous = self._face.face if self._face is not None else None
-        self._face = FaceTransition(previous, event.face, event.t)
-        self._face_shown = False
-        self.face_panel.label = f"face: {event.face} {event.emoji}".rstrip()
+        if face != previous:
+            self._face = FaceTransition(previous, face, t)
+            self._face_shown = False
+        self.face_panel.label = f"face: {face} {face_emoji}".rstrip()
+        if self._decision is not None and face != self._decision.face:
+            self.decision_text.content = model.decision_markdown(self._decision, (t, face))
 
     def _render_face(self, t: float) -> None:
         """Draw the face's blend at t (throttled), and its end once when the blend is over."""
@@ -424,7 +433,9 @@ class ViserViewer:
 
     def _show_decision(self, event: DecisionEvent) -> None:
         self._previous_state, self._state = event.previous_state, event.state
+        self._decision = event
         self.decision_text.content = model.decision_markdown(event)
+        self._change_face(event.t, event.face, emoji(event.face))
         self._refresh_text()
 
     def _alert(self, message: str) -> None:
