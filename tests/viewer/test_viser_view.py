@@ -120,6 +120,30 @@ def test_curiosity_plot_follows_the_people(viewer: ViserViewer) -> None:
     assert curiosity[0] == pytest.approx(0.18) and curiosity[-1] == pytest.approx(0.72)
 
 
+def test_the_plot_takes_people_coming_and_going_in_place(viewer: ViserViewer) -> None:
+    """The browser draws a chart made anew before measuring its box (a column of legend text): the
+    one chart the server holds takes the new series instead."""
+    viewer.on_event(session_start())
+    charts = []
+    for i in range(40):
+        who = (frame(i / 4, waving=i >= 10).people[0],)
+        if 10 <= i < 30:  # a second visitor for a while, whose curiosity raises the axis
+            who = (*who, PersonFrame("9", standing_person("9", x=2.4, y=-1.0), WAVING, 3.0, 2.0, 0.0))
+        viewer.on_event(FrameEvent(i / 4, who, person_of_interest="7"))
+        if i in (9, 20, 39):
+            assert viewer.plot is not None
+            labels = [series["label"] for series in viewer.plot.series]
+            assert labels == ["t (s)", "7", *(["9"] if i >= 10 else [])], (
+                "people stay once seen in the window"
+            )
+            assert len(viewer.plot.data) == len(labels)
+            assert viewer.plot.scales["y"]["range"] == (0.0, 1.0 if i < 10 else 2.0)
+            charts.append(viewer.plot._impl.uuid)
+    assert len(set(charts)) == 1, "one chart, never removed and made anew"
+    messages = viewer._server._websock_server._broadcast_buffer.message_from_id.values()
+    assert [type(m).__name__ for m in messages].count("GuiUplotMessage") == 1
+
+
 def test_a_decision_moves_the_highlight_and_shows_its_reason(viewer: ViserViewer) -> None:
     viewer.on_event(session_start())
     viewer.on_event(decision(2.0, "read_book", "greet", "wave_hand_big", "smile"))

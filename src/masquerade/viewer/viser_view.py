@@ -54,7 +54,7 @@ CAMERA_LOOK_AT = (0.9, 0.3, 1.0)
 CAMERA_FOV = np.radians(50.0)
 POI_COLOUR = (255, 200, 0)
 MAX_ALERTS = 4
-# Places of the panel's sections; the plot is made anew when people come and go and keeps its place.
+# Places of the panel's sections (the plot is added once there is data).
 ROBOT_ORDER, CONTROLS_ORDER, PLOT_ORDER, GRAPH_ORDER = 1.0, 2.0, 3.0, 4.0
 
 
@@ -381,6 +381,9 @@ class ViserViewer:
         return nodes
 
     def _draw_plot(self) -> None:
+        """Draw the curiosity history; when people come or go (or the axis grows) the one chart takes
+        its new series in place, in one atomic update: a chart made anew is drawn by the browser
+        before its box is measured, as a column of legend text (uPlot at zero width)."""
         times, values = self._history.series()
         ids = tuple(values)
         if len(times) < 2 or not ids:
@@ -388,23 +391,23 @@ class ViserViewer:
         data = (times, *(values[i] for i in ids))
         # uPlot cannot range an axis over the NaN that marks a person's absence: the y range is given.
         top = model.plot_top(values.values())
-        if self.plot is not None and (ids, top) == self._plot_shape:
-            self.plot.data = data
-            return
-        if self.plot is not None:
-            self.plot.remove()
         series = (
             viser.uplot.Series(label="t (s)"),
             *(viser.uplot.Series(label=i, stroke=_css(self._colours(i)), width=2) for i in ids),
         )
-        self.plot = self._server.gui.add_uplot(
-            data,
-            series,
-            title="refined curiosity",
-            scales={"x": {"time": False}, "y": {"auto": False, "range": (0.0, top)}},
-            aspect=1.6,
-            order=PLOT_ORDER,
-        )
+        scales: dict[str, viser.uplot.Scale] = {
+            "x": {"time": False},
+            "y": {"auto": False, "range": (0.0, top)},
+        }
+        if self.plot is None:
+            self.plot = self._server.gui.add_uplot(
+                data, series, title="refined curiosity", scales=scales, aspect=1.6, order=PLOT_ORDER
+            )
+        elif (ids, top) == self._plot_shape:
+            self.plot.data = data
+        else:
+            with self._server.atomic():
+                self.plot.series, self.plot.scales, self.plot.data = series, scales, data
         self._plot_shape = (ids, top)
 
     def _change_face(self, t: float, face: str, face_emoji: str) -> None:
