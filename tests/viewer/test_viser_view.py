@@ -4,9 +4,11 @@ from __future__ import annotations
 
 import sys
 from dataclasses import dataclass, field
+from typing import Any
 
 import numpy as np
 import pytest
+from browser_helpers import VIEWPORT
 from viewer_synthetic import (
     JOINTS,
     WAVING,
@@ -20,9 +22,11 @@ from viewer_synthetic import (
 from masquerade.actions.faces import BLEND_SECONDS, FaceTransition, face_shape
 from masquerade.events import FaceEvent, FrameEvent, PersonFrame, TransitionStart, WarningEvent, WatchdogEvent
 from masquerade.io import InputError
-from masquerade.viewer import RuntimeControls, Viewer, open_viewer
+from masquerade.viewer import RuntimeControls, Viewer, model, open_viewer
 from masquerade.viewer.face import face_image
 from masquerade.viewer.viser_view import ViserViewer
+
+LABEL_HEIGHT = 45  # pixels: a label's two lines in the browser tests' Chromium
 
 
 @dataclass
@@ -108,6 +112,38 @@ def test_each_person_is_drawn_labelled_and_the_one_of_interest_marked(viewer: Vi
     viewer.on_event(FrameEvent(2.0, (), person_of_interest=None))
     assert viewer.people == {}
     assert not viewer.marker.visible
+
+
+def on_screen(camera: Any, point: np.ndarray, size: dict[str, int] = VIEWPORT) -> np.ndarray:
+    """Pixel (x right, y down) of a world point in the initial view (a pinhole of vertical fov)."""
+    forward = np.asarray(camera.look_at) - np.asarray(camera.position)
+    forward /= np.linalg.norm(forward)
+    right = np.cross(forward, (0.0, 0.0, 1.0))
+    right /= np.linalg.norm(right)
+    up = np.cross(right, forward)
+    offset = np.asarray(point) - np.asarray(camera.position)
+    scale = size["height"] / 2 / np.tan(camera.fov / 2) / float(offset @ forward)
+    return np.array(
+        [size["width"] / 2 + scale * (offset @ right), size["height"] / 2 - scale * (offset @ up)]
+    )
+
+
+def test_labels_stay_on_their_person_clear_of_the_robots_face_and_the_panel(viewer: ViserViewer) -> None:
+    """In the first view, from the visitors' side and above, a label over a visitor's head would be
+    drawn over the robot's face behind them; pinned at their feet it runs up their legs, leftwards."""
+    viewer.on_event(session_start())
+    viewer.on_event(joints(0.0, lift=0.0))
+    camera = viewer._server.initial_camera
+    screen = on_screen(camera, np.asarray(viewer.face_screen.position))
+    for x in (1.0, 1.5, 2.0, 2.5, 3.0):
+        for y in (-1.5, -0.75, 0.0, 0.75, 1.5):
+            person = PersonFrame("9", standing_person("9", x=x, y=y), WAVING, 0.5, 0.5, 0.0)
+            viewer.on_event(FrameEvent(1.0, (person,), person_of_interest=None))
+            label = viewer.people["9"].label
+            pin = on_screen(camera, np.asarray(label.position))
+            assert pin[1] - LABEL_HEIGHT > screen[1] + 40, f"at ({x}, {y}) the label reaches the robot's face"
+            assert label.anchor == "bottom-right", "the label runs left of its pin: away from the panel"
+            assert label.position == pytest.approx([*model.head_position(person.keypoints)[:2], 0.0])
 
 
 def test_curiosity_plot_follows_the_people(viewer: ViserViewer) -> None:

@@ -124,6 +124,16 @@ def above_head(keypoints: Mapping[str, Sequence[float]], height: float) -> np.nd
     return top + np.array([0.0, 0.0, height])
 
 
+def label_position(keypoints: Mapping[str, Sequence[float]]) -> np.ndarray:
+    """Where a person's label is pinned: the floor below their head. The view looks at the robot from
+    the visitors' side and above, so anything above a visitor's head is drawn over the robot behind
+    them (its head and face screen); a label rising from the floor (the view anchors it by its
+    bottom-right corner, running left, away from the panel on the right) stays on its own person."""
+    head = head_position(keypoints)
+    below = head if head is not None else above_head(keypoints, 0.0)
+    return np.array([below[0], below[1], 0.0])
+
+
 def observation_text(key: str) -> str:
     """An observation key as a person reads it: `hands 1 · close · gaze · waving · approach`."""
     observation = Observation.parse(key)

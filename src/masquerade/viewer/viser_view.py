@@ -358,7 +358,7 @@ class ViserViewer:
             if tip is not None:
                 nodes.nose.position = tip
             nodes.label.text = model.person_label(person, of_interest)
-            nodes.label.position = model.above_head(person.keypoints, 0.3)
+            nodes.label.position = model.label_position(person.keypoints)
             if of_interest:
                 self.marker.position = model.above_head(person.keypoints, 0.22)
                 self.marker.visible = True
@@ -375,7 +375,8 @@ class ViserViewer:
             scene.add_line_segments(f"/people/{person}/skeleton", segments, colour, thickness=0.09),
             scene.add_icosphere(f"/people/{person}/head", radius=model.HEAD_RADIUS, color=colour),
             scene.add_icosphere(f"/people/{person}/nose", radius=0.045, color=(40, 40, 40)),
-            scene.add_label(f"/people/{person}/label", "", anchor="bottom-center"),
+            # the label runs up and left from its pin (`model.label_position`), away from the panel
+            scene.add_label(f"/people/{person}/label", "", anchor="bottom-right"),
         )
         self.people[person] = nodes
         return nodes
