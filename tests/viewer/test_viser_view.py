@@ -158,7 +158,8 @@ def test_curiosity_plot_follows_the_people(viewer: ViserViewer) -> None:
 
 def test_the_plot_takes_people_coming_and_going_in_place(viewer: ViserViewer) -> None:
     """The browser draws a chart made anew before measuring its box (a column of legend text): the
-    one chart the server holds takes the new series instead."""
+    one chart the server holds takes the new series instead, its x range given (the client keeps
+    the x range it had before a new series, shown in Chromium)."""
     viewer.on_event(session_start())
     charts = []
     for i in range(40):
@@ -174,6 +175,8 @@ def test_the_plot_takes_people_coming_and_going_in_place(viewer: ViserViewer) ->
             )
             assert len(viewer.plot.data) == len(labels)
             assert viewer.plot.scales["y"]["range"] == (0.0, 1.0 if i < 10 else 2.0)
+            times = viewer.plot.data[0]
+            assert viewer.plot.scales["x"]["range"] == (times[0], times[-1]), "the x axis spans the samples"
             charts.append(viewer.plot._impl.uuid)
     assert len(set(charts)) == 1, "one chart, never removed and made anew"
     messages = viewer._server._websock_server._broadcast_buffer.message_from_id.values()

@@ -140,7 +140,6 @@ class ViserViewer:
         self._configuration = np.zeros(0)
         self._joint_index: dict[str, int] = {}
         self._pending_joints = False
-        self._plot_shape: tuple[tuple[str, ...], float] = ((), 0.0)
         self._session: SessionStart | None = None
         self._state: str | None = None
         self._previous_state: str | None = None
@@ -382,34 +381,33 @@ class ViserViewer:
         return nodes
 
     def _draw_plot(self) -> None:
-        """Draw the curiosity history; when people come or go (or the axis grows) the one chart takes
-        its new series in place, in one atomic update: a chart made anew is drawn by the browser
-        before its box is measured, as a column of legend text (uPlot at zero width)."""
+        """Draw the curiosity history on the one chart, its series, axes and data changed in place in
+        one atomic update: a chart made anew (when people came or went) was drawn by the browser before
+        its box was measured, as a column of legend text (uPlot at zero width)."""
         times, values = self._history.series()
         ids = tuple(values)
         if len(times) < 2 or not ids:
             return
         data = (times, *(values[i] for i in ids))
-        # uPlot cannot range an axis over the NaN that marks a person's absence: the y range is given.
-        top = model.plot_top(values.values())
+        # Both ranges are given: uPlot cannot range an axis over the NaN that marks a person's absence,
+        # and viser's client, keeping a zoom across updates, kept the x range of before a new series.
+        scales: dict[str, viser.uplot.Scale] = {
+            "x": {"time": False, "range": (float(times[0]), float(times[-1]))},
+            "y": {"auto": False, "range": (0.0, model.plot_top(values.values()))},
+        }
         series = (
             viser.uplot.Series(label="t (s)"),
             *(viser.uplot.Series(label=i, stroke=_css(self._colours(i)), width=2) for i in ids),
         )
-        scales: dict[str, viser.uplot.Scale] = {
-            "x": {"time": False},
-            "y": {"auto": False, "range": (0.0, top)},
-        }
         if self.plot is None:
             self.plot = self._server.gui.add_uplot(
                 data, series, title="refined curiosity", scales=scales, aspect=1.6, order=PLOT_ORDER
             )
-        elif (ids, top) == self._plot_shape:
-            self.plot.data = data
-        else:
-            with self._server.atomic():
-                self.plot.series, self.plot.scales, self.plot.data = series, scales, data
-        self._plot_shape = (ids, top)
+            return
+        with self._server.atomic():
+            if tuple(s["label"] for s in self.plot.series[1:]) != ids:
+                self.plot.series = series
+            self.plot.scales, self.plot.data = scales, data
 
     def _change_face(self, t: float, face: str, face_emoji: str) -> None:
         """Blend to `face` unless it is already shown. A decision names its state's face, which the
