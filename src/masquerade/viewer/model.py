@@ -125,13 +125,16 @@ def above_head(keypoints: Mapping[str, Sequence[float]], height: float) -> np.nd
 
 
 def label_position(keypoints: Mapping[str, Sequence[float]]) -> np.ndarray:
-    """Where a person's label is pinned: the floor below their head. The view looks at the robot from
-    the visitors' side and above, so anything above a visitor's head is drawn over the robot behind
-    them (its head and face screen); a label rising from the floor (the view anchors it by its
-    bottom-right corner, running left, away from the panel on the right) stays on its own person."""
+    """Where a person's label is pinned: below their head, at the height of their lowest keypoint
+    (the bottom of the body drawn; sources often give no legs). The view looks at the robot from the
+    visitors' side and above, so anything above a visitor's head is drawn over the robot behind them
+    (its head and face screen); a label rising from the bottom of the body (the view anchors it by
+    its bottom-right corner, running left, away from the panel on the right) stays on its person."""
+    points = np.asarray(list(keypoints.values()), dtype=float).reshape(-1, 3)
     head = head_position(keypoints)
-    below = head if head is not None else above_head(keypoints, 0.0)
-    return np.array([below[0], below[1], 0.0])
+    if head is None:
+        return np.zeros(3)
+    return np.array([head[0], head[1], points[:, 2].min()])
 
 
 def observation_text(key: str) -> str:
