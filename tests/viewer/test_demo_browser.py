@@ -42,7 +42,7 @@ from masquerade.actions.faces import face_shape
 from masquerade.actions.robot import load_robot
 from masquerade.viewer.face import HEIGHT, WIDTH, face_image
 from masquerade.viewer.model import PALETTE
-from masquerade.viewer.viser_view import find_screen
+from masquerade.viewer.screen import find_screen
 from masquerade.vocabulary import default_vocabulary
 
 pytestmark = pytest.mark.slow

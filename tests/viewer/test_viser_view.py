@@ -307,9 +307,10 @@ def test_the_first_camera_sees_the_default_robots_face_from_the_visitors_side_ov
 
     from masquerade.actions.robot import load_robot
     from masquerade.viewer import viser_view
+    from masquerade.viewer.screen import find_screen
 
     urdf = yourdfpy.URDF.load(str(load_robot("default").urdf_path), build_scene_graph=True, load_meshes=False)
-    screen = viser_view.find_screen(urdf)
+    screen = find_screen(urdf)
     assert screen is not None
     pose = urdf.get_transform(screen.link) @ screen.pose
     towards_camera = np.asarray(viser_view.CAMERA_POSITION) - pose[:3, 3]

@@ -34,17 +34,12 @@ from masquerade.events import (
     WatchdogEvent,
 )
 from masquerade.viewer import access, model
-from masquerade.viewer.face import HEIGHT, WIDTH, face_image
+from masquerade.viewer.face import face_image
+from masquerade.viewer.screen import Screen, find_screen
 
 if TYPE_CHECKING:
     from masquerade.viewer import RuntimeControls
 
-# Links searched, in order, for the robot's face screen (then any link named "...screen..."); the face
-# goes on the +x (forward, REP-103) side of the link's first box visual.
-SCREEN_LINKS = ("face_screen", "screen", "face", "head")
-# The image plane of viser shows its picture towards local -z with local -y up; this turns it to
-# face the link's +x with +z up.
-SCREEN_ROTATION = np.array([[0.0, 0.0, -1.0], [1.0, 0.0, 0.0], [0.0, -1.0, 0.0]])
 # The first view: from the visitors' side (ahead of the robot, a little to its right) and above their
 # heads, so the robot's face screen faces the camera and stays readable (within 30° of its front),
 # visitors seldom hide the robot and people coming in from either side are seen. The point looked at sits a
@@ -60,41 +55,6 @@ ROBOT_ORDER, CONTROLS_ORDER, PLOT_ORDER, GRAPH_ORDER = 1.0, 2.0, 3.0, 4.0
 
 def _css(colour: tuple[int, int, int]) -> str:
     return "#{:02x}{:02x}{:02x}".format(*colour)
-
-
-@dataclass(frozen=True, slots=True)
-class Screen:
-    """Where the face is drawn: a link and the pose and size of the picture in that link's frame."""
-
-    link: str
-    pose: np.ndarray  # 4×4, link frame → picture frame
-    width: float
-    height: float
-
-
-def find_screen(urdf: yourdfpy.URDF) -> Screen | None:
-    """The robot's face screen, or None when no link is named like one."""
-    named_screen = (name for name in urdf.link_map if "screen" in name)
-    link = next((name for name in SCREEN_LINKS if name in urdf.link_map), next(named_screen, None))
-    if link is None:
-        return None
-    boxes = [v for v in urdf.link_map[link].visuals if v.geometry is not None and v.geometry.box is not None]
-    visual_pose = np.eye(4)
-    depth, width, height = 0.2, 0.16, 0.12
-    if boxes:
-        if boxes[0].origin is not None:
-            visual_pose = np.asarray(boxes[0].origin, dtype=float)
-        depth, box_width, box_height = (float(s) for s in boxes[0].geometry.box.size)
-        width, height = _fit(box_width * 0.92, box_height * 0.92, WIDTH / HEIGHT)
-    offset = np.eye(4)
-    offset[:3, :3] = SCREEN_ROTATION
-    offset[0, 3] = depth / 2 + 0.002
-    return Screen(link, visual_pose @ offset, width, height)
-
-
-def _fit(width: float, height: float, aspect: float) -> tuple[float, float]:
-    """The largest width×height of the picture's aspect ratio inside the box face."""
-    return (width, width / aspect) if width / aspect <= height else (height * aspect, height)
 
 
 @dataclass(slots=True)
@@ -381,16 +341,15 @@ class ViserViewer:
         return nodes
 
     def _draw_plot(self) -> None:
-        """Draw the curiosity history on the one chart, its series, axes and data changed in place in
-        one atomic update: a chart made anew (when people came or went) was drawn by the browser before
-        its box was measured, as a column of legend text (uPlot at zero width)."""
+        """One chart, changed in place atomically: a chart made anew (as people came and went) was
+        drawn before its box was measured, as a column of legend text (uPlot at zero width)."""
         times, values = self._history.series()
         ids = tuple(values)
         if len(times) < 2 or not ids:
             return
         data = (times, *(values[i] for i in ids))
-        # Both ranges are given: uPlot cannot range an axis over the NaN that marks a person's absence,
-        # and viser's client, keeping a zoom across updates, kept the x range of before a new series.
+        # Ranges given: uPlot cannot range y over the NaN of a person's absence, and viser's client
+        # (keeping a zoom across updates) kept the old x range when a series was added.
         scales: dict[str, viser.uplot.Scale] = {
             "x": {"time": False, "range": (float(times[0]), float(times[-1]))},
             "y": {"auto": False, "range": (0.0, model.plot_top(values.values()))},
@@ -410,10 +369,9 @@ class ViserViewer:
             self.plot.scales, self.plot.data = scales, data
 
     def _change_face(self, t: float, face: str, face_emoji: str) -> None:
-        """Blend to `face` unless it is already shown. A decision names its state's face, which the
-        runtime shows at once (its `FaceEvent` follows, after the motion's start): the view takes the
-        face from the decision so the panel never shows the previous state's face beside it. A face
-        without a decision (the robot going to rest) is told below the decision it replaces."""
+        """Blend to `face` unless shown. A decision's face is taken from the decision (its FaceEvent
+        comes after the motion's start), so the panel never shows the previous state's face beside it;
+        a face with no decision (the robot going to rest) is named under the decision line."""
         previous = self._face.face if self._face is not None else None
         if face != previous:
             self._face = FaceTransition(previous, face, t)
