@@ -4,9 +4,11 @@ from __future__ import annotations
 
 import sys
 from dataclasses import dataclass, field
+from typing import Any
 
 import numpy as np
 import pytest
+from browser_helpers import VIEWPORT
 from viewer_synthetic import (
     JOINTS,
     WAVING,
@@ -20,9 +22,11 @@ from viewer_synthetic import (
 from masquerade.actions.faces import BLEND_SECONDS, FaceTransition, face_shape
 from masquerade.events import FaceEvent, FrameEvent, PersonFrame, TransitionStart, WarningEvent, WatchdogEvent
 from masquerade.io import InputError
-from masquerade.viewer import RuntimeControls, Viewer, open_viewer
+from masquerade.viewer import RuntimeControls, Viewer, model, open_viewer
 from masquerade.viewer.face import face_image
 from masquerade.viewer.viser_view import ViserViewer
+
+LABEL_HEIGHT = 45  # pixels: a label's two lines in the browser tests' Chromium
 
 
 @dataclass
@@ -110,6 +114,44 @@ def test_each_person_is_drawn_labelled_and_the_one_of_interest_marked(viewer: Vi
     assert not viewer.marker.visible
 
 
+def on_screen(camera: Any, point: np.ndarray, size: dict[str, int] = VIEWPORT) -> np.ndarray:
+    """Pixel (x right, y down) of a world point in the initial view (a pinhole of vertical fov)."""
+    forward = np.asarray(camera.look_at) - np.asarray(camera.position)
+    forward /= np.linalg.norm(forward)
+    right = np.cross(forward, (0.0, 0.0, 1.0))
+    right /= np.linalg.norm(right)
+    up = np.cross(right, forward)
+    offset = np.asarray(point) - np.asarray(camera.position)
+    scale = size["height"] / 2 / np.tan(camera.fov / 2) / float(offset @ forward)
+    return np.array(
+        [size["width"] / 2 + scale * (offset @ right), size["height"] / 2 - scale * (offset @ up)]
+    )
+
+
+def test_labels_stay_on_their_person_clear_of_the_robots_face_and_the_panel(viewer: ViserViewer) -> None:
+    """In the first view, from the visitors' side and above, a label over a visitor's head is drawn
+    over the robot's face behind them: pinned at the bottom of their body it runs up it, never above
+    their own head (so over the robot's face only where the visitor stands over it), and leftwards."""
+    viewer.on_event(session_start())
+    viewer.on_event(joints(0.0, lift=0.0))
+    camera = viewer._server.initial_camera
+    face = on_screen(camera, np.asarray(viewer.face_screen.position))
+    clear = 0
+    for x in (1.0, 1.5, 2.0, 2.5, 3.0):
+        for y in (-1.5, -0.75, 0.0, 0.75, 1.5):
+            person = PersonFrame("9", standing_person("9", x=x, y=y), WAVING, 0.5, 0.5, 0.0)
+            viewer.on_event(FrameEvent(1.0, (person,), person_of_interest=None))
+            label = viewer.people["9"].label
+            top = on_screen(camera, np.asarray(label.position))[1] - LABEL_HEIGHT
+            head_top = model.head_position(person.keypoints) + np.array([0.0, 0.0, model.HEAD_RADIUS])
+            assert top > on_screen(camera, head_top)[1], (
+                f"the label of the visitor at ({x}, {y}) rises above their head"
+            )
+            clear += top > face[1] + 40
+            assert label.anchor == "bottom-right", "the label runs left of its pin: away from the panel"
+    assert clear >= 20, "most visitors' labels are well below the robot's face"
+
+
 def test_curiosity_plot_follows_the_people(viewer: ViserViewer) -> None:
     viewer.on_event(session_start())
     for i in range(400):  # 100 frames a second
@@ -118,6 +160,33 @@ def test_curiosity_plot_follows_the_people(viewer: ViserViewer) -> None:
     times, curiosity = viewer.plot.data
     assert len(times) == 16  # 4 Hz of event time over 4 s
     assert curiosity[0] == pytest.approx(0.18) and curiosity[-1] == pytest.approx(0.72)
+
+
+def test_the_plot_takes_people_coming_and_going_in_place(viewer: ViserViewer) -> None:
+    """The browser draws a chart made anew before measuring its box (a column of legend text): the
+    one chart the server holds takes the new series instead, its x range given (the client keeps
+    the x range it had before a new series, shown in Chromium)."""
+    viewer.on_event(session_start())
+    charts = []
+    for i in range(40):
+        who = (frame(i / 4, waving=i >= 10).people[0],)
+        if 10 <= i < 30:  # a second visitor for a while, whose curiosity raises the axis
+            who = (*who, PersonFrame("9", standing_person("9", x=2.4, y=-1.0), WAVING, 3.0, 2.0, 0.0))
+        viewer.on_event(FrameEvent(i / 4, who, person_of_interest="7"))
+        if i in (9, 20, 39):
+            assert viewer.plot is not None
+            labels = [series["label"] for series in viewer.plot.series]
+            assert labels == ["t (s)", "7", *(["9"] if i >= 10 else [])], (
+                "people stay once seen in the window"
+            )
+            assert len(viewer.plot.data) == len(labels)
+            assert viewer.plot.scales["y"]["range"] == (0.0, 1.0 if i < 10 else 2.0)
+            times = viewer.plot.data[0]
+            assert viewer.plot.scales["x"]["range"] == (times[0], times[-1]), "the x axis spans the samples"
+            charts.append(viewer.plot._impl.uuid)
+    assert len(set(charts)) == 1, "one chart, never removed and made anew"
+    messages = viewer._server._websock_server._broadcast_buffer.message_from_id.values()
+    assert [type(m).__name__ for m in messages].count("GuiUplotMessage") == 1
 
 
 def test_a_decision_moves_the_highlight_and_shows_its_reason(viewer: ViserViewer) -> None:
@@ -238,9 +307,10 @@ def test_the_first_camera_sees_the_default_robots_face_from_the_visitors_side_ov
 
     from masquerade.actions.robot import load_robot
     from masquerade.viewer import viser_view
+    from masquerade.viewer.screen import find_screen
 
     urdf = yourdfpy.URDF.load(str(load_robot("default").urdf_path), build_scene_graph=True, load_meshes=False)
-    screen = viser_view.find_screen(urdf)
+    screen = find_screen(urdf)
     assert screen is not None
     pose = urdf.get_transform(screen.link) @ screen.pose
     towards_camera = np.asarray(viser_view.CAMERA_POSITION) - pose[:3, 3]

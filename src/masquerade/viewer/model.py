@@ -124,6 +124,19 @@ def above_head(keypoints: Mapping[str, Sequence[float]], height: float) -> np.nd
     return top + np.array([0.0, 0.0, height])
 
 
+def label_position(keypoints: Mapping[str, Sequence[float]]) -> np.ndarray:
+    """Where a person's label is pinned: below their head, at the height of their lowest keypoint
+    (the bottom of the body drawn; sources often give no legs). The view looks at the robot from the
+    visitors' side and above, so anything above a visitor's head is drawn over the robot behind them
+    (its head and face screen); a label rising from the bottom of the body (the view anchors it by
+    its bottom-right corner, running left, away from the panel on the right) stays on its person."""
+    points = np.asarray(list(keypoints.values()), dtype=float).reshape(-1, 3)
+    head = head_position(keypoints)
+    if head is None:
+        return np.zeros(3)
+    return np.array([head[0], head[1], points[:, 2].min()])
+
+
 def observation_text(key: str) -> str:
     """An observation key as a person reads it: `hands 1 · close · gaze · waving · approach`."""
     observation = Observation.parse(key)
@@ -198,16 +211,24 @@ def status_markdown(status: Status) -> str:
     return "\n\n".join(lines)
 
 
-def decision_markdown(decision: DecisionEvent | None) -> str:
+def decision_markdown(decision: DecisionEvent | None, rest_face: tuple[float, str] | None = None) -> str:
+    """The last decision and why; `rest_face` (time, face) is a face shown since without a decision
+    (the runtime shows its idle face when the robot goes to rest), so the line names the face shown."""
     if decision is None:
         return "*No decision yet.*"
     person = decision.person if decision.person is not None else "nobody"
+    since = (
+        f"\n\n**At {rest_face[0]:.1f} s** the robot went to rest, face `{rest_face[1]}` (no decision)."
+        if rest_face is not None
+        else ""
+    )
     return (
         f"**{decision.previous_state} → {decision.state}** at {decision.t:.1f} s "
         f"(motion `{decision.motion}`, face `{decision.face}`)\n\n"
         f"Trigger: {decision.trigger}; person {person}, {observation_text(decision.observation)}\n\n"
         # the key has no spaces, so it would run past the panel's edge: shown as words that wrap
         f"> {decision.reason.replace(decision.observation, observation_text(decision.observation))}"
+        f"{since}"
     )
 
 

@@ -21,7 +21,7 @@ import viser.transforms as vtf
 import yourdfpy
 from viser.extras import ViserUrdf
 
-from masquerade.actions.faces import FaceTransition, face_shape
+from masquerade.actions.faces import FaceTransition, emoji, face_shape
 from masquerade.events import (
     DecisionEvent,
     Event,
@@ -34,17 +34,12 @@ from masquerade.events import (
     WatchdogEvent,
 )
 from masquerade.viewer import access, model
-from masquerade.viewer.face import HEIGHT, WIDTH, face_image
+from masquerade.viewer.face import face_image
+from masquerade.viewer.screen import Screen, find_screen
 
 if TYPE_CHECKING:
     from masquerade.viewer import RuntimeControls
 
-# Links searched, in order, for the robot's face screen (then any link named "...screen..."); the face
-# goes on the +x (forward, REP-103) side of the link's first box visual.
-SCREEN_LINKS = ("face_screen", "screen", "face", "head")
-# The image plane of viser shows its picture towards local -z with local -y up; this turns it to
-# face the link's +x with +z up.
-SCREEN_ROTATION = np.array([[0.0, 0.0, -1.0], [1.0, 0.0, 0.0], [0.0, -1.0, 0.0]])
 # The first view: from the visitors' side (ahead of the robot, a little to its right) and above their
 # heads, so the robot's face screen faces the camera and stays readable (within 30° of its front),
 # visitors seldom hide the robot and people coming in from either side are seen. The point looked at sits a
@@ -54,47 +49,12 @@ CAMERA_LOOK_AT = (0.9, 0.3, 1.0)
 CAMERA_FOV = np.radians(50.0)
 POI_COLOUR = (255, 200, 0)
 MAX_ALERTS = 4
-# Places of the panel's sections; the plot is made anew when people come and go and keeps its place.
+# Places of the panel's sections (the plot is added once there is data).
 ROBOT_ORDER, CONTROLS_ORDER, PLOT_ORDER, GRAPH_ORDER = 1.0, 2.0, 3.0, 4.0
 
 
 def _css(colour: tuple[int, int, int]) -> str:
     return "#{:02x}{:02x}{:02x}".format(*colour)
-
-
-@dataclass(frozen=True, slots=True)
-class Screen:
-    """Where the face is drawn: a link and the pose and size of the picture in that link's frame."""
-
-    link: str
-    pose: np.ndarray  # 4×4, link frame → picture frame
-    width: float
-    height: float
-
-
-def find_screen(urdf: yourdfpy.URDF) -> Screen | None:
-    """The robot's face screen, or None when no link is named like one."""
-    named_screen = (name for name in urdf.link_map if "screen" in name)
-    link = next((name for name in SCREEN_LINKS if name in urdf.link_map), next(named_screen, None))
-    if link is None:
-        return None
-    boxes = [v for v in urdf.link_map[link].visuals if v.geometry is not None and v.geometry.box is not None]
-    visual_pose = np.eye(4)
-    depth, width, height = 0.2, 0.16, 0.12
-    if boxes:
-        if boxes[0].origin is not None:
-            visual_pose = np.asarray(boxes[0].origin, dtype=float)
-        depth, box_width, box_height = (float(s) for s in boxes[0].geometry.box.size)
-        width, height = _fit(box_width * 0.92, box_height * 0.92, WIDTH / HEIGHT)
-    offset = np.eye(4)
-    offset[:3, :3] = SCREEN_ROTATION
-    offset[0, 3] = depth / 2 + 0.002
-    return Screen(link, visual_pose @ offset, width, height)
-
-
-def _fit(width: float, height: float, aspect: float) -> tuple[float, float]:
-    """The largest width×height of the picture's aspect ratio inside the box face."""
-    return (width, width / aspect) if width / aspect <= height else (height * aspect, height)
 
 
 @dataclass(slots=True)
@@ -140,10 +100,10 @@ class ViserViewer:
         self._configuration = np.zeros(0)
         self._joint_index: dict[str, int] = {}
         self._pending_joints = False
-        self._plot_shape: tuple[tuple[str, ...], float] = ((), 0.0)
         self._session: SessionStart | None = None
         self._state: str | None = None
         self._previous_state: str | None = None
+        self._decision: DecisionEvent | None = None
         self._alerts: tuple[str, ...] = ()
         self._motion: str | None = None
         self._t = 0.0
@@ -253,7 +213,7 @@ class ViserViewer:
         elif isinstance(event, FrameEvent):
             self._show_people(event)
         elif isinstance(event, FaceEvent):
-            self._change_face(event)
+            self._change_face(event.t, event.face, event.emoji)
         elif isinstance(event, DecisionEvent):
             self._show_decision(event)
         elif isinstance(event, TransitionStart):
@@ -272,6 +232,7 @@ class ViserViewer:
         self._database = event.database
         self._state = event.database.get("initial_state")
         self._previous_state = None
+        self._decision = None
         self._face = None
         if event.robot_urdf != self._urdf_path:
             self._load_robot(event.robot_urdf)
@@ -356,7 +317,7 @@ class ViserViewer:
             if tip is not None:
                 nodes.nose.position = tip
             nodes.label.text = model.person_label(person, of_interest)
-            nodes.label.position = model.above_head(person.keypoints, 0.3)
+            nodes.label.position = model.label_position(person.keypoints)
             if of_interest:
                 self.marker.position = model.above_head(person.keypoints, 0.22)
                 self.marker.visible = True
@@ -373,43 +334,51 @@ class ViserViewer:
             scene.add_line_segments(f"/people/{person}/skeleton", segments, colour, thickness=0.09),
             scene.add_icosphere(f"/people/{person}/head", radius=model.HEAD_RADIUS, color=colour),
             scene.add_icosphere(f"/people/{person}/nose", radius=0.045, color=(40, 40, 40)),
-            scene.add_label(f"/people/{person}/label", "", anchor="bottom-center"),
+            # the label runs up and left from its pin (`model.label_position`), away from the panel
+            scene.add_label(f"/people/{person}/label", "", anchor="bottom-right"),
         )
         self.people[person] = nodes
         return nodes
 
     def _draw_plot(self) -> None:
+        """One chart, changed in place atomically: a chart made anew (as people came and went) was
+        drawn before its box was measured, as a column of legend text (uPlot at zero width)."""
         times, values = self._history.series()
         ids = tuple(values)
         if len(times) < 2 or not ids:
             return
         data = (times, *(values[i] for i in ids))
-        # uPlot cannot range an axis over the NaN that marks a person's absence: the y range is given.
-        top = model.plot_top(values.values())
-        if self.plot is not None and (ids, top) == self._plot_shape:
-            self.plot.data = data
-            return
-        if self.plot is not None:
-            self.plot.remove()
+        # Ranges given: uPlot cannot range y over the NaN of a person's absence, and viser's client
+        # (keeping a zoom across updates) kept the old x range when a series was added.
+        scales: dict[str, viser.uplot.Scale] = {
+            "x": {"time": False, "range": (float(times[0]), float(times[-1]))},
+            "y": {"auto": False, "range": (0.0, model.plot_top(values.values()))},
+        }
         series = (
             viser.uplot.Series(label="t (s)"),
             *(viser.uplot.Series(label=i, stroke=_css(self._colours(i)), width=2) for i in ids),
         )
-        self.plot = self._server.gui.add_uplot(
-            data,
-            series,
-            title="refined curiosity",
-            scales={"x": {"time": False}, "y": {"auto": False, "range": (0.0, top)}},
-            aspect=1.6,
-            order=PLOT_ORDER,
-        )
-        self._plot_shape = (ids, top)
+        if self.plot is None:
+            self.plot = self._server.gui.add_uplot(
+                data, series, title="refined curiosity", scales=scales, aspect=1.6, order=PLOT_ORDER
+            )
+            return
+        with self._server.atomic():
+            if tuple(s["label"] for s in self.plot.series[1:]) != ids:
+                self.plot.series = series
+            self.plot.scales, self.plot.data = scales, data
 
-    def _change_face(self, event: FaceEvent) -> None:
+    def _change_face(self, t: float, face: str, face_emoji: str) -> None:
+        """Blend to `face` unless shown. A decision's face is taken from the decision (its FaceEvent
+        comes after the motion's start), so the panel never shows the previous state's face beside it;
+        a face with no decision (the robot going to rest) is named under the decision line."""
         previous = self._face.face if self._face is not None else None
-        self._face = FaceTransition(previous, event.face, event.t)
-        self._face_shown = False
-        self.face_panel.label = f"face: {event.face} {event.emoji}".rstrip()
+        if face != previous:
+            self._face = FaceTransition(previous, face, t)
+            self._face_shown = False
+        self.face_panel.label = f"face: {face} {face_emoji}".rstrip()
+        if self._decision is not None and face != self._decision.face:
+            self.decision_text.content = model.decision_markdown(self._decision, (t, face))
 
     def _render_face(self, t: float) -> None:
         """Draw the face's blend at t (throttled), and its end once when the blend is over."""
@@ -424,7 +393,9 @@ class ViserViewer:
 
     def _show_decision(self, event: DecisionEvent) -> None:
         self._previous_state, self._state = event.previous_state, event.state
+        self._decision = event
         self.decision_text.content = model.decision_markdown(event)
+        self._change_face(event.t, event.face, emoji(event.face))
         self._refresh_text()
 
     def _alert(self, message: str) -> None:
