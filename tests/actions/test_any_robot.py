@@ -41,13 +41,14 @@ URDFS = {
 }
 STRIPPED = "tiago_without_meshes"
 ROBOTS = [*URDFS, STRIPPED]
-# Known to fail today (seen on this branch): on these robots some heading variants still touch
-# (hanging arms against the pelvis or legs once the waist turns, wrists against the forearm), and
-# the collision clearing keeps the hands of these motions too far from the face and the midline.
+# Known to fail today (measured with qhull's hulls, which answer every query alike): on these robots
+# some heading variants still touch (hanging arms against the pelvis once the waist turns, wrists
+# against the forearm), and the collision clearing keeps the hands of these motions too far from
+# the face and the midline.
 NOT_YET_CLEAR = pytest.mark.xfail(
     reason="some heading variants still self-collide on this robot", strict=False
 )
-VARIANT_ROBOTS = [pytest.param(r, marks=NOT_YET_CLEAR) if r in ("talos", "icub", "g1") else r for r in ROBOTS]
+VARIANT_ROBOTS = [pytest.param(r, marks=NOT_YET_CLEAR) if r in ("talos", "icub") else r for r in ROBOTS]
 HANDS_AT_BODY = frozenset({"cry", "hide_away", "teasing", "cross_arms"})
 
 
@@ -105,6 +106,21 @@ def test_a_urdf_without_its_meshes_loads_with_approximated_shapes(configs: dict[
     assert len(robot.prepared.approximated_links) > 10
     assert robot.collisions(robot.rest_pose) == []
     assert robot.display_urdf_path.is_file() and "face_screen" in robot.display_urdf_path.read_text()
+
+
+@pytest.mark.parametrize("name", list(URDFS))
+def test_collision_answers_do_not_depend_on_the_query_before(configs: dict[str, Path], name: str) -> None:
+    """The same pose touches or not whatever was asked before it (convex hulls that kept state from
+    the previous query flipped 5 of 200 iCub poses)."""
+    robot = load_robot(configs[name])
+    rng = np.random.default_rng(0)
+    poses = [
+        np.clip(robot.rest_pose + rng.normal(0, 0.6, len(robot.joints)), robot.lower, robot.upper)
+        for _ in range(200)
+    ]
+    forward = [bool(robot.collisions(q)) for q in poses]
+    backward = [bool(robot.collisions(q)) for q in reversed(poses)][::-1]
+    assert forward == backward
 
 
 @pytest.mark.parametrize("library", VARIANT_ROBOTS, indirect=True)

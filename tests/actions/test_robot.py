@@ -129,3 +129,22 @@ def test_limits_that_limit_nothing_are_refused(tmp_path: Path) -> None:
     )
     with pytest.raises(InputError, match=r"joints\.nod\.max_acceleration"):
         load_robot(tmp_path / "pointer.yaml")
+
+
+def test_a_joint_named_like_a_link_is_told_apart(tmp_path: Path) -> None:
+    """URDFs may name a joint like a link (Unitree's, ANYbotics'): pinocchio then has two frames of
+    that name, and the link's is the one forward kinematics and init-robot mean."""
+    urdf = tmp_path / "robot.urdf"
+    text = (
+        load_robot("default")
+        .urdf_path.read_text()
+        .replace('<joint name="right_elbow"', '<joint name="right_forearm"')
+    )
+    urdf.write_text(text)
+    assert run_cli(["actions", "init-robot", str(urdf), "-o", str(tmp_path / "robot.yaml")]) == 0
+    robot = load_robot(tmp_path / "robot.yaml")
+    default = load_robot("default")
+    assert np.allclose(
+        robot.link_pose(np.zeros(len(robot.joints)), "right_forearm"),
+        default.link_pose(np.zeros(len(default.joints)), "right_forearm"),
+    )

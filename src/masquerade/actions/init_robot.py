@@ -157,12 +157,12 @@ def _positions(text: str, tree: _Tree) -> tuple[dict[str, np.ndarray], dict[str,
     pinocchio.framesForwardKinematics(model, data, q)
     positions = {}
     for link in tree.links:
-        frame = model.getFrameId(link)
+        frame = model.getFrameId(link, pinocchio.BODY)  # a link, where a joint may share its name
         if frame < model.nframes:
             positions[link] = np.array(data.oMf[frame].translation)
     axes = {}
     for name in moving:
-        rotation = np.array(data.oMf[model.getFrameId(tree.joints[name].child)].rotation)
+        rotation = np.array(data.oMf[model.getFrameId(tree.joints[name].child, pinocchio.BODY)].rotation)
         axes[name] = rotation @ (tree.joints[name].axis / np.linalg.norm(tree.joints[name].axis))
     return positions, axes
 
@@ -306,7 +306,9 @@ def guess_config(urdf: Path, output: Path) -> Guess:
     config = config.model_copy(
         update={
             "rest_pose": {
-                n: round(float(v), 3) for n, v in zip(robot.joint_names, rest, strict=True) if abs(v) > 1e-3
+                n: float(np.clip(round(float(v), 3), lo, hi))  # rounded, but inside the limits
+                for n, v, lo, hi in zip(robot.joint_names, rest, robot.lower, robot.upper, strict=True)
+                if abs(v) > 1e-3
             },
             "repair_joints": repair,
             "allowed_collisions": touching,

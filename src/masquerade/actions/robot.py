@@ -318,8 +318,8 @@ class RobotModel:
 
     def head_radius(self) -> float:
         """How far the head's collision shapes reach ahead of the head link's origin at rest (m)."""
-        model = self._pinocchio[1]
-        joint = model.frames[model.getFrameId(self.head)].parentJoint
+        pinocchio, model = self._pinocchio[:2]
+        joint = model.frames[model.getFrameId(self.head, pinocchio.BODY)].parentJoint
         head = self.link_pose(self.rest_pose, self.head)[:3, 3]
         reach = 0.05
         for parent, world in self._shape_corners(self.rest_pose):
@@ -426,7 +426,7 @@ class RobotModel:
     def link_pose(self, q: np.ndarray, link: str) -> np.ndarray:
         """The 4×4 pose of a link in the base frame for joint positions q."""
         pinocchio, model, data, _, _, _ = self._pinocchio
-        frame = model.getFrameId(link)
+        frame = model.getFrameId(link, pinocchio.BODY)  # a link, where a joint may share its name
         if frame >= model.nframes:
             raise InputError(f"{self.name}: no link {link!r}")
         pinocchio.framesForwardKinematics(model, data, self._configuration(np.asarray(q, dtype=float)))
