@@ -45,7 +45,7 @@ SCHEMAS: Registry[type[BaseModel]] = Registry(
         "drivers": "masquerade.drivers.messages:DriverMessage",
         "scenario": "masquerade.perception.sources.scenario:Scenario",
         "perception": "masquerade.perception.config:PerceptionConfig",
-        "robot": "masquerade.actions.robot:RobotConfig",
+        "robot": "masquerade.actions.robot_config:RobotConfig",
         "clip": "masquerade.actions.clips:ClipFile",
     },
 )

@@ -10,7 +10,8 @@ from pathlib import Path
 import pytest
 
 from masquerade.actions import robot_names
-from masquerade.actions.robot import RobotConfig, load_robot, robot_config_path
+from masquerade.actions.robot import load_robot, robot_config_path
+from masquerade.actions.robot_config import RobotConfig
 from masquerade.actions.robot_names import EXAMPLE_ROBOT_DATA, NamedRobot, example_robots_folder, named_robots
 from masquerade.io import InputError, load_model
 

@@ -17,7 +17,7 @@ from cyclonedds.domain import DomainParticipant
 from cyclonedds.sub import DataReader
 from cyclonedds.topic import Topic
 
-from masquerade.actions.robot import Ros2Topics
+from masquerade.actions.robot_config import Ros2Topics
 from masquerade.drivers.ros2 import resolve_topic
 from masquerade.ros2.dds import open_domain
 from masquerade.ros2.msgs import JointTrajectory, String, dds_topic

@@ -14,7 +14,8 @@ from ros2_reader import Ros2Reader
 from tests.conftest import CliRunner
 
 from masquerade.actions.commands import JointCommand, JointSpec
-from masquerade.actions.robot import Ros2Topics, load_robot
+from masquerade.actions.robot import load_robot
+from masquerade.actions.robot_config import Ros2Topics
 from masquerade.drivers import open_driver
 from masquerade.drivers.ros2 import Ros2Driver
 from masquerade.drivers.safety import HOLD

@@ -28,7 +28,8 @@ from typing import Any
 import numpy as np
 import yaml
 
-from masquerade.actions.robot import Heading, JointLimits, RobotConfig, RobotModel
+from masquerade.actions.robot import RobotModel
+from masquerade.actions.robot_config import Heading, JointLimits, RobotConfig
 from masquerade.actions.urdf import prepared_urdf
 from masquerade.errors import require_extra
 from masquerade.io import InputError

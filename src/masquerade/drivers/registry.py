@@ -22,7 +22,7 @@ from masquerade.network import warn_if_exposed
 from masquerade.registry import Registry
 
 if TYPE_CHECKING:
-    from masquerade.actions.robot import RobotConfig
+    from masquerade.actions.robot_config import RobotConfig
 
 Opener = Callable[[str, Sequence[JointSpec], ViolationCallback | None, "RobotConfig | None"], Driver]
 """Opens a driver from the spec's argument, the robot's joints, the violation callback and the

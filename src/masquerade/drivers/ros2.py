@@ -2,7 +2,7 @@
 mobile base as geometry_msgs/msg/Twist and the face as std_msgs/msg/String, published over Cyclone
 DDS the way a ROS 2 node on rmw_cyclonedds does.
 
-Topics come from the robot config's `ros2` section (`actions.robot.Ros2Topics`); relative names
+Topics come from the robot config's `ros2` section (`actions.robot_config.Ros2Topics`); relative names
 resolve under the driver's namespace (`ros2:/NAMESPACE`, default `/`) as a ROS 2 node's do. The
 defaults follow ros2_control: `/joint_trajectory_controller/joint_trajectory`, `/cmd_vel`, and
 `/masquerade/face` for the face.
@@ -58,7 +58,7 @@ from cyclonedds.topic import Topic
 from cyclonedds.util import duration
 
 from masquerade.actions.commands import FaceCommand, JointCommand, JointSpec
-from masquerade.actions.robot import Ros2Topics
+from masquerade.actions.robot_config import Ros2Topics
 from masquerade.drivers.base import Driver
 from masquerade.drivers.safety import HOLD, Clock, ViolationCallback
 from masquerade.ros2.dds import XCDR1, open_domain, ros_domain_id

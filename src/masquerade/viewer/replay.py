@@ -16,7 +16,8 @@ from dataclasses import replace
 from pathlib import Path
 from xml.etree import ElementTree
 
-from masquerade.actions.robot import RobotConfig, robot_config_path
+from masquerade.actions.robot import robot_config_path
+from masquerade.actions.robot_config import RobotConfig
 from masquerade.events import SessionStart, Subscriber, read_event_log
 from masquerade.io import InputError, load_model
 
