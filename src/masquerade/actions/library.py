@@ -79,9 +79,35 @@ def _yaw_variant(robot: RobotModel, clip: Clip, index: int, offset: float) -> tu
     return clip.shifted(offsets), repairs
 
 
+def _lift(
+    robot: RobotModel, clip: Clip, column: int, links: frozenset[str], rows: np.ndarray, sign: float
+) -> tuple[float, Clip] | None:
+    """The smallest turn of one repair joint, by `sign`, over the keyframes `rows` that leaves none of
+    `links` touching (the turn and the clip), or None."""
+    lo, hi = int(rows.min()), int(rows.max())
+    for lift in REPAIR_LIFTS:
+        keyframes = clip.keyframes.copy()
+        keyframes[rows, column] = np.clip(
+            keyframes[rows, column] + sign * lift, robot.lower[column], robot.upper[column]
+        )
+        try:
+            candidate = clip.refit(keyframes, robot)
+        except ValueError:  # turned this far, the curve between keyframes leaves the limits
+            return None
+        # the moved keyframes change the curve up to two keyframes on (through the velocities and
+        # accelerations at their neighbours): check that stretch
+        last_row = len(candidate.times) - 1
+        changed = (float(candidate.times[max(lo - 2, 0)]), float(candidate.times[min(hi + 2, last_row)]))
+        remaining = sampled_collisions(robot, candidate, within=None if clip.loop else changed)
+        if not any(a in links or b in links for _, a, b in remaining):
+            return sign * lift, candidate
+    return None
+
+
 def lift_arms_clear(robot: RobotModel, clip: Clip, index: int) -> tuple[Clip, list[Repair]]:
     """Turn each arm's repair joint away from the body over the keyframes around its collisions until
-    none is left."""
+    none is left: the configured way first, then the other (a hand that dips into the base on its
+    way up clears by turning the other way)."""
     repairs: list[Repair] = []
     touching = sampled_collisions(robot, clip)
     for joint, sign in robot.repair_joints.items():
@@ -97,32 +123,17 @@ def lift_arms_clear(robot: RobotModel, clip: Clip, index: int) -> tuple[Clip, li
         rows = np.arange(lo, hi + 1)
         if clip.loop and (lo == 0 or hi == len(clip.times) - 1):
             rows = np.union1d(rows, [0, len(clip.times) - 1])  # a loop's last keyframe is its first
-        repaired = None
-        for lift in REPAIR_LIFTS:
-            keyframes = clip.keyframes.copy()
-            keyframes[rows, column] = np.clip(
-                keyframes[rows, column] + sign * lift, robot.lower[column], robot.upper[column]
-            )
-            try:
-                candidate = clip.refit(keyframes, robot)
-            except ValueError:  # turned this far, the curve between keyframes leaves the limits
-                break
-            # the moved keyframes change the curve up to two keyframes on (through the velocities and
-            # accelerations at their neighbours): check that stretch
-            last_row = len(candidate.times) - 1
-            changed = (float(candidate.times[max(lo - 2, 0)]), float(candidate.times[min(hi + 2, last_row)]))
-            remaining = sampled_collisions(robot, candidate, within=None if clip.loop else changed)
-            if not any(a in links or b in links for _, a, b in remaining):
-                repaired = lift, candidate
-                break
+        repaired = _lift(robot, clip, column, links, rows, sign) or _lift(
+            robot, clip, column, links, rows, -sign
+        )
         if repaired is None:
             repairs.append(
                 Repair(clip.name, index, "unrepaired", f"{joint}: still touching at {hits[0]:.2f} s")
             )
             continue
-        lift, clip = repaired
+        turn, clip = repaired
         touching = sampled_collisions(robot, clip)
-        detail = f"{joint} {sign * lift:+.2f} rad on keyframes {lo}..{hi} ({first:.2f}-{last:.2f} s)"
+        detail = f"{joint} {turn:+.2f} rad on keyframes {lo}..{hi} ({first:.2f}-{last:.2f} s)"
         repairs.append(Repair(clip.name, index, "arm_lifted", detail))
     return clip, repairs
 
