@@ -237,3 +237,13 @@ def test_each_motion_reads_as_its_name(library: ActionLibrary) -> None:
 def test_hands_reach_the_face_and_the_midline(library: ActionLibrary) -> None:
     unread = [motion for motion in sorted(HANDS_AT_BODY) if not _reads_as(motion, Reading(library, motion))]
     assert unread == []
+
+
+def test_a_quadruped_is_refused_in_one_line(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    """Limbs that end on the floor are legs: a robot dog has no arms to gesture with."""
+    capsys.readouterr()
+    go1 = robots_folder() / "go1_description/urdf/go1.urdf"
+    assert run_cli(["actions", "init-robot", str(go1), "-o", str(tmp_path / "go1.yaml")]) != 0
+    error = capsys.readouterr().err.strip().splitlines()
+    assert len(error) == 1 and "no arms found" in error[0] and "not ending on the floor" in error[0]
+    assert not (tmp_path / "go1.yaml").exists()

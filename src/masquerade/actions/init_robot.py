@@ -41,6 +41,7 @@ BASE_LIMITS = JointLimits(max_velocity=1.0, max_acceleration=2.0, max_jerk=10.0)
 DEFAULT_VELOCITY = 1.0  # rad/s when the URDF gives none
 VERTICAL = 0.9  # |cos| of a yaw joint's axis with the vertical
 MIN_LIMB_JOINTS = 3
+LEG_SHARE = 0.1  # of the height from the lowest link to the head: a limb ending below it stands on the floor
 HEAD = re.compile(r"head", re.IGNORECASE)
 HAND = re.compile(r"hand|palm|gripper", re.IGNORECASE)
 LEFT = re.compile(r"(^|[^a-z])(l|left)([^a-z]|$)|left", re.IGNORECASE)
@@ -185,17 +186,30 @@ def guess_config(urdf: Path, output: Path) -> Guess:
         head = max(positions, key=lambda link: positions[link][2])
         notes.append(f"head: no link is named like a head; took the highest, {head}")
     above_head = tree.path_up(head)
+    # a limb ending on the floor (its end or a link fixed to it, such as a foot, in the lowest tenth of
+    # the height up to the head, at the zero pose) is a leg: a quadruped has no arms to gesture with
+    floor = min(float(position[2]) for position in positions.values())
+    ground = floor + LEG_SHARE * (float(positions[head][2]) - floor)
     torso, limbs = None, []
     for joint in above_head:
         link = joint.parent
         starts = [j for j in tree.first_moving(link) if j.moving and j not in above_head]
-        limbs = [chain for chain in (tree.serial_chain(j) for j in starts) if len(chain) >= MIN_LIMB_JOINTS]
+        limbs = [
+            chain
+            for chain in (tree.serial_chain(j) for j in starts)
+            if len(chain) >= MIN_LIMB_JOINTS
+            and min(
+                float(positions[link][2]) for link in [chain[-1].child, *tree.fixed_below(chain[-1].child)]
+            )
+            > ground
+        ]
         if limbs:
             torso = link
             break
     if torso is None:
         raise InputError(
-            f"{urdf}: no arms found (limbs of {MIN_LIMB_JOINTS}+ joints in series near the head)"
+            f"{urdf}: no arms found (limbs of {MIN_LIMB_JOINTS}+ joints in series near the head, "
+            "not ending on the floor)"
         )
     hands: dict[str, str] = {}
     arm_joints: list[str] = []
