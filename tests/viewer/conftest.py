@@ -42,3 +42,12 @@ def viewer(controls: RuntimeControls) -> Iterator[ViserViewer]:
     assert isinstance(opened, ViserViewer)
     yield opened
     opened.close()
+
+
+@pytest.fixture
+def view() -> Iterator[ViserViewer]:
+    """A live viser view on a free loopback port, with no runtime behind it (a replay's, a demo's scene)."""
+    opened = open_viewer("viser", port=0)
+    assert isinstance(opened, ViserViewer)
+    yield opened
+    opened.close()

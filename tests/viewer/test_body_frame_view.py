@@ -4,7 +4,6 @@ there. What the viewer sends is read from the server's scene nodes, without a br
 
 from __future__ import annotations
 
-from collections.abc import Iterator
 from pathlib import Path
 
 import numpy as np
@@ -16,7 +15,6 @@ from masquerade.actions.robot import RobotModel, load_robot
 from masquerade.actions.robot_names import example_robots_folder
 from masquerade.events import SessionStart
 from masquerade.perception.sources import open_source
-from masquerade.viewer import open_viewer
 from masquerade.viewer.viser_view import ViserViewer
 
 VISIT = """
@@ -27,14 +25,6 @@ visitors:
     timeline:
       - {at: 0, do: enter, side: left, distance: 2.0, heading: 0, duration: 1}
 """
-
-
-@pytest.fixture
-def view() -> Iterator[ViserViewer]:
-    opened = open_viewer("viser", port=0)
-    assert isinstance(opened, ViserViewer)
-    yield opened
-    opened.close()
 
 
 def _nose_of_the_visitor(tmp_path: Path) -> np.ndarray:

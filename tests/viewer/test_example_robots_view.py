@@ -11,7 +11,6 @@ import io
 import math
 import xml.etree.ElementTree as ET
 from collections import Counter
-from collections.abc import Iterator
 from pathlib import Path
 
 import numpy as np
@@ -24,7 +23,6 @@ from masquerade.actions.robot_names import example_robots_folder
 from masquerade.actions.urdf import resolve_mesh
 from masquerade.events import SessionStart
 from masquerade.session import open_runtime
-from masquerade.viewer import open_viewer
 from masquerade.viewer.viser_view import ViserViewer
 
 pytestmark = pytest.mark.slow
@@ -36,14 +34,6 @@ def cache(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
     if example_robots_folder() is None:
         pytest.skip("example-robot-data is not installed (a test dependency)")
     monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path / "cache"))
-
-
-@pytest.fixture
-def view() -> Iterator[ViserViewer]:
-    opened = open_viewer("viser", port=0)
-    assert isinstance(opened, ViserViewer)
-    yield opened
-    opened.close()
 
 
 def sent_meshes(view: ViserViewer) -> list[trimesh.Trimesh]:
