@@ -11,7 +11,8 @@ The guesses follow the URDF's tree and its geometry at the zero pose, with link 
 - the heading: a torso joint turning about the vertical (waist), else the mobile base when the URDF
   has wheels (continuous joints), else a head joint turning about the vertical, else the base;
 - acceleration and jerk limits from the velocity limits (the URDF has none), the rest pose solved by
-  IK with the hands hanging beside the body, link pairs already touching at rest allowed, the arm
+  IK with the hands hanging beside the body, link pairs that touch whatever the joints do (as
+  MoveIt's setup assistant finds them: in 95 % of random poses) or already at rest allowed, the arm
   joint that turns each arm sideways as its collision repair, the camera at the head.
 """
 
@@ -56,6 +57,10 @@ HANGING = (
     (0.5, 1.3, -0.4),
 )
 SCREEN = re.compile(r"screen|display", re.IGNORECASE)
+# MoveIt's setup assistant rule (its min_collision_fraction): a pair touching in this share of random
+# poses touches by construction (a wrist's shapes inside the forearm's) and is never checked
+ALWAYS_TOUCHING_SHARE = 0.95
+ALWAYS_TOUCHING_SAMPLES = 200
 
 
 @dataclass
@@ -305,6 +310,19 @@ def guess_config(urdf: Path, output: Path) -> Guess:
         joints=limits,
     )
     robot = RobotModel(config, output)
+    if robot.prepared.turned_up_axis:
+        followed = RobotModel(config.model_copy(update={"follow_up_axis": True}), output)
+        as_is, turned = _touching_per_pose(robot), _touching_per_pose(followed)
+        if turned < as_is:
+            config, robot = followed.config, followed
+        notes.append(
+            f"follow_up_axis: {robot.prepared.turned_up_axis} COLLADA meshes are not z up; their "
+            f"<up_axis> {'followed' if config.follow_up_axis else 'ignored (as RViz does)'}, as then "
+            f"{min(as_is, turned):.1f} link pairs touch in a random pose, not {max(as_is, turned):.1f} "
+            "(meshes turned the wrong way stick out of the links)"
+        )
+    inherent = _always_touching(robot)
+    robot = RobotModel(config.model_copy(update={"allowed_collisions": inherent}), output)
     if robot.prepared.approximated_links:
         notes.append(
             f"meshes of {len(robot.prepared.approximated_links)} links do not resolve: collision shapes are "
@@ -315,9 +333,11 @@ def guess_config(urdf: Path, output: Path) -> Guess:
     rest = _clear_when_turned(robot, rest, repair)
     # the floor under the lowest shape at rest: the body frame's origin, as perception reads heights
     base_height = max(-robot.lowest_point(rest), 0.0)
-    robot = RobotModel(config.model_copy(update={"base_height": round(base_height, 3)}), output)
+    allowed = sorted({*inherent, *touching})
+    config = config.model_copy(update={"allowed_collisions": allowed, "base_height": round(base_height, 3)})
+    robot = RobotModel(config, output)
     # in the body frame, as perception reads it: at the front of the head, where eyes or a camera are
-    camera = robot.to_body(robot.link_pose(rest, head)[:3, 3]) + np.array([robot.head_radius(), 0.0, 0.0])
+    camera = robot.to_body(robot.head_centre()) + np.array([robot.head_radius(), 0.0, 0.0])
     config = config.model_copy(
         update={
             "rest_pose": {
@@ -326,9 +346,7 @@ def guess_config(urdf: Path, output: Path) -> Guess:
                 if abs(v) > 1e-3
             },
             "repair_joints": repair,
-            "allowed_collisions": touching,
             "camera": CameraConfig(position=tuple(round(float(v), 3) for v in camera)),
-            "base_height": round(base_height, 3),
         }
     )
     if base_height > 0:
@@ -341,10 +359,11 @@ def guess_config(urdf: Path, output: Path) -> Guess:
         "front); put the body-tracking camera's real place"
     )
     notes.append("rest_pose: solved with the hands hanging beside the body; check it looks natural")
-    if touching:
-        pairs = ", ".join(f"{a}-{b}" for a, b in touching[:6])
+    if allowed:
+        pairs = ", ".join(f"{a}-{b}" for a, b in allowed[:6])
         notes.append(
-            f"allowed_collisions: {len(touching)} link pairs touch at rest and are never checked: {pairs}"
+            f"allowed_collisions: {len(allowed)} link pairs are never checked ({len(inherent)} touch in "
+            f"{ALWAYS_TOUCHING_SHARE:.0%} of random poses, {len(set(touching) - set(inherent))} at rest): {pairs}"
         )
     return Guess(config, notes)
 
@@ -356,12 +375,35 @@ def _side_in_name(name: str) -> str | None:
     return None
 
 
+def _touching_counts(robot: RobotModel) -> dict[tuple[str, str], int]:
+    """How many of ALWAYS_TOUCHING_SAMPLES random poses inside the joint limits (seeded) each link
+    pair touches in."""
+    rng = np.random.default_rng(0)
+    counts: dict[tuple[str, str], int] = {}
+    for _ in range(ALWAYS_TOUCHING_SAMPLES):
+        q = rng.uniform(robot.lower, robot.upper)
+        for pair in {(min(a, b), max(a, b)) for a, b, _ in robot.collisions(q)}:
+            counts[pair] = counts.get(pair, 0) + 1
+    return counts
+
+
+def _touching_per_pose(robot: RobotModel) -> float:
+    """How many link pairs touch in a random pose, on average."""
+    return sum(_touching_counts(robot).values()) / ALWAYS_TOUCHING_SAMPLES
+
+
+def _always_touching(robot: RobotModel) -> list[tuple[str, str]]:
+    """Link pairs touching in nearly every random pose: they touch by construction."""
+    counts = _touching_counts(robot)
+    return sorted(p for p, n in counts.items() if n >= ALWAYS_TOUCHING_SHARE * ALWAYS_TOUCHING_SAMPLES)
+
+
 def _rest_pose(robot: RobotModel) -> tuple[np.ndarray, list[tuple[str, str]]]:
     """Hands hanging beside the body, by IK, spread out further until they clear the body (hips,
     a mobile base); the link pairs that still touch there."""
     from masquerade.actions.gestures import GestureSolver, Hand
 
-    solver = GestureSolver(robot)
+    solver = GestureSolver(robot, restarts=0)  # the arms hang from straight down, not any way that reaches
     found = []
     for forward, across, up in HANGING:
         hanging = Hand(forward, across, up)

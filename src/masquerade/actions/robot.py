@@ -74,6 +74,7 @@ class RobotModel:
                 held={},
                 package_dirs=[self.config_path.parent / d for d in config.package_dirs],
                 base_yaw=base_yaw,
+                follow_up_axis=config.follow_up_axis,
             )
             self.urdf = yourdfpy.URDF.load(
                 io.StringIO(self.prepared.text), build_scene_graph=True, load_meshes=False
@@ -165,11 +166,11 @@ class RobotModel:
         head = self.link_pose(self.rest_pose, self.head)
         target = np.eye(4)
         target[:3, :3] = self._front_rotation()
-        target[:3, 3] = head[:3, 3] + target[:3, 0] * (self.head_radius() + 0.01)
+        target[:3, 3] = self.head_centre() + target[:3, 0] * (self.head_radius() + 0.01)
         return np.linalg.inv(head) @ target
 
-    def _shape_corners(self, q: np.ndarray) -> list[tuple[int, np.ndarray]]:
-        """(parent joint, 8×3 corners of the bounding box in the base frame) of every collision shape."""
+    def _shape_corners(self, q: np.ndarray) -> list[tuple[str, np.ndarray]]:
+        """(link, 8×3 corners of the bounding box in the base frame) of every collision shape."""
         pinocchio, model, data, geometry, geometry_data, _ = self._pinocchio
         pinocchio.updateGeometryPlacements(model, data, geometry, geometry_data, self._configuration(q))
         found = []
@@ -179,23 +180,33 @@ class RobotModel:
             placement = geometry_data.oMg[index]
             corners = np.array(list(itertools.product(*zip(box.min_, box.max_, strict=True))), dtype=float)
             world = corners @ np.asarray(placement.rotation).T + np.asarray(placement.translation)
-            found.append((int(shape.parentJoint), world))
+            found.append((self._link_of(shape.name), world))
         return found
 
+    @cached_property
+    def _head_corners(self) -> np.ndarray:
+        """(K, 3) bounding-box corners at rest (base frame) of the collision shapes of the head link and
+        the links fixed below it (cameras, a face plate)."""
+        head, stack = set(), [self.head]
+        while stack:
+            head.add(link := stack.pop())
+            stack += [j.child for j in self.urdf.robot.joints if j.parent == link and j.type == "fixed"]
+        boxes = [world for link, world in self._shape_corners(self.rest_pose) if link in head]
+        return np.concatenate(boxes) if boxes else np.empty((0, 3))
+
+    def head_centre(self) -> np.ndarray:
+        """Where the head is at rest (base frame): the middle of its collision shapes, else its link's
+        origin. A URDF exported from CAD may put the head link's origin at the neck or lower (G1's is
+        at its waist), and hands go to the face, a screen in front of it."""
+        corners = self._head_corners
+        if not len(corners):
+            return self.link_pose(self.rest_pose, self.head)[:3, 3]
+        return (corners.min(axis=0) + corners.max(axis=0)) / 2
+
     def head_radius(self) -> float:
-        """How far the head's collision shapes reach ahead of the head link's origin at rest (m)."""
-        pinocchio, model = self._pinocchio[:2]
-        joint = model.frames[model.getFrameId(self.head, pinocchio.BODY)].parentJoint
-        head = self.link_pose(self.rest_pose, self.head)[:3, 3]
-        reach = 0.05
-        for parent, world in self._shape_corners(self.rest_pose):
-            if parent != joint:
-                continue
-            ahead, beside = ((world - head) @ self._front_rotation())[:, :2].T  # in the body's front frame
-            near = np.abs(beside) < 0.1
-            if near.any():
-                reach = max(reach, float(np.max(ahead[near])))
-        return min(reach, 0.3)
+        """How far the head's collision shapes reach ahead of its centre at rest (m)."""
+        ahead = (self._head_corners - self.head_centre()) @ self._front_rotation()[:, 0]
+        return float(np.clip(ahead.max(initial=0.05), 0.05, 0.3))
 
     def lowest_point(self, q: np.ndarray) -> float:
         """The lowest z of the robot's collision shapes (bounding boxes) in the base frame (m): where
@@ -248,22 +259,24 @@ class RobotModel:
     def _pinocchio(self) -> tuple[Any, Any, Any, Any, Any, np.ndarray]:
         pinocchio = require_extra("pinocchio", "robot", "the action library")
         model = pinocchio.buildModelFromXML(self.prepared.text)
+        # meshes are checked as their triangles (coal's bounding-volume trees), as MoveIt checks them:
+        # a convex hull fills a concave torso's shoulder pockets and flags every arm raised in front
         geometry = pinocchio.buildGeomFromUrdfString(model, self.prepared.text, pinocchio.COLLISION)
-        coal = require_extra("coal", "robot", "the action library")
-        for shape in geometry.geometryObjects:
-            if isinstance(shape.geometry, coal.BVHModelBase):
-                # a mesh's convex hull (qhull): faster to test than the triangles, on the safe side, and
-                # with smooth distances for the IK's collision barrier. Not buildConvexRepresentation:
-                # its hulls answer differently with the previous query (missing half the contacts)
-                vertices = list(np.asarray(shape.geometry.vertices()))
-                shape.geometry = coal.ConvexBase.convexHull(vertices, False, "")
         allowed = {frozenset(pair) for pair in self.config.allowed_collisions}
-        parents = model.parents
         objects = geometry.geometryObjects
+        # adjacent links are never checked: they touch at their joint. As in MoveIt, a link without
+        # shapes between two links (a wrist's or an elbow's intermediate link) makes them adjacent
+        shaped = {shape.parentJoint for shape in objects}
+        parent = {}
+        for joint in shaped:
+            above = model.parents[joint]
+            while above and above not in shaped:
+                above = model.parents[above]
+            parent[joint] = above
         for i in range(len(objects)):
             for k in range(i + 1, len(objects)):
                 a, b = objects[i].parentJoint, objects[k].parentJoint
-                adjacent = a == b or parents[a] == b or parents[b] == a
+                adjacent = a == b or parent[a] == b or parent[b] == a
                 links = frozenset((self._link_of(objects[i].name), self._link_of(objects[k].name)))
                 if not adjacent and links not in allowed:
                     geometry.addCollisionPair(pinocchio.CollisionPair(i, k))

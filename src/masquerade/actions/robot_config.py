@@ -129,6 +129,12 @@ class RobotConfig(BaseModel):
     package_dirs: list[str] = Field(
         default_factory=list, description="Folders holding the ROS packages the URDF's meshes name."
     )
+    follow_up_axis: bool = Field(
+        False,
+        description="Turn COLLADA meshes whose <up_axis> is Y_UP or X_UP to z up, as the COLLADA "
+        "specification says; RViz and MoveIt ignore the tag (the default), and most ROS robots' meshes "
+        "are made for that.",
+    )
     motions: str | None = Field(
         None, description="Folder of this robot's clips, relative to this config (default: the shipped ones)."
     )

@@ -8,6 +8,9 @@ that pinocchio, yourdfpy and the viewer all read the same way:
 - mesh paths made absolute: `package://NAME/rest` is looked up in the given package folders, in
   `ROS_PACKAGE_PATH` and `AMENT_PREFIX_PATH` (as ROS does) and in the URDF's own ancestors named NAME
   (a URDF inside its package, the common case); relative paths against the URDF's folder;
+- (`follow_up_axis`) a COLLADA mesh whose `<up_axis>` is Y_UP or X_UP turned to z up in its
+  `<origin>`, as the COLLADA specification says (RViz and MoveIt ignore the tag, and so do the mesh
+  loaders here, coal's and trimesh's, unless told);
 - a mesh that resolves nowhere replaced by a cylinder along the link (towards its child joints) or a
   box at its origin, and reported, so a URDF without its meshes still loads and is collision-checked;
 - joints the robot config does not move frozen as fixed joints at their held position;
@@ -19,6 +22,7 @@ from __future__ import annotations
 
 import math
 import os
+import re
 import xml.etree.ElementTree as ET
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
@@ -29,6 +33,12 @@ import numpy as np
 APPROXIMATE_RADIUS = (0.02, 0.05)  # m: a missing mesh becomes a cylinder this thick, by link length
 VIRTUAL_SCREEN = (0.01, 0.16, 0.12)  # m: depth, width, height of the face screen drawn at the head
 VIRTUAL_SCREEN_LINK = "face_screen"
+# COLLADA's axis conventions turned to Z_UP (right +x, up +z, in -y), as columns: file axes → z-up axes
+UP_AXIS_TO_Z = {
+    "Y_UP": np.array([[1.0, 0.0, 0.0], [0.0, 0.0, -1.0], [0.0, 1.0, 0.0]]),
+    "X_UP": np.array([[0.0, -1.0, 0.0], [0.0, 0.0, -1.0], [1.0, 0.0, 0.0]]),
+}
+UP_AXIS = re.compile(rb"<up_axis>\s*([XYZ]_UP)\s*</up_axis>")
 
 
 @dataclass(frozen=True)
@@ -37,6 +47,7 @@ class PreparedUrdf:
 
     text: str
     approximated_links: tuple[str, ...]  # links whose meshes did not resolve
+    turned_up_axis: int  # COLLADA meshes not z up (turned when asked to follow their <up_axis>)
     changed: bool  # False: the original file says the same
 
 
@@ -61,6 +72,16 @@ def resolve_mesh(filename: str, urdf_dir: Path, roots: Iterable[Path]) -> Path |
     ]
     candidates += [parent / rest for parent in urdf_dir.resolve().parents if parent.name == package]
     return next((path.resolve() for path in candidates if path.is_file()), None)
+
+
+def collada_up_axis(path: Path) -> str:
+    """A COLLADA file's `<up_axis>` (Y_UP when it has none, as the specification says); Z_UP for any
+    other mesh format. The tag is in the asset header, at the top of the file."""
+    if path.suffix.lower() != ".dae":
+        return "Z_UP"
+    with path.open("rb") as file:
+        found = UP_AXIS.search(file.read(8192))
+    return found.group(1).decode() if found else "Y_UP"
 
 
 def _vector(text: str | None, default: float = 0.0) -> np.ndarray:
@@ -160,6 +181,7 @@ def prepared_urdf(
     held: Mapping[str, float],
     package_dirs: Iterable[Path] = (),
     base_yaw: str | None = None,
+    follow_up_axis: bool = False,
 ) -> PreparedUrdf:
     """The URDF for the library (see the module docstring).
 
@@ -178,6 +200,7 @@ def prepared_urdf(
             offsets.setdefault(parent.get("link", ""), []).append(_origin(joint)[:3, 3])
     approximated = []
     changed = False
+    turned = 0
     for link in root.findall("link"):
         name = link.get("name", "")
         missing = False
@@ -189,9 +212,18 @@ def prepared_urdf(
             if path is None:
                 missing = True
                 _approximate(link, element, offsets.get(name, []))
-            elif mesh.get("filename") != str(path):
+                continue
+            if mesh.get("filename") != str(path):
                 mesh.set("filename", str(path))
                 changed = True
+            up = UP_AXIS_TO_Z.get(collada_up_axis(path))
+            if up is not None:
+                turned += 1
+                if follow_up_axis:
+                    pose = _origin(element)
+                    pose[:3, :3] = pose[:3, :3] @ up
+                    _set_origin(element, pose)
+                    changed = True
         if missing:
             approximated.append(name)
     for joint in joints:
@@ -216,7 +248,7 @@ def prepared_urdf(
         )
         changed = True
     changed = changed or bool(approximated)
-    return PreparedUrdf(ET.tostring(root, encoding="unicode"), tuple(approximated), changed)
+    return PreparedUrdf(ET.tostring(root, encoding="unicode"), tuple(approximated), turned, changed)
 
 
 def with_screen(text: str, head: str, pose: np.ndarray) -> str:
