@@ -17,6 +17,7 @@ looks on it; the library then checks and repairs it as it does every clip.
 from __future__ import annotations
 
 import itertools
+import math
 from collections.abc import Mapping
 from dataclasses import dataclass, replace
 from typing import Any, Literal
@@ -35,7 +36,12 @@ IK_TOLERANCE = 1e-4  # rad (or m) of the largest joint change when a keyframe is
 # rad kept free inside the joint limits (at most a share of the range), tried in turn until the curve
 # between keyframes (which may bulge past them) stays inside
 LIMIT_MARGINS = ((0.05, 0.1), (0.1, 0.1), (0.2, 0.15), (0.3, 0.2), (0.5, 0.25), (1.0, 0.3))
-CLEARING_PUSHES = (0.0, 0.05, 0.1, 0.15, 0.2, 0.3)  # arm lengths a touching hand target moves forward
+REACHED = 0.05  # arm lengths: a hand this close to its target has reached it
+RESTARTS = 6  # seeded starts tried when differential IK stops short of a target (a local minimum)
+# a touching hand target moves forward (arm lengths) and out to its side (half shoulder widths), the
+# nearest moves first: hands before the face spread apart, an arm across the chest comes forward
+ELBOWS_OUT = 0.6  # rad on each arm's repair joint in the posture a touching pose is solved again with
+CLEARING_MOVES = tuple(itertools.product((0.0, 0.05, 0.1, 0.15, 0.2, 0.3), (0.0, 0.3, 0.6)))
 HAND_COST, GAZE_COST, LEAN_COST, POSTURE_COST = 1.0, 0.3, 0.5, 1e-2
 
 
@@ -264,7 +270,7 @@ def measure_body(robot: RobotModel) -> Body:
     def at(link: str) -> np.ndarray:
         return front.T @ robot.link_pose(rest, link)[:3, 3]
 
-    head = at(robot.head)
+    head = front.T @ robot.head_centre()
     shoulders, lengths = {}, []
     for side, hand in robot.hands.items():
         chain = arm_chain(robot, hand)
@@ -318,7 +324,7 @@ def _rotation(down: float, left: float) -> np.ndarray:
 class GestureSolver:
     """Solves gestures for one robot with pink; the heading joint stays at 0 when it turns the base."""
 
-    def __init__(self, robot: RobotModel) -> None:
+    def __init__(self, robot: RobotModel, restarts: int = RESTARTS) -> None:
         self.pinocchio = require_extra("pinocchio", "robot", "inverse kinematics")
         self.pink = require_extra("pink", "robot", "inverse kinematics")
         self.robot = robot
@@ -345,12 +351,30 @@ class GestureSolver:
             if link is not None
         }
         self.limits = [self.pink.limits.ConfigurationLimit(self.model, config_limit_gain=0.6)]
+        # the rest with each arm turned away from the body by its repair joint: as a posture target, it
+        # sends the elbows out where the hands come to the face or the chest
+        self.elbows_out = self.rest_q.copy()
+        for joint, sign in robot.repair_joints.items():
+            if joint in self.names:
+                index = self.index_q[self.names.index(joint)]
+                column = robot.joint_names.index(joint)
+                self.elbows_out[index] = np.clip(
+                    self.rest_q[index] + sign * ELBOWS_OUT, robot.lower[column], robot.upper[column]
+                )
+        # seeded, the same for every solve: the library comes out the same each time it is built
+        rng = np.random.default_rng(0)
+        lower, upper = robot.lower[self.columns], robot.upper[self.columns]
+        self.restarts = []
+        for _ in range(restarts):
+            start = self.rest_q.copy()
+            start[self.index_q] = rng.uniform(lower, upper)
+            self.restarts.append(start)
 
-    def _tasks(self, targets: dict[str, Any]) -> list[Any]:
+    def _tasks(self, targets: dict[str, Any], posture_target: np.ndarray | None = None) -> list[Any]:
         tasks = self.pink.tasks
         pinocchio = self.pinocchio
         posture = tasks.PostureTask(cost=POSTURE_COST)
-        posture.set_target(self.rest_q)
+        posture.set_target(self.rest_q if posture_target is None else posture_target)
         found = [posture]
         for role, side in _sides(self.robot).items():
             hand = targets.get(role)
@@ -376,16 +400,45 @@ class GestureSolver:
         front = self.body.front
         return front @ _rotation(down, left) @ front.T
 
-    def solve_pose(self, targets: dict[str, Any], start: np.ndarray) -> np.ndarray:
-        """Reduced joint positions reaching the targets as well as the joints allow, from `start`."""
+    def _descend(self, tasks: list[Any], start: np.ndarray) -> np.ndarray:
         configuration = self.pink.Configuration(self.model, self.model.createData(), start.copy())
-        tasks = self._tasks(targets)
         for _ in range(IK_ITERATIONS):
             velocity = self.pink.solve_ik(configuration, tasks, IK_STEP, solver="daqp", limits=self.limits)
             configuration.integrate_inplace(velocity, IK_STEP)
             if np.max(np.abs(velocity)) * IK_STEP < IK_TOLERANCE:
                 break
         return np.asarray(configuration.q)
+
+    def _miss(self, targets: dict[str, Any], q: np.ndarray) -> float:
+        """How far the hands are from their targets (m, summed)."""
+        full = self.full(q)
+        return sum(
+            float(
+                np.linalg.norm(
+                    self.robot.link_pose(full, self.robot.hands[side])[:3, 3]
+                    - hand_target(self.body, side, hand)
+                )
+            )
+            for role, side in _sides(self.robot).items()
+            if isinstance(hand := targets.get(role), Hand)
+        )
+
+    def solve_pose(self, targets: dict[str, Any], start: np.ndarray) -> np.ndarray:
+        """Reduced joint positions reaching the targets as well as the joints allow, from `start`. When
+        the descent stops short (an elbow held at its limit on the way), seeded other starts are tried
+        too: the pose nearest to `start` of those coming closest."""
+        tasks = self._tasks(targets)
+        reached = REACHED * self.body.arm_length
+        q = self._descend(tasks, start)
+        if self._miss(targets, q) <= reached:
+            return q
+        found = [q, *(self._descend(tasks, other) for other in self.restarts)]
+        misses = [self._miss(targets, c) for c in found]
+        closest = max(min(misses), reached)
+        return min(
+            (c for c, miss in zip(found, misses, strict=True) if miss <= closest),
+            key=lambda c: float(np.linalg.norm(c - start)),
+        )
 
     def full(self, q: np.ndarray) -> np.ndarray:
         """The robot's joint vector for reduced IK positions."""
@@ -394,16 +447,27 @@ class GestureSolver:
         return row
 
     def solve_clear(self, targets: dict[str, Any], start: np.ndarray) -> np.ndarray:
-        """`solve_pose`, with the hands' targets moved forward, away from the body, in steps while
-        the pose touches itself (a hand in the face, a forearm in the chest)."""
-        for push in CLEARING_PUSHES:
-            moved = {
-                name: replace(value, forward=value.forward + push) if isinstance(value, Hand) else value
-                for name, value in targets.items()
-            }
-            q = self.solve_pose(moved, start)
+        """`solve_pose`, then, while the pose touches itself (a hand in the face, a forearm in the chest,
+        the hands in each other), the elbows sent out and the hands' targets moved away from the body
+        (forward, out to their side), the nearest moves first, each solved from the first pose (near,
+        and quick to reach)."""
+        q = first = self.solve_pose(targets, start)
+        if not any(isinstance(value, Hand) for value in targets.values()):
+            return q  # nothing to move
+        half_width = self.body.shoulder_width / 2
+        moves = sorted(
+            CLEARING_MOVES, key=lambda m: math.hypot(m[0] * self.body.arm_length, m[1] * half_width)
+        )
+        for forward, out in moves:
             if not self.robot.collisions(self.full(q)):
                 break
+            moved = {
+                name: replace(value, forward=value.forward + forward, across=value.across + out)
+                if isinstance(value, Hand)
+                else value
+                for name, value in targets.items()
+            }
+            q = self._descend(self._tasks(moved, self.elbows_out), first)
         return q
 
     def solve(self, gesture: Gesture) -> Clip:
