@@ -4,12 +4,14 @@ The guesses follow the URDF's tree and its geometry at the zero pose, with link 
 
 - the head: the deepest link named like a head (else the highest link);
 - the torso: the first link above the head from which limbs of three or more moving joints branch;
-  those limbs are the arms, each ending at the link after its last joint in series (where fingers
-  branch off or the chain ends), or a fixed link below it named like a hand;
-- the moved joints: the arms', the head's and the torso's revolute joints (prismatic lifts, wheels,
-  fingers and legs are held);
+  those limbs are the arms, each ending at the link after its last joint in series, continuous
+  rolls included (where fingers branch off or the chain ends), or a fixed link below it named like
+  a hand;
+- the moved joints: the arms', the head's and the torso's revolute joints with limits (prismatic
+  lifts, continuous rolls, wheels, fingers and legs are held);
 - the heading: a torso joint turning about the vertical (waist), else the mobile base when the URDF
-  has wheels (continuous joints), else a head joint turning about the vertical, else the base;
+  has wheels (joints turning without limits about a horizontal axis, near the floor as a leg's
+  end), else a head joint turning about the vertical, else the base;
 - acceleration and jerk limits from the velocity limits (the URDF has none), the rest pose solved by
   IK with the hands hanging beside the body, link pairs already touching at rest allowed, the arm
   joint that turns each arm sideways as its collision repair, the camera at the head.
@@ -76,10 +78,21 @@ class _Joint:
     limited: bool
     velocity: float
     mimic: bool
+    axis_given: bool
 
     @property
     def moving(self) -> bool:
         return self.kind in ("revolute", "prismatic") and self.limited and not self.mimic
+
+    @property
+    def turning(self) -> bool:
+        """Moved by the robot, with limits or without (a continuous roll, held by the library)."""
+        return self.moving or (self.kind == "continuous" and not self.mimic)
+
+    @property
+    def unlimited(self) -> bool:
+        """Turns without limits: continuous, or fixed but keeping its axis (a wheel frozen for simulation)."""
+        return self.kind == "continuous" or (self.kind == "fixed" and self.axis_given)
 
 
 class _Tree:
@@ -100,6 +113,7 @@ class _Tree:
                 and limit.get("upper") is not None,
                 velocity=float(limit.get("velocity", 0) or 0) if limit is not None else 0.0,
                 mimic=element.find("mimic") is not None,
+                axis_given=axis is not None,
             )
         self.links = [link.get("name", "") for link in root.findall("link")]
         self.parent = {j.child: j for j in self.joints.values()}
@@ -139,11 +153,11 @@ class _Tree:
         return found
 
     def serial_chain(self, joint: _Joint) -> list[_Joint]:
-        """Moving joints in series from `joint` down, until the tree branches or ends."""
+        """Turning joints in series from `joint` down, until the tree branches or ends."""
         chain = [joint]
         while True:
             below = self.first_moving(chain[-1].child)
-            if len(below) != 1 or not below[0].moving:
+            if len(below) != 1 or not below[0].turning:
                 return chain
             chain.append(below[0])
 
@@ -157,15 +171,17 @@ def _positions(text: str, tree: _Tree) -> tuple[dict[str, np.ndarray], dict[str,
     data = model.createData()
     q = np.clip(np.zeros(model.nq), model.lowerPositionLimit, model.upperPositionLimit)
     pinocchio.framesForwardKinematics(model, data, q)
-    positions = {}
+    positions, rotations = {}, {}
     for link in tree.links:
         frame = model.getFrameId(link, pinocchio.BODY)  # a link, where a joint may share its name
         if frame < model.nframes:
             positions[link] = np.array(data.oMf[frame].translation)
-    axes = {}
-    for name in moving:
-        rotation = np.array(data.oMf[model.getFrameId(tree.joints[name].child, pinocchio.BODY)].rotation)
-        axes[name] = rotation @ (tree.joints[name].axis / np.linalg.norm(tree.joints[name].axis))
+            rotations[link] = np.array(data.oMf[frame].rotation)
+    axes = {  # of frozen joints too: a wheel's
+        name: rotations[j.child] @ j.axis / (np.linalg.norm(j.axis) or 1.0)
+        for name, j in tree.joints.items()
+        if j.child in rotations
+    }
     return positions, axes
 
 
@@ -213,6 +229,7 @@ def guess_config(urdf: Path, output: Path) -> Guess:
         )
     hands: dict[str, str] = {}
     arm_joints: list[str] = []
+    held_rolls: list[str] = []  # continuous arm joints: the library moves only joints with limits
     midline = float(positions[head][1])
     arms = sorted(limbs, key=lambda c: -abs(float(positions[c[0].child][1]) - midline))[:2]
     # REP-103 puts the left arm at +y; a base frame facing backwards (x to the back) shows as arms
@@ -230,7 +247,8 @@ def guess_config(urdf: Path, output: Path) -> Guess:
         if side in hands:  # two arms on one side of the head: the farther out keeps the side
             continue
         hands[side] = hand
-        arm_joints += [j.name for j in chain]
+        arm_joints += [j.name for j in chain if j.moving]
+        held_rolls += [j.name for j in chain if not j.moving]
     below_torso = {j.name for j in tree.path_up(torso)}
     head_joints = [j.name for j in reversed(tree.path_up(head)) if j.moving and j.name not in below_torso]
     torso_joints = [j for j in reversed(tree.path_up(torso)) if j.moving]  # root first
@@ -238,12 +256,21 @@ def guess_config(urdf: Path, output: Path) -> Guess:
     torso_names = [j.name for j in torso_joints if j.kind == "revolute"]
     if held_lifts:
         notes.append(f"joints held (prismatic lifts are slow and change the height): {', '.join(held_lifts)}")
+    if held_rolls:
+        notes.append(f"joints held (continuous arm joints, without limits): {', '.join(held_rolls)}")
 
     def vertical(names: list[str]) -> str | None:
         return next((n for n in names if abs(float(axes[n][2])) > VERTICAL), None)
 
     waist = vertical(torso_names)
-    wheels = [j.name for j in tree.joints.values() if j.kind == "continuous"]
+    # wheels turn about a horizontal axis on the floor (where a leg ends): not an arm's wrist roll
+    wheels = [
+        j.name
+        for j in tree.joints.values()
+        if j.unlimited
+        and abs(float(axes[j.name][2])) < 1 - VERTICAL
+        and float(positions[j.child][2]) < ground
+    ]
     head_yaw = vertical(head_joints)
     if waist is not None:
         heading = Heading(by="waist", joint=waist)
