@@ -7,11 +7,13 @@ from __future__ import annotations
 
 import json
 import math
+import re
 from importlib import metadata
 from pathlib import Path
 
 import numpy as np
 import pytest
+import yourdfpy
 
 from masquerade.actions.check import limit_problems
 from masquerade.actions.gestures import measure_body
@@ -50,6 +52,7 @@ NOT_YET_CLEAR = pytest.mark.xfail(
 )
 VARIANT_ROBOTS = [pytest.param(r, marks=NOT_YET_CLEAR) if r in ("talos", "icub") else r for r in ROBOTS]
 HANDS_AT_BODY = frozenset({"cry", "hide_away", "teasing", "cross_arms"})
+HAND_NAME = re.compile(r"hand|palm|gripper", re.IGNORECASE)
 
 
 @pytest.fixture(scope="session")
@@ -247,3 +250,42 @@ def test_a_quadruped_is_refused_in_one_line(tmp_path: Path, capsys: pytest.Captu
     error = capsys.readouterr().err.strip().splitlines()
     assert len(error) == 1 and "no arms found" in error[0] and "not ending on the floor" in error[0]
     assert not (tmp_path / "go1.yaml").exists()
+
+
+def test_pr2_arms_run_through_their_rolls_to_the_grippers_and_its_base_turns_on_its_wheels(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    """An arm's continuous forearm and wrist rolls are arm joints, not wheels: the hand is past them,
+    where the fingers branch off; the wheels are on the floor, and the base turns on them."""
+    capsys.readouterr()
+    urdf = robots_folder() / "pr2_description/urdf/pr2.urdf"
+    assert run_cli(["actions", "init-robot", str(urdf), "-o", str(tmp_path / "pr2.yaml")]) == 0
+    wheels = re.search(r"it has wheels \(([^)]*)\)", capsys.readouterr().out)
+    robot = load_robot(tmp_path / "pr2.yaml")
+    assert robot.heading_by == "base" and wheels is not None
+    joints = yourdfpy.URDF.load(str(urdf), build_scene_graph=False, load_meshes=False).robot.joints
+    parent = {j.child: j for j in joints}
+    arm_joints = set()
+    for hand in robot.hands.values():
+        link, path = hand, []
+        while link != robot.torso:
+            path.append(parent[link])
+            link = parent[link].parent
+        arm_joints |= {j.name for j in path if j.type != "fixed"}
+        assert any(j.type == "continuous" for j in path), "the hand is past the arm's rolls"
+        assert all(j.name in robot.joint_names for j in path if j.type == "revolute")
+        # the arm ends at the hand: below it (through fixed joints) the fingers branch off, or nothing
+        below, stack = [], [hand]
+        while stack:
+            top = stack.pop()
+            for joint in (j for j in joints if j.parent == top):
+                if joint.type == "fixed":
+                    stack.append(joint.child)
+                else:
+                    below.append(joint.name)
+        assert len(below) != 1 and HAND_NAME.search(hand)
+    floor, head = -robot.config.base_height, robot.link_pose(robot.rest_pose, robot.head)[2, 3]
+    for wheel in wheels.group(1).split(", "):
+        child = next(j.child for j in joints if j.name == wheel)
+        assert wheel not in arm_joints
+        assert robot.link_pose(robot.rest_pose, child)[2, 3] - floor < 0.1 * (head - floor)
