@@ -32,8 +32,7 @@ import yaml
 
 from masquerade.actions.robot import RobotModel
 from masquerade.actions.robot_config import Heading, JointLimits, RobotConfig
-from masquerade.actions.urdf import prepared_urdf
-from masquerade.errors import require_extra
+from masquerade.actions.urdf_tree import UrdfTree, zero_pose_geometry
 from masquerade.io import InputError
 from masquerade.perception.config import CameraConfig
 
@@ -68,131 +67,14 @@ class Guess:
     notes: list[str] = field(default_factory=list)
 
 
-@dataclass(frozen=True)
-class _Joint:
-    name: str
-    kind: str
-    parent: str
-    child: str
-    axis: np.ndarray
-    limited: bool
-    velocity: float
-    mimic: bool
-    axis_given: bool
-
-    @property
-    def moving(self) -> bool:
-        return self.kind in ("revolute", "prismatic") and self.limited and not self.mimic
-
-    @property
-    def turning(self) -> bool:
-        """Moved by the robot, with limits or without (a continuous roll, held by the library)."""
-        return self.moving or (self.kind == "continuous" and not self.mimic)
-
-    @property
-    def unlimited(self) -> bool:
-        """Turns without limits: continuous, or fixed but keeping its axis (a wheel frozen for simulation)."""
-        return self.kind == "continuous" or (self.kind == "fixed" and self.axis_given)
-
-
-class _Tree:
-    def __init__(self, root: ET.Element) -> None:
-        self.joints: dict[str, _Joint] = {}
-        for element in root.findall("joint"):
-            limit, axis = element.find("limit"), element.find("axis")
-            self.joints[element.get("name", "")] = _Joint(
-                name=element.get("name", ""),
-                kind=element.get("type", "fixed"),
-                parent=element.find("parent").get("link", ""),  # type: ignore[union-attr]
-                child=element.find("child").get("link", ""),  # type: ignore[union-attr]
-                axis=np.array(
-                    [float(v) for v in (axis.get("xyz", "1 0 0") if axis is not None else "1 0 0").split()]
-                ),
-                limited=limit is not None
-                and limit.get("lower") is not None
-                and limit.get("upper") is not None,
-                velocity=float(limit.get("velocity", 0) or 0) if limit is not None else 0.0,
-                mimic=element.find("mimic") is not None,
-                axis_given=axis is not None,
-            )
-        self.links = [link.get("name", "") for link in root.findall("link")]
-        self.parent = {j.child: j for j in self.joints.values()}
-        self.children: dict[str, list[_Joint]] = {}
-        for joint in self.joints.values():
-            self.children.setdefault(joint.parent, []).append(joint)
-
-    def path_up(self, link: str) -> list[_Joint]:
-        """Joints from a link up to the root, nearest first."""
-        path = []
-        while link in self.parent:
-            path.append(self.parent[link])
-            link = self.parent[link].parent
-        return path
-
-    def moving_depth(self, link: str) -> int:
-        return sum(j.moving for j in self.path_up(link))
-
-    def first_moving(self, link: str) -> list[_Joint]:
-        """The first non-fixed joints below a link, through fixed ones."""
-        found, stack = [], [link]
-        while stack:
-            for joint in self.children.get(stack.pop(), []):
-                if joint.kind == "fixed":
-                    stack.append(joint.child)
-                else:
-                    found.append(joint)
-        return found
-
-    def fixed_below(self, link: str) -> list[str]:
-        found, stack = [], [link]
-        while stack:
-            for joint in self.children.get(stack.pop(0), []):
-                if joint.kind == "fixed":
-                    found.append(joint.child)
-                    stack.append(joint.child)
-        return found
-
-    def serial_chain(self, joint: _Joint) -> list[_Joint]:
-        """Turning joints in series from `joint` down, until the tree branches or ends."""
-        chain = [joint]
-        while True:
-            below = self.first_moving(chain[-1].child)
-            if len(below) != 1 or not below[0].turning:
-                return chain
-            chain.append(below[0])
-
-
-def _positions(text: str, tree: _Tree) -> tuple[dict[str, np.ndarray], dict[str, np.ndarray]]:
-    """Every link's position and every joint's axis in the base frame at the zero pose (within limits)."""
-    pinocchio = require_extra("pinocchio", "robot", "init-robot")
-    moving = [j.name for j in tree.joints.values() if j.moving]
-    prepared = prepared_urdf(text, Path("."), moved=moving, held={})
-    model = pinocchio.buildModelFromXML(prepared.text)
-    data = model.createData()
-    q = np.clip(np.zeros(model.nq), model.lowerPositionLimit, model.upperPositionLimit)
-    pinocchio.framesForwardKinematics(model, data, q)
-    positions, rotations = {}, {}
-    for link in tree.links:
-        frame = model.getFrameId(link, pinocchio.BODY)  # a link, where a joint may share its name
-        if frame < model.nframes:
-            positions[link] = np.array(data.oMf[frame].translation)
-            rotations[link] = np.array(data.oMf[frame].rotation)
-    axes = {  # of frozen joints too: a wheel's
-        name: rotations[j.child] @ j.axis / (np.linalg.norm(j.axis) or 1.0)
-        for name, j in tree.joints.items()
-        if j.child in rotations
-    }
-    return positions, axes
-
-
 def guess_config(urdf: Path, output: Path) -> Guess:
     """The robot config for a URDF, to be written at `output` (its `urdf` is relative to it)."""
     try:
         root = ET.parse(urdf).getroot()
     except (ET.ParseError, OSError) as error:
         raise InputError(f"{urdf}: not a URDF: {error}") from None
-    tree = _Tree(root)
-    positions, axes = _positions(urdf.read_text(), tree)
+    tree = UrdfTree(root)
+    positions, axes = zero_pose_geometry(urdf.read_text(), tree)
     notes: list[str] = []
 
     heads = [link for link in tree.links if HEAD.search(link)]
