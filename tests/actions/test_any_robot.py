@@ -289,3 +289,16 @@ def test_pr2_arms_run_through_their_rolls_to_the_grippers_and_its_base_turns_on_
         child = next(j.child for j in joints if j.name == wheel)
         assert wheel not in arm_joints
         assert robot.link_pose(robot.rest_pose, child)[2, 3] - floor < 0.1 * (head - floor)
+
+
+def test_an_upper_body_whose_arms_hang_lowest_has_arms_not_legs(tmp_path: Path) -> None:
+    """A limb ending on the floor is a leg, but not when it ends at a hand: an upper body on a stand
+    (Alex) hangs its arms lower than anything else."""
+    alex = robots_folder() / "alex_description/urdf/alex_nub_hands.urdf"
+    assert run_cli(["actions", "init-robot", str(alex), "-o", str(tmp_path / "alex.yaml")]) == 0
+    robot = load_robot(tmp_path / "alex.yaml")
+    zero = np.zeros(len(robot.joints))
+    heights = {link: robot.link_pose(zero, link)[2, 3] for link in robot.urdf.link_map}
+    floor, head = min(heights.values()), heights[robot.head]
+    assert robot.hands.keys() == {"left", "right"} and robot.heading_by == "waist"
+    assert all(heights[hand] - floor < 0.1 * (head - floor) for hand in robot.hands.values())

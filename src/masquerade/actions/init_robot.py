@@ -32,7 +32,7 @@ import yaml
 
 from masquerade.actions.robot import RobotModel
 from masquerade.actions.robot_config import Heading, JointLimits, RobotConfig
-from masquerade.actions.urdf_tree import UrdfTree, zero_pose_geometry
+from masquerade.actions.urdf_tree import UrdfJoint, UrdfTree, zero_pose_geometry
 from masquerade.io import InputError
 from masquerade.perception.config import CameraConfig
 
@@ -85,22 +85,20 @@ def guess_config(urdf: Path, output: Path) -> Guess:
         notes.append(f"head: no link is named like a head; took the highest, {head}")
     above_head = tree.path_up(head)
     # a limb ending on the floor (its end or a link fixed to it, such as a foot, in the lowest tenth of
-    # the height up to the head, at the zero pose) is a leg: a quadruped has no arms to gesture with
+    # the height up to the head, at the zero pose) is a leg: a quadruped has no arms to gesture with.
+    # Not when it ends at a hand: an upper body on a stand hangs its arms lowest
     floor = min(float(position[2]) for position in positions.values())
     ground = floor + LEG_SHARE * (float(positions[head][2]) - floor)
+
+    def leg(chain: list[UrdfJoint]) -> bool:
+        ends = [chain[-1].child, *tree.fixed_below(chain[-1].child)]
+        return min(float(positions[end][2]) for end in ends) <= ground and not any(map(HAND.search, ends))
+
     torso, limbs = None, []
     for joint in above_head:
         link = joint.parent
         starts = [j for j in tree.first_moving(link) if j.moving and j not in above_head]
-        limbs = [
-            chain
-            for chain in (tree.serial_chain(j) for j in starts)
-            if len(chain) >= MIN_LIMB_JOINTS
-            and min(
-                float(positions[link][2]) for link in [chain[-1].child, *tree.fixed_below(chain[-1].child)]
-            )
-            > ground
-        ]
+        limbs = [c for c in map(tree.serial_chain, starts) if len(c) >= MIN_LIMB_JOINTS and not leg(c)]
         if limbs:
             torso = link
             break
