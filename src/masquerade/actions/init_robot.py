@@ -4,12 +4,14 @@ The guesses follow the URDF's tree and its geometry at the zero pose, with link 
 
 - the head: the deepest link named like a head (else the highest link);
 - the torso: the first link above the head from which limbs of three or more moving joints branch;
-  those limbs are the arms, each ending at the link after its last joint in series (where fingers
-  branch off or the chain ends), or a fixed link below it named like a hand;
-- the moved joints: the arms', the head's and the torso's revolute joints (prismatic lifts, wheels,
-  fingers and legs are held);
+  those limbs are the arms, each ending at the link after its last joint in series, continuous
+  rolls included (where fingers branch off or the chain ends), or a fixed link below it named like
+  a hand;
+- the moved joints: the arms', the head's and the torso's revolute joints with limits (prismatic
+  lifts, continuous rolls, wheels, fingers and legs are held);
 - the heading: a torso joint turning about the vertical (waist), else the mobile base when the URDF
-  has wheels (continuous joints), else a head joint turning about the vertical, else the base;
+  has wheels (joints turning without limits about a horizontal axis, near the floor as a leg's
+  end), else a head joint turning about the vertical, else the base;
 - acceleration and jerk limits from the velocity limits (the URDF has none), the rest pose solved by
   IK with the hands hanging beside the body, link pairs that touch whatever the joints do (as
   MoveIt's setup assistant finds them: in 95 % of random poses) or already at rest allowed, the arm
@@ -31,8 +33,7 @@ import yaml
 
 from masquerade.actions.robot import RobotModel
 from masquerade.actions.robot_config import Heading, JointLimits, RobotConfig
-from masquerade.actions.urdf import prepared_urdf
-from masquerade.errors import require_extra
+from masquerade.actions.urdf_tree import UrdfJoint, UrdfTree, zero_pose_geometry
 from masquerade.io import InputError
 from masquerade.perception.config import CameraConfig
 
@@ -71,117 +72,14 @@ class Guess:
     notes: list[str] = field(default_factory=list)
 
 
-@dataclass(frozen=True)
-class _Joint:
-    name: str
-    kind: str
-    parent: str
-    child: str
-    axis: np.ndarray
-    limited: bool
-    velocity: float
-    mimic: bool
-
-    @property
-    def moving(self) -> bool:
-        return self.kind in ("revolute", "prismatic") and self.limited and not self.mimic
-
-
-class _Tree:
-    def __init__(self, root: ET.Element) -> None:
-        self.joints: dict[str, _Joint] = {}
-        for element in root.findall("joint"):
-            limit, axis = element.find("limit"), element.find("axis")
-            self.joints[element.get("name", "")] = _Joint(
-                name=element.get("name", ""),
-                kind=element.get("type", "fixed"),
-                parent=element.find("parent").get("link", ""),  # type: ignore[union-attr]
-                child=element.find("child").get("link", ""),  # type: ignore[union-attr]
-                axis=np.array(
-                    [float(v) for v in (axis.get("xyz", "1 0 0") if axis is not None else "1 0 0").split()]
-                ),
-                limited=limit is not None
-                and limit.get("lower") is not None
-                and limit.get("upper") is not None,
-                velocity=float(limit.get("velocity", 0) or 0) if limit is not None else 0.0,
-                mimic=element.find("mimic") is not None,
-            )
-        self.links = [link.get("name", "") for link in root.findall("link")]
-        self.parent = {j.child: j for j in self.joints.values()}
-        self.children: dict[str, list[_Joint]] = {}
-        for joint in self.joints.values():
-            self.children.setdefault(joint.parent, []).append(joint)
-
-    def path_up(self, link: str) -> list[_Joint]:
-        """Joints from a link up to the root, nearest first."""
-        path = []
-        while link in self.parent:
-            path.append(self.parent[link])
-            link = self.parent[link].parent
-        return path
-
-    def moving_depth(self, link: str) -> int:
-        return sum(j.moving for j in self.path_up(link))
-
-    def first_moving(self, link: str) -> list[_Joint]:
-        """The first non-fixed joints below a link, through fixed ones."""
-        found, stack = [], [link]
-        while stack:
-            for joint in self.children.get(stack.pop(), []):
-                if joint.kind == "fixed":
-                    stack.append(joint.child)
-                else:
-                    found.append(joint)
-        return found
-
-    def fixed_below(self, link: str) -> list[str]:
-        found, stack = [], [link]
-        while stack:
-            for joint in self.children.get(stack.pop(0), []):
-                if joint.kind == "fixed":
-                    found.append(joint.child)
-                    stack.append(joint.child)
-        return found
-
-    def serial_chain(self, joint: _Joint) -> list[_Joint]:
-        """Moving joints in series from `joint` down, until the tree branches or ends."""
-        chain = [joint]
-        while True:
-            below = self.first_moving(chain[-1].child)
-            if len(below) != 1 or not below[0].moving:
-                return chain
-            chain.append(below[0])
-
-
-def _positions(text: str, tree: _Tree) -> tuple[dict[str, np.ndarray], dict[str, np.ndarray]]:
-    """Every link's position and every joint's axis in the base frame at the zero pose (within limits)."""
-    pinocchio = require_extra("pinocchio", "robot", "init-robot")
-    moving = [j.name for j in tree.joints.values() if j.moving]
-    prepared = prepared_urdf(text, Path("."), moved=moving, held={})
-    model = pinocchio.buildModelFromXML(prepared.text)
-    data = model.createData()
-    q = np.clip(np.zeros(model.nq), model.lowerPositionLimit, model.upperPositionLimit)
-    pinocchio.framesForwardKinematics(model, data, q)
-    positions = {}
-    for link in tree.links:
-        frame = model.getFrameId(link, pinocchio.BODY)  # a link, where a joint may share its name
-        if frame < model.nframes:
-            positions[link] = np.array(data.oMf[frame].translation)
-    axes = {}
-    for name in moving:
-        rotation = np.array(data.oMf[model.getFrameId(tree.joints[name].child, pinocchio.BODY)].rotation)
-        axes[name] = rotation @ (tree.joints[name].axis / np.linalg.norm(tree.joints[name].axis))
-    return positions, axes
-
-
 def guess_config(urdf: Path, output: Path) -> Guess:
     """The robot config for a URDF, to be written at `output` (its `urdf` is relative to it)."""
     try:
         root = ET.parse(urdf).getroot()
     except (ET.ParseError, OSError) as error:
         raise InputError(f"{urdf}: not a URDF: {error}") from None
-    tree = _Tree(root)
-    positions, axes = _positions(urdf.read_text(), tree)
+    tree = UrdfTree(root)
+    positions, axes = zero_pose_geometry(urdf.read_text(), tree)
     notes: list[str] = []
 
     heads = [link for link in tree.links if HEAD.search(link)]
@@ -192,22 +90,20 @@ def guess_config(urdf: Path, output: Path) -> Guess:
         notes.append(f"head: no link is named like a head; took the highest, {head}")
     above_head = tree.path_up(head)
     # a limb ending on the floor (its end or a link fixed to it, such as a foot, in the lowest tenth of
-    # the height up to the head, at the zero pose) is a leg: a quadruped has no arms to gesture with
+    # the height up to the head, at the zero pose) is a leg: a quadruped has no arms to gesture with.
+    # Not when it ends at a hand: an upper body on a stand hangs its arms lowest
     floor = min(float(position[2]) for position in positions.values())
     ground = floor + LEG_SHARE * (float(positions[head][2]) - floor)
+
+    def leg(chain: list[UrdfJoint]) -> bool:
+        ends = [chain[-1].child, *tree.fixed_below(chain[-1].child)]
+        return min(float(positions[end][2]) for end in ends) <= ground and not any(map(HAND.search, ends))
+
     torso, limbs = None, []
     for joint in above_head:
         link = joint.parent
         starts = [j for j in tree.first_moving(link) if j.moving and j not in above_head]
-        limbs = [
-            chain
-            for chain in (tree.serial_chain(j) for j in starts)
-            if len(chain) >= MIN_LIMB_JOINTS
-            and min(
-                float(positions[link][2]) for link in [chain[-1].child, *tree.fixed_below(chain[-1].child)]
-            )
-            > ground
-        ]
+        limbs = [c for c in map(tree.serial_chain, starts) if len(c) >= MIN_LIMB_JOINTS and not leg(c)]
         if limbs:
             torso = link
             break
@@ -218,6 +114,7 @@ def guess_config(urdf: Path, output: Path) -> Guess:
         )
     hands: dict[str, str] = {}
     arm_joints: list[str] = []
+    held_rolls: list[str] = []  # continuous arm joints: the library moves only joints with limits
     midline = float(positions[head][1])
     arms = sorted(limbs, key=lambda c: -abs(float(positions[c[0].child][1]) - midline))[:2]
     # REP-103 puts the left arm at +y; a base frame facing backwards (x to the back) shows as arms
@@ -235,7 +132,8 @@ def guess_config(urdf: Path, output: Path) -> Guess:
         if side in hands:  # two arms on one side of the head: the farther out keeps the side
             continue
         hands[side] = hand
-        arm_joints += [j.name for j in chain]
+        arm_joints += [j.name for j in chain if j.moving]
+        held_rolls += [j.name for j in chain if not j.moving]
     below_torso = {j.name for j in tree.path_up(torso)}
     head_joints = [j.name for j in reversed(tree.path_up(head)) if j.moving and j.name not in below_torso]
     torso_joints = [j for j in reversed(tree.path_up(torso)) if j.moving]  # root first
@@ -243,12 +141,21 @@ def guess_config(urdf: Path, output: Path) -> Guess:
     torso_names = [j.name for j in torso_joints if j.kind == "revolute"]
     if held_lifts:
         notes.append(f"joints held (prismatic lifts are slow and change the height): {', '.join(held_lifts)}")
+    if held_rolls:
+        notes.append(f"joints held (continuous arm joints, without limits): {', '.join(held_rolls)}")
 
     def vertical(names: list[str]) -> str | None:
         return next((n for n in names if abs(float(axes[n][2])) > VERTICAL), None)
 
     waist = vertical(torso_names)
-    wheels = [j.name for j in tree.joints.values() if j.kind == "continuous"]
+    # wheels turn about a horizontal axis on the floor (where a leg ends): not an arm's wrist roll
+    wheels = [
+        j.name
+        for j in tree.joints.values()
+        if j.unlimited
+        and abs(float(axes[j.name][2])) < 1 - VERTICAL
+        and float(positions[j.child][2]) < ground
+    ]
     head_yaw = vertical(head_joints)
     if waist is not None:
         heading = Heading(by="waist", joint=waist)
