@@ -40,8 +40,11 @@ REACHED = 0.05  # arm lengths: a hand this close to its target has reached it
 RESTARTS = 6  # seeded starts tried when differential IK stops short of a target (a local minimum)
 # a touching hand target moves forward (arm lengths) and out to its side (half shoulder widths), the
 # nearest moves first: hands before the face spread apart, an arm across the chest comes forward
+Move = tuple[float, float]  # (forward, out): how far a touching pose's hand targets were moved
+NO_MOVE: Move = (0.0, 0.0)
 ELBOWS_OUT = 0.6  # rad on each arm's repair joint in the posture a touching pose is solved again with
-CLEARING_MOVES = tuple(itertools.product((0.0, 0.05, 0.1, 0.15, 0.2, 0.3), (0.0, 0.3, 0.6)))
+CLEARING_MOVES = tuple(itertools.product((0.0, 0.05, 0.1, 0.15, 0.2, 0.3), (0.0, 0.3, 0.6, 0.9)))
+WAY_CHECKS = 4  # points checked on the straight way from one keyframe's pose to the next
 HAND_COST, GAZE_COST, LEAN_COST, POSTURE_COST = 1.0, 0.3, 0.5, 1e-2
 
 
@@ -446,42 +449,60 @@ class GestureSolver:
         row[self.columns] = q[self.index_q]
         return row
 
-    def solve_clear(self, targets: dict[str, Any], start: np.ndarray) -> np.ndarray:
-        """`solve_pose`, then, while the pose touches itself (a hand in the face, a forearm in the chest,
-        the hands in each other), the elbows sent out and the hands' targets moved away from the body
-        (forward, out to their side), the nearest moves first, each solved from the first pose (near,
-        and quick to reach)."""
+    def solve_clear(
+        self, targets: dict[str, Any], start: np.ndarray, tried_first: Move = NO_MOVE
+    ) -> tuple[np.ndarray, Move]:
+        """`solve_pose`, then, while the pose or the straight way to it from `start` touches the body
+        (a hand in the face, a forearm in the chest, the hands in each other), solved again with the
+        elbows sent out and the hands' targets moved away from the body (forward, out to their side):
+        `tried_first` (the move the keyframe before needed, so that a shaking motion shakes about one
+        pose), then the nearest moves first, each from the first pose (near, and quick to reach). The
+        first pose clear all the way, else the first clear pose, else the last; and its move."""
         q = first = self.solve_pose(targets, start)
         if not any(isinstance(value, Hand) for value in targets.values()):
-            return q  # nothing to move
+            return q, NO_MOVE  # nothing to move
         half_width = self.body.shoulder_width / 2
         moves = sorted(
             CLEARING_MOVES, key=lambda m: math.hypot(m[0] * self.body.arm_length, m[1] * half_width)
         )
-        for forward, out in moves:
+        clear: tuple[np.ndarray, Move] | None = None
+        move = NO_MOVE
+        for move in dict.fromkeys([NO_MOVE, tried_first, *moves]):
+            if move != NO_MOVE:
+                forward, out = move
+                moved = {
+                    name: replace(value, forward=value.forward + forward, across=value.across + out)
+                    if isinstance(value, Hand)
+                    else value
+                    for name, value in targets.items()
+                }
+                q = self._descend(self._tasks(moved, self.elbows_out), first)
             if not self.robot.collisions(self.full(q)):
-                break
-            moved = {
-                name: replace(value, forward=value.forward + forward, across=value.across + out)
-                if isinstance(value, Hand)
-                else value
-                for name, value in targets.items()
-            }
-            q = self._descend(self._tasks(moved, self.elbows_out), first)
-        return q
+                if self._clear_way(start, q):
+                    return q, move
+                clear = clear or (q, move)
+        return clear or (q, move)
+
+    def _clear_way(self, a: np.ndarray, b: np.ndarray) -> bool:
+        """Whether the straight way between two reduced poses keeps clear of the body (sampled)."""
+        return not any(
+            self.robot.collisions(self.full(a + (b - a) * share))
+            for share in np.linspace(0.0, 1.0, WAY_CHECKS + 2)[1:-1]
+        )
 
     def solve(self, gesture: Gesture) -> Clip:
         """The gesture as a clip of this robot: IK keyframes, kept inside the limits, time-scaled."""
         robot = self.robot
         targets: dict[str, Any] = {}
         q = self.rest_q.copy()
+        move = NO_MOVE
         rows: list[np.ndarray] = []
         times: list[float] = []
         at_rest: list[bool] = []
         for key in gesture.keys:
             if key.rest:
                 targets = {}
-                q = self.rest_q.copy()
+                q, move = self.rest_q.copy(), NO_MOVE
             else:
                 before = dict(targets)
                 for name in ("main", "other", "gaze", "lean"):
@@ -491,7 +512,7 @@ class GestureSolver:
                     elif value is not None:
                         targets[name] = value
                 if targets != before or not times:
-                    q = self.solve_clear(targets, q)  # else a hold: exactly the same pose
+                    q, move = self.solve_clear(targets, q, move)  # else a hold: exactly the same pose
             rows.append(self.full(q))
             times.append(key.t)
             at_rest.append(key.rest)

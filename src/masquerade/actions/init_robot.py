@@ -48,6 +48,7 @@ HEAD = re.compile(r"head", re.IGNORECASE)
 HAND = re.compile(r"hand|palm|gripper", re.IGNORECASE)
 LEFT = re.compile(r"(^|[^a-z])(l|left)([^a-z]|$)|left", re.IGNORECASE)
 RIGHT = re.compile(r"(^|[^a-z])(r|right)([^a-z]|$)|right", re.IGNORECASE)
+FLOOR_TOLERANCE = 0.01  # m a hanging hand may reach below the lowest point of the zero pose
 # hands hanging at rest (forward, across, up; see actions.gestures), tried until they clear the body
 HANGING = (
     (0.1, 1.2, -0.85),
@@ -256,7 +257,7 @@ def guess_config(urdf: Path, output: Path) -> Guess:
             "camera": CameraConfig(position=tuple(round(float(v), 3) for v in camera)),
         }
     )
-    if base_height > 0:
+    if round(base_height, 3) > 0:
         notes.append(
             f"base_height: the base is {base_height:.3f} m above the floor under the robot's lowest part "
             "at rest; check it"
@@ -308,16 +309,22 @@ def _always_touching(robot: RobotModel) -> list[tuple[str, str]]:
 def _rest_pose(robot: RobotModel) -> tuple[np.ndarray, list[tuple[str, str]]]:
     """Hands hanging beside the body, by IK, spread out further until they clear the body (hips,
     a mobile base); the link pairs that still touch there."""
-    from masquerade.actions.gestures import GestureSolver, Hand
+    from masquerade.actions.gestures import LIMIT_MARGINS, GestureSolver, Hand
 
     solver = GestureSolver(robot, restarts=0)  # the arms hang from straight down, not any way that reaches
+    # off the limits: a motion leaving the rest pose would overshoot a limit it starts at
+    margin, share = LIMIT_MARGINS[0]
+    room = np.minimum(margin, (robot.upper - robot.lower) * share)
+    floor = robot.lowest_point(np.clip(np.zeros(len(robot.joints)), robot.lower, robot.upper))
     found = []
     for forward, across, up in HANGING:
         hanging = Hand(forward, across, up)
         upright = {"main": hanging, "other": hanging, "gaze": (0.0, 0.0), "lean": 0.0}
-        rest = solver.full(solver.solve_clear(upright, solver.rest_q))
-        rest = np.clip(np.round(rest, 3), robot.lower, robot.upper)
+        rest = solver.full(solver.solve_clear(upright, solver.rest_q)[0])
+        rest = np.clip(np.round(rest, 3), robot.lower + room, robot.upper - room)
         touching = sorted({(min(a, b), max(a, b)) for a, b, _ in robot.collisions(rest)})
+        if not touching and robot.lowest_point(rest) < floor - FLOOR_TOLERANCE:
+            touching = [("floor", "")]  # a long arm mounted low: the hands would hang through the floor
         turned = [] if touching else _turned_collisions(robot, rest)
         if turned:  # clear at rest but not once turned toward a person: spread further
             touching = [("turned", "")] * len(turned)
@@ -366,7 +373,7 @@ def _repair_joints(robot: RobotModel, rest: np.ndarray, arm_joints: list[str]) -
     repair: dict[str, int] = {}
     for side, hand in robot.hands.items():
         outward = 1.0 if side == "left" else -1.0
-        start = robot.link_pose(rest, hand)[:3, 3]
+        start = robot.to_body(robot.link_pose(rest, hand)[:3, 3])  # the body's left is +y
         best: tuple[float, str, int] | None = None
         for name in arm_joints:
             if hand not in robot.links_below(name):
@@ -375,7 +382,7 @@ def _repair_joints(robot: RobotModel, rest: np.ndarray, arm_joints: list[str]) -
             for sign in (1, -1):
                 q = rest.copy()
                 q[column] = np.clip(q[column] + sign * 0.2, robot.lower[column], robot.upper[column])
-                gain = outward * float(robot.link_pose(q, hand)[1, 3] - start[1])
+                gain = outward * float(robot.to_body(robot.link_pose(q, hand)[:3, 3])[1] - start[1])
                 if best is None or gain > best[0]:
                     best = (gain, name, sign)
         if best is not None and best[0] > 0.01 * body.arm_length:

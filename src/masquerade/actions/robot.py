@@ -209,9 +209,12 @@ class RobotModel:
         return float(np.clip(ahead.max(initial=0.05), 0.05, 0.3))
 
     def lowest_point(self, q: np.ndarray) -> float:
-        """The lowest z of the robot's collision shapes (bounding boxes) in the base frame (m): where
-        the floor is, for a robot standing at q."""
-        return min(float(world[:, 2].min()) for _, world in self._shape_corners(q))
+        """The lowest z of the robot's collision shapes (bounding boxes; its links' origins when it has
+        none) in the base frame (m): where the floor is, for a robot standing at q."""
+        corners = [world for _, world in self._shape_corners(q)]
+        if not corners:
+            corners = [self.link_positions(q, link.name) for link in self.urdf.robot.links]
+        return min(float(points[:, 2].min()) for points in corners)
 
     def _known_joint(self, name: str, field: str) -> str:
         if name not in self.urdf.actuated_joint_names:
