@@ -43,14 +43,15 @@ URDFS = {
 }
 STRIPPED = "tiago_without_meshes"
 ROBOTS = [*URDFS, STRIPPED]
-# Known to fail today (measured with qhull's hulls, which answer every query alike): on these robots
-# some heading variants still touch (hanging arms against the pelvis once the waist turns, wrists
-# against the forearm), and the collision clearing keeps the hands of these motions too far from
-# the face and the midline.
-NOT_YET_CLEAR = pytest.mark.xfail(
-    reason="some heading variants still self-collide on this robot", strict=False
+# Known to fail today: on these robots no pose found brings both hands to the body's midline clear of
+# each other and of the chest (cross_arms: the forearms would intersect), and iCub's short arms, their
+# targets moved out of the head, stop short of teasing's ears
+HANDS_NOT_YET_AT_BODY = pytest.mark.xfail(
+    reason="cross_arms (and iCub's teasing) stop short of the midline or the head", strict=False
 )
-VARIANT_ROBOTS = [pytest.param(r, marks=NOT_YET_CLEAR) if r in ("talos", "icub") else r for r in ROBOTS]
+HANDS_ROBOTS = [
+    pytest.param(r, marks=HANDS_NOT_YET_AT_BODY) if r in ("talos", "icub", "g1") else r for r in ROBOTS
+]
 HANDS_AT_BODY = frozenset({"cry", "hide_away", "teasing", "cross_arms"})
 HAND_NAME = re.compile(r"hand|palm|gripper", re.IGNORECASE)
 
@@ -126,7 +127,7 @@ def test_collision_answers_do_not_depend_on_the_query_before(configs: dict[str, 
     assert forward == backward
 
 
-@pytest.mark.parametrize("library", VARIANT_ROBOTS, indirect=True)
+@pytest.mark.parametrize("library", ROBOTS, indirect=True)
 def test_thirteen_motions_in_seven_variants_within_limits_and_collision_free(library: ActionLibrary) -> None:
     assert len(library.clips) == 13 and len(library.variants) == 91
     problems = []
@@ -233,10 +234,7 @@ def test_each_motion_reads_as_its_name(library: ActionLibrary) -> None:
     assert unread == []
 
 
-@pytest.mark.xfail(
-    reason="the hands stop short of the face and the midline (collision clearing)", strict=False
-)
-@pytest.mark.parametrize("library", ROBOTS, indirect=True)
+@pytest.mark.parametrize("library", HANDS_ROBOTS, indirect=True)
 def test_hands_reach_the_face_and_the_midline(library: ActionLibrary) -> None:
     unread = [motion for motion in sorted(HANDS_AT_BODY) if not _reads_as(motion, Reading(library, motion))]
     assert unread == []
@@ -302,3 +300,43 @@ def test_an_upper_body_whose_arms_hang_lowest_has_arms_not_legs(tmp_path: Path) 
     floor, head = min(heights.values()), heights[robot.head]
     assert robot.hands.keys() == {"left", "right"} and robot.heading_by == "waist"
     assert all(heights[hand] - floor < 0.1 * (head - floor) for hand in robot.hands.values())
+
+
+def test_meshes_sit_on_their_links_whichever_up_axis_their_files_name(configs: dict[str, Path]) -> None:
+    """iCub's COLLADA meshes are made y-up, as their <up_axis> says; TIAGo's also say y-up but are
+    made z-up, as RViz reads them. init-robot takes the reading with fewer links touching: iCub's
+    thighs then hang down from its hips, left and right alike, and TIAGo's torso stands upright."""
+    icub, tiago = load_robot(configs["icub"]), load_robot(configs["tiago"])
+    assert icub.config.follow_up_axis and not tiago.config.follow_up_axis
+    boxes = {link: corners for link, corners in icub._shape_corners(icub.rest_pose)}
+    for side in ("l", "r"):
+        hip = icub.link_pose(icub.rest_pose, f"{side}_upper_leg")[:3, 3]
+        thigh = boxes[f"{side}_upper_leg"]
+        assert thigh[:, 2].max() < hip[2] + 0.02 and thigh[:, 2].min() < hip[2] - 0.15
+        assert np.linalg.norm((thigh.min(axis=0) + thigh.max(axis=0))[:2] / 2 - hip[:2]) < 0.05
+    torso = next(
+        corners for link, corners in tiago._shape_corners(tiago.rest_pose) if link == "torso_lift_link"
+    )
+    assert np.ptp(torso[:, 2]) > np.ptp(torso[:, 1])
+
+
+@pytest.mark.parametrize("name", ROBOTS)
+def test_the_head_is_where_its_shapes_are(configs: dict[str, Path], name: str) -> None:
+    """Hands go to the face and a virtual screen in front of it: the head's centre is above the
+    shoulders, though G1's head link sits at its waist."""
+    robot = load_robot(configs[name])
+    body = measure_body(robot)
+    assert all(body.head[2] > shoulder[2] + 0.05 for shoulder in body.shoulders.values())
+    screen = robot.link_pose(robot.rest_pose, robot.head) @ robot.screen_pose()
+    assert np.linalg.norm(screen[:3, 3] - robot.head_centre()) < 0.35
+
+
+def test_a_long_arm_mounted_low_hangs_above_the_floor(tmp_path: Path) -> None:
+    """TIAGo Pro's arms reach below its base: its rest keeps the hands above the floor, so the floor
+    stays under the wheels."""
+    urdf = robots_folder() / "tiago_pro_description/robots/tiago_pro.urdf"
+    assert run_cli(["actions", "init-robot", str(urdf), "-o", str(tmp_path / "tiago_pro.yaml")]) == 0
+    robot = load_robot(tmp_path / "tiago_pro.yaml")
+    zero = np.clip(np.zeros(len(robot.joints)), robot.lower, robot.upper)
+    assert robot.lowest_point(robot.rest_pose) >= robot.lowest_point(zero) - 0.01
+    assert abs(robot.config.base_height + robot.lowest_point(zero)) < 0.01

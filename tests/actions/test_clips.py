@@ -74,3 +74,13 @@ def test_refit_keeps_timing_and_moves_poses(robot: RobotModel) -> None:
     assert moved.state(t)[0][robot.heading_index] == pytest.approx(
         clip.state(t)[0][robot.heading_index] + 0.5
     )
+
+
+def test_a_turning_keyframe_is_where_the_motion_turns(pointer: RobotModel) -> None:
+    """The curve stops at a keyframe where the motion turns back instead of overshooting it (past the
+    keyframe, and near a limit past the limit)."""
+    keyframes = np.zeros((4, len(pointer.joints)))
+    keyframes[:, 0] = [0.0, 1.2, 0.2, 0.0]
+    clip = Clip.fit("turn", np.array([0.0, 1.5, 2.0, 3.5]), keyframes, pointer)
+    turn = clip.sample(clip.sample_times(1000))[0][:, 0]
+    assert turn.max() == pytest.approx(1.2) and turn.min() >= -1e-9

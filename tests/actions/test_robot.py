@@ -1,6 +1,7 @@
 from __future__ import annotations
 
 import json
+import re
 from pathlib import Path
 
 import numpy as np
@@ -148,3 +149,22 @@ def test_a_joint_named_like_a_link_is_told_apart(tmp_path: Path) -> None:
         robot.link_pose(np.zeros(len(robot.joints)), "right_forearm"),
         default.link_pose(np.zeros(len(default.joints)), "right_forearm"),
     )
+
+
+def test_a_link_without_shapes_joins_its_neighbours(tmp_path: Path) -> None:
+    """As in MoveIt, links on either side of a link without collision shapes (an elbow's or a wrist's
+    intermediate link) are adjacent: they meet at their joints and are never checked."""
+    text = (DATA / "pointer.urdf").read_text()
+    (tmp_path / "pointer.yaml").write_text((DATA / "pointer.yaml").read_text())
+
+    def checked(urdf: str) -> set[frozenset[str]]:
+        (tmp_path / "pointer.urdf").write_text(urdf)
+        robot = load_robot(tmp_path / "pointer.yaml")
+        geometry = robot._pinocchio[3]
+        names = [robot._link_of(shape.name) for shape in geometry.geometryObjects]
+        return {frozenset((names[p.first], names[p.second])) for p in geometry.collisionPairs}
+
+    assert frozenset(("body", "forearm")) in checked(text)
+    shapeless_arm = re.sub(r'<link name="arm">.*?</link>', '<link name="arm"/>', text)
+    pairs = checked(shapeless_arm)
+    assert frozenset(("body", "forearm")) not in pairs and frozenset(("base", "forearm")) in pairs

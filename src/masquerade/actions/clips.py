@@ -24,7 +24,7 @@ from typing import TYPE_CHECKING, Literal
 import numpy as np
 import yaml
 from pydantic import BaseModel, ConfigDict, Field, PositiveFloat, model_validator
-from scipy.interpolate import BPoly, PPoly
+from scipy.interpolate import BPoly, PchipInterpolator, PPoly
 
 from masquerade.io import InputError, atomic_write_text, load_model
 
@@ -67,12 +67,10 @@ class ClipFile(BaseModel):
 
 
 def _velocities(times: np.ndarray, positions: np.ndarray) -> np.ndarray:
-    """Central-difference velocities, zero next to a hold (two equal keyframes) so a hold stays still."""
-    slopes = np.diff(positions, axis=0) / np.diff(times)[:, None]
-    velocities = np.gradient(positions, times, axis=0)
-    holding = (slopes[:-1] == 0.0) | (slopes[1:] == 0.0)
-    velocities[1:-1][holding] = 0.0
-    return velocities
+    """Shape-preserving velocities at the keyframes (scipy's PCHIP, Fritsch and Carlson): zero at a
+    hold and where the motion turns back, and never so fast that the curve overshoots the next
+    keyframe: past a keyframe near a limit lies the limit."""
+    return np.asarray(PchipInterpolator(times, positions, axis=0).derivative()(times))
 
 
 def _hermite(times: np.ndarray, positions: np.ndarray, loop: bool) -> PPoly:

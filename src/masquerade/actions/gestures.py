@@ -304,6 +304,11 @@ def _sides(robot: RobotModel) -> dict[str, Literal["left", "right"]]:
     return roles
 
 
+def _spreads(hand: Hand) -> bool:
+    """Whether a touching hand may move out to its side: not when it reaches across the midline."""
+    return hand.across >= 0.0
+
+
 def hand_target(body: Body, side: str, hand: Hand) -> np.ndarray:
     """A hand target in the base frame."""
     sign = 1.0 if side == "left" else -1.0
@@ -457,13 +462,18 @@ class GestureSolver:
         elbows sent out and the hands' targets moved away from the body (forward, out to their side):
         `tried_first` (the move the keyframe before needed, so that a shaking motion shakes about one
         pose), then the nearest moves first, each from the first pose (near, and quick to reach). The
-        first pose clear all the way, else the first clear pose, else the last; and its move."""
+        first pose clear all the way, else the first clear pose, else `start` held (when it is clear:
+        a keyframe the body cannot take is left out), else the last; and its move."""
         q = first = self.solve_pose(targets, start)
         if not any(isinstance(value, Hand) for value in targets.values()):
             return q, NO_MOVE  # nothing to move
         half_width = self.body.shoulder_width / 2
+        # hands spread apart, but a hand across the body's midline only comes forward (moved out, an
+        # arm across the chest would no longer cross it)
+        spreading = any(isinstance(value, Hand) and _spreads(value) for value in targets.values())
         moves = sorted(
-            CLEARING_MOVES, key=lambda m: math.hypot(m[0] * self.body.arm_length, m[1] * half_width)
+            (m for m in CLEARING_MOVES if spreading or m[1] == 0.0),
+            key=lambda m: math.hypot(m[0] * self.body.arm_length, m[1] * half_width),
         )
         clear: tuple[np.ndarray, Move] | None = None
         move = NO_MOVE
@@ -471,7 +481,11 @@ class GestureSolver:
             if move != NO_MOVE:
                 forward, out = move
                 moved = {
-                    name: replace(value, forward=value.forward + forward, across=value.across + out)
+                    name: replace(
+                        value,
+                        forward=value.forward + forward,
+                        across=value.across + (out if _spreads(value) else 0.0),
+                    )
                     if isinstance(value, Hand)
                     else value
                     for name, value in targets.items()
@@ -481,6 +495,8 @@ class GestureSolver:
                 if self._clear_way(start, q):
                     return q, move
                 clear = clear or (q, move)
+        if clear is None and not self.robot.collisions(self.full(start)):
+            return start, tried_first
         return clear or (q, move)
 
     def _clear_way(self, a: np.ndarray, b: np.ndarray) -> bool:
@@ -496,6 +512,7 @@ class GestureSolver:
         targets: dict[str, Any] = {}
         q = self.rest_q.copy()
         move = NO_MOVE
+        solved: dict[tuple[Any, ...], np.ndarray] = {}  # the same targets, the same pose: a shake swings
         rows: list[np.ndarray] = []
         times: list[float] = []
         at_rest: list[bool] = []
@@ -511,8 +528,12 @@ class GestureSolver:
                         targets.pop(name, None)
                     elif value is not None:
                         targets[name] = value
-                if targets != before or not times:
+                known = tuple(sorted(targets.items()))
+                if known in solved:
+                    q = solved[known]
+                elif targets != before or not times:
                     q, move = self.solve_clear(targets, q, move)  # else a hold: exactly the same pose
+                    solved[known] = q
             rows.append(self.full(q))
             times.append(key.t)
             at_rest.append(key.rest)
