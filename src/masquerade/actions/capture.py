@@ -27,7 +27,8 @@ from pathlib import Path
 import numpy as np
 
 from masquerade.actions.clips import Clip
-from masquerade.actions.gestures import Body, Gesture, GestureSolver, Hand, Key, measure_body
+from masquerade.actions.gesture_ik import GestureSolver
+from masquerade.actions.gestures import Body, Gesture, Hand, Key, measure_body
 from masquerade.actions.retarget import chest_frames, keyframes_of, role_indices
 from masquerade.actions.robot import RobotModel
 from masquerade.bvh import BvhClip

@@ -309,7 +309,8 @@ def _always_touching(robot: RobotModel) -> list[tuple[str, str]]:
 def _rest_pose(robot: RobotModel) -> tuple[np.ndarray, list[tuple[str, str]]]:
     """Hands hanging beside the body, by IK, spread out further until they clear the body (hips,
     a mobile base); the link pairs that still touch there."""
-    from masquerade.actions.gestures import LIMIT_MARGINS, GestureSolver, Hand
+    from masquerade.actions.gesture_ik import LIMIT_MARGINS, GestureSolver
+    from masquerade.actions.gestures import Hand
 
     solver = GestureSolver(robot, restarts=0)  # the arms hang from straight down, not any way that reaches
     # off the limits: a motion leaving the rest pose would overshoot a limit it starts at

@@ -184,7 +184,8 @@ def load_library(
     """The library of a robot: its own clips, its config's `motion_overrides` over them, and the other
     motions of `motion_names` (default: the default vocabulary's) solved by IK from their body-term
     descriptions."""
-    from masquerade.actions.gestures import GestureSolver, gesture
+    from masquerade.actions.gesture_ik import GestureSolver
+    from masquerade.actions.gestures import gesture
 
     model = robot if isinstance(robot, RobotModel) else load_robot(robot)
     if motion_names is None:
