@@ -84,3 +84,11 @@ def test_a_turning_keyframe_is_where_the_motion_turns(pointer: RobotModel) -> No
     clip = Clip.fit("turn", np.array([0.0, 1.5, 2.0, 3.5]), keyframes, pointer)
     turn = clip.sample(clip.sample_times(1000))[0][:, 0]
     assert turn.max() == pytest.approx(1.2) and turn.min() >= -1e-9
+
+
+def test_a_hold_between_equal_keyframes_stays_still(pointer: RobotModel) -> None:
+    keyframes = np.zeros((5, len(pointer.joints)))
+    keyframes[:, 0] = [0.0, 0.6, 1.0, 1.0, 0.0]
+    clip = Clip.fit("hold", np.array([0.0, 1.0, 2.0, 4.0, 5.5]), keyframes, pointer)
+    held = (clip.times[2] <= (times := clip.sample_times(1000))) & (times <= clip.times[3])
+    assert np.allclose(clip.sample(times)[0][held, 0], 1.0)

@@ -87,6 +87,9 @@ def _hermite(times: np.ndarray, positions: np.ndarray, loop: bool) -> PPoly:
         velocities[[0, -1]] = 0.0
         accelerations = np.gradient(velocities, times, axis=0)
         accelerations[[0, -1]] = 0.0
+    # where a joint stops at a keyframe (a hold, a turn) it stops: without this, a hold between two
+    # equal keyframes bulges out by the acceleration it arrives with
+    accelerations[velocities == 0.0] = 0.0
     curve = BPoly.from_derivatives(times, np.stack([positions, velocities, accelerations], axis=1))
     return PPoly.from_bernstein_basis(curve)  # the same polynomials, ten times faster to evaluate
 

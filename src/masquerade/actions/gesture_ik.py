@@ -90,7 +90,10 @@ class GestureSolver:
             held.update(arm_chain(robot, hand)[ARM_JOINTS:])
         self.names = [n for n in robot.joint_names if n not in held]
         locked = [model.getJointId(n) for n in robot.joint_names if n in held]
-        self.model = pinocchio.buildReducedModel(model, locked, full_rest) if locked else model
+        # its own copy: the limits below narrow
+        self.model = (
+            pinocchio.buildReducedModel(model, locked, full_rest) if locked else pinocchio.Model(model)
+        )
         self.index_q = np.array([self.model.joints[self.model.getJointId(n)].idx_q for n in self.names])
         self.columns = np.array([robot.joint_names.index(n) for n in self.names])
         self.rest_q = pinocchio.neutral(self.model)
@@ -101,6 +104,15 @@ class GestureSolver:
             for link in (robot.head, robot.torso)
             if link is not None
         }
+        # solved inside the first limit margin (or the rest, where that is nearer a limit), so that
+        # keeping the keyframes inside it does not move a pose found clear into the body
+        margin, share = LIMIT_MARGINS[0]
+        room = np.minimum(margin, (robot.upper - robot.lower) * share)[self.columns]
+        rest = robot.rest_pose[self.columns]
+        lower, upper = self.model.lowerPositionLimit.copy(), self.model.upperPositionLimit.copy()
+        lower[self.index_q] = np.minimum(robot.lower[self.columns] + room, rest)
+        upper[self.index_q] = np.maximum(robot.upper[self.columns] - room, rest)
+        self.model.lowerPositionLimit, self.model.upperPositionLimit = lower, upper
         self.limits = [self.pink.limits.ConfigurationLimit(self.model, config_limit_gain=0.6)]
         # the rest with each arm turned away from the body by its repair joint: as a posture target, it
         # sends the elbows out where the hands come to the face or the chest
@@ -123,7 +135,10 @@ class GestureSolver:
                 self.elbows[side] = robot.urdf.joint_map[chain[ARM_JOINTS - 1]].child
         # seeded, the same for every solve: the library comes out the same each time it is built
         rng = np.random.default_rng(0)
-        lower, upper = robot.lower[self.columns], robot.upper[self.columns]
+        lower, upper = (
+            self.model.lowerPositionLimit[self.index_q],
+            self.model.upperPositionLimit[self.index_q],
+        )
         self.restarts = []
         for _ in range(restarts):
             start = self.rest_q.copy()
@@ -168,7 +183,9 @@ class GestureSolver:
         return front @ rotation(down, left) @ front.T
 
     def _descend(self, tasks: list[Any], start: np.ndarray) -> np.ndarray:
-        configuration = self.pink.Configuration(self.model, self.model.createData(), start.copy())
+        # from inside the limits IK keeps to (a rest at a limit is nearer than the margin)
+        start = np.clip(start, self.model.lowerPositionLimit, self.model.upperPositionLimit)
+        configuration = self.pink.Configuration(self.model, self.model.createData(), start)
         for _ in range(IK_ITERATIONS):
             velocity = self.pink.solve_ik(configuration, tasks, IK_STEP, solver="daqp", limits=self.limits)
             configuration.integrate_inplace(velocity, IK_STEP)
@@ -320,6 +337,7 @@ class GestureSolver:
         times: list[float] = []
         at_rest: list[bool] = []
         for key in gesture.keys:
+            previous, passing = q, targets  # the way back to rest passes the pose left
             if key.rest:
                 targets = {}
                 q, move = self.rest_q.copy(), NO_MOVE
@@ -331,18 +349,18 @@ class GestureSolver:
                         targets.pop(name, None)
                     elif value is not None:
                         targets[name] = value
-                previous = q
+                passing = targets
                 known = tuple(sorted(targets.items()))
                 if known in solved:
                     q = solved[known]
                 elif targets != before or not times:
                     q, move = self.solve_clear(targets, q, move)  # else a hold: exactly the same pose
                     solved[known] = q
-                via = self._via(targets, previous, q) if times else None
-                if via is not None:  # half way there, in front: the hands come round, not through
-                    rows.append(self.full(via))
-                    times.append((times[-1] + key.t) / 2)
-                    at_rest.append(False)
+            via = self._via(passing, previous, q) if times else None
+            if via is not None:  # half way there, in front: the hands come round, not through
+                rows.append(self.full(via))
+                times.append((times[-1] + key.t) / 2)
+                at_rest.append(False)
             rows.append(self.full(q))
             times.append(key.t)
             at_rest.append(key.rest)
