@@ -43,15 +43,6 @@ URDFS = {
 }
 STRIPPED = "tiago_without_meshes"
 ROBOTS = [*URDFS, STRIPPED]
-# Known to fail today: on these robots no pose found brings both hands to the body's midline clear of
-# each other and of the chest (cross_arms: the forearms would intersect), and iCub's short arms, their
-# targets moved out of the head, stop short of teasing's ears
-HANDS_NOT_YET_AT_BODY = pytest.mark.xfail(
-    reason="cross_arms (and iCub's teasing) stop short of the midline or the head", strict=False
-)
-HANDS_ROBOTS = [
-    pytest.param(r, marks=HANDS_NOT_YET_AT_BODY) if r in ("talos", "icub", "g1") else r for r in ROBOTS
-]
 HANDS_AT_BODY = frozenset({"cry", "hide_away", "teasing", "cross_arms"})
 HAND_NAME = re.compile(r"hand|palm|gripper", re.IGNORECASE)
 
@@ -234,7 +225,7 @@ def test_each_motion_reads_as_its_name(library: ActionLibrary) -> None:
     assert unread == []
 
 
-@pytest.mark.parametrize("library", HANDS_ROBOTS, indirect=True)
+@pytest.mark.parametrize("library", ROBOTS, indirect=True)
 def test_hands_reach_the_face_and_the_midline(library: ActionLibrary) -> None:
     unread = [motion for motion in sorted(HANDS_AT_BODY) if not _reads_as(motion, Reading(library, motion))]
     assert unread == []

@@ -157,7 +157,7 @@ def test_icub_faces_a_visitor_on_either_side_and_sees_from_its_face(
         assert (
             abs(_body_turn(robot, library.nearest_variant(heading), library) - heading) <= math.pi / 18 + 1e-6
         )
-    head = robot.to_body(robot.link_pose(robot.rest_pose, robot.head)[:3, 3])
+    head = robot.to_body(robot.head_centre())  # the middle of the head's shapes, not its link's origin
     camera = np.array(robot.config.camera.position)
     assert camera[0] > head[0] + 0.03 and np.allclose(camera[1:], head[1:], atol=0.01)
     # its base is its pelvis: the body frame's floor is under its feet, where the visitors stand

@@ -231,7 +231,11 @@ class GestureSolver:
         return row
 
     def solve_clear(
-        self, targets: dict[str, Any], start: np.ndarray, tried_first: Move = NO_MOVE
+        self,
+        targets: dict[str, Any],
+        start: np.ndarray,
+        tried_first: Move = NO_MOVE,
+        elbows: tuple[Elbows, ...] = ("out", "in front"),
     ) -> tuple[np.ndarray, Move]:
         """`solve_pose`, then, while the pose or the straight way to it from `start` touches the body
         (a hand in the face, a forearm in the chest, the hands in each other), solved again with the
@@ -268,8 +272,7 @@ class GestureSolver:
             (m for m in CLEARING_MOVES if spreading or m[1] == 0.0),
             key=lambda m: math.hypot(m[0] * self.body.arm_length, m[1] * half_width),
         )
-        elbows: Elbows
-        for elbows in ("out", "in front"):
+        for way in elbows:
             for move in dict.fromkeys([tried_first, *moves]):
                 forward, out = move
                 moved = {
@@ -282,7 +285,7 @@ class GestureSolver:
                     else value
                     for name, value in targets.items()
                 }
-                q = self._descend(self._tasks(moved, elbows), first)
+                q = self._descend(self._tasks(moved, way), first)
                 if self._miss(moved, q) > reaches:
                     continue  # stuck on the way: not where the move sends the hands
                 if not self.robot.collisions(self.full(q)):

@@ -136,9 +136,9 @@ GESTURES: tuple[Gesture, ...] = (
         "cry",
         (
             Key(0.0, rest=True),
-            _both(1.0, Hand(0.35, 0.35, -0.1, "head"), lean=0.12, gaze=(0.4, 0.0)),
+            _both(1.0, Hand(0.35, 0.35, -0.2, "head"), lean=0.12, gaze=(0.4, 0.0)),
             *(
-                _both(1.4 + 0.3 * i, Hand(0.35, 0.35, -0.1 + (0.05 if i % 2 == 0 else 0.0), "head"))
+                _both(1.4 + 0.3 * i, Hand(0.35, 0.35, -0.2 + (0.05 if i % 2 == 0 else 0.0), "head"))
                 for i in range(6)
             ),
             Key(4.2, rest=True),

@@ -321,7 +321,7 @@ def _rest_pose(robot: RobotModel) -> tuple[np.ndarray, list[tuple[str, str]]]:
     for forward, across, up in HANGING:
         hanging = Hand(forward, across, up)
         upright = {"main": hanging, "other": hanging, "gaze": (0.0, 0.0), "lean": 0.0}
-        rest = solver.full(solver.solve_clear(upright, solver.rest_q)[0])
+        rest = solver.full(solver.solve_clear(upright, solver.rest_q, elbows=("out",))[0])
         rest = np.clip(np.round(rest, 3), robot.lower + room, robot.upper - room)
         touching = sorted({(min(a, b), max(a, b)) for a, b, _ in robot.collisions(rest)})
         if not touching and robot.lowest_point(rest) < floor - FLOOR_TOLERANCE:

@@ -104,15 +104,27 @@ def _lift(
     return None
 
 
+def _arm_joints_below(robot: RobotModel, joint: str) -> list[str]:
+    """The shoulder and elbow joints of the arm a repair joint turns, but that one: tried in turn
+    when turning it cannot clear a touch (a forearm turned into the hips with the waist)."""
+    from masquerade.actions.gesture_ik import ARM_JOINTS
+    from masquerade.actions.gestures import arm_chain
+
+    below = robot.links_below(joint)
+    for hand in robot.hands.values():
+        if hand in below:
+            return [j for j in arm_chain(robot, hand)[:ARM_JOINTS] if j != joint]
+    return []
+
+
 def lift_arms_clear(robot: RobotModel, clip: Clip, index: int) -> tuple[Clip, list[Repair]]:
     """Turn each arm's repair joint away from the body over the keyframes around its collisions until
     none is left: the configured way first, then the other (a hand that dips into the base on its
-    way up clears by turning the other way)."""
+    way up clears by turning the other way), then the arm's other shoulder and elbow joints."""
     repairs: list[Repair] = []
     touching = sampled_collisions(robot, clip)
     for joint, sign in robot.repair_joints.items():
         links = robot.links_below(joint)
-        column = robot.joint_names.index(joint)
         hits = [t for t, a, b in touching if a in links or b in links]
         if not hits:
             continue
@@ -123,9 +135,13 @@ def lift_arms_clear(robot: RobotModel, clip: Clip, index: int) -> tuple[Clip, li
         rows = np.arange(lo, hi + 1)
         if clip.loop and (lo == 0 or hi == len(clip.times) - 1):
             rows = np.union1d(rows, [0, len(clip.times) - 1])  # a loop's last keyframe is its first
-        repaired = _lift(robot, clip, column, links, rows, sign) or _lift(
-            robot, clip, column, links, rows, -sign
-        )
+        ways = [(joint, sign), (joint, -sign)]
+        ways += [(other, way) for other in _arm_joints_below(robot, joint) for way in (1.0, -1.0)]
+        repaired = None
+        for turned, way in ways:
+            repaired = _lift(robot, clip, robot.joint_names.index(turned), links, rows, way)
+            if repaired is not None:
+                break
         if repaired is None:
             repairs.append(
                 Repair(clip.name, index, "unrepaired", f"{joint}: still touching at {hits[0]:.2f} s")
@@ -133,7 +149,7 @@ def lift_arms_clear(robot: RobotModel, clip: Clip, index: int) -> tuple[Clip, li
             continue
         turn, clip = repaired
         touching = sampled_collisions(robot, clip)
-        detail = f"{joint} {turn:+.2f} rad on keyframes {lo}..{hi} ({first:.2f}-{last:.2f} s)"
+        detail = f"{turned} {turn:+.2f} rad on keyframes {lo}..{hi} ({first:.2f}-{last:.2f} s)"
         repairs.append(Repair(clip.name, index, "arm_lifted", detail))
     return clip, repairs
 
