@@ -237,27 +237,26 @@ class GestureSolver:
         tried_first: Move = NO_MOVE,
         elbows: tuple[Elbows, ...] = ("out", "in front"),
     ) -> tuple[np.ndarray, Move]:
-        """`solve_pose`, then, while the pose or the straight way to it from `start` touches the body
-        (a hand in the face, a forearm in the chest, the hands in each other), solved again with the
-        elbows turned out, then also drawn in front, and the hands' targets moved away from the body
-        (forward, out to their side): `tried_first` (the move the keyframe before needed, so that a
-        shaking motion shakes about one pose), then the nearest moves first, each from the first pose
-        (near, and quick to reach), as near the moved targets as the first is to its own. The first
-        pose clear all the way, else the first clear pose, else
-        `start` held (when it is clear: a keyframe the body cannot take is left out), else the last;
-        and its move."""
+        """`solve_pose`, with a gaze the head cannot take (bowed into the chest) taken part of the way;
+        then, while the pose or the straight way to it from `start` touches the body (a hand in the
+        face, a forearm in the chest, the hands in each other), solved again with the elbows turned
+        out, then also drawn in front, and the hands' targets moved away from the body (forward, out
+        to their side): `tried_first` (the move the keyframe before needed, so that a shaking motion
+        shakes about one pose), then the nearest moves first, each from the first pose (near, and
+        quick to reach), as near the moved targets as the first is to its own. The first pose clear
+        all the way, else the first clear pose, else `start` held (when it is clear: a keyframe the
+        body cannot take is left out), else the last; and its move."""
         q = first = self.solve_pose(targets, start)
+        for share in SOFTENING:
+            if not any(
+                a in self.head_links or b in self.head_links
+                for a, b, _ in self.robot.collisions(self.full(q))
+            ):
+                break
+            targets = _softened(targets, share)
+            q = first = self.solve_pose(targets, start)
         if not any(isinstance(value, Hand) for value in targets.values()):
-            # no hand to move: a gaze the head cannot take (bowed into the chest) is taken part of the
-            # way (arms that touch are the library's to turn away)
-            for share in SOFTENING:
-                if not any(
-                    a in self.head_links or b in self.head_links
-                    for a, b, _ in self.robot.collisions(self.full(q))
-                ):
-                    break
-                q = self.solve_pose(_softened(targets, share), start)
-            return q, NO_MOVE
+            return q, NO_MOVE  # no hand to move: arms that touch are the library's to turn away
         clear: tuple[np.ndarray, Move] | None = None
         if not self.robot.collisions(self.full(q)):
             if self._clear_way(start, q):
