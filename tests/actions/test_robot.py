@@ -168,3 +168,22 @@ def test_a_link_without_shapes_joins_its_neighbours(tmp_path: Path) -> None:
     shapeless_arm = re.sub(r'<link name="arm">.*?</link>', '<link name="arm"/>', text)
     pairs = checked(shapeless_arm)
     assert frozenset(("body", "forearm")) not in pairs and frozenset(("base", "forearm")) in pairs
+
+
+def test_a_placeholder_velocity_limit_is_not_taken_for_a_real_one(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    """A URDF's velocity of 100 rad/s (iCub's) stands for "not given": taken at face value, its
+    derived acceleration and jerk let transitions swing far past their targets."""
+    urdf = tmp_path / "robot.urdf"
+    text = load_robot("default").urdf_path.read_text()
+    urdf.write_text(
+        re.sub(r'(<joint name="left_elbow".*?velocity=")[^"]*"', r'\g<1>100.0"', text, flags=re.S)
+    )
+    assert run_cli(["actions", "init-robot", str(urdf), "-o", str(tmp_path / "robot.yaml")]) == 0
+    assert "left_elbow" in next(
+        line for line in capsys.readouterr().out.splitlines() if "rad/s assumed" in line
+    )
+    robot = load_robot(tmp_path / "robot.yaml")
+    elbow = next(j for j in robot.joints if j.name == "left_elbow")
+    assert elbow.max_velocity == 1.0 and elbow.max_acceleration <= 10.0

@@ -41,6 +41,7 @@ ACCELERATION_PER_VELOCITY = 4.0  # 1/s: full speed in a quarter second
 JERK_PER_VELOCITY = 40.0  # 1/s²
 BASE_LIMITS = JointLimits(max_velocity=1.0, max_acceleration=2.0, max_jerk=10.0)  # rad/s…: a slow turn
 DEFAULT_VELOCITY = 1.0  # rad/s when the URDF gives none
+PLAUSIBLE_VELOCITY = 50.0  # rad/s: faster than any arm motor: a placeholder (iCub's URDF says 100)
 VERTICAL = 0.9  # |cos| of a yaw joint's axis with the vertical
 MIN_LIMB_JOINTS = 3
 LEG_SHARE = 0.1  # of the height from the lowest link to the head: a limb ending below it stands on the floor
@@ -181,7 +182,7 @@ def guess_config(urdf: Path, output: Path) -> Guess:
     guessed_velocity = []
     for name in moved:
         velocity = tree.joints[name].velocity
-        if velocity <= 0:
+        if not 0 < velocity <= PLAUSIBLE_VELOCITY:  # none, or a placeholder (iCub's 100 rad/s)
             guessed_velocity.append(name)
             velocity = DEFAULT_VELOCITY
         limits[name] = JointLimits(
@@ -197,7 +198,8 @@ def guess_config(urdf: Path, output: Path) -> Guess:
     )
     if guessed_velocity:
         notes.append(
-            f"joints: no velocity limit in the URDF, {DEFAULT_VELOCITY} rad/s assumed: {', '.join(guessed_velocity)}"
+            f"joints: no velocity limit in the URDF (or above {PLAUSIBLE_VELOCITY:.3g} rad/s), "
+            f"{DEFAULT_VELOCITY} rad/s assumed: {', '.join(guessed_velocity)}"
         )
     screen = next((link for link in tree.links if SCREEN.search(link)), None)
     if screen is None:
