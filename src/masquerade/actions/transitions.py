@@ -2,11 +2,13 @@
 
 This is the paper's in-betweening problem (Park et al. 2024, §III-F, the commented-out programme):
 from the current position and velocity (here also acceleration) to the next clip's start position
-and velocity, inside position, acceleration and jerk limits. ruckig solves it in closed form with
-all joints synchronised to arrive together; durations are whole control cycles so the next clip
-starts on a tick. The free ruckig build ignores position limits: a time-optimal profile brakes as
-hard as the limits allow, so from any state of a clip (which itself stops inside the limits) it stays
-inside them too. `actions check` verifies this from ruckig's exact position extrema for every
+and velocity, inside position, acceleration and jerk limits. ruckig solves it in closed form;
+durations are whole control cycles so the next clip starts on a tick. A joint whose target is still
+(a clip's start) takes its own time-optimal profile and waits there, and only joints that must
+arrive moving are synchronised: stretched to the slowest joint's time, a profile may swing past
+its target (on Talos 0.04 rad past a limit). The free ruckig build ignores
+position limits: a time-optimal profile brakes as hard as the limits allow, so from any state of a
+clip (which itself stops inside the limits) it stays inside them too. `actions check` verifies this from ruckig's exact position extrema for every
 transition the library defines, and the player clamps positions as a last guard.
 """
 
@@ -73,7 +75,7 @@ class TransitionPlanner:
         self._input.max_velocity = robot.max_velocity.tolist()
         self._input.max_acceleration = robot.max_acceleration.tolist()
         self._input.max_jerk = robot.max_jerk.tolist()
-        self._input.synchronization = ruckig.Synchronization.Time  # every joint arrives together
+        self._input.synchronization = ruckig.Synchronization.TimeIfNecessary
         self._dofs = dofs
 
     def _solve(self, discretization: Any) -> Any:
