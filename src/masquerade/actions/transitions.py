@@ -6,10 +6,11 @@ and velocity, inside position, acceleration and jerk limits. ruckig solves it in
 durations are whole control cycles so the next clip starts on a tick. A joint whose target is still
 (a clip's start) takes its own time-optimal profile and waits there, and only joints that must
 arrive moving are synchronised: stretched to the slowest joint's time, a profile may swing past
-its target (on Talos 0.04 rad past a limit). The free ruckig build ignores
-position limits: a time-optimal profile brakes as hard as the limits allow, so from any state of a
-clip (which itself stops inside the limits) it stays inside them too. `actions check` verifies this from ruckig's exact position extrema for every
-transition the library defines, and the player clamps positions as a last guard.
+its target (on Talos 0.04 rad past a limit). The free ruckig build ignores position limits: a
+time-optimal profile brakes as hard as the limits allow, so from any state of a clip (which itself
+stops inside the limits) it stays inside them too. `actions check` verifies this from ruckig's exact
+position extrema for every transition the library defines, and the player clamps positions as a
+last guard.
 """
 
 from __future__ import annotations
