@@ -141,3 +141,19 @@ def test_a_state_where_ruckigs_discrete_synchronisation_fails_is_still_planned(r
     transition = TransitionPlanner(robot, 100.0).plan(start, target)
     np.testing.assert_allclose(transition.state(transition.duration)[0], target[0], atol=1e-9)
     np.testing.assert_allclose(transition.state(0.0)[0], start[0], atol=1e-9)
+
+
+def test_a_synchronised_profile_that_would_swing_past_a_limit_is_planned_again(pointer: RobotModel) -> None:
+    """Stretched to the slowest joint's time, a joint's profile may swing past its target and past a
+    limit (here the nod, past 0.5 rad); unsynchronised where it need not arrive moving, it brakes
+    inside."""
+    zeros = np.zeros(4)
+    start = (np.array([-1.086, 0.368, 0.72, 1.609]), np.array([0.047, 0.771, -0.379, 0.234]), zeros)
+    target = (np.array([0.813, -0.475, 1.191, 0.389]), zeros, zeros)
+    planner = TransitionPlanner(pointer)
+    low, high = planner.plan(start, target).position_range()
+    assert np.all(low >= pointer.lower) and np.all(high <= pointer.upper)
+    ruckig = pytest.importorskip("ruckig")
+    planner._input.synchronization = ruckig.Synchronization.Time
+    synchronised = planner._transition(target)
+    assert not planner._inside(synchronised)  # the case is real: synchronised, it leaves the limits

@@ -3,14 +3,16 @@
 This is the paper's in-betweening problem (Park et al. 2024, §III-F, the commented-out programme):
 from the current position and velocity (here also acceleration) to the next clip's start position
 and velocity, inside position, acceleration and jerk limits. ruckig solves it in closed form;
-durations are whole control cycles so the next clip starts on a tick. A joint whose target is still
-(a clip's start) takes its own time-optimal profile and waits there, and only joints that must
-arrive moving are synchronised: stretched to the slowest joint's time, a profile may swing past
-its target (on Talos 0.04 rad past a limit). The free ruckig build ignores position limits: a
-time-optimal profile brakes as hard as the limits allow, so from any state of a clip (which itself
-stops inside the limits) it stays inside them too. `actions check` verifies this from ruckig's exact
-position extrema for every transition the library defines, and the player clamps positions as a
-last guard.
+durations are whole control cycles so the next clip starts on a tick. All joints are synchronised to
+arrive together, which keeps the way near the straight one between the poses (unsynchronised, an arm
+arrives before the torso has turned and sweeps through the body). Stretched to the slowest joint's
+time, a profile may swing past its target, and near a limit past the limit (0.04 rad on Talos); such
+a transition is solved again with only the joints that must arrive moving synchronised, the others
+on their own time-optimal profiles, which brake inside the limits. The free ruckig build ignores
+position limits: a time-optimal profile brakes as hard as the limits allow, so from any state of a
+clip (which itself stops inside the limits) it stays inside them too. `actions check` verifies this
+from ruckig's exact position extrema for every transition the library defines, and the player clamps
+positions as a last guard.
 """
 
 from __future__ import annotations
@@ -76,7 +78,7 @@ class TransitionPlanner:
         self._input.max_velocity = robot.max_velocity.tolist()
         self._input.max_acceleration = robot.max_acceleration.tolist()
         self._input.max_jerk = robot.max_jerk.tolist()
-        self._input.synchronization = ruckig.Synchronization.TimeIfNecessary
+        self._input.synchronization = ruckig.Synchronization.Time
         self._dofs = dofs
 
     def _solve(self, discretization: Any) -> Any:
@@ -97,6 +99,15 @@ class TransitionPlanner:
         inp = self._input
         inp.current_position, inp.current_velocity, inp.current_acceleration = (x.tolist() for x in start)
         inp.target_position, inp.target_velocity, inp.target_acceleration = (x.tolist() for x in target)
+        synchronization = self._ruckig.Synchronization
+        inp.synchronization = synchronization.Time
+        transition = self._transition(target)
+        if not self._inside(transition):
+            inp.synchronization = synchronization.TimeIfNecessary
+            transition = self._transition(target)
+        return transition
+
+    def _transition(self, target: State) -> Transition:
         discretization = self._ruckig.DurationDiscretization
         try:
             trajectory = self._solve(discretization.Discrete)
@@ -107,3 +118,7 @@ class TransitionPlanner:
             trajectory = self._solve(discretization.Continuous)
         end = np.array(trajectory.at_time(trajectory.duration)[0])
         return Transition(trajectory, target[0] - end)
+
+    def _inside(self, transition: Transition) -> bool:
+        low, high = transition.position_range()
+        return bool(np.all(low >= self.robot.lower) and np.all(high <= self.robot.upper))
