@@ -54,7 +54,7 @@ ELBOW_COST = 0.1  # weak: the hand still goes where it is sent
 
 # where a touching pose's elbows are drawn: in front of the shoulder, out to its side and down, so the
 # forearm comes across the chest or up to the face in front of the body, not through it
-ELBOW_OUT = Hand(0.3, 1.3, -0.35)
+ELBOW_IN_FRONT = Hand(0.3, 1.3, -0.35)
 
 
 def _softened(targets: dict[str, Any], share: float) -> dict[str, Any]:
@@ -162,7 +162,7 @@ class GestureSolver:
             found.append(task)
             if elbows == "in front" and side in self.elbows:
                 task = tasks.FrameTask(self.elbows[side], position_cost=ELBOW_COST, orientation_cost=0.0)
-                task.set_target(pinocchio.SE3(np.eye(3), hand_target(self.body, side, ELBOW_OUT)))
+                task.set_target(pinocchio.SE3(np.eye(3), hand_target(self.body, side, ELBOW_IN_FRONT)))
                 found.append(task)
         gaze, lean = targets.get("gaze"), targets.get("lean")
         if isinstance(gaze, tuple):
