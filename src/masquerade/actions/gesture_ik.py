@@ -67,6 +67,19 @@ def _softened(targets: dict[str, Any], share: float) -> dict[str, Any]:
     return found
 
 
+def _moved(targets: dict[str, Any], forward: float, out: float) -> dict[str, Any]:
+    """The targets with each hand moved `forward` (arm lengths) and, unless it reaches across the
+    midline, `out` to its side (half shoulder widths)."""
+    return {
+        name: replace(
+            value, forward=value.forward + forward, across=value.across + (out if _spreads(value) else 0.0)
+        )
+        if isinstance(value, Hand)
+        else value
+        for name, value in targets.items()
+    }
+
+
 def _spreads(hand: Hand) -> bool:
     """Whether a touching hand may move out to its side: not when it reaches across the midline."""
     return hand.across >= 0.0
@@ -273,17 +286,7 @@ class GestureSolver:
         )
         for way in elbows:
             for move in dict.fromkeys([tried_first, *moves]):
-                forward, out = move
-                moved = {
-                    name: replace(
-                        value,
-                        forward=value.forward + forward,
-                        across=value.across + (out if _spreads(value) else 0.0),
-                    )
-                    if isinstance(value, Hand)
-                    else value
-                    for name, value in targets.items()
-                }
+                moved = _moved(targets, *move)
                 q = self._descend(self._tasks(moved, way), first)
                 if self._miss(moved, q) > reaches:
                     continue  # stuck on the way: not where the move sends the hands
@@ -304,11 +307,7 @@ class GestureSolver:
         hands = [name for name, value in targets.items() if isinstance(value, Hand)]
         if not hands or self._clear_way(start, end):
             return None
-        ahead = {
-            name: replace(value, forward=value.forward + VIA_FORWARD) if isinstance(value, Hand) else value
-            for name, value in targets.items()
-        }
-        tries = [(ahead, (start + end) / 2)]
+        tries = [(_moved(targets, VIA_FORWARD, 0.0), (start + end) / 2)]
         if len(hands) == 2:
             tries += [({n: v for n, v in targets.items() if n != later}, start) for later in reversed(hands)]
         for passing, begin in tries:
