@@ -15,10 +15,12 @@ import numpy as np
 import pytest
 import yourdfpy
 
-from masquerade.actions.check import limit_problems
+from masquerade.actions.check import limit_problems, transition_problems
 from masquerade.actions.gestures import measure_body
 from masquerade.actions.library import ActionLibrary, load_library, sampled_collisions
+from masquerade.actions.player import ActionPlayer
 from masquerade.actions.robot import load_robot
+from masquerade.actions.transitions import RoutePlanner, TransitionPlanner, route_collisions
 
 from .conftest import run_cli
 
@@ -229,6 +231,63 @@ def test_each_motion_reads_as_its_name(library: ActionLibrary) -> None:
 def test_hands_reach_the_face_and_the_midline(library: ActionLibrary) -> None:
     unread = [motion for motion in sorted(HANDS_AT_BODY) if not _reads_as(motion, Reading(library, motion))]
     assert unread == []
+
+
+@pytest.mark.parametrize("library", ROBOTS, indirect=True)
+def test_transitions_between_motions_keep_clear_of_the_body(library: ActionLibrary) -> None:
+    """From a seeded sample of instants inside every motion to the start of others, and from rest to
+    every motion: the way the player takes touches nothing, stays inside the limits and arrives."""
+    robot = library.robot
+    planner = RoutePlanner(robot)
+    zeros = np.zeros(len(robot.joints))
+    rng = np.random.default_rng(13)
+    names = library.motion_names
+    problems = []
+    for source in names:
+        yaw = int(rng.integers(7))
+        clip = library.clip(source, yaw)
+        starts = [(f"{source}@{t:.1f}s", clip.state(t)) for t in rng.uniform(0, clip.duration, 2)]
+        for label, start in [*starts, ("rest", (robot.rest_pose, zeros, zeros))]:
+            target_name = str(rng.choice([n for n in names if n != source]))
+            target = library.clip(target_name, yaw).state(0.0)
+            route = planner.plan(start, target)
+            found = transition_problems(robot, route, 100.0)
+            found += [f"{a} touches {b} at {t:.1f} s" for t, a, b in route_collisions(robot, route)[:1]]
+            if not np.allclose(route.state(route.duration)[0], target[0], atol=1e-6):
+                found.append("does not arrive")
+            problems += [f"{label} -> {target_name}[{yaw}]: {p}" for p in found]
+    assert problems == []
+
+
+@pytest.mark.parametrize("library", ["g1"], indirect=True)
+def test_an_arm_goes_round_the_body_where_the_straight_way_sweeps_through_it(library: ActionLibrary) -> None:
+    """G1 holds its book with its elbows tucked in front of its chest: straight from rest, an elbow
+    passes through the torso; the player's way goes round."""
+    robot = library.robot
+    zeros = np.zeros(len(robot.joints))
+    rest = (robot.rest_pose, zeros, zeros)
+    book = library.clip("read_book", 3).state(0.0)
+    assert route_collisions(robot, TransitionPlanner(robot).plan(rest, book))
+    route = RoutePlanner(robot).plan(rest, book)
+    assert len(route.legs) > 1 and route.touching is None and route_collisions(robot, route) == []
+
+
+@pytest.mark.parametrize("library", ["talos"], indirect=True)
+def test_hands_closing_fast_are_left_at_the_next_keyframe(library: ActionLibrary) -> None:
+    """Two seconds into Talos's push the grippers close fast on each other: braking anywhere carries
+    them into contact, so the player plays the push on to its next keyframe and leaves from there."""
+    robot = library.robot
+    player = ActionPlayer(library)
+    push = library.clip("push_away", 3)
+    started = player.play(0.0, "push_away", 3)
+    leave = started + 2.0
+    cry = library.clip("cry", 3).state(0.0)
+    assert RoutePlanner(robot).plan(push.state(2.0), cry).touching is not None
+    player.play(leave, "cry", 3)
+    commands = [player.step(leave + k / 10).positions for k in range(60)]
+    assert all(robot.collisions(np.array(q)) == [] for q in commands)
+    played_on = np.array(commands[:3])  # the push's own way, then the transition from its keyframe
+    assert np.allclose(played_on, [push.state(2.0 + k / 10)[0] for k in range(3)])
 
 
 def test_a_quadruped_is_refused_in_one_line(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:

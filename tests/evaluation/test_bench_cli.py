@@ -62,7 +62,8 @@ def test_bench_json_gives_every_figure(run_cli, shared_data):
     assert figures["machine"]["cores"] >= 1 and figures["machine"]["python"]
     for table in ("engine_step_us_per_guest", "perception_us_per_person"):
         assert set(figures[table]) == {"1", "10", "100"} and all(v > 0 for v in figures[table].values())
-    assert figures["transition_solve_ms"] > 0
+    transition = figures["transition_ms"]
+    assert 0 < transition["solve"] < transition["checked"]  # the check samples the solved way
     assert set(figures["simulation_speed_x_real_time"]) == {"1", "10"}
     assert all(v > 1 for v in figures["simulation_speed_x_real_time"].values())  # faster than real time
     batched, paper = figures["infusion"]["batched"], figures["infusion"]["paper"]

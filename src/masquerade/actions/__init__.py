@@ -7,7 +7,8 @@
 - `retarget`: BVH motion capture → a clip (`masquerade actions retarget`).
 - `library`: `load_library()` → `ActionLibrary` (13 clips × 7 waist-yaw variants, checked and
   repaired; `nearest_variant(heading)`).
-- `transitions`: `TransitionPlanner.plan(start, target)` → `Transition` (one ruckig solve).
+- `transitions`: `TransitionPlanner.plan(start, target)` → `Transition` (one ruckig solve);
+  `RoutePlanner.plan` → `Route` (the direct transition, or a detour where it touches the body).
 - `player`: `ActionPlayer(library, control_rate)`: `play`, `rest`, `step` → `JointCommand`.
 - `stage`: `Actions.apply(t, decision)`: the yaw variant, the restart rule and the face change.
 - `check`: `check_library` (every variant and transition), `export_rows`.

@@ -2,8 +2,9 @@
 
 Variants are checked from their analytic derivatives at the control rate and for self-collision;
 transitions start at each whole second of each variant and go to the start of every other motion
-in the same yaw variant (as the paper's in-betweening does), checked from ruckig's position extrema,
-its states at the control rate and the jerk of successive accelerations, and for self-collision.
+in the same yaw variant (as the paper's in-betweening does), planned as the player plans them (the
+direct way, or a detour where it touches the body), checked from ruckig's position extrema, its
+states at the control rate and the jerk of successive accelerations, and for self-collision.
 """
 
 from __future__ import annotations
@@ -16,10 +17,9 @@ import numpy as np
 from masquerade.actions.clips import Clip
 from masquerade.actions.library import ActionLibrary, sampled_collisions
 from masquerade.actions.robot import RobotModel
-from masquerade.actions.transitions import Transition, TransitionPlanner
+from masquerade.actions.transitions import Route, RoutePlanner, route_collisions
 
 TOLERANCE = 1e-6  # relative slack for floating-point rounding at a limit
-TRANSITION_COLLISION_RATE = 10.0  # Hz
 
 
 @dataclass(frozen=True)
@@ -66,7 +66,7 @@ def limit_problems(
     return problems
 
 
-def transition_problems(robot: RobotModel, transition: Transition, rate: float) -> list[str]:
+def transition_problems(robot: RobotModel, transition: Route, rate: float) -> list[str]:
     """Limits a transition breaks: exact position extrema, then p, v, a at the rate and jerk between."""
     low, high = transition.position_range()
     bad = (low < robot.lower - TOLERANCE) | (high > robot.upper + TOLERANCE)
@@ -91,7 +91,7 @@ def check_library(library: ActionLibrary, control_rate: float = 100.0) -> CheckR
         collisions += bool(touching)
         problems += [f"{motion}[{index}]: {p}" for p in found]
         problems += [f"{motion}[{index}]: {a} touches {b} at {t:.2f} s" for t, a, b in touching[:1]]
-    planner = TransitionPlanner(robot, control_rate)
+    planner = RoutePlanner(robot, control_rate)
     for index in range(len(library.yaw_offsets)):
         for source in library.motion_names:
             clip = library.clip(source, index)
@@ -100,10 +100,10 @@ def check_library(library: ActionLibrary, control_rate: float = 100.0) -> CheckR
                 for target in library.motion_names:
                     if target == source:
                         continue
-                    transition = planner.plan(start, library.clip(target, index).state(0.0))
+                    transition = planner.plan(start, library.clip(target, index).state(0.0), (clip, second))
                     transitions += 1
                     found = transition_problems(robot, transition, control_rate)
-                    touching = _transition_collisions(robot, transition)
+                    touching = route_collisions(robot, transition)
                     violations += bool(found)
                     collisions += bool(touching)
                     name = f"{source}@{second}s->{target}[{index}]"
@@ -120,18 +120,13 @@ def check_library(library: ActionLibrary, control_rate: float = 100.0) -> CheckR
     )
 
 
-def _transition_collisions(robot: RobotModel, transition: Transition) -> list[tuple[float, str, str]]:
-    times = np.arange(0.0, transition.duration, 1.0 / TRANSITION_COLLISION_RATE)
-    return [(float(t), a, b) for t in times for a, b, _ in robot.collisions(transition.state(float(t))[0])]
-
-
 def export_rows(
     library: ActionLibrary, source: str, target: str, yaw_index: int, start: float, rate: float
 ) -> tuple[np.ndarray, np.ndarray]:
     """Times and (T, N) positions: `source` from its start to `start` s, the transition, then `target`."""
     first: Clip = library.clip(source, yaw_index)
     second: Clip = library.clip(target, yaw_index)
-    transition = TransitionPlanner(library.robot, rate).plan(first.state(start), second.state(0.0))
+    transition = RoutePlanner(library.robot, rate).plan(first.state(start), second.state(0.0), (first, start))
     total = start + transition.duration + second.duration
     times = np.arange(round(total * rate) + 1) / rate
     rows = []

@@ -1,8 +1,9 @@
 """The streaming player: decisions in, one joint command per control tick out.
 
-`play` starts a ruckig transition from whatever the robot is commanded at that instant (inside a
-clip, at its held end, or halfway through another transition) to the start of the chosen variant;
-`step` then returns the command at any time: the transition, then the clip (looped or held).
+`play` starts a transition from whatever the robot is commanded at that instant (inside a clip, at
+its held end, or halfway through another transition) to the start of the chosen variant, on a way
+clear of the body (`transitions.RoutePlanner`); `step` then returns the command at any time: the
+transition, then the clip (looped or held).
 """
 
 from __future__ import annotations
@@ -12,7 +13,8 @@ import numpy as np
 from masquerade.actions.clips import Clip
 from masquerade.actions.commands import JointCommand
 from masquerade.actions.library import ActionLibrary
-from masquerade.actions.transitions import State, Transition, TransitionPlanner
+from masquerade.actions.transitions import Route, RoutePlanner, State
+from masquerade.errors import PlanningError
 
 
 class ActionPlayer:
@@ -22,10 +24,10 @@ class ActionPlayer:
         self.library = library
         self.control_rate = control_rate
         self.robot = library.robot
-        self._planner = TransitionPlanner(library.robot, control_rate)
+        self._planner = RoutePlanner(library.robot, control_rate)
         zeros = np.zeros(len(self.robot.joints))
         self._rest: State = (self.robot.rest_pose.copy(), zeros, zeros)
-        self._transition: Transition | None = None
+        self._transition: Route | None = None
         self._transition_start = 0.0
         self._clip: Clip | None = None
         self._clip_start = 0.0
@@ -33,31 +35,52 @@ class ActionPlayer:
         self._yaw_index: int | None = None
         self._now = -np.inf
 
+    def _transition_at(self, t: float) -> bool:
+        return self._transition is not None and t < self._transition_start + self._transition.duration
+
     def state(self, t: float) -> State:
         """Commanded position, velocity and acceleration at time t."""
-        if self._transition is not None and t < self._transition_start + self._transition.duration:
+        if self._transition is not None and self._transition_at(t):
             return self._transition.state(t - self._transition_start)
         if self._clip is not None:
             return self._clip.state(t - self._clip_start)
         return self._rest
 
-    def _go(self, t: float, target: State, clip: Clip | None, start: State | None = None) -> float:
-        self._transition = self._planner.plan(self.state(t) if start is None else start, target)
+    def _go(
+        self, t: float, target: State, clip: Clip | None, start: State | None = None, clear: bool = False
+    ) -> float:
+        """Start the way to `target` at t; `clear`: refuse (PlanningError) a way that touches the body."""
+        if start is None:
+            route = self._planner.plan(self.state(t), target, self._playing(t))
+        else:
+            route = self._planner.plan(start, target)
+        if clear and route.touching is not None:
+            at, a, b = route.touching
+            raise PlanningError(f"every way there touches the body ({a} and {b} at {at:.1f} s)")
+        self._transition = route
         self._transition_start = t
         self._clip, self._clip_start = clip, t + self._transition.duration
         self._now = max(self._now, t)
         return self._transition.duration
 
+    def _playing(self, t: float) -> tuple[Clip, float] | None:
+        """The clip commanded at time t and its time then; None in a transition or at rest."""
+        if self._clip is None or self._transition_at(t):
+            return None
+        return self._clip, t - self._clip_start
+
     def play(self, t: float, motion: str, yaw_index: int) -> float:
         """Move from the command at time t to the start of `motion` (yaw variant `yaw_index`), then
-        play it; returns the transition's duration (s)."""
+        play it; returns the transition's duration (s). A motion no way clear of the body leads to is
+        a PlanningError, and what plays goes on."""
         clip = self.library.clip(motion, yaw_index)
-        duration = self._go(t, clip.state(0.0), clip)
+        duration = self._go(t, clip.state(0.0), clip, clear=True)
         self._motion, self._yaw_index = motion, yaw_index
         return duration
 
     def rest(self, t: float) -> float:
-        """Move from the command at time t to the rest pose and hold it (watchdog, shutdown)."""
+        """Move from the command at time t to the rest pose and hold it (watchdog, shutdown): on the
+        first way clear of the body, and if none is, the direct one (a rest is never refused)."""
         duration = self._go(t, self._rest, None)
         self._motion, self._yaw_index = None, None
         return duration
@@ -95,6 +118,4 @@ class ActionPlayer:
     @property
     def in_transition(self) -> bool:
         """True while the last stepped time is inside a transition."""
-        if self._transition is None:
-            return False
-        return self._now < self._transition_start + self._transition.duration
+        return self._transition_at(self._now)

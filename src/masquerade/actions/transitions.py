@@ -13,6 +13,17 @@ position limits: a time-optimal profile brakes as hard as the limits allow, so f
 clip (which itself stops inside the limits) it stays inside them too. `actions check` verifies this
 from ruckig's exact position extrema for every transition the library defines, and the player clamps
 positions as a last guard.
+
+The straight way between two poses can pass through the body (an arm swinging from a raised wave
+into a book held in front sweeps the elbow through the chest). `RoutePlanner` checks the direct
+transition against the robot's collision geometry and, when it touches, goes round: through the
+rest pose at the target's heading, else with the arms first turned out from the body by their repair
+joints (as the library repairs a variant), carried round and lowered into the target. Each detour
+stops at its poses; the first way clear of the body is taken. Where every way out of a moving arm
+touches (two hands closing fast: braking carries them on), the motion playing is left at a later
+keyframe instead, where it has slowed or turned. Planning and checking happen when the
+motion is chosen, from the player's own commanded state, so the robot never starts on a way that
+has not been checked.
 """
 
 from __future__ import annotations
@@ -22,7 +33,12 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
+from masquerade.actions.clips import SAMPLES_PER_SECOND, Clip
 from masquerade.errors import PlanningError, require_extra
+
+COLLISION_RATE = 10.0  # Hz: self-collision samples along a transition
+# how far (rad) the repair joints turn the arms out for a detour, tried in turn (the nearest first)
+DETOUR_LIFTS = (0.05, 0.1, 0.15, 0.2, 0.3, 0.4)
 
 if TYPE_CHECKING:
     from masquerade.actions.robot import RobotModel
@@ -122,3 +138,118 @@ class TransitionPlanner:
     def _inside(self, transition: Transition) -> bool:
         low, high = transition.position_range()
         return bool(np.all(low >= self.robot.lower) and np.all(high <= self.robot.upper))
+
+
+@dataclass(frozen=True)
+class ClipStretch:
+    """`duration` s of a clip from clip time `start`: the motion playing, played on to where it is left."""
+
+    clip: Clip
+    start: float
+    duration: float
+
+    def state(self, t: float) -> State:
+        return self.clip.state(self.start + min(max(t, 0.0), self.duration))
+
+    def position_range(self) -> tuple[np.ndarray, np.ndarray]:
+        """The lowest and highest position of every joint, sampled as densely as the clip's limit checks."""
+        times = np.linspace(0.0, self.duration, max(2, int(np.ceil(self.duration * SAMPLES_PER_SECOND)) + 1))
+        positions = np.array([self.state(float(t))[0] for t in times])
+        return positions.min(axis=0), positions.max(axis=0)
+
+
+@dataclass(frozen=True)
+class Route:
+    """Legs played one after another (one transition when the direct way is clear); `touching` names
+    the first contact of the way taken when no way was clear: (time, link, link)."""
+
+    legs: tuple[Transition | ClipStretch, ...]
+    touching: tuple[float, str, str] | None = None
+
+    @property
+    def duration(self) -> float:
+        return sum(leg.duration for leg in self.legs)
+
+    def state(self, t: float) -> State:
+        for leg in self.legs[:-1]:
+            if t < leg.duration:
+                return leg.state(t)
+            t -= leg.duration
+        return self.legs[-1].state(t)
+
+    def position_range(self) -> tuple[np.ndarray, np.ndarray]:
+        """The exact lowest and highest position of every joint along the whole route."""
+        ranges = [leg.position_range() for leg in self.legs]
+        return np.min([low for low, _ in ranges], axis=0), np.max([high for _, high in ranges], axis=0)
+
+
+def route_collisions(
+    robot: RobotModel, route: Route | Transition, first_only: bool = False
+) -> list[tuple[float, str, str]]:
+    """(time, link, link) at every sample at `COLLISION_RATE` where the way touches the body, in
+    order (`first_only`: up to the first, all a touching way costs). The start and the end are a
+    clip's or the rest pose, checked with the library."""
+    found: list[tuple[float, str, str]] = []
+    for t in np.arange(1.0, route.duration * COLLISION_RATE) / COLLISION_RATE:
+        found += [(float(t), a, b) for a, b, _ in robot.collisions(route.state(float(t))[0])]
+        if found and first_only:
+            break
+    return found
+
+
+class RoutePlanner:
+    """Transitions that keep clear of the robot's own body (see the module's docstring)."""
+
+    def __init__(self, robot: RobotModel, control_rate: float = 100.0) -> None:
+        self.robot = robot
+        self.transitions = TransitionPlanner(robot, control_rate)
+        self._out = np.zeros(len(robot.joints))  # the repair joints' "away from the body" turns
+        for joint, sign in robot.repair_joints.items():
+            self._out[robot.joint_names.index(joint)] = sign
+
+    def plan(self, start: State, target: State, leaving: tuple[Clip, float] | None = None) -> Route:
+        """The direct transition if it is clear of the body, else the first clear detour, else (when
+        `leaving` names the clip playing and its time at `start`) the same from one of its next
+        keyframes; if none is clear, the direct one with `touching` set (the caller decides whether
+        to move at all)."""
+        route = self._clear_way(start, target)
+        if route.touching is None or leaving is None:
+            return route
+        clip, at = leaving
+        at = clip.local_time(at)
+        later = clip.times[clip.times > at]
+        if clip.loop:  # round to where the loop starts again
+            later = np.concatenate([later, clip.times[1:] + clip.duration])[: len(clip.times) - 1]
+        for stop in later:
+            onward = self._clear_way(clip.state(float(stop)), target)
+            if onward.touching is None:
+                return Route((ClipStretch(clip, at, float(stop) - at), *onward.legs))
+        return route
+
+    def _clear_way(self, start: State, target: State) -> Route:
+        direct = Route((self.transitions.plan(start, target),))
+        touching = route_collisions(self.robot, direct, first_only=True)
+        if not touching:
+            return direct
+        for poses in self._detours(start[0], target[0]):
+            route = self._through(start, poses, target)
+            if not route_collisions(self.robot, route, first_only=True):
+                return route
+        return Route(direct.legs, touching[0])
+
+    def _detours(self, start: np.ndarray, target: np.ndarray) -> list[list[np.ndarray]]:
+        """Poses to stop at on the way: the rest pose at the target's heading, then the arms turned
+        out at the start, carried round at rest and lowered into the target, a little more each time."""
+        robot = self.robot
+        home = robot.rest_pose.copy()
+        home[robot.heading_index] = target[robot.heading_index]
+        detours = [[home]]
+        if self._out.any():
+            detours += [[pose + lift * self._out for pose in (start, home, target)] for lift in DETOUR_LIFTS]
+        return [[np.clip(pose, robot.lower, robot.upper) for pose in poses] for poses in detours]
+
+    def _through(self, start: State, poses: list[np.ndarray], target: State) -> Route:
+        zeros = np.zeros(len(self.robot.joints))
+        stops = [(pose, zeros, zeros) for pose in poses]
+        ends = [*stops, target]
+        return Route(tuple(self.transitions.plan(a, b) for a, b in zip([start, *stops], ends, strict=True)))

@@ -1,7 +1,8 @@
 """`masquerade bench`: how fast each stage runs on this machine, as medians over repeated runs.
 
 Figures: behaviour engine step per guest (1, 10, 100 guests), perception per person (1, 10, 100
-people), one full-robot transition solve, simulation speed (× real time) with 1 and 10 visitors,
+people), one full-robot transition solve and the same transition planned as the player plans it
+(the solve and its self-collision check), simulation speed (× real time) with 1 and 10 visitors,
 persona infusion calls and seconds against a local OpenAI-compatible server (both modes), and
 MediaPipe pose milliseconds per frame when mediapipe and its pose model are installed (the model is
 never downloaded here; otherwise the figure is reported unavailable, with the reason).
@@ -162,14 +163,18 @@ def bench_perception(config: BenchConfig) -> dict[str, float]:
     return result
 
 
-def bench_transition(config: BenchConfig, library: Any) -> float:
-    """ms of one full-robot jerk-limited solve from mid-motion to the start of another clip."""
-    from masquerade.actions.transitions import TransitionPlanner
+def bench_transition(config: BenchConfig, library: Any) -> dict[str, float]:
+    """ms of one full-robot jerk-limited solve from mid-motion to the start of another clip, and of the
+    same transition as the player plans it (the solve and its check against the collision geometry)."""
+    from masquerade.actions.transitions import RoutePlanner
 
-    planner = TransitionPlanner(library.robot)
+    planner = RoutePlanner(library.robot)
     start = library.clip("wave_hand_big", 2).state(3.0)
     target = library.clip("cross_arms", 4).state(0.0)
-    return median_seconds(lambda: planner.plan(start, target), 20, config.repeats) * 1e3
+    return {
+        "solve": median_seconds(lambda: planner.transitions.plan(start, target), 20, config.repeats) * 1e3,
+        "checked": median_seconds(lambda: planner.plan(start, target), 5, config.repeats) * 1e3,
+    }
 
 
 def bench_simulation(config: BenchConfig, library: Any) -> dict[str, float]:
@@ -359,7 +364,7 @@ def run_bench(
         "repeats": config.repeats,
         "engine_step_us_per_guest": bench_engine(config),
         "perception_us_per_person": bench_perception(config),
-        "transition_solve_ms": bench_transition(config, library),
+        "transition_ms": bench_transition(config, library),
         "simulation_speed_x_real_time": bench_simulation(config, library),
         "infusion": bench_infusion(config),
         "mediapipe": bench_mediapipe(config, pose_model, pose_image),

@@ -374,7 +374,9 @@ def bench_table(figures: dict[str, Any]) -> Table:
         table.add_row(f"engine step, {size} guests (µs per guest)", f"{value:.2f}")
     for size, value in figures["perception_us_per_person"].items():
         table.add_row(f"perception, {size} people (µs per person)", f"{value:.1f}")
-    table.add_row("full-robot transition solve (ms)", f"{figures['transition_solve_ms']:.3f}")
+    transition = figures["transition_ms"]
+    table.add_row("full-robot transition solve (ms)", f"{transition['solve']:.3f}")
+    table.add_row("the same, checked for self-collision (ms)", f"{transition['checked']:.3f}")
     for size, value in figures["simulation_speed_x_real_time"].items():
         table.add_row(f"simulation, {size} visitors (× real time)", f"{value:.1f}")
     infusion = dict(figures["infusion"])
