@@ -19,6 +19,8 @@ def test_actions_check_covers_91_variants_and_every_transition(capsys: pytest.Ca
     assert report["clips"] == 13 and report["variants"] == 91
     assert report["transitions"] > 13 * 12 * 7 * 4  # each whole second of each clip into each other clip
     assert report["violations"] == 0 and report["collisions"] == 0, report["problems"][:5]
+    plan = report["plan_ms"]
+    assert 0 < plan["median"] <= plan["p95"] <= plan["max"]  # what choosing a motion costs the loop
 
 
 def test_export_writes_from_transition_and_to(library: ActionLibrary, tmp_path: Path) -> None:

@@ -9,6 +9,7 @@ states at the control rate and the jerk of successive accelerations, and for sel
 
 from __future__ import annotations
 
+import time
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -30,6 +31,8 @@ class CheckReport:
     violations: int
     collisions: int
     repairs: int
+    detours: int = 0  # transitions that do not take the direct way (round the body, or later)
+    plan_ms: dict[str, float] = field(default_factory=dict)  # what planning one transition took
     problems: tuple[str, ...] = field(default=())
 
     def to_dict(self) -> dict[str, Any]:
@@ -40,6 +43,8 @@ class CheckReport:
             "violations": self.violations,
             "collisions": self.collisions,
             "repairs": self.repairs,
+            "detours": self.detours,
+            "plan_ms": self.plan_ms,
             "problems": list(self.problems),
         }
 
@@ -83,7 +88,8 @@ def check_library(library: ActionLibrary, control_rate: float = 100.0) -> CheckR
     """Every variant (limits at the control rate, self-collision) and every transition the paper defines."""
     robot = library.robot
     problems: list[str] = []
-    violations = collisions = transitions = 0
+    violations = collisions = transitions = detours = 0
+    plan_seconds: list[float] = []
     for (motion, index), clip in library.variants.items():
         found = limit_problems(robot, *clip.sample(clip.sample_times(control_rate)))
         touching = sampled_collisions(robot, clip)
@@ -100,8 +106,11 @@ def check_library(library: ActionLibrary, control_rate: float = 100.0) -> CheckR
                 for target in library.motion_names:
                     if target == source:
                         continue
+                    began = time.perf_counter()  # the player plans as a motion is chosen: its cost
                     transition = planner.plan(start, library.clip(target, index).state(0.0), (clip, second))
+                    plan_seconds.append(time.perf_counter() - began)
                     transitions += 1
+                    detours += len(transition.legs) > 1
                     found = transition_problems(robot, transition, control_rate)
                     touching = route_collisions(robot, transition)
                     violations += bool(found)
@@ -116,8 +125,18 @@ def check_library(library: ActionLibrary, control_rate: float = 100.0) -> CheckR
         violations=violations,
         collisions=collisions,
         repairs=len(library.repairs),
+        detours=detours,
+        plan_ms=_milliseconds(plan_seconds),
         problems=tuple(problems),
     )
+
+
+def _milliseconds(seconds: list[float]) -> dict[str, float]:
+    """Median, 95th percentile and most of some durations, in ms (none for none)."""
+    if not seconds:
+        return {}
+    median, p95 = np.percentile(seconds, [50, 95]) * 1e3
+    return {"median": float(median), "p95": float(p95), "max": max(seconds) * 1e3}
 
 
 def export_rows(

@@ -156,8 +156,14 @@ def check(
     if as_json:
         echo_json(summary)
     else:
-        for key in ("clips", "variants", "transitions", "violations", "collisions", "repairs"):
+        for key in ("clips", "variants", "transitions", "violations", "collisions", "repairs", "detours"):
             typer.echo(f"{key}: {summary[key]}")
+        plan = report.plan_ms
+        if plan:
+            typer.echo(
+                f"planning a transition: median {plan['median']:.2f} ms, 95th percentile "
+                f"{plan['p95']:.2f} ms, at most {plan['max']:.1f} ms (on this machine)"
+            )
         for line in summary["repair_list"] + summary["problems"]:
             typer.echo(f"  {line}")
     if report.violations or report.collisions:
