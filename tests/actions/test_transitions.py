@@ -2,14 +2,18 @@
 
 from __future__ import annotations
 
+import copy
 import random
+from pathlib import Path
 
 import numpy as np
 import pytest
+import yaml
 
 from masquerade.actions.library import ActionLibrary
 from masquerade.actions.player import ActionPlayer
-from masquerade.actions.robot import RobotModel
+from masquerade.actions.robot import RobotModel, load_robot
+from masquerade.actions.stage import Actions
 from masquerade.actions.transitions import TransitionPlanner
 
 RATE = 1000.0
@@ -157,3 +161,26 @@ def test_a_synchronised_profile_that_would_swing_past_a_limit_is_planned_again(p
     planner._input.synchronization = ruckig.Synchronization.Time
     synchronised = planner._transition(target)
     assert not planner._inside(synchronised)  # the case is real: synchronised, it leaves the limits
+
+
+def test_a_motion_no_clear_way_leads_to_is_not_started_but_the_rest_always_is(
+    library: ActionLibrary, robot: RobotModel, tmp_path: Path
+) -> None:
+    """With a margin so wide that every pose counts as touching, the stage refuses every motion and
+    the one playing goes on; the watchdog's rest still moves."""
+    config = yaml.safe_load(robot.config_path.read_text())
+    config["urdf"] = str(robot.urdf_path)
+    config["collision_margin"] = 0.3
+    (tmp_path / "wide.yaml").write_text(yaml.safe_dump(config))
+    wide = load_robot(tmp_path / "wide.yaml")
+    assert wide.collisions(wide.rest_pose)
+    touchy = copy.copy(library)
+    touchy.robot = wide
+    actions = Actions(touchy)
+    outcome = actions.play(0.0, "wave_hand_big", 3)
+    assert outcome.motion is None and outcome.problem is not None and "touches the body" in outcome.problem
+    assert actions.player.current_motion is None
+    assert np.allclose(actions.player.step(1.0).positions, robot.rest_pose)  # still at rest
+    free = Actions(library)
+    assert free.play(0.0, "wave_hand_big", 3).motion is not None  # the same choice, with the real margin
+    assert actions.rest(2.0) >= 0.0

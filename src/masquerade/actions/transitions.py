@@ -178,7 +178,8 @@ class Route:
         return self.legs[-1].state(t)
 
     def position_range(self) -> tuple[np.ndarray, np.ndarray]:
-        """The exact lowest and highest position of every joint along the whole route."""
+        """The lowest and highest position of every joint along the whole route (exact in the
+        transitions, sampled in a stretch of clip)."""
         ranges = [leg.position_range() for leg in self.legs]
         return np.min([low for low, _ in ranges], axis=0), np.max([high for _, high in ranges], axis=0)
 
