@@ -16,7 +16,8 @@ import pytest
 import yourdfpy
 
 from masquerade.actions.check import limit_problems, transition_problems
-from masquerade.actions.gestures import measure_body
+from masquerade.actions.gesture_ik import GestureSolver
+from masquerade.actions.gestures import gesture, measure_body
 from masquerade.actions.library import ActionLibrary, load_library, sampled_collisions
 from masquerade.actions.player import ActionPlayer
 from masquerade.actions.robot import load_robot
@@ -298,6 +299,20 @@ def test_a_quadruped_is_refused_in_one_line(tmp_path: Path, capsys: pytest.Captu
     error = capsys.readouterr().err.strip().splitlines()
     assert len(error) == 1 and "no arms found" in error[0] and "not ending on the floor" in error[0]
     assert not (tmp_path / "go1.yaml").exists()
+
+
+def test_a_keyframe_no_clear_pose_is_found_for_says_which_links_touch(tmp_path: Path) -> None:
+    """Baxter's URDF gives its lower shoulder a cover reaching over the elbow, which a forearm folded
+    across the chest enters: the keyframe is held, and the library says which pair kept it."""
+    urdf = robots_folder() / "baxter_description/urdf/baxter.urdf"
+    assert run_cli(["actions", "init-robot", str(urdf), "-o", str(tmp_path / "baxter.yaml")]) == 0
+    solver = GestureSolver(load_robot(tmp_path / "baxter.yaml"))
+    folded = gesture("cross_arms")
+    assert folded is not None
+    solver.solve(folded)
+    held = [r for r in solver.held if r.motion == "cross_arms"]
+    assert held and all(r.kind == "keyframe_held" and r.yaw_index == -1 for r in held)
+    assert "upper_forearm touches" in held[0].detail and "elbow_visual" in held[0].detail
 
 
 def test_pr2_arms_run_through_their_rolls_to_the_grippers_and_its_base_turns_on_its_wheels(

@@ -27,6 +27,7 @@ from masquerade.actions.gestures import (
     measure_body,
     rotation,
 )
+from masquerade.actions.library import Repair
 from masquerade.actions.robot import RobotModel
 from masquerade.errors import require_extra
 
@@ -93,6 +94,7 @@ class GestureSolver:
         self.pink = require_extra("pink", "robot", "inverse kinematics")
         self.robot = robot
         self.body = measure_body(robot)
+        self.held: list[Repair] = []  # keyframes no clear pose was found for, held at the pose before
         pinocchio = self.pinocchio
         model = robot._pinocchio[1]
         full_rest = robot._configuration(robot.rest_pose)
@@ -327,6 +329,14 @@ class GestureSolver:
             for share in np.linspace(0.0, 1.0, WAY_CHECKS + 2)[1:-1]
         )
 
+    def _report_held(self, motion: str, t: float, targets: dict[str, Any], start: np.ndarray) -> None:
+        """Say which links kept a keyframe from being reached: a user can then tell a real contact
+        from a cover modelled over a joint (and list that pair in allowed_collisions)."""
+        touching = self.robot.collisions(self.full(self.solve_pose(targets, start)))
+        what = f"{touching[0][0]} touches {touching[0][1]}" if touching else "the way there touches the body"
+        detail = f"the keyframe at {t:.2f} s held at the pose before: no pose found clear ({what})"
+        self.held.append(Repair(motion, -1, "keyframe_held", detail))
+
     def solve(self, gesture: Gesture) -> Clip:
         """The gesture as a clip of this robot: IK keyframes, kept inside the limits, time-scaled."""
         robot = self.robot
@@ -357,6 +367,8 @@ class GestureSolver:
                 elif targets != before or not times:
                     q, move = self.solve_clear(targets, q, move)  # else a hold: exactly the same pose
                     solved[known] = q
+                    if q is previous:  # solve_clear hands `start` itself back when it holds
+                        self._report_held(gesture.name, key.t, targets, previous)
             via = self._via(passing, previous, q) if times else None
             if via is not None:  # half way there, in front: the hands come round, not through
                 rows.append(self.full(via))

@@ -38,7 +38,7 @@ class Repair:
     """What was changed in one variant to keep it inside the limits and free of self-collision."""
 
     motion: str
-    yaw_index: int  # the variant; -1 for a clip being made (retargeting)
+    yaw_index: int  # the variant; -1 for a clip being made (retargeted, solved by IK)
     kind: str  # "yaw_clamped" | "arm_lifted" | "unrepaired"
     detail: str
 
@@ -157,12 +157,19 @@ def lift_arms_clear(robot: RobotModel, clip: Clip, index: int) -> tuple[Clip, li
 class ActionLibrary:
     """Clips by motion name and their yaw variants, ready to play."""
 
-    def __init__(self, robot: RobotModel, clips: dict[str, Clip], yaw_offsets: Sequence[float] = YAW_OFFSETS):
+    def __init__(
+        self,
+        robot: RobotModel,
+        clips: dict[str, Clip],
+        yaw_offsets: Sequence[float] = YAW_OFFSETS,
+        made: Sequence[Repair] = (),
+    ):
+        """`made`: what was changed while the clips were made (solved, retargeted)."""
         self.robot = robot
         self.clips = dict(clips)
         self.yaw_offsets = tuple(yaw_offsets)
         self.variants: dict[tuple[str, int], Clip] = {}
-        repairs: list[Repair] = []
+        repairs: list[Repair] = list(made)
         for name, clip in self.clips.items():
             for index, offset in enumerate(self.yaw_offsets):
                 variant, changes = _yaw_variant(robot, clip, index, offset)
@@ -219,6 +226,7 @@ def load_library(
     unknown = [name for name in missing if gesture(name) is None]
     if unknown:
         raise InputError(f"robot {model.name}: no clip and no body-term description for {', '.join(unknown)}")
+    made: list[Repair] = []
     if missing:
         solver = GestureSolver(model)
         for name in missing:
@@ -228,6 +236,6 @@ def load_library(
                 clips[name] = solver.solve(described)
             except ValueError as error:
                 raise InputError(str(error)) from None
-    return ActionLibrary(
-        model, {name: clips[name] for name in (*motion_names, *sorted(set(clips) - set(motion_names)))}
-    )
+        made = solver.held
+    ordered = {name: clips[name] for name in (*motion_names, *sorted(set(clips) - set(motion_names)))}
+    return ActionLibrary(model, ordered, made=made)
