@@ -220,18 +220,21 @@ def guess_config(urdf: Path, output: Path) -> Guess:
         joints=limits,
     )
     robot = RobotModel(config, output)
+    counts = _touching_counts(robot)
     if robot.prepared.turned_up_axis:
         followed = RobotModel(config.model_copy(update={"follow_up_axis": True}), output)
-        as_is, turned = _touching_per_pose(robot), _touching_per_pose(followed)
+        followed_counts = _touching_counts(followed)
+        as_is, turned = _per_pose(counts), _per_pose(followed_counts)
         if turned < as_is:
-            config, robot = followed.config, followed
+            config, robot, counts = followed.config, followed, followed_counts
         notes.append(
             f"follow_up_axis: {robot.prepared.turned_up_axis} COLLADA meshes are not z up; their "
             f"<up_axis> {'followed' if config.follow_up_axis else 'ignored (as RViz does)'}, as then "
             f"{min(as_is, turned):.1f} link pairs touch in a random pose, not {max(as_is, turned):.1f} "
             "(meshes turned the wrong way stick out of the links)"
         )
-    inherent = _always_touching(robot)
+    # pairs touching in nearly every random pose touch by construction
+    inherent = sorted(p for p, n in counts.items() if n >= ALWAYS_TOUCHING_SHARE * ALWAYS_TOUCHING_SAMPLES)
     robot = RobotModel(config.model_copy(update={"allowed_collisions": inherent}), output)
     if robot.prepared.approximated_links:
         notes.append(
@@ -297,15 +300,9 @@ def _touching_counts(robot: RobotModel) -> dict[tuple[str, str], int]:
     return counts
 
 
-def _touching_per_pose(robot: RobotModel) -> float:
+def _per_pose(counts: dict[tuple[str, str], int]) -> float:
     """How many link pairs touch in a random pose, on average."""
-    return sum(_touching_counts(robot).values()) / ALWAYS_TOUCHING_SAMPLES
-
-
-def _always_touching(robot: RobotModel) -> list[tuple[str, str]]:
-    """Link pairs touching in nearly every random pose: they touch by construction."""
-    counts = _touching_counts(robot)
-    return sorted(p for p, n in counts.items() if n >= ALWAYS_TOUCHING_SHARE * ALWAYS_TOUCHING_SAMPLES)
+    return sum(counts.values()) / ALWAYS_TOUCHING_SAMPLES
 
 
 def _rest_pose(robot: RobotModel) -> tuple[np.ndarray, list[tuple[str, str]]]:
