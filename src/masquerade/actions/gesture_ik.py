@@ -94,7 +94,7 @@ class GestureSolver:
         self.pink = require_extra("pink", "robot", "inverse kinematics")
         self.robot = robot
         self.body = measure_body(robot)
-        self.held: list[Repair] = []  # keyframes no clear pose was found for, held at the pose before
+        self.held: list[Repair] = []  # keyframes taken only part of the way, or held, by a contact
         pinocchio = self.pinocchio
         model = robot._pinocchio[1]
         full_rest = robot._configuration(robot.rest_pose)
@@ -251,6 +251,7 @@ class GestureSolver:
         start: np.ndarray,
         tried_first: Move = NO_MOVE,
         elbows: tuple[Elbows, ...] = ("out", "in front"),
+        notes: list[tuple[str, str]] | None = None,
     ) -> tuple[np.ndarray, Move]:
         """`solve_pose`, with a gaze the head cannot take (bowed into the chest) taken part of the way;
         then, while the pose or the straight way to it from `start` touches the body (a hand in the
@@ -260,14 +261,18 @@ class GestureSolver:
         shakes about one pose), then the nearest moves first, each from the first pose (near, and
         quick to reach), as near the moved targets as the first is to its own. The first pose clear
         all the way, else the first clear pose, else `start` held (when it is clear: a keyframe the
-        body cannot take is left out), else the last; and its move."""
+        body cannot take is left out), else the last; and its move. `notes` gets (kind, detail) for a
+        softened gaze and a held keyframe, with the links that touched: a user can then tell a real
+        contact from a cover modelled over a joint (a pair for allowed_collisions)."""
+        notes = [] if notes is None else notes
         q = first = self.solve_pose(targets, start)
         for share in SOFTENING:
-            if not any(
-                a in self.head_links or b in self.head_links
-                for a, b, _ in self.robot.collisions(self.full(q))
-            ):
+            head = [(a, b) for a, b, _ in self.robot.collisions(self.full(q)) if {a, b} & self.head_links]
+            if not head:
                 break
+            notes.append(
+                ("gaze_softened", f"gaze and lean taken {share:.0%} of the way ({' touches '.join(head[0])})")
+            )
             targets = _softened(targets, share)
             q = first = self.solve_pose(targets, start)
         if not any(isinstance(value, Hand) for value in targets.values()):
@@ -299,6 +304,9 @@ class GestureSolver:
             if clear is not None:
                 return clear
         if not self.robot.collisions(self.full(start)):
+            touching = self.robot.collisions(self.full(first))
+            why = " touches ".join(touching[0][:2]) if touching else "the way there touches the body"
+            notes.append(("keyframe_held", f"held at the pose before: no pose found clear ({why})"))
             return start, tried_first
         return q, move
 
@@ -329,14 +337,6 @@ class GestureSolver:
             for share in np.linspace(0.0, 1.0, WAY_CHECKS + 2)[1:-1]
         )
 
-    def _report_held(self, motion: str, t: float, targets: dict[str, Any], start: np.ndarray) -> None:
-        """Say which links kept a keyframe from being reached: a user can then tell a real contact
-        from a cover modelled over a joint (and list that pair in allowed_collisions)."""
-        touching = self.robot.collisions(self.full(self.solve_pose(targets, start)))
-        what = f"{touching[0][0]} touches {touching[0][1]}" if touching else "the way there touches the body"
-        detail = f"the keyframe at {t:.2f} s held at the pose before: no pose found clear ({what})"
-        self.held.append(Repair(motion, -1, "keyframe_held", detail))
-
     def solve(self, gesture: Gesture) -> Clip:
         """The gesture as a clip of this robot: IK keyframes, kept inside the limits, time-scaled."""
         robot = self.robot
@@ -365,10 +365,13 @@ class GestureSolver:
                 if known in solved:
                     q = solved[known]
                 elif targets != before or not times:
-                    q, move = self.solve_clear(targets, q, move)  # else a hold: exactly the same pose
+                    notes: list[tuple[str, str]] = []
+                    q, move = self.solve_clear(targets, q, move, notes=notes)  # else a hold: the same pose
                     solved[known] = q
-                    if q is previous:  # solve_clear hands `start` itself back when it holds
-                        self._report_held(gesture.name, key.t, targets, previous)
+                    self.held += [
+                        Repair(gesture.name, -1, kind, f"the keyframe at {key.t:.2f} s: {detail}")
+                        for kind, detail in dict(notes).items()  # the last of each kind
+                    ]
             via = self._via(passing, previous, q) if times else None
             if via is not None:  # half way there, in front: the hands come round, not through
                 rows.append(self.full(via))
