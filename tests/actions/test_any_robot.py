@@ -8,6 +8,7 @@ from __future__ import annotations
 import json
 import math
 import re
+import xml.etree.ElementTree as ET
 from importlib import metadata
 from pathlib import Path
 
@@ -350,6 +351,56 @@ def test_an_upper_body_whose_arms_hang_lowest_has_arms_not_legs(tmp_path: Path) 
     floor, head = min(heights.values()), heights[robot.head]
     assert robot.hands.keys() == {"left", "right"} and robot.heading_by == "waist"
     assert all(heights[hand] - floor < 0.1 * (head - floor) for hand in robot.hands.values())
+
+
+def _collisions_where_the_visuals_are(urdf: Path) -> tuple[str, int]:
+    """A URDF's text with each collision mesh placed as the link's visual of the same mesh is, and
+    mesh paths absolute; and how many were placed elsewhere."""
+    root = ET.fromstring(
+        urdf.read_text().replace("package://example-robot-data/", f"file://{robots_folder().parent}/")
+    )
+    moved = 0
+    for link in root.iter("link"):
+        visuals = {
+            mesh.get("filename"): visual.find("origin")
+            for visual in link.findall("visual")
+            if (mesh := visual.find("geometry/mesh")) is not None
+        }
+        for collision in link.findall("collision"):
+            mesh, origin = collision.find("geometry/mesh"), collision.find("origin")
+            seen = visuals.get(mesh.get("filename")) if mesh is not None else None
+            if seen is None or origin is None:
+                continue
+            place = [
+                np.array((o.get(k) or "0 0 0").split(), dtype=float)
+                for o in (seen, origin)
+                for k in ("xyz", "rpy")
+            ]
+            if not (np.allclose(place[0], place[2]) and np.allclose(place[1], place[3])):
+                origin.attrib.update(xyz=seen.get("xyz") or "0 0 0", rpy=seen.get("rpy") or "0 0 0")
+                moved += 1
+    return ET.tostring(root, encoding="unicode"), moved
+
+
+def test_a_head_that_cannot_stay_level_goes_with_the_torso(tmp_path: Path) -> None:
+    """Alex turns its waist to raise its hand high for the big wave. A head held level against that
+    turn (its gaze softened to nothing) presses its back into the torso, and every swing was left at
+    the pose before; given up, the gaze lets the head go with the torso, and the hand waves.
+
+    Alex's URDF places four collision meshes apart from their visuals: its upper arms' 0.0867 m low
+    (the forearms then sink up to 10 cm into them once the elbows open past -1 rad, and no arm rises:
+    the wave, the push and the yawn stay at rest) and its nubs 1.57 m aside (the rotation written as
+    the offset). Here they are where the visuals are."""
+    text, moved = _collisions_where_the_visuals_are(
+        robots_folder() / "alex_description/urdf/alex_nub_hands.urdf"
+    )
+    assert moved == 4
+    (tmp_path / "alex.urdf").write_text(text)
+    config = tmp_path / "alex.yaml"
+    assert run_cli(["actions", "init-robot", str(tmp_path / "alex.urdf"), "-o", str(config)]) == 0
+    library = load_library(config)
+    assert "do not resolve" not in config.read_text()
+    assert [m for m in library.motion_names if not _reads_as(m, Reading(library, m))] == []
 
 
 def test_meshes_sit_on_their_links_whichever_up_axis_their_files_name(configs: dict[str, Path]) -> None:

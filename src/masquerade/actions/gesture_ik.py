@@ -257,8 +257,11 @@ class GestureSolver:
         to their side): `tried_first` (the move the keyframe before needed, so that a shaking motion
         shakes about one pose), then the nearest moves first, each from the first pose (near, and
         quick to reach), as near the moved targets as the first is to its own. The first pose clear
-        all the way, else the first clear pose, else `start` held (when it is clear: a keyframe the
-        body cannot take is left out), else the last; and its move."""
+        all the way, else the first clear pose; else all of that again without the gaze, the head
+        going with the torso (a gaze softened to nothing still holds the head level, and its neck
+        turns against the torso's reach: Alex's head pressed into its torso as its waist turned for
+        the wave); else `start` held (when it is clear: a keyframe the body cannot take is left
+        out), else the last; and its move."""
         q = first = self.solve_pose(targets, start)
         for share in SOFTENING:
             if not any(
@@ -296,6 +299,9 @@ class GestureSolver:
                     clear = clear or (q, move)
             if clear is not None:
                 return clear
+        if "gaze" in targets:
+            without = {name: value for name, value in targets.items() if name != "gaze"}
+            return self.solve_clear(without, start, tried_first, elbows)
         if not self.robot.collisions(self.full(start)):
             return start, tried_first
         return q, move
