@@ -260,10 +260,13 @@ class GestureSolver:
         to their side): `tried_first` (the move the keyframe before needed, so that a shaking motion
         shakes about one pose), then the nearest moves first, each from the first pose (near, and
         quick to reach), as near the moved targets as the first is to its own. The first pose clear
-        all the way, else the first clear pose, else `start` held (when it is clear: a keyframe the
-        body cannot take is left out), else the last; and its move. `notes` gets (kind, detail) for a
-        softened gaze and a held keyframe, with the links that touched: a user can then tell a real
-        contact from a cover modelled over a joint (a pair for allowed_collisions)."""
+        all the way, else the first clear pose; else all of that again without the gaze, the head
+        going with the torso (a gaze softened to nothing still holds the head level, and its neck
+        turns against the torso's reach: Alex's head pressed into its torso as its waist turned for
+        the wave); else `start` held (when it is clear: a keyframe the body cannot take is left
+        out), else the last; and its move. `notes` gets (kind, detail) for a softened gaze and a
+        held keyframe, with the links that touched: a user can then tell a real contact from a
+        cover modelled over a joint (a pair for allowed_collisions)."""
         notes = [] if notes is None else notes
         q = first = self.solve_pose(targets, start)
         for share in SOFTENING:
@@ -303,9 +306,13 @@ class GestureSolver:
                     clear = clear or (q, move)
             if clear is not None:
                 return clear
+        touching = self.robot.collisions(self.full(first))
+        why = " touches ".join(touching[0][:2]) if touching else "the way there touches the body"
+        if "gaze" in targets:
+            notes.append(("gaze_dropped", f"no pose found clear with the gaze held ({why})"))
+            without = {name: value for name, value in targets.items() if name != "gaze"}
+            return self.solve_clear(without, start, tried_first, elbows, notes)
         if not self.robot.collisions(self.full(start)):
-            touching = self.robot.collisions(self.full(first))
-            why = " touches ".join(touching[0][:2]) if touching else "the way there touches the body"
             notes.append(("keyframe_held", f"held at the pose before: no pose found clear ({why})"))
             return start, tried_first
         return q, move
