@@ -418,6 +418,24 @@ def test_a_head_that_cannot_stay_level_goes_with_the_torso(tmp_path: Path) -> No
     assert [m for m in library.motion_names if not _reads_as(m, Reading(library, m))] == []
 
 
+def test_init_robot_names_collision_meshes_placed_apart_from_their_visuals(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    """Alex's URDF checks four meshes elsewhere than it draws them; init-robot says which, by how far;
+    with them where the visuals are, it says nothing."""
+    shipped = robots_folder() / "alex_description/urdf/alex_nub_hands.urdf"
+    capsys.readouterr()
+    assert run_cli(["actions", "init-robot", str(shipped), "-o", str(tmp_path / "alex.yaml")]) == 0
+    note = next(line for line in capsys.readouterr().out.splitlines() if "collision meshes" in line)
+    assert "4 links" in note and "LeftShoulderYawLink by 0.0867" in note and "rightNub by 1.57" in note
+    text, _ = _collisions_where_the_visuals_are(shipped)
+    (tmp_path / "fixed.urdf").write_text(text)
+    assert (
+        run_cli(["actions", "init-robot", str(tmp_path / "fixed.urdf"), "-o", str(tmp_path / "f.yaml")]) == 0
+    )
+    assert "collision meshes" not in capsys.readouterr().out
+
+
 def test_meshes_sit_on_their_links_whichever_up_axis_their_files_name(configs: dict[str, Path]) -> None:
     """iCub's COLLADA meshes are made y-up, as their <up_axis> says; TIAGo's also say y-up but are
     made z-up, as RViz reads them. init-robot takes the reading with fewer links touching: iCub's

@@ -33,7 +33,7 @@ import yaml
 
 from masquerade.actions.robot import RobotModel
 from masquerade.actions.robot_config import Heading, JointLimits, RobotConfig
-from masquerade.actions.urdf_tree import UrdfJoint, UrdfTree, zero_pose_geometry
+from masquerade.actions.urdf_tree import UrdfJoint, UrdfTree, misplaced_collision_meshes, zero_pose_geometry
 from masquerade.io import InputError
 from masquerade.perception.config import CameraConfig
 
@@ -83,6 +83,14 @@ def guess_config(urdf: Path, output: Path) -> Guess:
     tree = UrdfTree(root)
     positions, axes = zero_pose_geometry(urdf.read_text(), tree)
     notes: list[str] = []
+    misplaced = misplaced_collision_meshes(root)
+    if misplaced:
+        links = ", ".join(f"{link} by {apart:.3g}" for link, apart in list(misplaced.items())[:6])
+        notes.append(
+            f"collision meshes: {len(misplaced)} links check a mesh they draw somewhere else ({links}; m, or "
+            "rad where only the turn differs): a slip in the URDF puts contacts where the parts are not; "
+            "fix their <collision><origin>"
+        )
 
     heads = [link for link in tree.links if HEAD.search(link)]
     if heads:

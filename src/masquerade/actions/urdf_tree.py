@@ -131,3 +131,36 @@ def zero_pose_geometry(text: str, tree: UrdfTree) -> tuple[dict[str, np.ndarray]
         if j.child in rotations
     }
     return positions, axes
+
+
+def misplaced_collision_meshes(root: ET.Element) -> dict[str, float]:
+    """Links whose collision mesh is a mesh file they also draw, but put somewhere else: by how far (m,
+    or rad where only the turn differs). The same file drawn in one place and checked in another is a
+    slip in the URDF (Alex's upper arms: 8.7 cm), and its contacts are then wrong."""
+
+    def placed(element: ET.Element) -> tuple[str, np.ndarray] | None:
+        mesh = element.find("geometry/mesh")
+        if mesh is None or not mesh.get("filename"):
+            return None
+        origin = element.find("origin")
+        values = [
+            np.array(
+                [float(v) for v in ((origin.get(key) if origin is not None else None) or "0 0 0").split()]
+            )
+            for key in ("xyz", "rpy")
+        ]
+        return str(mesh.get("filename")), np.concatenate(values)
+
+    found: dict[str, float] = {}
+    for link in root.iter("link"):
+        drawn = [p for v in link.iter("visual") if (p := placed(v)) is not None]
+        for collision in link.iter("collision"):
+            checked = placed(collision)
+            same_file = [origin for name, origin in drawn if checked is not None and name == checked[0]]
+            if checked is None or not same_file:
+                continue
+            apart = min(same_file, key=lambda origin: float(np.abs(origin - checked[1]).sum())) - checked[1]
+            if np.abs(apart).max() > 1e-3:
+                shift = float(np.linalg.norm(apart[:3]))
+                found[str(link.get("name"))] = shift if shift > 1e-3 else float(np.linalg.norm(apart[3:]))
+    return found
