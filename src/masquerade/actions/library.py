@@ -104,7 +104,7 @@ def _lift(
     return None
 
 
-def _arm_joints_below(robot: RobotModel, joint: str) -> list[str]:
+def arm_joints_besides(robot: RobotModel, joint: str) -> list[str]:
     """The shoulder and elbow joints of the arm a repair joint turns, but that one: tried in turn
     when turning it cannot clear a touch (a forearm turned into the hips with the waist)."""
     from masquerade.actions.gesture_ik import ARM_JOINTS
@@ -136,7 +136,7 @@ def lift_arms_clear(robot: RobotModel, clip: Clip, index: int) -> tuple[Clip, li
         if clip.loop and (lo == 0 or hi == len(clip.times) - 1):
             rows = np.union1d(rows, [0, len(clip.times) - 1])  # a loop's last keyframe is its first
         ways = [(joint, sign), (joint, -sign)]
-        ways += [(other, way) for other in _arm_joints_below(robot, joint) for way in (1.0, -1.0)]
+        ways += [(other, way) for other in arm_joints_besides(robot, joint) for way in (1.0, -1.0)]
         repaired = None
         for turned, way in ways:
             repaired = _lift(robot, clip, robot.joint_names.index(turned), links, rows, way)

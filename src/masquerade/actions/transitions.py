@@ -18,7 +18,8 @@ The straight way between two poses can pass through the body (an arm swinging fr
 into a book held in front sweeps the elbow through the chest). `RoutePlanner` checks the direct
 transition against the robot's collision geometry and, when it touches, goes round: through the
 rest pose at the target's heading, else with the arms first turned out from the body by their repair
-joints (as the library repairs a variant), carried round and lowered into the target. Each detour
+joints (as the library repairs a variant), carried round and lowered into the target, else with
+one other shoulder or elbow joint turned instead (as the library's repair tries them). Each detour
 stops at its poses; the first way clear of the body is taken. Where every way out of a moving arm
 touches (two hands closing fast: braking carries them on), the motion playing is left at a later
 keyframe instead, where it has slowed or turned. Planning and checking happen when the
@@ -34,11 +35,14 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from masquerade.actions.clips import SAMPLES_PER_SECOND, Clip
+from masquerade.actions.library import arm_joints_besides
 from masquerade.errors import PlanningError, require_extra
 
 COLLISION_RATE = 10.0  # Hz: self-collision samples along a transition
-# how far (rad) the repair joints turn the arms out for a detour, tried in turn (the nearest first)
+# how far (rad) the repair joints turn the arms out for a detour, tried in turn (the nearest first);
+# then each other shoulder and elbow joint on its own, either way
 DETOUR_LIFTS = (0.05, 0.1, 0.15, 0.2, 0.3, 0.4)
+OTHER_JOINT_LIFTS = (0.1, 0.2, 0.4)
 
 if TYPE_CHECKING:
     from masquerade.actions.robot import RobotModel
@@ -204,9 +208,18 @@ class RoutePlanner:
     def __init__(self, robot: RobotModel, control_rate: float = 100.0) -> None:
         self.robot = robot
         self.transitions = TransitionPlanner(robot, control_rate)
-        self._out = np.zeros(len(robot.joints))  # the repair joints' "away from the body" turns
+        # the repair joints' "away from the body" turns, and each other arm joint's turns
+        out = np.zeros(len(robot.joints))
+        others = []
         for joint, sign in robot.repair_joints.items():
-            self._out[robot.joint_names.index(joint)] = sign
+            out[robot.joint_names.index(joint)] = sign
+            for other in arm_joints_besides(robot, joint):
+                for way in (1.0, -1.0):
+                    turn = np.zeros(len(robot.joints))
+                    turn[robot.joint_names.index(other)] = way
+                    others.append(turn)
+        self._turns = [out * lift for lift in DETOUR_LIFTS] if out.any() else []
+        self._turns += [turn * lift for turn in others for lift in OTHER_JOINT_LIFTS]
 
     def plan(self, start: State, target: State, leaving: tuple[Clip, float] | None = None) -> Route:
         """The direct transition if it is clear of the body, else the first clear detour, else (when
@@ -240,13 +253,12 @@ class RoutePlanner:
 
     def _detours(self, start: np.ndarray, target: np.ndarray) -> list[list[np.ndarray]]:
         """Poses to stop at on the way: the rest pose at the target's heading, then the arms turned
-        out at the start, carried round at rest and lowered into the target, a little more each time."""
+        out at the start, carried round at rest and lowered into the target, a little more each time
+        (the repair joints, then one other arm joint)."""
         robot = self.robot
         home = robot.rest_pose.copy()
         home[robot.heading_index] = target[robot.heading_index]
-        detours = [[home]]
-        if self._out.any():
-            detours += [[pose + lift * self._out for pose in (start, home, target)] for lift in DETOUR_LIFTS]
+        detours = [[home]] + [[pose + turn for pose in (start, home, target)] for turn in self._turns]
         return [[np.clip(pose, robot.lower, robot.upper) for pose in poses] for poses in detours]
 
     def _through(self, start: State, poses: list[np.ndarray], target: State) -> Route:
