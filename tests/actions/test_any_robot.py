@@ -18,7 +18,7 @@ import yourdfpy
 
 from masquerade.actions.check import limit_problems, transition_problems
 from masquerade.actions.gesture_ik import GestureSolver
-from masquerade.actions.gestures import gesture, measure_body
+from masquerade.actions.gestures import arm_chain, gesture, measure_body
 from masquerade.actions.library import ActionLibrary, load_library, sampled_collisions
 from masquerade.actions.player import ActionPlayer
 from masquerade.actions.robot import load_robot
@@ -434,6 +434,16 @@ def test_init_robot_names_collision_meshes_placed_apart_from_their_visuals(
         run_cli(["actions", "init-robot", str(tmp_path / "fixed.urdf"), "-o", str(tmp_path / "f.yaml")]) == 0
     )
     assert "collision meshes" not in capsys.readouterr().out
+
+
+def test_the_joint_that_turns_an_arm_away_from_the_body_is_a_shoulders(tmp_path: Path) -> None:
+    """Centauro rests with its right elbow bent, so its elbow swings that hand out furthest; but an
+    elbow cannot move the upper arm above it out of the hips: the repair joints are shoulder joints."""
+    urdf = robots_folder() / "centauro_description/urdf/centauro.urdf"
+    assert run_cli(["actions", "init-robot", str(urdf), "-o", str(tmp_path / "centauro.yaml")]) == 0
+    robot = load_robot(tmp_path / "centauro.yaml")
+    shoulders = {joint for hand in robot.hands.values() for joint in arm_chain(robot, hand)[:3]}
+    assert len(robot.repair_joints) == 2 and set(robot.repair_joints) <= shoulders
 
 
 def test_meshes_sit_on_their_links_whichever_up_axis_their_files_name(configs: dict[str, Path]) -> None:
