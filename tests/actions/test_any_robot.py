@@ -446,6 +446,17 @@ def test_the_joint_that_turns_an_arm_away_from_the_body_is_a_shoulders(tmp_path:
     assert len(robot.repair_joints) == 2 and set(robot.repair_joints) <= shoulders
 
 
+def test_a_robot_without_a_head_hangs_its_arms_from_its_highest_link(tmp_path: Path) -> None:
+    """pinocchio's simple humanoid has no head: its arms hang from its torso, the highest link, which
+    then stands for the head; its 13 motions read."""
+    urdf = robots_folder() / "simple_humanoid_description/urdf/simple_humanoid.urdf"
+    assert run_cli(["actions", "init-robot", str(urdf), "-o", str(tmp_path / "humanoid.yaml")]) == 0
+    library = load_library(tmp_path / "humanoid.yaml")
+    robot = library.robot
+    assert robot.head == "torso" and set(robot.hands.values()) == {"l_wrist", "r_wrist"}
+    assert [m for m in library.motion_names if not _reads_as(m, Reading(library, m))] == []
+
+
 def test_meshes_sit_on_their_links_whichever_up_axis_their_files_name(configs: dict[str, Path]) -> None:
     """iCub's COLLADA meshes are made y-up, as their <up_axis> says; TIAGo's also say y-up but are
     made z-up, as RViz reads them. init-robot takes the reading with fewer links touching: iCub's

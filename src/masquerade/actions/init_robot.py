@@ -110,8 +110,8 @@ def guess_config(urdf: Path, output: Path) -> Guess:
         return min(float(positions[end][2]) for end in ends) <= ground and not any(map(HAND.search, ends))
 
     torso, limbs = None, []
-    for joint in above_head:
-        link = joint.parent
+    # a robot with no head (none named, the highest link taken) may hang its arms from that link
+    for link in ([] if heads else [head]) + [joint.parent for joint in above_head]:
         starts = [j for j in tree.first_moving(link) if j.moving and j not in above_head]
         limbs = [c for c in map(tree.serial_chain, starts) if len(c) >= MIN_LIMB_JOINTS and not leg(c)]
         if limbs:
