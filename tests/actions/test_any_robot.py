@@ -446,6 +446,24 @@ def test_the_joint_that_turns_an_arm_away_from_the_body_is_a_shoulders(tmp_path:
     assert len(robot.repair_joints) == 2 and set(robot.repair_joints) <= shoulders
 
 
+@pytest.mark.parametrize(
+    ("path", "message"),
+    [
+        ("ur_description/urdf/ur3.urdf", "not a URDF robot with links"),  # a <robot> xacro left empty
+        ("z1_description/urdf/z1.urdf", "no arms found"),  # a lone arm: its highest link is no torso
+    ],
+)
+def test_what_is_not_a_robot_with_arms_is_refused_in_one_line(
+    path: str, message: str, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    capsys.readouterr()
+    assert (
+        run_cli(["actions", "init-robot", str(robots_folder() / path), "-o", str(tmp_path / "r.yaml")]) == 1
+    )
+    error = capsys.readouterr().err.strip().splitlines()
+    assert len(error) == 1 and message in error[0] and not (tmp_path / "r.yaml").exists()
+
+
 def test_a_robot_without_a_head_hangs_its_arms_from_its_highest_link(tmp_path: Path) -> None:
     """pinocchio's simple humanoid has no head: its arms hang from its torso, the highest link, which
     then stands for the head; its 13 motions read."""

@@ -81,7 +81,12 @@ def guess_config(urdf: Path, output: Path) -> Guess:
     except (ET.ParseError, OSError) as error:
         raise InputError(f"{urdf}: not a URDF: {error}") from None
     tree = UrdfTree(root)
-    positions, axes = zero_pose_geometry(urdf.read_text(), tree)
+    if root.tag != "robot" or not tree.links:
+        raise InputError(f"{urdf}: not a URDF robot with links (a <robot> with <link> elements)")
+    try:
+        positions, axes = zero_pose_geometry(urdf.read_text(), tree)
+    except ValueError as error:  # pinocchio's parser: "does not contain a valid URDF model"
+        raise InputError(f"{urdf}: pinocchio cannot read it as a URDF: {error}") from None
     notes: list[str] = []
     misplaced = misplaced_collision_meshes(root)
     if misplaced:
@@ -110,11 +115,12 @@ def guess_config(urdf: Path, output: Path) -> Guess:
         return min(float(positions[end][2]) for end in ends) <= ground and not any(map(HAND.search, ends))
 
     torso, limbs = None, []
-    # a robot with no head (none named, the highest link taken) may hang its arms from that link
+    # a robot with no head (none named, the highest link taken) may hang both arms from that link; a
+    # lone arm's highest link is partway along it, not a torso
     for link in ([] if heads else [head]) + [joint.parent for joint in above_head]:
         starts = [j for j in tree.first_moving(link) if j.moving and j not in above_head]
         limbs = [c for c in map(tree.serial_chain, starts) if len(c) >= MIN_LIMB_JOINTS and not leg(c)]
-        if limbs:
+        if len(limbs) >= (1 if heads or link != head else 2):
             torso = link
             break
     if torso is None:
