@@ -451,6 +451,7 @@ def test_the_joint_that_turns_an_arm_away_from_the_body_is_a_shoulders(tmp_path:
     [
         ("ur_description/urdf/ur3.urdf", "not a URDF robot with links"),  # a <robot> xacro left empty
         ("z1_description/urdf/z1.urdf", "no arms found"),  # a lone arm: its highest link is no torso
+        ("human_description/robots/human.urdf", "not z up"),  # a y-up biomechanics model (ISB)
     ],
 )
 def test_what_is_not_a_robot_with_arms_is_refused_in_one_line(

@@ -133,6 +133,13 @@ def guess_config(urdf: Path, output: Path) -> Guess:
     held_rolls: list[str] = []  # continuous arm joints: the library moves only joints with limits
     midline = float(positions[head][1])
     arms = sorted(limbs, key=lambda c: -abs(float(positions[c[0].child][1]) - midline))[:2]
+    if len(arms) == 2:  # REP-103 has z up: two arms lie side by side in y, not one above the other
+        apart = np.subtract(*(np.mean([positions[j.child] for j in chain], axis=0) for chain in arms))
+        if abs(apart[2]) > abs(apart[1]):
+            raise InputError(
+                f"{urdf}: the arms ({arms[0][0].name}, {arms[1][0].name}) lie one above the other at the "
+                "zero pose: the model is not z up (REP-103), as a y-up biomechanics model is; turn it z up"
+            )
     # REP-103 puts the left arm at +y; a base frame facing backwards (x to the back) shows as arms
     # named left on the -y side, and the body's front is then -x
     named = [(_side_in_name(chain[0].name), float(positions[chain[0].child][1]) - midline) for chain in arms]
