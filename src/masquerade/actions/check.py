@@ -18,7 +18,7 @@ import numpy as np
 from masquerade.actions.clips import Clip
 from masquerade.actions.library import ActionLibrary, sampled_collisions
 from masquerade.actions.robot import RobotModel
-from masquerade.actions.transitions import Route, RoutePlanner, route_collisions
+from masquerade.actions.transitions import Route, RoutePlanner, Transition, route_collisions
 
 TOLERANCE = 1e-6  # relative slack for floating-point rounding at a limit
 
@@ -71,7 +71,7 @@ def limit_problems(
     return problems
 
 
-def transition_problems(robot: RobotModel, transition: Route, rate: float) -> list[str]:
+def transition_problems(robot: RobotModel, transition: Route | Transition, rate: float) -> list[str]:
     """Limits a transition breaks: exact position extrema, then p, v, a at the rate and jerk between."""
     low, high = transition.position_range()
     bad = (low < robot.lower - TOLERANCE) | (high > robot.upper + TOLERANCE)

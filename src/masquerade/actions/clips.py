@@ -66,6 +66,11 @@ class ClipFile(BaseModel):
         return self
 
 
+def even_grid(duration: float, rate: float = SAMPLES_PER_SECOND) -> np.ndarray:
+    """Times from 0 to `duration`, ends included, at least `rate` per second."""
+    return np.linspace(0.0, duration, max(2, int(np.ceil(duration * rate)) + 1))
+
+
 def _velocities(times: np.ndarray, positions: np.ndarray) -> np.ndarray:
     """Shape-preserving velocities at the keyframes (scipy's PCHIP, Fritsch and Carlson): zero at a
     hold and where the motion turns back, and never so fast that the curve overshoots the next
@@ -190,7 +195,7 @@ class Clip:
 
     def sample_times(self, rate: float = SAMPLES_PER_SECOND) -> np.ndarray:
         """An even grid over the clip, ends included."""
-        return np.linspace(0.0, self.duration, max(2, int(np.ceil(self.duration * rate)) + 1))
+        return even_grid(self.duration, rate)
 
     def local_time(self, t: float) -> float:
         """Clip time for t seconds after the start: loops wrap, other clips hold their last pose."""

@@ -35,13 +35,15 @@ class ActionPlayer:
         self._yaw_index: int | None = None
         self._now = -np.inf
 
-    def _transition_at(self, t: float) -> bool:
-        return self._transition is not None and t < self._transition_start + self._transition.duration
+    def _transition_at(self, t: float) -> Route | None:
+        """The transition commanded at time t, if one is."""
+        route = self._transition
+        return route if route is not None and t < self._transition_start + route.duration else None
 
     def state(self, t: float) -> State:
         """Commanded position, velocity and acceleration at time t."""
-        if self._transition is not None and self._transition_at(t):
-            return self._transition.state(t - self._transition_start)
+        if (route := self._transition_at(t)) is not None:
+            return route.state(t - self._transition_start)
         if self._clip is not None:
             return self._clip.state(t - self._clip_start)
         return self._rest
@@ -65,7 +67,7 @@ class ActionPlayer:
 
     def _playing(self, t: float) -> tuple[Clip, float] | None:
         """The clip commanded at time t and its time then; None in a transition or at rest."""
-        if self._clip is None or self._transition_at(t):
+        if self._clip is None or self._transition_at(t) is not None:
             return None
         return self._clip, t - self._clip_start
 
@@ -118,4 +120,4 @@ class ActionPlayer:
     @property
     def in_transition(self) -> bool:
         """True while the last stepped time is inside a transition."""
-        return self._transition_at(self._now)
+        return self._transition_at(self._now) is not None

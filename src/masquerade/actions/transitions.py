@@ -34,7 +34,7 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from masquerade.actions.clips import SAMPLES_PER_SECOND, Clip
+from masquerade.actions.clips import Clip, even_grid
 from masquerade.actions.library import arm_joints_besides
 from masquerade.errors import PlanningError, require_extra
 
@@ -157,8 +157,7 @@ class ClipStretch:
 
     def position_range(self) -> tuple[np.ndarray, np.ndarray]:
         """The lowest and highest position of every joint, sampled as densely as the clip's limit checks."""
-        times = np.linspace(0.0, self.duration, max(2, int(np.ceil(self.duration * SAMPLES_PER_SECOND)) + 1))
-        positions = np.array([self.state(float(t))[0] for t in times])
+        positions = np.array([self.state(float(t))[0] for t in even_grid(self.duration)])
         return positions.min(axis=0), positions.max(axis=0)
 
 

@@ -107,7 +107,8 @@ def _rpy(rotation: np.ndarray) -> np.ndarray:
     )
 
 
-def _origin(element: ET.Element) -> np.ndarray:
+def origin_pose(element: ET.Element) -> np.ndarray:
+    """The 4×4 pose of an element's <origin> (identity when it has none)."""
     origin = element.find("origin")
     pose = np.eye(4)
     if origin is not None:
@@ -132,7 +133,7 @@ def _axis_angle(axis: np.ndarray, angle: float) -> np.ndarray:
 
 def _freeze(joint: ET.Element, position: float) -> None:
     """Turn a moving joint into a fixed one at `position`."""
-    pose = _origin(joint)
+    pose = origin_pose(joint)
     axis_element = joint.find("axis")
     axis = _vector(axis_element.get("xyz") if axis_element is not None else None, 0.0)
     if not axis.any():
@@ -197,7 +198,7 @@ def prepared_urdf(
     for joint in joints:
         parent = joint.find("parent")
         if parent is not None:
-            offsets.setdefault(parent.get("link", ""), []).append(_origin(joint)[:3, 3])
+            offsets.setdefault(parent.get("link", ""), []).append(origin_pose(joint)[:3, 3])
     approximated = []
     changed = False
     turned = 0
@@ -220,7 +221,7 @@ def prepared_urdf(
             if up is not None:
                 turned += 1
                 if follow_up_axis:
-                    pose = _origin(element)
+                    pose = origin_pose(element)
                     pose[:3, :3] = pose[:3, :3] @ up
                     _set_origin(element, pose)
                     changed = True

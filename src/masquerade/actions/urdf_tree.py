@@ -12,7 +12,7 @@ from pathlib import Path
 
 import numpy as np
 
-from masquerade.actions.urdf import prepared_urdf
+from masquerade.actions.urdf import origin_pose, prepared_urdf
 from masquerade.errors import require_extra
 
 
@@ -138,29 +138,26 @@ def misplaced_collision_meshes(root: ET.Element) -> dict[str, float]:
     or rad where only the turn differs). The same file drawn in one place and checked in another is a
     slip in the URDF (Alex's upper arms: 8.7 cm), and its contacts are then wrong."""
 
-    def placed(element: ET.Element) -> tuple[str, np.ndarray] | None:
+    def mesh_file(element: ET.Element) -> str | None:
         mesh = element.find("geometry/mesh")
-        if mesh is None or not mesh.get("filename"):
-            return None
-        origin = element.find("origin")
-        values = [
-            np.array(
-                [float(v) for v in ((origin.get(key) if origin is not None else None) or "0 0 0").split()]
-            )
-            for key in ("xyz", "rpy")
-        ]
-        return str(mesh.get("filename")), np.concatenate(values)
+        return None if mesh is None else mesh.get("filename")
 
     found: dict[str, float] = {}
     for link in root.iter("link"):
-        drawn = [p for v in link.iter("visual") if (p := placed(v)) is not None]
+        drawn = [(mesh_file(v), origin_pose(v)) for v in link.iter("visual")]
         for collision in link.iter("collision"):
-            checked = placed(collision)
-            same_file = [origin for name, origin in drawn if checked is not None and name == checked[0]]
-            if checked is None or not same_file:
+            name = mesh_file(collision)
+            poses = [pose for file, pose in drawn if name and file == name]
+            if not poses:
                 continue
-            apart = min(same_file, key=lambda origin: float(np.abs(origin - checked[1]).sum())) - checked[1]
-            if np.abs(apart).max() > 1e-3:
-                shift = float(np.linalg.norm(apart[:3]))
-                found[str(link.get("name"))] = shift if shift > 1e-3 else float(np.linalg.norm(apart[3:]))
+            checked = origin_pose(collision)
+            shift, turn = min(
+                (
+                    float(np.linalg.norm(pose[:3, 3] - checked[:3, 3])),
+                    float(np.arccos(np.clip((np.trace(pose[:3, :3].T @ checked[:3, :3]) - 1) / 2, -1, 1))),
+                )
+                for pose in poses
+            )
+            if max(shift, turn) > 1e-3:
+                found[str(link.get("name"))] = shift if shift > 1e-3 else turn
     return found
