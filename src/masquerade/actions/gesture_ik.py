@@ -49,6 +49,10 @@ SOFTENING = (0.75, 0.5, 0.25, 0.0)  # shares of a gaze or lean tried in turn whi
 VIA_FORWARD = 0.3  # arm lengths ahead of the targets: where hands pass when the straight way touches
 WAY_CHECKS = 10  # points checked on the straight way from one keyframe's pose to the next
 HAND_COST, GAZE_COST, LEAN_COST, POSTURE_COST = 1.0, 0.3, 0.5, 1e-2
+# pink's Levenberg-Marquardt scale on the hand tasks, damping by the squared miss: towards a target
+# out of reach (NAO's face, its arm folded at the elbow's limit) undamped Gauss-Newton steps swing the
+# shoulder from limit to limit and stop far off; damped, the hand settles as near as the arm allows
+HAND_DAMPING = 1.0
 ELBOWS_OUT = 0.6  # rad on each arm's repair joint in the posture a touching pose is solved again with
 Elbows = Literal["out", "in front"] | None
 ELBOW_COST = 0.1  # weak: the hand still goes where it is sent
@@ -86,6 +90,21 @@ def _spreads(hand: Hand) -> bool:
     return hand.across >= 0.0
 
 
+def _own_model(pinocchio: Any, model: Any, locked: list[int], rest: np.ndarray) -> Any:
+    """A copy of the model to narrow, with the held joints locked at the rest.
+
+    A joint named as a link (NAO's ankles) gives two frames of one name; pinocchio's reduction and
+    pink's frame lookups then refuse the name, so in the copy the joint's frame is renamed.
+    """
+    model = pinocchio.Model(model)
+    names = [frame.name for frame in model.frames]
+    for index, frame in enumerate(model.frames):
+        if frame.type != pinocchio.FrameType.BODY and names.count(frame.name) > 1:
+            frame.name += "/joint"
+            model.frames[index] = frame
+    return pinocchio.buildReducedModel(model, locked, rest) if locked else model
+
+
 class GestureSolver:
     """Solves gestures for one robot with pink; the heading joint stays at 0 when it turns the base."""
 
@@ -105,10 +124,7 @@ class GestureSolver:
             held.update(arm_chain(robot, hand)[ARM_JOINTS:])
         self.names = [n for n in robot.joint_names if n not in held]
         locked = [model.getJointId(n) for n in robot.joint_names if n in held]
-        # its own copy: the limits below narrow
-        self.model = (
-            pinocchio.buildReducedModel(model, locked, full_rest) if locked else pinocchio.Model(model)
-        )
+        self.model = _own_model(pinocchio, model, locked, full_rest)
         self.index_q = np.array([self.model.joints[self.model.getJointId(n)].idx_q for n in self.names])
         self.columns = np.array([robot.joint_names.index(n) for n in self.names])
         self.rest_q = pinocchio.neutral(self.model)
@@ -172,7 +188,9 @@ class GestureSolver:
             hand = targets.get(role)
             if not isinstance(hand, Hand):
                 continue
-            task = tasks.FrameTask(self.robot.hands[side], position_cost=HAND_COST, orientation_cost=0.0)
+            task = tasks.FrameTask(
+                self.robot.hands[side], position_cost=HAND_COST, orientation_cost=0.0, lm_damping=HAND_DAMPING
+            )
             task.set_target(pinocchio.SE3(np.eye(3), hand_target(self.body, side, hand)))
             found.append(task)
             if elbows == "in front" and side in self.elbows:
