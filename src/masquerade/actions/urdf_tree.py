@@ -61,7 +61,8 @@ class UrdfTree:
                 and limit.get("upper") is not None,
                 velocity=float(limit.get("velocity", 0) or 0) if limit is not None else 0.0,
                 mimic=element.find("mimic") is not None,
-                axis_given=axis is not None,
+                # NAO's fixed joints carry a zero axis: no axis at all
+                axis_given=axis is not None and any(float(v) for v in axis.get("xyz", "1 0 0").split()),
             )
         self.links = [link.get("name", "") for link in root.findall("link")]
         self.parent = {j.child: j for j in self.joints.values()}
