@@ -260,7 +260,8 @@ def guess_config(urdf: Path, output: Path) -> Guess:
     if robot.prepared.approximated_links:
         notes.append(
             f"meshes of {len(robot.prepared.approximated_links)} links do not resolve: collision shapes are "
-            "approximated by cylinders along the links; add package_dirs to use the real ones"
+            "approximated (cylinders along the links, a torso's box from its inertia); add package_dirs to use "
+            "the real ones"
         )
     rest, touching = _rest_pose(robot)
     repair = _repair_joints(robot, rest, arm_joints)
@@ -337,12 +338,17 @@ def _rest_pose(robot: RobotModel) -> tuple[np.ndarray, list[tuple[str, str]]]:
     margin, share = LIMIT_MARGINS[0]
     room = np.minimum(margin, (robot.upper - robot.lower) * share)
     floor = robot.lowest_point(np.clip(np.zeros(len(robot.joints)), robot.lower, robot.upper))
-    found = []
+    found: list[tuple[float, np.ndarray, list[tuple[str, str]]]] = []
     for forward, across, up in HANGING:
         hanging = Hand(forward, across, up)
         upright = {"main": hanging, "other": hanging, "gaze": (0.0, 0.0), "lean": 0.0}
-        rest = solver.full(solver.solve_clear(upright, solver.rest_q, elbows=("out",))[0])
+        notes: list[tuple[str, str]] = []
+        rest = solver.full(solver.solve_clear(upright, solver.rest_q, elbows=("out",), notes=notes)[0])
         rest = np.clip(np.round(rest, 3), robot.lower + room, robot.upper - room)
+        if any(kind == "keyframe_held" for kind, _ in notes):
+            # not hanging: the arms kept the zero pose (NAO's point forward), clear but no rest
+            found.append((math.inf, rest, []))
+            continue
         touching = sorted({(min(a, b), max(a, b)) for a, b, _ in robot.collisions(rest)})
         if not touching and robot.lowest_point(rest) < floor - FLOOR_TOLERANCE:
             touching = [("floor", "")]  # a long arm mounted low: the hands would hang through the floor
