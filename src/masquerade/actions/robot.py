@@ -85,7 +85,8 @@ class RobotModel:
             warnings.warn(
                 f"{self.urdf_path.name}: meshes of {len(self.prepared.approximated_links)} links do not "
                 f"resolve ({', '.join(self.prepared.approximated_links[:4])}...): their collision geometry "
-                "is approximated by cylinders along the links; give package_dirs for the real shapes",
+                "is approximated (cylinders along the links, a torso's box from its inertia); give package_dirs "
+                "for the real shapes",
                 stacklevel=2,
             )
         self.joints = self._joint_specs(where)

@@ -11,8 +11,9 @@ that pinocchio, yourdfpy and the viewer all read the same way:
 - (`follow_up_axis`) a COLLADA mesh whose `<up_axis>` is Y_UP or X_UP turned to z up in its
   `<origin>`, as the COLLADA specification says (RViz and MoveIt ignore the tag, and so do the mesh
   loaders here, coal's and trimesh's, unless told);
-- a mesh that resolves nowhere replaced by a cylinder along the link (towards its child joints) or a
-  box at its origin, and reported, so a URDF without its meshes still loads and is collision-checked;
+- a mesh that resolves nowhere replaced by a cylinder along the link (towards its child joints), its
+  inertia's box (a torso) or a box at its origin, and reported, so a URDF without its meshes still
+  loads and is collision-checked;
 - joints the robot config does not move frozen as fixed joints at their held position;
 - a virtual revolute `base_yaw` joint under the root link when the heading turns the mobile base;
 - (`with_screen`) a `face_screen` link, a thin box in front of the head, for a robot without a screen.
@@ -31,6 +32,7 @@ from pathlib import Path
 import numpy as np
 
 APPROXIMATE_RADIUS = (0.02, 0.05)  # m: a missing mesh becomes a cylinder this thick, by link length
+AT_ONE_PLACE = 0.005  # m: a link whose child joints are this near its own joint is only between them
 VIRTUAL_SCREEN = (0.01, 0.16, 0.12)  # m: depth, width, height of the face screen drawn at the head
 VIRTUAL_SCREEN_LINK = "face_screen"
 # COLLADA's axis conventions turned to Z_UP (right +x, up +z, in -y), as columns: file axes → z-up axes
@@ -150,17 +152,33 @@ def _freeze(joint: ET.Element, position: float) -> None:
             joint.remove(child)
 
 
-def _approximate(link: ET.Element, element: ET.Element, child_offsets: list[np.ndarray]) -> None:
-    """Replace a missing mesh by a cylinder towards the link's farthest child joint, or a small box."""
+def _approximate(link: ET.Element, element: ET.Element, children: list[tuple[np.ndarray, bool]]) -> None:
+    """Replace a missing mesh by a shape along the link, or by none.
+
+    A link between two joints at one place (an elbow's yaw and roll) gets no shape: links on either
+    side are then adjacent, as MoveIt connects them, and not flagged touching wherever the arm bends.
+    A link that branches (a torso carrying a head and arms) gets the box of its inertia, as MuJoCo
+    draws it, when that is physical and at most twice the link's reach: a cylinder to one child
+    would leave the rest of the chest empty. Any other becomes a cylinder towards its farthest child
+    joint, or a small box at its origin.
+    """
+    far = max((offset for offset, _ in children), key=np.linalg.norm, default=np.zeros(3))
+    length = float(np.linalg.norm(far))
+    radius = min(max(0.12 * length, APPROXIMATE_RADIUS[0]), APPROXIMATE_RADIUS[1])
+    moving = sum(turns for _, turns in children)
+    if moving and length <= AT_ONE_PLACE:
+        link.remove(element)
+        return
     geometry = element.find("geometry")
     assert geometry is not None
     for child in list(geometry):
         geometry.remove(child)
-    far = max(child_offsets, key=lambda v: float(np.linalg.norm(v)), default=np.zeros(3))
-    length = float(np.linalg.norm(far))
-    radius = min(max(0.12 * length, APPROXIMATE_RADIUS[0]), APPROXIMATE_RADIUS[1])
+    box = _inertia_box(link) if moving >= 2 else None
     pose = np.eye(4)
-    if length > 2 * radius:
+    if box is not None and max(box[0]) <= 2 * length:
+        size, pose = box
+        ET.SubElement(geometry, "box", size=" ".join(f"{v:.4g}" for v in size))
+    elif length > 2 * radius:
         # a cylinder's axis is its local z: turn z onto the segment, centred on it
         z = far / length
         helper = np.array([1.0, 0.0, 0.0]) if abs(z[0]) < 0.9 else np.array([0.0, 1.0, 0.0])
@@ -173,6 +191,34 @@ def _approximate(link: ET.Element, element: ET.Element, child_offsets: list[np.n
     else:
         ET.SubElement(geometry, "box", size=" ".join([f"{2 * radius:.4g}"] * 3))
     _set_origin(element, pose)
+
+
+def _inertia_box(link: ET.Element) -> tuple[np.ndarray, np.ndarray] | None:
+    """The uniform box with the link's mass and inertia (size, pose in the link), or None when the
+    inertial is missing or not physical (principal moments breaking the triangle inequality)."""
+    inertial = link.find("inertial")
+    if inertial is None:
+        return None
+    mass, inertia = inertial.find("mass"), inertial.find("inertia")
+    if mass is None or inertia is None:
+        return None
+    try:
+        m = float(mass.get("value", 0))
+        i = {key: float(inertia.get(key, 0)) for key in ("ixx", "ixy", "ixz", "iyy", "iyz", "izz")}
+    except ValueError:
+        return None
+    tensor = np.array(
+        [[i["ixx"], i["ixy"], i["ixz"]], [i["ixy"], i["iyy"], i["iyz"]], [i["ixz"], i["iyz"], i["izz"]]]
+    )
+    moments, axes = np.linalg.eigh(tensor)
+    squares = 6 * (moments.sum() - 2 * moments) / m if m > 0 else np.zeros(3)  # Ixx = m(b² + c²)/12
+    if not (squares > 0).all():
+        return None
+    if np.linalg.det(axes) < 0:
+        axes[:, 2] *= -1
+    turn = np.eye(4)
+    turn[:3, :3] = axes
+    return np.sqrt(squares), origin_pose(inertial) @ turn
 
 
 def prepared_urdf(
@@ -194,11 +240,12 @@ def prepared_urdf(
     roots = package_roots(package_dirs)
     moved = set(moved)
     joints = root.findall("joint")
-    offsets: dict[str, list[np.ndarray]] = {}
+    child_joints: dict[str, list[tuple[np.ndarray, bool]]] = {}  # their places, and whether they turn
     for joint in joints:
         parent = joint.find("parent")
         if parent is not None:
-            offsets.setdefault(parent.get("link", ""), []).append(origin_pose(joint)[:3, 3])
+            turns = joint.get("type") in ("revolute", "prismatic", "continuous")
+            child_joints.setdefault(parent.get("link", ""), []).append((origin_pose(joint)[:3, 3], turns))
     approximated = []
     changed = False
     turned = 0
@@ -212,7 +259,7 @@ def prepared_urdf(
             path = resolve_mesh(mesh.get("filename", ""), urdf_dir, roots)
             if path is None:
                 missing = True
-                _approximate(link, element, offsets.get(name, []))
+                _approximate(link, element, child_joints.get(name, []))
                 continue
             if mesh.get("filename") != str(path):
                 mesh.set("filename", str(path))
