@@ -125,6 +125,11 @@ def test_collision_answers_do_not_depend_on_the_query_before(configs: dict[str, 
 @pytest.mark.parametrize("library", ROBOTS, indirect=True)
 def test_thirteen_motions_in_seven_variants_within_limits_and_collision_free(library: ActionLibrary) -> None:
     assert len(library.clips) == 13 and len(library.variants) == 91
+    assert variant_problems(library) == []
+
+
+def variant_problems(library: ActionLibrary) -> list[str]:
+    """Limit violations and self-collisions of every variant, the first of each."""
     problems = []
     for (motion, index), clip in library.variants.items():
         problems += [
@@ -134,7 +139,7 @@ def test_thirteen_motions_in_seven_variants_within_limits_and_collision_free(lib
         problems += [
             f"{motion}[{index}] {a}-{b} at {t:.2f}" for t, a, b in sampled_collisions(library.robot, clip)[:1]
         ]
-    assert problems == []
+    return problems
 
 
 def _reversals(signal: np.ndarray, amplitude: float) -> int:
@@ -303,8 +308,8 @@ def test_a_quadruped_is_refused_in_one_line(tmp_path: Path, capsys: pytest.Captu
 
 
 def test_a_keyframe_no_clear_pose_is_found_for_says_which_links_touch(tmp_path: Path) -> None:
-    """Baxter's URDF gives its lower shoulder a cover reaching over the elbow, which a forearm folded
-    across the chest enters: the keyframe is held, and the library says which pair kept it."""
+    """Baxter's URDF gives its lower shoulder a cover reaching over the elbow, which touches as the
+    forearm folds across the chest: the keyframe is held, and the library names the cover."""
     urdf = robots_folder() / "baxter_description/urdf/baxter.urdf"
     assert run_cli(["actions", "init-robot", str(urdf), "-o", str(tmp_path / "baxter.yaml")]) == 0
     solver = GestureSolver(load_robot(tmp_path / "baxter.yaml"))
@@ -313,7 +318,8 @@ def test_a_keyframe_no_clear_pose_is_found_for_says_which_links_touch(tmp_path: 
     solver.solve(folded)
     held = [r for r in solver.held if r.motion == "cross_arms" and r.kind == "keyframe_held"]
     assert held and all(r.yaw_index == -1 for r in held)
-    assert "upper_forearm touches" in held[0].detail and "elbow_visual" in held[0].detail
+    pair = re.search(r"\((\w+) touches (\w+)\)", held[0].detail)
+    assert pair is not None and "left_upper_elbow_visual" in pair.groups()
 
 
 def test_pr2_arms_run_through_their_rolls_to_the_grippers_and_its_base_turns_on_its_wheels(

@@ -1,0 +1,129 @@
+"""NAO and Pepper, the robots the issue names, from the URDFs qibullet ships (Apache-2.0; their
+meshes are under SoftBank's EULA and not installed): `init-robot` alone configures them with
+approximated shapes, and the library passes the same checks as the example-robot-data robots."""
+
+from __future__ import annotations
+
+import importlib.util
+import xml.etree.ElementTree as ET
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from masquerade.actions.gesture_ik import GestureSolver
+from masquerade.actions.gestures import Hand, hand_target, measure_body
+from masquerade.actions.library import ActionLibrary, load_library
+from masquerade.actions.robot import load_robot
+from masquerade.actions.urdf import origin_pose
+
+from .conftest import run_cli
+from .test_any_robot import Reading, _reads_as, variant_problems
+
+pytestmark = pytest.mark.slow
+
+
+def qibullet_urdf(name: str, folder: Path) -> Path:
+    """A copy of qibullet's URDF away from its package, so that its meshes resolve nowhere even where
+    the EULA'd meshes were installed: the shapes are always approximated."""
+    spec = importlib.util.find_spec("qibullet")  # found, not imported: that would load pybullet
+    if spec is None or spec.origin is None:
+        pytest.skip("qibullet is not installed (a test dependency)")
+    urdf = folder / f"{name}.urdf"
+    urdf.write_text((Path(spec.origin).parent / "robot_data" / f"{name}.urdf").read_text())
+    return urdf
+
+
+@pytest.fixture(scope="module")
+def configs(tmp_path_factory: pytest.TempPathFactory) -> dict[str, Path]:
+    folder = tmp_path_factory.mktemp("softbank")
+    found = {}
+    for name in ("nao", "pepper"):
+        config = folder / f"{name}.yaml"
+        assert run_cli(["actions", "init-robot", str(qibullet_urdf(name, folder)), "-o", str(config)]) == 0
+        found[name] = config
+    return found
+
+
+_libraries: dict[str, ActionLibrary] = {}
+
+
+def library(configs: dict[str, Path], name: str) -> ActionLibrary:
+    if name not in _libraries:
+        _libraries[name] = load_library(configs[name])
+    return _libraries[name]
+
+
+def test_nao_turns_its_head_and_pepper_its_base(configs: dict[str, Path]) -> None:
+    """NAO's fixed joints carry an axis of zeros: they are no frozen wheels, and NAO, with no waist
+    yaw, faces people with its head. Pepper rolls on three continuous wheels."""
+    nao, pepper = load_robot(configs["nao"]), load_robot(configs["pepper"])
+    assert (nao.heading_by, nao.heading_joint) == ("head", "HeadYaw")
+    assert (pepper.heading_by, pepper.heading_joint) == ("base", "base_yaw")
+
+
+@pytest.mark.parametrize("name", ["nao", "pepper"])
+def test_the_rest_pose_hangs_the_arms(configs: dict[str, Path], name: str) -> None:
+    """NAO's zero pose points the arms straight ahead; a rest whose hanging pose touched the body
+    used to keep it."""
+    robot = load_robot(configs[name])
+    body = measure_body(robot)
+    for side, link in robot.hands.items():
+        below = (
+            body.shoulders[side][2] - (robot.link_positions(robot.rest_pose[None], link)[0] @ body.front)[2]
+        )
+        assert below > 0.4 * body.arm_length, side
+
+
+@pytest.mark.parametrize("name", ["nao", "pepper"])
+def test_thirteen_motions_in_seven_variants_within_limits_and_collision_free(
+    configs: dict[str, Path], name: str
+) -> None:
+    """NAO names a joint and a link alike (its ankles): pinocchio's model reduction refused it."""
+    lib = library(configs, name)
+    assert len(lib.clips) == 13 and len(lib.variants) == 91
+    assert variant_problems(lib) == []
+
+
+def test_pepper_brings_its_hands_to_its_face(configs: dict[str, Path]) -> None:
+    """With the elbow's two joints at one place, the approximated upper arm and forearm touched as
+    soon as the elbow bent, and the torso's one cylinder ran into the left shoulder: neither now."""
+    lib = library(configs, "pepper")
+    assert [m for m in ("cry", "hide_away", "read_book") if not _reads_as(m, Reading(lib, m))] == []
+
+
+def test_approximated_shapes_follow_the_body(configs: dict[str, Path]) -> None:
+    """A link between two joints at one place has no shape; a torso has the box of its inertia,
+    which holds its centre of mass and leaves the joints of the arms and the head outside."""
+    robot = load_robot(configs["nao"])
+    root = ET.fromstring(robot.prepared.text)
+    links = {link.get("name"): link for link in root.findall("link")}
+    assert links["LElbow"].find("collision") is None and links["LShoulder"].find("collision") is None
+    torso = links["torso"].find("collision")
+    assert torso is not None and torso.find("geometry/box") is not None
+    size = np.array([float(v) for v in torso.find("geometry/box").get("size").split()])  # type: ignore[union-attr]
+    pose = origin_pose(torso)
+
+    def inside(element: ET.Element) -> bool:
+        point = np.linalg.solve(pose, origin_pose(element)[:, 3])[:3]
+        return bool((np.abs(point) <= size / 2).all())
+
+    assert inside(links["torso"].find("inertial"))  # type: ignore[arg-type]
+    arms_and_head = [j for j in root.findall("joint") if j.find("parent").get("link") == "torso"]  # type: ignore[union-attr]
+    assert [j.get("name") for j in arms_and_head if j.get("type") == "revolute" and inside(j)] == []
+
+
+def test_a_hand_sent_out_of_reach_settles_as_near_as_the_arm_allows(configs: dict[str, Path]) -> None:
+    """NAO's folded arm cannot reach the face target of cry; undamped Gauss-Newton steps swung its
+    shoulders from limit to limit and stopped with the hands at chest height, a whole arm length from
+    the face. Damped, they settle by the face, within half an arm length of the target."""
+    robot = load_robot(configs["nao"])
+    solver = GestureSolver(robot)
+    body = measure_body(robot)
+    face = Hand(0.35, 0.35, -0.2, "head")
+    q = solver.full(solver.solve_pose({"main": face, "other": face}, solver.rest_q))
+    for side, link in robot.hands.items():
+        reached = robot.link_positions(q[None], link)[0]
+        target = hand_target(body, side, face)
+        assert np.linalg.norm(reached - target) < 0.5 * body.arm_length, side
+        assert np.linalg.norm(reached @ body.front - body.head) < 0.6 * body.arm_length, side
