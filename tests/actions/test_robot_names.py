@@ -78,13 +78,20 @@ def test_the_cached_config_is_reused_and_made_again_when_the_urdf_or_version_cha
     assert load_model(RobotConfig, third).urdf == str(urdf.resolve())
 
 
-def test_a_urdf_init_robot_cannot_read_is_one_line(tmp_path: Path) -> None:
-    """A joint named like a link (example-robot-data's z1 has one) trips pinocchio's frame lookup."""
+def test_a_joint_named_like_a_link_configures(tmp_path: Path) -> None:
+    """NAO names its ankle joints like their links: pinocchio's frame lookup refused the name."""
     urdf = tmp_path / "same.urdf"
     default = (robot_config_path("default").parent / "default.urdf").read_text()
     urdf.write_text(default.replace('joint name="head_tilt"', 'joint name="head"'))
-    with pytest.raises(InputError, match=r"robot same: init-robot cannot configure .*same\.urdf"):
-        NamedRobot("same", EXAMPLE_ROBOT_DATA, urdf).config_path()
+    config = NamedRobot("same", EXAMPLE_ROBOT_DATA, urdf).config_path()
+    assert "head" in load_model(RobotConfig, config).joints
+
+
+def test_a_urdf_init_robot_refuses_is_one_line(tmp_path: Path) -> None:
+    urdf = tmp_path / "armless.urdf"
+    urdf.write_text('<robot name="armless"><link name="base"/></robot>')
+    with pytest.raises(InputError, match=r"armless\.urdf: no arms found"):
+        NamedRobot("armless", EXAMPLE_ROBOT_DATA, urdf).config_path()
 
 
 def test_an_unknown_name_is_one_line_naming_the_choices(capsys: pytest.CaptureFixture[str]) -> None:

@@ -66,13 +66,7 @@ class NamedRobot:
 
             with warnings.catch_warnings():
                 warnings.simplefilter("ignore")  # the config's comments say what was guessed
-                try:
-                    guess = guess_config(self.path, path)
-                except ValueError as error:  # pinocchio's, on a URDF init-robot cannot read (a link and
-                    # a joint of one name); a name must fail in one line like a config file does
-                    raise InputError(
-                        f"robot {self.name}: init-robot cannot configure {self.path}: {error}"
-                    ) from None
+                guess = guess_config(self.path, path)
             atomic_write_text(path, config_yaml(guess))
             for stale in path.parent.glob(f"{self.name}-*.yaml"):  # configs of an older URDF or version
                 if stale != path:
