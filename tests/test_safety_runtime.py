@@ -9,6 +9,7 @@ timeout, and the loop ends at rest even while the read never returns."""
 from __future__ import annotations
 
 import logging
+import math
 import threading
 import time
 from collections.abc import Callable
@@ -16,12 +17,14 @@ from collections.abc import Callable
 import numpy as np
 import pytest
 
+from masquerade.actions import stage
 from masquerade.actions.commands import JointCommand
 from masquerade.actions.library import load_library
 from masquerade.drivers.monitor import Arrival, speed_ratio
+from masquerade.drivers.safety import JITTER
 from masquerade.drivers.sim import SimDriver
 from masquerade.errors import SourceError
-from masquerade.events import Event, FrameEvent, TransitionStart, WarningEvent, WatchdogEvent
+from masquerade.events import DecisionEvent, Event, FrameEvent, TransitionStart, WarningEvent, WatchdogEvent
 from masquerade.perception.skeleton import Frame
 from masquerade.perception.sources import PoseSource, open_source
 from masquerade.runtime import RealTimeClock, Runtime
@@ -107,6 +110,43 @@ def test_a_blocked_source_trips_the_watchdog_and_nothing_is_caught_up(library) -
     assert gaps.max() == pytest.approx(3.0, abs=0.02)  # the robot heard nothing while the source blocked
     assert gaps.min() > 0.009  # and no burst after it
     assert speed_ratio(robot.arrivals, robot.joints) <= 1.1
+
+
+def slow_collisions(monkeypatch: pytest.MonkeyPatch, robot, wall: Wall, cost: float) -> None:
+    """Each collision query costs `cost` s of the wall clock, as a detailed mesh model's does."""
+    query = robot.collisions
+
+    def slow(q):
+        wall.now += cost
+        return query(q)
+
+    monkeypatch.setattr(robot, "collisions", slow)
+
+
+@pytest.mark.parametrize("lead", [0.0, 0.3])
+def test_a_long_search_for_a_way_does_not_hold_the_loop(library, monkeypatch, lead) -> None:
+    """With collision queries of 4 ms each, a motion's way searched whole when chosen holds the loop
+    past the jitter; given `plan_lead` (and no steps at once), the search runs in the ticks' spare
+    time: commands keep the tick rate and each motion starts the lead later. (The rest at the end is
+    searched when it is called for: it starts at once.)"""
+    monkeypatch.setattr(stage, "AT_ONCE", 0)
+    runtime, robot, events = session(library, block=0.0)
+    runtime.source.at = math.inf  # no failure: only the searches are slow
+    runtime.actions.plan_lead = lead
+    slow_collisions(monkeypatch, library.robot, runtime.clock._wall, 0.004)
+    runtime.run(seconds=6.0)
+    starts = [e for e in events if isinstance(e, TransitionStart)]
+    gaps = np.diff([arrival.at for arrival in robot.arrivals])
+    assert len(starts) >= 2
+    if lead:
+        playing = gaps[
+            [a.command.t < 6.0 for a in robot.arrivals[1:]]
+        ]  # the rest at the end is searched at once
+        assert playing.max() < 0.01 + JITTER and robot.guard.limited == 0
+        decided = [e.t for e in events if isinstance(e, DecisionEvent)]
+        assert all(any(abs(s.t - (d + lead)) < 0.011 for d in decided) for s in starts)
+    else:
+        assert gaps.max() > 0.01 + JITTER
 
 
 def test_a_failing_source_brings_the_robot_to_rest_then_reports_one_error(library) -> None:

@@ -19,6 +19,7 @@ import time
 from collections import deque
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
+from functools import partial
 from typing import Protocol
 
 import numpy as np
@@ -52,14 +53,21 @@ from masquerade.perception.sources import PoseSource
 from masquerade.perception.sources.newest import OffLoopSource
 from masquerade.vocabulary import Guest, Vocabulary
 
+# wall seconds a tick keeps free of the search for a way (`Actions.search`) before the next tick: a
+# search step (one collision query of a detailed mesh model) takes up to about a millisecond
+SEARCH_MARGIN = 0.003
+
 
 class Clock(Protocol):
     """Paces the loop: `wait_until(t)` returns when runtime time t may be processed, with how late
-    (wall seconds, 0.0 when on time); `skip(t)` drops the backlog so that t is now."""
+    (wall seconds, 0.0 when on time); `skip(t)` drops the backlog so that t is now; `time_left(t)`
+    is how long until then (wall seconds: the loop's spare time)."""
 
     def wait_until(self, t: float) -> float: ...
 
     def skip(self, t: float) -> None: ...
+
+    def time_left(self, t: float) -> float: ...
 
 
 class SimulatedClock:
@@ -70,6 +78,9 @@ class SimulatedClock:
 
     def skip(self, t: float) -> None:
         return None
+
+    def time_left(self, t: float) -> float:
+        return 0.0  # no spare time: a search runs whole when its motion is due
 
 
 class RealTimeClock:
@@ -111,12 +122,21 @@ class RealTimeClock:
     def skip(self, t: float) -> None:
         self._origin = (self._wall(), t)
 
+    def time_left(self, t: float) -> float:
+        if self._origin is None or self.paused:
+            return 0.0
+        wall, origin_t = self._origin
+        return (t - origin_t) / self.speed - (self._wall() - wall)
+
 
 @dataclass(frozen=True, slots=True)
 class RuntimeConfig:
     """How the loop runs.
 
     control_rate      joint commands per second.
+    plan_lead         seconds from choosing a motion to its start when its way clear of the body is
+                      not found at once (`Actions.play`): the search gets the loop's spare time
+                      meanwhile, about 5 ms a tick at 100 Hz, so 0.3 s covers 150 ms of search.
     watchdog_timeout  seconds without a frame before the robot goes to its safe idle pose: 15
                       frames of a 30 fps camera, past a pose model's slowest frame (~0.1 s), and
                       as far as a visitor walks (~0.7 m) while the robot does not see.
@@ -124,6 +144,7 @@ class RuntimeConfig:
     """
 
     control_rate: float = 100.0
+    plan_lead: float = 0.3
     watchdog_timeout: float = 0.5
     seed: int = 0
     engine: EngineConfig = field(default_factory=EngineConfig)
@@ -161,7 +182,7 @@ class Runtime:
         # gaze is measured from the robot's camera, whose place the robot config gives
         camera = {"camera_position": library.robot.config.camera.position}
         self.perception = Perception(vocabulary, self.config.perception.model_copy(update=camera))
-        self.actions = Actions(library, self.config.control_rate)
+        self.actions = Actions(library, self.config.control_rate, self.config.plan_lead)
         self.database = database
         self.engine = self._engine(database)
         self._personas = dict(personas or {database.persona.name: database})
@@ -253,6 +274,7 @@ class Runtime:
                     resting_until = t + replanned + 1.0 / rate
             while self._notices:
                 self.bus.publish(WarningEvent(t, self._notices.popleft()))
+            self._perform(t, self.actions.due(t))
             command = self.actions.player.step(t)
             self.driver.send(command)
             self.bus.publish(JointsEvent(t, command.names, command.positions))
@@ -271,7 +293,12 @@ class Runtime:
                     if frame is not None:
                         self._on_frame(t, frame)
                 self._watchdog(t)
+            self.actions.search(partial(self._spare, (tick + 1) / rate))
             tick += 1
+
+    def _spare(self, next_t: float) -> bool:
+        """Whether the tick has time left for another search step before `next_t`."""
+        return self.clock.time_left(next_t) > SEARCH_MARGIN
 
     def _read(self, t: float) -> Frame | None:
         """The source's frame; a source that raises stops the session (the robot goes to rest)."""
@@ -298,7 +325,7 @@ class Runtime:
         if np.allclose(offset, 0.0, rtol=0.0, atol=1e-9):
             return
         zeros = np.zeros_like(offset)
-        duration = self.actions.player.replan(t, (positions, zeros, zeros))
+        duration = self.actions.replan(t, (positions, zeros, zeros))
         farthest = int(np.argmax(np.abs(offset)))
         self.bus.publish(
             WarningEvent(
@@ -317,7 +344,7 @@ class Runtime:
         if self.driver.guard.holding():
             state = self.driver.state()
             start = (np.array(state.positions), np.array(state.velocities), np.array(state.accelerations))
-            duration = self.actions.player.replan(t, start)
+            duration = self.actions.replan(t, start)
         if duration is not None:
             message = f"the loop was held {skipped:.2f} s: not caught up, motion re-planned from the robot"
             self.bus.publish(WarningEvent(t, message))

@@ -22,7 +22,8 @@ from masquerade.actions.gestures import arm_chain, gesture, measure_body
 from masquerade.actions.library import ActionLibrary, load_library, sampled_collisions
 from masquerade.actions.player import ActionPlayer
 from masquerade.actions.robot import load_robot
-from masquerade.actions.transitions import RoutePlanner, TransitionPlanner, route_collisions
+from masquerade.actions.stage import Actions, Outcome
+from masquerade.actions.transitions import RoutePlanner, TransitionPlanner, route_collisions, steps
 
 from .conftest import run_cli
 
@@ -295,6 +296,30 @@ def test_hands_closing_fast_are_left_at_the_next_keyframe(library: ActionLibrary
     assert all(robot.collisions(np.array(q)) == [] for q in commands)
     played_on = np.array(commands[:3])  # the push's own way, then the transition from its keyframe
     assert np.allclose(played_on, [push.state(2.0 + k / 10)[0] for k in range(3)])
+
+
+@pytest.mark.parametrize("library", ["talos"], indirect=True)
+def test_a_long_search_goes_on_in_spare_time_and_its_motion_starts_later(library: ActionLibrary) -> None:
+    """The same leave of Talos's push tries every detour: more than a motion's way gets at once. The
+    push plays on while the search is sliced into the loop's spare time; cry starts `plan_lead`
+    later, on the way one whole search from there finds."""
+    actions = Actions(library)
+    push = library.clip("push_away", 3)
+    started = actions.play(0.0, "push_away", 3).motion
+    assert started is not None
+    leave = started.t + started.duration + 2.0
+    assert actions.play(leave, "cry", 3) == Outcome()
+    for _ in range(40):
+        actions.search(steps(5))
+    at = leave + actions.plan_lead
+    begun = actions.due(at).motion
+    assert begun is not None and begun.t == pytest.approx(at, abs=1e-6) and begun.previous == "push_away"
+    whole = RoutePlanner(library.robot).plan(
+        push.state(2.0 + actions.plan_lead),
+        library.clip("cry", 3).state(0.0),
+        (push, 2.0 + actions.plan_lead),
+    )
+    assert begun.duration == pytest.approx(whole.duration) and whole.touching is None
 
 
 def test_a_quadruped_is_refused_in_one_line(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:

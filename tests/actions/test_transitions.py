@@ -10,10 +10,11 @@ import numpy as np
 import pytest
 import yaml
 
+from masquerade.actions import stage
 from masquerade.actions.library import ActionLibrary
 from masquerade.actions.player import ActionPlayer
 from masquerade.actions.robot import RobotModel, load_robot
-from masquerade.actions.stage import Actions
+from masquerade.actions.stage import Actions, Outcome
 from masquerade.actions.transitions import TransitionPlanner
 
 RATE = 1000.0
@@ -164,7 +165,7 @@ def test_a_synchronised_profile_that_would_swing_past_a_limit_is_planned_again(p
 
 
 def test_a_motion_no_clear_way_leads_to_is_not_started_but_the_rest_always_is(
-    library: ActionLibrary, robot: RobotModel, tmp_path: Path
+    library: ActionLibrary, robot: RobotModel, tmp_path: Path, monkeypatch: pytest.MonkeyPatch
 ) -> None:
     """With a margin so wide that every pose counts as touching, the stage refuses every motion and
     the one playing goes on; the watchdog's rest still moves."""
@@ -176,7 +177,7 @@ def test_a_motion_no_clear_way_leads_to_is_not_started_but_the_rest_always_is(
     assert wide.collisions(wide.rest_pose)
     touchy = copy.copy(library)
     touchy.robot = wide
-    actions = Actions(touchy)
+    actions = Actions(touchy, plan_lead=0.0)  # the whole search at once
     outcome = actions.play(0.0, "wave_hand_big", 3)
     assert outcome.motion is None and outcome.problem is not None and "touches the body" in outcome.problem
     assert actions.player.current_motion is None
@@ -184,3 +185,10 @@ def test_a_motion_no_clear_way_leads_to_is_not_started_but_the_rest_always_is(
     free = Actions(library)
     assert free.play(0.0, "wave_hand_big", 3).motion is not None  # the same choice, with the real margin
     assert actions.rest(2.0) >= 0.0
+    # a search longer than a motion gets at once: the answer comes when the motion is due
+    monkeypatch.setattr(stage, "AT_ONCE", 4)
+    later = Actions(touchy)
+    assert later.play(0.0, "wave_hand_big", 3) == Outcome()
+    assert later.due(later.plan_lead - 0.01) == Outcome()
+    refused = later.due(later.plan_lead)
+    assert refused.problem is not None and "touches the body" in refused.problem

@@ -18,7 +18,8 @@ import numpy as np
 from masquerade.actions.clips import Clip
 from masquerade.actions.library import ActionLibrary, sampled_collisions
 from masquerade.actions.robot import RobotModel
-from masquerade.actions.transitions import Route, RoutePlanner, Transition, route_collisions
+from masquerade.actions.stage import AT_ONCE
+from masquerade.actions.transitions import Route, RoutePlanner, Transition, route_collisions, steps
 
 TOLERANCE = 1e-6  # relative slack for floating-point rounding at a limit
 
@@ -32,6 +33,7 @@ class CheckReport:
     collisions: int
     repairs: int
     detours: int = 0  # transitions that do not take the direct way (round the body, or later)
+    deferred: int = 0  # transitions searched longer than a motion's way gets at once (start plan_lead later)
     plan_ms: dict[str, float] = field(default_factory=dict)  # what planning one transition took
     problems: tuple[str, ...] = field(default=())
 
@@ -44,6 +46,7 @@ class CheckReport:
             "collisions": self.collisions,
             "repairs": self.repairs,
             "detours": self.detours,
+            "deferred": self.deferred,
             "plan_ms": self.plan_ms,
             "problems": list(self.problems),
         }
@@ -88,7 +91,7 @@ def check_library(library: ActionLibrary, control_rate: float = 100.0) -> CheckR
     """Every variant (limits at the control rate, self-collision) and every transition the paper defines."""
     robot = library.robot
     problems: list[str] = []
-    violations = collisions = transitions = detours = 0
+    violations = collisions = transitions = detours = deferred = 0
     plan_seconds: list[float] = []
     for (motion, index), clip in library.variants.items():
         found = limit_problems(robot, *clip.sample(clip.sample_times(control_rate)))
@@ -106,8 +109,11 @@ def check_library(library: ActionLibrary, control_rate: float = 100.0) -> CheckR
                 for target in library.motion_names:
                     if target == source:
                         continue
-                    began = time.perf_counter()  # the player plans as a motion is chosen: its cost
-                    transition = planner.plan(start, library.clip(target, index).state(0.0), (clip, second))
+                    began = time.perf_counter()  # the stage searches as a motion is chosen: its cost
+                    planning = planner.planning(start, library.clip(target, index).state(0.0), (clip, second))
+                    planning.advance(steps(AT_ONCE))
+                    deferred += not planning.done
+                    transition = planning.finish()
                     plan_seconds.append(time.perf_counter() - began)
                     transitions += 1
                     detours += len(transition.legs) > 1
@@ -126,6 +132,7 @@ def check_library(library: ActionLibrary, control_rate: float = 100.0) -> CheckR
         collisions=collisions,
         repairs=len(library.repairs),
         detours=detours,
+        deferred=deferred,
         plan_ms=_milliseconds(plan_seconds),
         problems=tuple(problems),
     )

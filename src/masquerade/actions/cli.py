@@ -156,7 +156,16 @@ def check(
     if as_json:
         echo_json(summary)
     else:
-        for key in ("clips", "variants", "transitions", "violations", "collisions", "repairs", "detours"):
+        for key in (
+            "clips",
+            "variants",
+            "transitions",
+            "violations",
+            "collisions",
+            "repairs",
+            "detours",
+            "deferred",
+        ):
             typer.echo(f"{key}: {summary[key]}")
         plan = report.plan_ms
         if plan:

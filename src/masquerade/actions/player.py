@@ -13,7 +13,7 @@ import numpy as np
 from masquerade.actions.clips import Clip
 from masquerade.actions.commands import JointCommand
 from masquerade.actions.library import ActionLibrary
-from masquerade.actions.transitions import Route, RoutePlanner, State
+from masquerade.actions.transitions import Planning, Route, RoutePlanner, State
 from masquerade.errors import PlanningError
 
 
@@ -48,22 +48,16 @@ class ActionPlayer:
             return self._clip.state(t - self._clip_start)
         return self._rest
 
-    def _go(
-        self, t: float, target: State, clip: Clip | None, start: State | None = None, clear: bool = False
-    ) -> float:
-        """Start the way to `target` at t; `clear`: refuse (PlanningError) a way that touches the body."""
-        if start is None:
-            route = self._planner.plan(self.state(t), target, self._playing(t))
-        else:
-            route = self._planner.plan(start, target)
+    def _go(self, t: float, route: Route, clip: Clip | None, clear: bool = False) -> float:
+        """Take `route` at t; `clear`: refuse (PlanningError) a way that touches the body."""
         if clear and route.touching is not None:
             at, a, b = route.touching
             raise PlanningError(f"every way there touches the body ({a} and {b} at {at:.1f} s)")
         self._transition = route
         self._transition_start = t
-        self._clip, self._clip_start = clip, t + self._transition.duration
+        self._clip, self._clip_start = clip, t + route.duration
         self._now = max(self._now, t)
-        return self._transition.duration
+        return route.duration
 
     def _playing(self, t: float) -> tuple[Clip, float] | None:
         """The clip commanded at time t and its time then; None in a transition or at rest."""
@@ -75,15 +69,24 @@ class ActionPlayer:
         """Move from the command at time t to the start of `motion` (yaw variant `yaw_index`), then
         play it; returns the transition's duration (s). A motion no way clear of the body leads to is
         a PlanningError, and what plays goes on."""
-        clip = self.library.clip(motion, yaw_index)
-        duration = self._go(t, clip.state(0.0), clip, clear=True)
+        return self.start(t, motion, yaw_index, self.planning(t, motion, yaw_index).finish())
+
+    def planning(self, t: float, motion: str, yaw_index: int) -> Planning:
+        """The search for `play`'s way, from the command at time t as it is planned now: valid while
+        nothing else starts before t."""
+        target = self.library.clip(motion, yaw_index).state(0.0)
+        return self._planner.planning(self.state(t), target, self._playing(t))
+
+    def start(self, t: float, motion: str, yaw_index: int, route: Route) -> float:
+        """`play` on a way `planning` found."""
+        duration = self._go(t, route, self.library.clip(motion, yaw_index), clear=True)
         self._motion, self._yaw_index = motion, yaw_index
         return duration
 
     def rest(self, t: float) -> float:
         """Move from the command at time t to the rest pose and hold it (watchdog, shutdown): on the
         first way clear of the body, and if none is, the direct one (a rest is never refused)."""
-        duration = self._go(t, self._rest, None)
+        duration = self._go(t, self._planner.plan(self.state(t), self._rest, self._playing(t)), None)
         self._motion, self._yaw_index = None, None
         return duration
 
@@ -91,7 +94,8 @@ class ActionPlayer:
         """The robot is not where the plan has it (it stood still through a gap): move from `start`
         at time t to where the current motion (or the rest pose) begins; returns the duration (s)."""
         clip = self._clip
-        return self._go(t, clip.state(0.0) if clip is not None else self._rest, clip, start)
+        target = clip.state(0.0) if clip is not None else self._rest
+        return self._go(t, self._planner.plan(start, target), clip)
 
     def step(self, t: float) -> JointCommand:
         """The joint command at time t (called at the control rate)."""

@@ -22,15 +22,17 @@ joints (as the library repairs a variant), carried round and lowered into the ta
 one other shoulder or elbow joint turned instead (as the library's repair tries them). Each detour
 stops at its poses; the first way clear of the body is taken. Where every way out of a moving arm
 touches (two hands closing fast: braking carries them on), the motion playing is left at a later
-keyframe instead, where it has slowed or turned. Planning and checking happen when the
-motion is chosen, from the player's own commanded state, so the robot never starts on a way that
-has not been checked.
+keyframe instead, where it has slowed or turned. Planning and checking happen from the player's own
+commanded state at the instant the way starts, so the robot never starts on a way that has not been
+checked; the search (`Planning`) can run a collision query at a time in the control loop's spare
+time before then.
 """
 
 from __future__ import annotations
 
+from collections.abc import Callable, Generator
 from dataclasses import dataclass
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING, Any, TypeVar
 
 import numpy as np
 
@@ -48,6 +50,8 @@ if TYPE_CHECKING:
     from masquerade.actions.robot import RobotModel
 
 State = tuple[np.ndarray, np.ndarray, np.ndarray]  # positions, velocities, accelerations
+T = TypeVar("T")
+Search = Generator[None, None, T]  # a search that yields between its steps and returns what it found
 
 
 @dataclass(frozen=True)
@@ -194,11 +198,59 @@ def route_collisions(
     order (`first_only`: up to the first, all a touching way costs). The start and the end are a
     clip's or the rest pose, checked with the library."""
     found: list[tuple[float, str, str]] = []
-    for t in np.arange(1.0, route.duration * COLLISION_RATE) / COLLISION_RATE:
-        found += [(float(t), a, b) for a, b, _ in robot.collisions(route.state(float(t))[0])]
+    for t in _collision_times(route):
+        found += [(t, a, b) for a, b, _ in robot.collisions(route.state(t)[0])]
         if found and first_only:
             break
     return found
+
+
+def _collision_times(route: Route | Transition) -> list[float]:
+    return [float(t) for t in np.arange(1.0, route.duration * COLLISION_RATE) / COLLISION_RATE]
+
+
+def _first_touch(robot: RobotModel, route: Route) -> Search[tuple[float, str, str] | None]:
+    """`route_collisions(first_only)`, one sample per step of the search."""
+    for t in _collision_times(route):
+        touching = robot.collisions(route.state(t)[0])
+        if touching:
+            return t, touching[0][0], touching[0][1]
+        yield
+    return None
+
+
+def steps(count: int) -> Callable[[], bool]:
+    """A `Planning.advance` budget of `count` steps."""
+    left = iter(range(count))
+    return lambda: next(left, None) is not None
+
+
+class Planning:
+    """A route being searched for, a step (one collision query) at a time: `advance` while the
+    control tick has time to spare, `finish` when the route is due. The search and its result do not
+    depend on how it is sliced."""
+
+    def __init__(self, search: Search[Route]) -> None:
+        self._search = search
+        self._route: Route | None = None
+
+    def advance(self, more: Callable[[], bool]) -> None:
+        """Search on while `more()` says there is time."""
+        while self._route is None and more():
+            try:
+                next(self._search)
+            except StopIteration as done:
+                self._route = done.value
+
+    @property
+    def done(self) -> bool:
+        return self._route is not None
+
+    def finish(self) -> Route:
+        """The route, searched to the end now if it is not yet found."""
+        self.advance(lambda: True)
+        assert self._route is not None
+        return self._route
 
 
 class RoutePlanner:
@@ -225,7 +277,14 @@ class RoutePlanner:
         `leaving` names the clip playing and its time at `start`) the same from one of its next
         keyframes; if none is clear, the direct one with `touching` set (the caller decides whether
         to move at all)."""
-        route = self._clear_way(start, target)
+        return self.planning(start, target, leaving).finish()
+
+    def planning(self, start: State, target: State, leaving: tuple[Clip, float] | None = None) -> Planning:
+        """`plan`, searched a step at a time."""
+        return Planning(self._search(start, target, leaving))
+
+    def _search(self, start: State, target: State, leaving: tuple[Clip, float] | None) -> Search[Route]:
+        route = yield from self._clear_way(start, target)
         if route.touching is None or leaving is None:
             return route
         clip, at = leaving
@@ -234,21 +293,22 @@ class RoutePlanner:
         if clip.loop:  # round to where the loop starts again
             later = np.concatenate([later, clip.times[1:] + clip.duration])[: len(clip.times) - 1]
         for stop in later:
-            onward = self._clear_way(clip.state(float(stop)), target)
+            onward = yield from self._clear_way(clip.state(float(stop)), target)
             if onward.touching is None:
                 return Route((ClipStretch(clip, at, float(stop) - at), *onward.legs))
         return route
 
-    def _clear_way(self, start: State, target: State) -> Route:
+    def _clear_way(self, start: State, target: State) -> Search[Route]:
         direct = Route((self.transitions.plan(start, target),))
-        touching = route_collisions(self.robot, direct, first_only=True)
-        if not touching:
+        touching = yield from _first_touch(self.robot, direct)
+        if touching is None:
             return direct
         for poses in self._detours(start[0], target[0]):
+            yield
             route = self._through(start, poses, target)
-            if not route_collisions(self.robot, route, first_only=True):
+            if (yield from _first_touch(self.robot, route)) is None:
                 return route
-        return Route(direct.legs, touching[0])
+        return Route(direct.legs, touching)
 
     def _detours(self, start: np.ndarray, target: np.ndarray) -> list[list[np.ndarray]]:
         """Poses to stop at on the way: the rest pose at the target's heading, then the arms turned
