@@ -101,8 +101,9 @@ def test_an_unknown_name_is_one_line_naming_the_choices(capsys: pytest.CaptureFi
     assert all(name in err for name in named_robots())
 
 
-def test_without_example_robot_data_only_the_own_robots_resolve(monkeypatch: pytest.MonkeyPatch) -> None:
+def test_without_the_robot_packages_only_the_own_robots_resolve(monkeypatch: pytest.MonkeyPatch) -> None:
     monkeypatch.setattr(robot_names, "example_robots_folder", lambda: None)
+    monkeypatch.setattr(robot_names, "qibullet_robots_folder", lambda: None)
     assert list(named_robots()) == ["default"]
     with pytest.raises(InputError, match=f"install {EXAMPLE_ROBOT_DATA}"):
         robot_config_path("tiago")

@@ -4,7 +4,6 @@ approximated shapes, and the library passes the same checks as the example-robot
 
 from __future__ import annotations
 
-import importlib.util
 import xml.etree.ElementTree as ET
 from pathlib import Path
 
@@ -15,6 +14,7 @@ from masquerade.actions.gesture_ik import GestureSolver
 from masquerade.actions.gestures import Hand, hand_target, measure_body
 from masquerade.actions.library import ActionLibrary, load_library
 from masquerade.actions.robot import load_robot
+from masquerade.actions.robot_names import QIBULLET, named_robots, qibullet_robots_folder
 from masquerade.actions.urdf import origin_pose
 
 from .conftest import run_cli
@@ -26,11 +26,11 @@ pytestmark = pytest.mark.slow
 def qibullet_urdf(name: str, folder: Path) -> Path:
     """A copy of qibullet's URDF away from its package, so that its meshes resolve nowhere even where
     the EULA'd meshes were installed: the shapes are always approximated."""
-    spec = importlib.util.find_spec("qibullet")  # found, not imported: that would load pybullet
-    if spec is None or spec.origin is None:
+    found = qibullet_robots_folder()
+    if found is None:
         pytest.skip("qibullet is not installed (a test dependency)")
     urdf = folder / f"{name}.urdf"
-    urdf.write_text((Path(spec.origin).parent / "robot_data" / f"{name}.urdf").read_text())
+    urdf.write_text((found / f"{name}.urdf").read_text())
     return urdf
 
 
@@ -127,3 +127,14 @@ def test_a_hand_sent_out_of_reach_settles_as_near_as_the_arm_allows(configs: dic
         target = hand_target(body, side, face)
         assert np.linalg.norm(reached - target) < 0.5 * body.arm_length, side
         assert np.linalg.norm(reached @ body.front - body.head) < 0.6 * body.arm_length, side
+
+
+def test_nao_and_pepper_go_by_name(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    """`--robot nao` configures qibullet's URDF on first use; Romeo stays example-robot-data's, which
+    has its meshes."""
+    qibullet_urdf("nao", tmp_path)  # skips without qibullet
+    monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path / "cache"))
+    robots = named_robots()
+    assert (robots["nao"].origin, robots["pepper"].origin) == (QIBULLET, QIBULLET)
+    assert robots["romeo"].origin != QIBULLET
+    assert load_robot(robots["nao"].config_path()).heading_by == "head"

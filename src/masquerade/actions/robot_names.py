@@ -1,4 +1,4 @@
-"""Robots by short name: the project's own, and example-robot-data's when it is installed.
+"""Robots by short name: the project's own, and example-robot-data's and qibullet's when installed.
 
 The project's robots are the configs under `data/robots`. example-robot-data (the pinocchio team's
 package of real URDFs with meshes, laid out as ROS packages under `share/example-robot-data/robots`)
@@ -7,12 +7,16 @@ gives one name per description folder: the folder's name without `_description` 
 robot, else the one `CHOSEN_URDFS` names; a folder with several URDFs and no choice gets no name.
 A name resolves by running `init-robot` on that URDF into the user cache, once per URDF, masquerade
 version and init-robot code (the file name carries their digest), so what `--robot tiago` plays is exactly
-what `masquerade actions init-robot tiago.urdf` writes.
+what `masquerade actions init-robot tiago.urdf` writes. qibullet (SoftBank's simulator) ships the
+URDFs of NAO and Pepper (`nao`, `pepper`; its Romeo yields to example-robot-data's); their meshes come
+only with SoftBank's licence, through qibullet's own installer, and until then their shapes are
+approximated.
 """
 
 from __future__ import annotations
 
 import hashlib
+import importlib.util
 import warnings
 from dataclasses import dataclass
 from importlib import metadata, resources
@@ -22,6 +26,7 @@ from masquerade import __version__
 from masquerade.io import InputError, atomic_write_text
 
 EXAMPLE_ROBOT_DATA = "example-robot-data"
+QIBULLET = "qibullet"
 FOLDER_SUFFIXES = ("_description", "_data")
 # Folders holding several URDFs, none named after the robot: the one a persona is played on.
 CHOSEN_URDFS = {
@@ -106,10 +111,22 @@ def _example_robots() -> list[NamedRobot]:
     return found
 
 
+def qibullet_robots_folder() -> Path | None:
+    """qibullet's `robot_data` folder, or None (found, not imported: that would load pybullet)."""
+    spec = importlib.util.find_spec(QIBULLET)
+    return None if spec is None or spec.origin is None else Path(spec.origin).parent / "robot_data"
+
+
+def _qibullet_robots() -> list[NamedRobot]:
+    folder = qibullet_robots_folder()
+    return [] if folder is None else [NamedRobot(u.stem, QIBULLET, u) for u in sorted(folder.glob("*.urdf"))]
+
+
 def named_robots() -> dict[str, NamedRobot]:
-    """Every name that resolves on this machine; the project's own come first and win a clash."""
+    """Every name that resolves on this machine; the project's own come first and win a clash, then
+    example-robot-data's (with their meshes)."""
     robots: dict[str, NamedRobot] = {}
-    for robot in _own_robots() + _example_robots():
+    for robot in _own_robots() + _example_robots() + _qibullet_robots():
         robots.setdefault(robot.name, robot)
     return robots
 
