@@ -468,8 +468,9 @@ def test_init_robot_names_collision_meshes_placed_apart_from_their_visuals(
 
 
 def test_the_joint_that_turns_an_arm_away_from_the_body_is_a_shoulders(tmp_path: Path) -> None:
-    """Centauro rests with its right elbow bent, so its elbow swings that hand out furthest; but an
-    elbow cannot move the upper arm above it out of the hips: the repair joints are shoulder joints."""
+    """A rest with an elbow bent (Centauro's, as undamped IK solved it) swings that hand out furthest
+    by the elbow; but an elbow cannot move the upper arm above it out of the hips: the repair joints
+    are shoulder joints."""
     urdf = robots_folder() / "centauro_description/urdf/centauro.urdf"
     assert run_cli(["actions", "init-robot", str(urdf), "-o", str(tmp_path / "centauro.yaml")]) == 0
     robot = load_robot(tmp_path / "centauro.yaml")
@@ -482,6 +483,7 @@ def test_the_joint_that_turns_an_arm_away_from_the_body_is_a_shoulders(tmp_path:
     [
         ("ur_description/urdf/ur3.urdf", "not a URDF robot with links"),  # a <robot> xacro left empty
         ("z1_description/urdf/z1.urdf", "no arms found"),  # a lone arm: its highest link is no torso
+        ("allegro_hand_description/urdf/allegro_left_hand.urdf", "no arms found"),  # a fingertip is highest
         ("human_description/robots/human.urdf", "not z up"),  # a y-up biomechanics model (ISB)
     ],
 )

@@ -20,6 +20,7 @@ The guesses follow the URDF's tree and its geometry at the zero pose, with link 
 
 from __future__ import annotations
 
+import itertools
 import math
 import os
 import re
@@ -115,12 +116,17 @@ def guess_config(urdf: Path, output: Path) -> Guess:
         return min(float(positions[end][2]) for end in ends) <= ground and not any(map(HAND.search, ends))
 
     torso, limbs = None, []
-    # a robot with no head (none named, the highest link taken) may hang both arms from that link; a
-    # lone arm's highest link is partway along it, not a torso
-    for link in ([] if heads else [head]) + [joint.parent for joint in above_head]:
+    if heads:
+        candidates = [joint.parent for joint in above_head]
+    else:
+        # a robot with no head (none named, the highest link taken) hangs both arms from that link or
+        # one fixed to it; the highest link of a lone arm or of a hand's fingers is on a limb
+        fixed = itertools.takewhile(lambda joint: joint.kind == "fixed", above_head)
+        candidates = [head, *(joint.parent for joint in fixed)]
+    for link in candidates:
         starts = [j for j in tree.first_moving(link) if j.moving and j not in above_head]
         limbs = [c for c in map(tree.serial_chain, starts) if len(c) >= MIN_LIMB_JOINTS and not leg(c)]
-        if len(limbs) >= (1 if heads or link != head else 2):
+        if len(limbs) >= (1 if heads else 2):
             torso = link
             break
     if torso is None:
