@@ -6,8 +6,8 @@ starts on the next tick when a few search steps find a way there clear of the bo
 a longer search (0.1–0.4 s on a humanoid whose every direct way touches) would hold the loop, so it
 gets the loop's spare time (`search`) and the motion starts `plan_lead` later. The steps are
 counted, not timed, and the result does not depend on how the search was sliced: a simulation is
-exact. What happened comes back as an `Outcome` for the runtime to
-send and publish: the stage knows neither the driver nor the event bus.
+exact. What happened comes back as an `Outcome` for the runtime to send and publish: the stage
+knows neither the driver nor the event bus.
 """
 
 from __future__ import annotations
@@ -97,7 +97,7 @@ class Actions:
         planning.advance(steps(AT_ONCE))
         if planning.done or self.plan_lead <= 0.0:
             return self._start(_Pending(start, motion, yaw, planning))
-        later = math.ceil((t + self.plan_lead) * self.control_rate - 1e-6) / self.control_rate
+        later = max(math.ceil((t + self.plan_lead) * self.control_rate - 1e-6) / self.control_rate, start)
         self._pending = _Pending(later, motion, yaw, self.player.planning(later, motion, yaw))
         return Outcome()
 
