@@ -113,7 +113,10 @@ def _example_robots() -> list[NamedRobot]:
 
 def qibullet_robots_folder() -> Path | None:
     """qibullet's `robot_data` folder, or None (found, not imported: that would load pybullet)."""
-    spec = importlib.util.find_spec(QIBULLET)
+    try:
+        spec = importlib.util.find_spec(QIBULLET)
+    except ImportError:  # a finder that refuses the name (an install without the dev tools)
+        return None
     return None if spec is None or spec.origin is None else Path(spec.origin).parent / "robot_data"
 
 
