@@ -191,26 +191,19 @@ class Route:
         return np.min([low for low, _ in ranges], axis=0), np.max([high for _, high in ranges], axis=0)
 
 
-def route_collisions(
-    robot: RobotModel, route: Route | Transition, first_only: bool = False
-) -> list[tuple[float, str, str]]:
+def route_collisions(robot: RobotModel, route: Route | Transition) -> list[tuple[float, str, str]]:
     """(time, link, link) at every sample at `COLLISION_RATE` where the way touches the body, in
-    order (`first_only`: up to the first, all a touching way costs). The start and the end are a
-    clip's or the rest pose, checked with the library."""
-    found: list[tuple[float, str, str]] = []
-    for t in _collision_times(route):
-        found += [(t, a, b) for a, b, _ in robot.collisions(route.state(t)[0])]
-        if found and first_only:
-            break
-    return found
+    order. The start and the end are a clip's or the rest pose, checked with the library."""
+    return [(t, a, b) for t in _collision_times(route) for a, b, _ in robot.collisions(route.state(t)[0])]
 
 
 def _collision_times(route: Route | Transition) -> list[float]:
+    """The samples a way is checked at (the ends are a clip's or the rest pose)."""
     return [float(t) for t in np.arange(1.0, route.duration * COLLISION_RATE) / COLLISION_RATE]
 
 
 def _first_touch(robot: RobotModel, route: Route) -> Search[tuple[float, str, str] | None]:
-    """`route_collisions(first_only)`, one sample per step of the search."""
+    """The first sample of `route_collisions`, one collision query per step of the search."""
     for t in _collision_times(route):
         touching = robot.collisions(route.state(t)[0])
         if touching:
