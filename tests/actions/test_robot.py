@@ -187,3 +187,31 @@ def test_a_placeholder_velocity_limit_is_not_taken_for_a_real_one(
     robot = load_robot(tmp_path / "robot.yaml")
     elbow = next(j for j in robot.joints if j.name == "left_elbow")
     assert elbow.max_velocity == 1.0 and elbow.max_acceleration <= 10.0
+
+
+def test_an_arm_ending_in_its_forearm_has_its_hand_at_the_forearms_far_end(
+    robot: RobotModel, tmp_path: Path
+) -> None:
+    """Unitree H1's arms end in an elbow link whose origin is at the elbow: the default robot without
+    its hand links is such a robot. init-robot puts each hand at twice the forearm's mass centre, and
+    the robot model places a shapeless link there, so that IK moves the hand, not the elbow."""
+    import xml.etree.ElementTree as ET
+
+    root = ET.parse(robot.urdf_path).getroot()
+    for element in [*root.findall("link"), *root.findall("joint")]:
+        if element.get("name") in ("left_hand", "right_hand", "left_hand_joint", "right_hand_joint"):
+            root.remove(element)
+    urdf = tmp_path / "handless.urdf"
+    urdf.write_text(ET.tostring(root, encoding="unicode"))
+    assert run_cli(["actions", "init-robot", str(urdf), "-o", str(tmp_path / "handless.yaml")]) == 0
+    handless = load_robot(tmp_path / "handless.yaml")
+    assert handless.config.hands == {"left": "left_forearm", "right": "right_forearm"}
+    for side in ("left", "right"):
+        assert handless.config.hand_points[side] == pytest.approx((0.0, 0.0, -0.22))
+        where = handless.link_positions(handless.rest_pose[None], handless.hands[side])[0]
+        forearm = handless.link_pose(handless.rest_pose, f"{side}_forearm")
+        assert where == pytest.approx(forearm[:3, :3] @ [0.0, 0.0, -0.22] + forearm[:3, 3])
+    config = (tmp_path / "handless.yaml").read_text().replace("hands: {left: left_forearm, ", "hands: {")
+    (tmp_path / "one.yaml").write_text(config)
+    with pytest.raises(InputError, match=r"hand_points\.left: no hand on that side"):
+        load_robot(tmp_path / "one.yaml")

@@ -34,6 +34,7 @@ import yaml
 
 from masquerade.actions.robot import RobotModel
 from masquerade.actions.robot_config import Heading, JointLimits, RobotConfig
+from masquerade.actions.urdf import origin_pose
 from masquerade.actions.urdf_tree import UrdfJoint, UrdfTree, misplaced_collision_meshes, zero_pose_geometry
 from masquerade.io import InputError
 from masquerade.perception.config import CameraConfig
@@ -50,6 +51,7 @@ HEAD = re.compile(r"head", re.IGNORECASE)
 HAND = re.compile(r"hand|palm|gripper", re.IGNORECASE)
 LEFT = re.compile(r"(^|[^a-z])(l|left)([^a-z]|$)|left", re.IGNORECASE)
 RIGHT = re.compile(r"(^|[^a-z])(r|right)([^a-z]|$)|right", re.IGNORECASE)
+FOREARM_SHARE = 0.25  # of the arm: an end link whose mass centre lies this far past its origin is a forearm
 FLOOR_TOLERANCE = 0.01  # m a hanging hand may reach below the lowest point of the zero pose
 # hands hanging at rest (forward, across, up; see actions.gestures), tried until they clear the body
 HANGING = (
@@ -135,6 +137,7 @@ def guess_config(urdf: Path, output: Path) -> Guess:
             "not ending on the floor)"
         )
     hands: dict[str, str] = {}
+    reaches: dict[str, float] = {}  # shoulder to hand link, at the zero pose
     arm_joints: list[str] = []
     held_rolls: list[str] = []  # continuous arm joints: the library moves only joints with limits
     midline = float(positions[head][1])
@@ -161,8 +164,22 @@ def guess_config(urdf: Path, output: Path) -> Guess:
         if side in hands:  # two arms on one side of the head: the farther out keeps the side
             continue
         hands[side] = hand
+        reaches[side] = float(np.linalg.norm(positions[hand] - positions[chain[0].child]))
         arm_joints += [j.name for j in chain if j.moving]
         held_rolls += [j.name for j in chain if not j.moving]
+    elements = {link.get("name"): link for link in root.findall("link")}
+    hand_points = {
+        side: point
+        for side, hand in hands.items()
+        if not HAND.search(hand) and not tree.children.get(hand)
+        if (point := _forearm_hand(elements[hand], reaches[side])) is not None
+    }
+    if hand_points:
+        forearms = ", ".join(hands[side] for side in hand_points)
+        notes.append(
+            f"hand_points: the arms end in a forearm link ({forearms}), its mass centre far past its origin "
+            "at the elbow: the hand is taken at twice the mass centre, the far end of a uniform rod; check it"
+        )
     below_torso = {j.name for j in tree.path_up(torso)}
     head_joints = [j.name for j in reversed(tree.path_up(head)) if j.moving and j.name not in below_torso]
     torso_joints = [j for j in reversed(tree.path_up(torso)) if j.moving]  # root first
@@ -243,6 +260,7 @@ def guess_config(urdf: Path, output: Path) -> Guess:
         torso=torso,
         face_screen=screen,
         hands=hands,
+        hand_points=hand_points,
         front=round(math.pi, 6) if backwards else 0.0,
         joints=limits,
     )
@@ -307,6 +325,19 @@ def guess_config(urdf: Path, output: Path) -> Guess:
             f"{ALWAYS_TOUCHING_SHARE:.0%} of random poses, {len(set(touching) - set(inherent))} at rest): {pairs}"
         )
     return Guess(config, notes)
+
+
+def _forearm_hand(link: ET.Element, reach: float) -> tuple[float, float, float] | None:
+    """Where the hand is on an arm's end link that is a forearm (its mass centre more than
+    `FOREARM_SHARE` of the arm past its origin: Unitree H1's elbow link); None for a hand link."""
+    inertial = link.find("inertial")
+    if inertial is None:
+        return None
+    centre = origin_pose(inertial)[:3, 3]
+    if np.linalg.norm(centre) <= FOREARM_SHARE * reach:
+        return None
+    x, y, z = (round(float(v), 4) for v in 2 * centre)
+    return x, y, z
 
 
 def _side_in_name(name: str) -> str | None:

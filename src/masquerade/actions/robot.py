@@ -17,6 +17,7 @@ import itertools
 import math
 import os
 import warnings
+from dataclasses import replace
 from functools import cached_property
 from pathlib import Path
 from typing import Any
@@ -25,7 +26,7 @@ import numpy as np
 
 from masquerade.actions.commands import JointSpec
 from masquerade.actions.robot_config import RobotConfig
-from masquerade.actions.urdf import prepared_urdf, with_screen
+from masquerade.actions.urdf import prepared_urdf, with_points, with_screen
 from masquerade.errors import require_extra
 from masquerade.io import InputError, atomic_write_text, load_model
 
@@ -41,6 +42,11 @@ def robot_config_path(name_or_path: str | Path) -> Path:
     from masquerade.actions.robot_names import named_robot_config
 
     return named_robot_config(text)
+
+
+def hand_point(side: str) -> str:
+    """The link a config's `hand_points` adds for a hand."""
+    return f"masquerade_{side}_hand"
 
 
 def load_robot(name_or_path: str | Path = DEFAULT_ROBOT) -> RobotModel:
@@ -76,6 +82,14 @@ class RobotModel:
                 base_yaw=base_yaw,
                 follow_up_axis=config.follow_up_axis,
             )
+            points = {
+                hand_point(side): (config.hands.get(side, ""), xyz)
+                for side, xyz in config.hand_points.items()
+            }
+            if points:
+                self.prepared = replace(
+                    self.prepared, text=with_points(self.prepared.text, points), changed=True
+                )
             self.urdf = yourdfpy.URDF.load(
                 io.StringIO(self.prepared.text), build_scene_graph=True, load_meshes=False
             )
@@ -111,7 +125,14 @@ class RobotModel:
         self.head = config.head
         self.torso = config.torso
         self.face_screen = config.face_screen
-        self.hands = dict(config.hands)
+        for side in config.hand_points:
+            if side not in config.hands:
+                raise InputError(f"{where}: hand_points.{side}: no hand on that side")
+        # a hand given as a point of its link is the shapeless link fixed there
+        self.hands = {
+            side: hand_point(side) if side in config.hand_points else link
+            for side, link in config.hands.items()
+        }
         rest = np.zeros(len(self.joints))
         for name, value in config.rest_pose.items():
             index = self.joint_names.index(self._known_joint(name, f"{where}: rest_pose"))

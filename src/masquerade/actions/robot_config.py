@@ -104,6 +104,11 @@ class RobotConfig(BaseModel):
     hands: dict[Literal["left", "right"], str] = Field(
         default_factory=dict, description="Hand links by side: left, right."
     )
+    hand_points: dict[Literal["left", "right"], tuple[float, float, float]] = Field(
+        default_factory=dict,
+        description="Where a hand is in its hand link's frame (m), when that link's origin is not at the "
+        "hand: an arm that ends in its forearm (Unitree H1's elbow link) has its origin at the elbow.",
+    )
     front: float = Field(
         0.0,
         description="Yaw of the body's front in the URDF's base frame (rad): 0 when the base frame follows "

@@ -25,7 +25,7 @@ import math
 import os
 import re
 import xml.etree.ElementTree as ET
-from collections.abc import Iterable, Mapping
+from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -297,6 +297,22 @@ def prepared_urdf(
         changed = True
     changed = changed or bool(approximated)
     return PreparedUrdf(ET.tostring(root, encoding="unicode"), tuple(approximated), turned, changed)
+
+
+def with_points(text: str, points: Mapping[str, tuple[str, Sequence[float]]]) -> str:
+    """The URDF with a shapeless link fixed at each point: name → (parent link, xyz in its frame); a
+    parent that is no link is left for the caller's check to name."""
+    root = ET.fromstring(text)
+    links = {link.get("name") for link in root.findall("link")}
+    for name, (parent, xyz) in points.items():
+        if parent not in links:
+            continue
+        ET.SubElement(root, "link", name=name)
+        joint = ET.SubElement(root, "joint", name=f"{name}_joint", type="fixed")
+        ET.SubElement(joint, "parent", link=parent)
+        ET.SubElement(joint, "child", link=name)
+        ET.SubElement(joint, "origin", xyz=" ".join(f"{v:.9g}" for v in xyz))
+    return ET.tostring(root, encoding="unicode")
 
 
 def with_screen(text: str, head: str, pose: np.ndarray) -> str:
