@@ -19,7 +19,7 @@ from masquerade.actions.clips import Clip
 from masquerade.actions.library import ActionLibrary, sampled_collisions
 from masquerade.actions.robot import RobotModel
 from masquerade.actions.stage import AT_ONCE
-from masquerade.actions.transitions import Route, RoutePlanner, Transition, route_collisions, steps
+from masquerade.actions.transitions import Route, RoutePlanner, Transition, route_collisions
 
 TOLERANCE = 1e-6  # relative slack for floating-point rounding at a limit
 
@@ -111,8 +111,7 @@ def check_library(library: ActionLibrary, control_rate: float = 100.0) -> CheckR
                         continue
                     began = time.perf_counter()  # the stage searches as a motion is chosen: its cost
                     planning = planner.planning(start, library.clip(target, index).state(0.0), (clip, second))
-                    planning.advance(steps(AT_ONCE))
-                    deferred += not planning.done
+                    deferred += not planning.found_within(AT_ONCE)
                     transition = planning.finish()
                     plan_seconds.append(time.perf_counter() - began)
                     transitions += 1

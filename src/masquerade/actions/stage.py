@@ -20,7 +20,7 @@ from masquerade.actions.commands import FaceCommand
 from masquerade.actions.faces import face_command
 from masquerade.actions.library import ActionLibrary
 from masquerade.actions.player import ActionPlayer
-from masquerade.actions.transitions import Planning, State, steps
+from masquerade.actions.transitions import Planning, State
 from masquerade.behavior.engine import Decision
 from masquerade.errors import PlanningError
 
@@ -93,13 +93,16 @@ class Actions:
         start = t + 1.0 / self.control_rate
         yaw = self.library.nearest_variant(heading)
         self._pending = None
-        planning = self.player.planning(start, motion, yaw)
-        planning.advance(steps(AT_ONCE))
-        if planning.done or self.plan_lead <= 0.0:
-            return self._start(_Pending(start, motion, yaw, planning))
+        now = self._searched_from(start, motion, yaw)
+        if now.planning.found_within(AT_ONCE) or self.plan_lead <= 0.0:
+            return self._start(now)
         later = max(math.ceil((t + self.plan_lead) * self.control_rate - 1e-6) / self.control_rate, start)
-        self._pending = _Pending(later, motion, yaw, self.player.planning(later, motion, yaw))
+        self._pending = self._searched_from(later, motion, yaw)
         return Outcome()
+
+    def _searched_from(self, t: float, motion: str, yaw: int) -> _Pending:
+        """`motion` to start at t, its way searched for from the command the player has for t."""
+        return _Pending(t, motion, yaw, self.player.planning(t, motion, yaw))
 
     def due(self, t: float) -> Outcome:
         """Before the command for t: the motion chosen to start at t starts (its search finished now
@@ -141,9 +144,8 @@ class Actions:
         duration = self.player.replan(t, start)
         pending = self._pending
         if pending is not None:
-            at = max(pending.t, t + 1.0 / self.control_rate)
-            self._pending = _Pending(
-                at, pending.motion, pending.yaw, self.player.planning(at, pending.motion, pending.yaw)
+            self._pending = self._searched_from(
+                max(pending.t, t + 1.0 / self.control_rate), pending.motion, pending.yaw
             )
         return duration
 

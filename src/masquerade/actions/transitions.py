@@ -239,6 +239,11 @@ class Planning:
     def done(self) -> bool:
         return self._route is not None
 
+    def found_within(self, count: int) -> bool:
+        """Whether `count` more steps find the route."""
+        self.advance(steps(count))
+        return self.done
+
     def finish(self) -> Route:
         """The route, searched to the end now if it is not yet found."""
         self.advance(lambda: True)
