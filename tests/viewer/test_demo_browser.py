@@ -52,6 +52,10 @@ pytestmark = pytest.mark.slow
 # `--seconds` counts the simulated clock; the browser test stops the demo with Ctrl-C before its end.
 PERSONA, SECONDS, SPEED = "introverted-cooperative", 600, 1.0
 START_TIMEOUT = 60.0
+# The café loops every 120 s, and the book holds long enough to be read in three stretches of it
+# (58-70, 89-94 and 112-120 s): a slow browser that starts reading the screen late in one loop has the
+# next one (with 90 s, a loaded CI machine saw only nods).
+FACES_TIMEOUT = 150.0
 # How far (mean stroke difference, 0-1) a screen seen clearly is from the face it shows.
 CLEAR = 0.075
 SAMPLES = 3  # screenshots read per face the panel names
@@ -189,7 +193,7 @@ def test_the_demo_shows_the_robot_a_visitor_and_changing_faces_then_ends(
     page.goto(close_up(demo.url, robot.screen))
     page.add_style_tag(content=HIDE_NOTICES)
     recognised: dict[str, list[str]] = {}
-    deadline = time.monotonic() + DRAW_TIMEOUT
+    deadline = time.monotonic() + FACES_TIMEOUT
     shots = 0
     while len(recognised) < 2:
         assert time.monotonic() < deadline, f"faces recognised on the screen: {recognised} (see face-*.png)"
