@@ -93,12 +93,16 @@ def test_pepper_brings_its_hands_to_its_face(configs: dict[str, Path]) -> None:
 
 
 def test_approximated_shapes_follow_the_body(configs: dict[str, Path]) -> None:
-    """A link between two joints at one place has no shape; a torso has the box of its inertia,
-    which holds its centre of mass and leaves the joints of the arms and the head outside."""
+    """A link between two joints at one place has no shape, nor has one of a placeholder's mass; a
+    torso has the box of its inertia, which holds its centre of mass and leaves the joints of the arms
+    and the head outside."""
     robot = load_robot(configs["nao"])
     root = ET.fromstring(robot.prepared.text)
     links = {link.get("name"): link for link in root.findall("link")}
     assert links["LElbow"].find("collision") is None and links["LShoulder"].find("collision") is None
+    # a finger of 2 mg is a placeholder: it had been a 4 cm box (longer than the finger) by the face
+    assert links["LFinger13_link"].find("collision") is None
+    assert links["l_wrist"].find("collision/geometry/box") is not None  # the hand's box covers them
     torso = links["torso"].find("collision")
     assert torso is not None and torso.find("geometry/box") is not None
     size = np.array([float(v) for v in torso.find("geometry/box").get("size").split()])  # type: ignore[union-attr]

@@ -33,6 +33,9 @@ import numpy as np
 
 APPROXIMATE_RADIUS = (0.02, 0.05)  # m: a missing mesh becomes a cylinder this thick, by link length
 AT_ONE_PLACE = 0.005  # m: a link whose child joints are this near its own joint is only between them
+# kg: no part of a robot weighs this little; a link given such a mass (qibullet's NAO and Romeo
+# fingers, 2 mg each; TIAGo's antennas, 1 mg) is a frame or a placeholder, left unmodelled
+PLACEHOLDER_MASS = 1e-5
 VIRTUAL_SCREEN = (0.01, 0.16, 0.12)  # m: depth, width, height of the face screen drawn at the head
 VIRTUAL_SCREEN_LINK = "face_screen"
 # COLLADA's axis conventions turned to Z_UP (right +x, up +z, in -y), as columns: file axes → z-up axes
@@ -157,6 +160,8 @@ def _approximate(link: ET.Element, element: ET.Element, children: list[tuple[np.
 
     A link between two joints at one place (an elbow's yaw and roll) gets no shape: links on either
     side are then adjacent, as MoveIt connects them, and not flagged touching wherever the arm bends.
+    Nor does a link of a placeholder's mass: NAO's fingers, 1.4 cm long, became 4 cm boxes that held
+    its hands off its face and chest (its hand's own box covers them).
     A link that branches (a torso carrying a head and arms) gets the box of its inertia, as MuJoCo
     draws it, when that is physical and at most twice the link's reach: a cylinder to one child
     would leave the rest of the chest empty. Any other becomes a cylinder towards its farthest child
@@ -166,7 +171,7 @@ def _approximate(link: ET.Element, element: ET.Element, children: list[tuple[np.
     length = float(np.linalg.norm(far))
     radius = min(max(0.12 * length, APPROXIMATE_RADIUS[0]), APPROXIMATE_RADIUS[1])
     moving = sum(turns for _, turns in children)
-    if moving and length <= AT_ONE_PLACE:
+    if (moving and length <= AT_ONE_PLACE) or 0 < _mass(link) <= PLACEHOLDER_MASS:
         link.remove(element)
         return
     geometry = element.find("geometry")
@@ -193,17 +198,25 @@ def _approximate(link: ET.Element, element: ET.Element, children: list[tuple[np.
     _set_origin(element, pose)
 
 
+def _mass(link: ET.Element) -> float:
+    """The link's mass in kg, 0 when the URDF gives none (or none that reads)."""
+    mass = link.find("inertial/mass")
+    try:
+        return float(mass.get("value", 0)) if mass is not None else 0.0
+    except ValueError:
+        return 0.0
+
+
 def _inertia_box(link: ET.Element) -> tuple[np.ndarray, np.ndarray] | None:
     """The uniform box with the link's mass and inertia (size, pose in the link), or None when the
     inertial is missing or not physical (principal moments breaking the triangle inequality)."""
     inertial = link.find("inertial")
     if inertial is None:
         return None
-    mass, inertia = inertial.find("mass"), inertial.find("inertia")
-    if mass is None or inertia is None:
+    inertia, m = inertial.find("inertia"), _mass(link)
+    if inertia is None:
         return None
     try:
-        m = float(mass.get("value", 0))
         i = {key: float(inertia.get(key, 0)) for key in ("ixx", "ixy", "ixz", "iyy", "iyz", "izz")}
     except ValueError:
         return None
