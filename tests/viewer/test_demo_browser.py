@@ -26,7 +26,6 @@ import numpy as np
 import pytest
 import yourdfpy
 from browser_helpers import (
-    DRAW_TIMEOUT,
     close_up,
     face_signature,
     ink,
