@@ -515,14 +515,14 @@ def test_meshes_sit_on_their_links_whichever_up_axis_their_files_name(configs: d
     thighs then hang down from its hips, left and right alike, and TIAGo's torso stands upright."""
     icub, tiago = load_robot(configs["icub"]), load_robot(configs["tiago"])
     assert icub.config.follow_up_axis and not tiago.config.follow_up_axis
-    boxes = {link: corners for link, corners in icub._shape_corners(icub.rest_pose)}
+    boxes = {link: corners for link, corners in icub.shape_corners(icub.rest_pose)}
     for side in ("l", "r"):
         hip = icub.link_pose(icub.rest_pose, f"{side}_upper_leg")[:3, 3]
         thigh = boxes[f"{side}_upper_leg"]
         assert thigh[:, 2].max() < hip[2] + 0.02 and thigh[:, 2].min() < hip[2] - 0.15
         assert np.linalg.norm((thigh.min(axis=0) + thigh.max(axis=0))[:2] / 2 - hip[:2]) < 0.05
     torso = next(
-        corners for link, corners in tiago._shape_corners(tiago.rest_pose) if link == "torso_lift_link"
+        corners for link, corners in tiago.shape_corners(tiago.rest_pose) if link == "torso_lift_link"
     )
     assert np.ptp(torso[:, 2]) > np.ptp(torso[:, 1])
 

@@ -85,11 +85,24 @@ def test_thirteen_motions_in_seven_variants_within_limits_and_collision_free(
     assert variant_problems(lib) == []
 
 
-def test_pepper_brings_its_hands_to_its_face(configs: dict[str, Path]) -> None:
+def test_pepper_reads_every_motion(configs: dict[str, Path]) -> None:
     """With the elbow's two joints at one place, the approximated upper arm and forearm touched as
-    soon as the elbow bent, and the torso's one cylinder ran into the left shoulder: neither now."""
+    soon as the elbow bent, and the torso's one cylinder ran into the left shoulder. Its torso reaches
+    0.46 arm lengths ahead of its shoulders: folded at a person's depth, its forearms were in it, and
+    swung straight across from beside its hips, its hands ran into its legs."""
     lib = library(configs, "pepper")
-    assert [m for m in ("cry", "hide_away", "read_book") if not _reads_as(m, Reading(lib, m))] == []
+    assert [m for m in lib.motion_names if not _reads_as(m, Reading(lib, m))] == []
+
+
+def test_nao_folds_its_thick_arms_apart(configs: dict[str, Path]) -> None:
+    """NAO's hands are a fifth of its arm length thick: crossed at a person's spacing, its forearms
+    touched, and a crossed hand only came forward to clear; crossed hands now part in height. Its
+    elbow folds 88.5° at most (its hand comes no nearer its shoulder than 0.6 arm lengths), and its
+    hands brought before its face touch each other and the head: the motions to the face and the
+    beckoning curl do not all read yet, and only those may not."""
+    lib = library(configs, "nao")
+    unread = {m for m in lib.motion_names if not _reads_as(m, Reading(lib, m))}
+    assert "cross_arms" not in unread and unread <= {"cry", "hide_away", "teasing", "attract_closer"}
 
 
 def test_approximated_shapes_follow_the_body(configs: dict[str, Path]) -> None:

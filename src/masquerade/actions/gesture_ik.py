@@ -72,17 +72,21 @@ def _softened(targets: dict[str, Any], share: float) -> dict[str, Any]:
     return found
 
 
-def _moved(targets: dict[str, Any], forward: float, out: float) -> dict[str, Any]:
-    """The targets with each hand moved `forward` (arm lengths) and, unless it reaches across the
-    midline, `out` to its side (half shoulder widths)."""
-    return {
-        name: replace(
-            value, forward=value.forward + forward, across=value.across + (out if _spreads(value) else 0.0)
-        )
-        if isinstance(value, Hand)
-        else value
-        for name, value in targets.items()
-    }
+def _moved(targets: dict[str, Any], forward: float, out: float, height: float = 0.0) -> dict[str, Any]:
+    """The targets with each hand moved `forward` (arm lengths) and `out` to its side (half shoulder
+    widths); hands reaching across the midline part in height instead, the higher up and the lower
+    down by `out` × `height` (arm lengths per half shoulder width), and stay crossed: a robot whose
+    hands are thick for its reach (NAO's are a fifth of an arm length) folds its arms further apart."""
+    crossing = [value.up for value in targets.values() if isinstance(value, Hand) and not _spreads(value)]
+    middle = sum(crossing) / 2 if len(crossing) == 2 else None
+
+    def part(hand: Hand) -> Hand:
+        if _spreads(hand):
+            return replace(hand, forward=hand.forward + forward, across=hand.across + out)
+        up = hand.up if middle is None else hand.up + math.copysign(out * height, hand.up - middle)
+        return replace(hand, forward=hand.forward + forward, up=up)
+
+    return {name: part(value) if isinstance(value, Hand) else value for name, value in targets.items()}
 
 
 def _spreads(hand: Hand) -> bool:
@@ -305,19 +309,25 @@ class GestureSolver:
             clear = (q, NO_MOVE)
         reaches = self._miss(targets, first) + REACHED * self.body.arm_length
         half_width = self.body.shoulder_width / 2
-        # hands spread apart, but a hand across the body's midline only comes forward (moved out, an
-        # arm across the chest would no longer cross it)
-        spreading = any(isinstance(value, Hand) and _spreads(value) for value in targets.values())
+        # hands spread apart, or crossed hands part in height; a lone hand across the body's midline
+        # only comes forward (moved out, an arm across the chest would no longer cross it)
+        hands = [value for value in targets.values() if isinstance(value, Hand)]
+        parting = len(hands) == 2 or any(_spreads(hand) for hand in hands)
+        height = half_width / self.body.arm_length
         moves = sorted(
-            (m for m in CLEARING_MOVES if spreading or m[1] == 0.0),
+            (m for m in CLEARING_MOVES if parting or m[1] == 0.0),
             key=lambda m: math.hypot(m[0] * self.body.arm_length, m[1] * half_width),
         )
         for way in elbows:
             for move in dict.fromkeys([tried_first, *moves]):
-                moved = _moved(targets, *move)
+                moved = _moved(targets, *move, height)
                 q = self._descend(self._tasks(moved, way), first)
-                if self._miss(moved, q) > reaches:
-                    continue  # stuck on the way: not where the move sends the hands
+                miss = self._miss(moved, q)
+                if miss > reaches and miss > (self._miss(moved, first) + reaches) / 2:
+                    # stuck on the way: neither as near the moved targets as the first pose is to its
+                    # own, nor half way from the first pose to them (where they lie out of reach,
+                    # as NAO's folded arms' do, every move leaves the hands further from them)
+                    continue
                 if not self.robot.collisions(self.full(q)):
                     if self._clear_way(start, q):
                         return q, move
@@ -338,13 +348,20 @@ class GestureSolver:
     def _via(self, targets: dict[str, Any], start: np.ndarray, end: np.ndarray) -> np.ndarray | None:
         """A pose to pass on the way from `start` to `end` when the straight way touches the body, clear
         with a clear way in and out: the hands' targets moved forward (the hands come round the body),
-        else one hand there first (an arm folds over the other); or None."""
+        else one hand there first (an arm folds over the other), else the hands that cross the midline
+        on their own side (arms lifted before they fold: Pepper's hands, swung straight across from
+        beside its hips, ran into its legs); or None."""
         hands = [name for name, value in targets.items() if isinstance(value, Hand)]
         if not hands or self._clear_way(start, end):
             return None
         tries = [(_moved(targets, VIA_FORWARD, 0.0), (start + end) / 2)]
         if len(hands) == 2:
             tries += [({n: v for n, v in targets.items() if n != later}, start) for later in reversed(hands)]
+        if not all(_spreads(targets[name]) for name in hands):
+            own_side = {
+                n: replace(v, across=max(v.across, 1.0)) if n in hands else v for n, v in targets.items()
+            }
+            tries.append((own_side, start))
         for passing, begin in tries:
             via = self._descend(self._tasks(passing, "in front"), begin)
             if (

@@ -2,11 +2,12 @@
 
 Each motion is described once, as keyframes of where the hands go, where the head looks and how far
 the torso leans, and when. Hand targets are relative to the robot's own body: `forward` and `up` in
-arm lengths from the shoulder (or the head), `across` in half shoulder widths from the body's midline
-towards the hand's own side (1: in line with its shoulder, 0: on the midline, below 0: across it).
-The gaze is (down, left) in radians from the head's rest orientation, in the base frame; the lean
-turns the torso forward from its rest. `main` is the right hand when the robot has one, `other` the
-opposite hand; a robot with one arm makes the main hand's part of every motion.
+arm lengths from the shoulder (or from the chest's front level with it, or from the head), `across`
+in half shoulder widths from the body's midline towards the hand's own side (1: in line with its
+shoulder, 0: on the midline, below 0: across it). The gaze is (down, left) in radians from the
+head's rest orientation, in the base frame; the lean turns the torso forward from its rest. `main`
+is the right hand when the robot has one, `other` the opposite hand; a robot with one arm makes the
+main hand's part of every motion.
 
 `actions.gesture_ik` solves them for a robot.
 """
@@ -22,7 +23,8 @@ import numpy as np
 
 from masquerade.actions.robot import RobotModel
 
-Anchor = Literal["shoulder", "head"]
+Anchor = Literal["shoulder", "chest", "head"]
+PERSON_CHEST = 0.15  # arm lengths: how far a person's chest reaches ahead of the shoulder joints
 
 
 @dataclass(frozen=True)
@@ -111,7 +113,12 @@ GESTURES: tuple[Gesture, ...] = (
         "cross_arms",
         (
             Key(0.0, rest=True),
-            Key(1.2, main=Hand(0.35, -0.2, -0.3), other=Hand(0.3, -0.2, -0.5), gaze=(-0.15, 0.0)),
+            Key(
+                1.2,
+                main=Hand(0.2, -0.2, -0.3, "chest"),
+                other=Hand(0.15, -0.2, -0.5, "chest"),
+                gaze=(-0.15, 0.0),
+            ),
             Key(3.5),
             Key(4.8, rest=True),
         ),
@@ -227,6 +234,7 @@ class Body:
     shoulder_width: float
     midline: float  # y of the body's midline
     head: np.ndarray
+    chest: float  # m: how far the torso's front reaches ahead of the shoulders, at least a person's
     front: np.ndarray  # 3×3: front frame → base frame
 
 
@@ -270,7 +278,22 @@ def measure_body(robot: RobotModel) -> Body:
     else:
         width = 2 * abs(float(next(iter(shoulders.values()))[1]) - midline)
     arm = float(np.mean(lengths))
-    return Body(shoulders, arm, max(width, 0.25 * arm), midline, head, front)
+    return Body(shoulders, arm, max(width, 0.25 * arm), midline, head, _chest(robot, shoulders, arm), front)
+
+
+def _chest(robot: RobotModel, shoulders: Mapping[Any, np.ndarray], arm: float) -> float:
+    """How far ahead of the shoulders the torso's front reaches (m): the collision shapes at rest of
+    the torso and the links fixed to it, at least a person's (PR2's torso lies behind its shoulders).
+    Forearms folded across a deep chest (Pepper's reaches 0.46 arm lengths ahead of its shoulders)
+    must come further forward."""
+    ahead = float(np.mean([s[0] for s in shoulders.values()]))
+    chest = PERSON_CHEST * arm
+    if robot.torso is not None:
+        torso, front = robot.rigid_links(robot.torso), rotation(0.0, robot.config.front)
+        for link, corners in robot.shape_corners(robot.rest_pose):
+            if link in torso:
+                chest = max(chest, float((corners @ front)[:, 0].max()) - ahead)
+    return chest
 
 
 def hand_roles(robot: RobotModel) -> dict[str, Literal["left", "right"]]:
@@ -286,10 +309,11 @@ def hand_roles(robot: RobotModel) -> dict[str, Literal["left", "right"]]:
 def hand_target(body: Body, side: str, hand: Hand) -> np.ndarray:
     """A hand target in the base frame."""
     sign = 1.0 if side == "left" else -1.0
-    origin = body.shoulders[side] if hand.anchor == "shoulder" else body.head
+    origin = body.head if hand.anchor == "head" else body.shoulders[side]
+    ahead = body.chest if hand.anchor == "chest" else 0.0
     return body.front @ np.array(
         [
-            origin[0] + hand.forward * body.arm_length,
+            origin[0] + ahead + hand.forward * body.arm_length,
             body.midline + sign * hand.across * body.shoulder_width / 2,
             origin[2] + hand.up * body.arm_length,
         ]

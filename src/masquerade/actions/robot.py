@@ -191,7 +191,7 @@ class RobotModel:
         target[:3, 3] = self.head_centre() + target[:3, 0] * (self.head_radius() + 0.01)
         return np.linalg.inv(head) @ target
 
-    def _shape_corners(self, q: np.ndarray) -> list[tuple[str, np.ndarray]]:
+    def shape_corners(self, q: np.ndarray) -> list[tuple[str, np.ndarray]]:
         """(link, 8×3 corners of the bounding box in the base frame) of every collision shape."""
         pinocchio, model, data, geometry, geometry_data, _ = self._pinocchio
         pinocchio.updateGeometryPlacements(model, data, geometry, geometry_data, self._configuration(q))
@@ -205,15 +205,20 @@ class RobotModel:
             found.append((self._link_of(shape.name), world))
         return found
 
+    def rigid_links(self, link: str) -> frozenset[str]:
+        """The link and the links fixed below it (cameras, a face plate, covers)."""
+        found, stack = set(), [link]
+        while stack:
+            found.add(link := stack.pop())
+            stack += [j.child for j in self.urdf.robot.joints if j.parent == link and j.type == "fixed"]
+        return frozenset(found)
+
     @cached_property
     def _head_corners(self) -> np.ndarray:
         """(K, 3) bounding-box corners at rest (base frame) of the collision shapes of the head link and
         the links fixed below it (cameras, a face plate)."""
-        head, stack = set(), [self.head]
-        while stack:
-            head.add(link := stack.pop())
-            stack += [j.child for j in self.urdf.robot.joints if j.parent == link and j.type == "fixed"]
-        boxes = [world for link, world in self._shape_corners(self.rest_pose) if link in head]
+        head = self.rigid_links(self.head)
+        boxes = [world for link, world in self.shape_corners(self.rest_pose) if link in head]
         return np.concatenate(boxes) if boxes else np.empty((0, 3))
 
     def head_centre(self) -> np.ndarray:
@@ -233,7 +238,7 @@ class RobotModel:
     def lowest_point(self, q: np.ndarray) -> float:
         """The lowest z of the robot's collision shapes (bounding boxes; its links' origins when it has
         none) in the base frame (m): where the floor is, for a robot standing at q."""
-        corners = [world for _, world in self._shape_corners(q)]
+        corners = [world for _, world in self.shape_corners(q)]
         if not corners:
             corners = [self.link_positions(q, link.name) for link in self.urdf.robot.links]
         return min(float(points[:, 2].min()) for points in corners)
