@@ -15,6 +15,7 @@ from masquerade.actions.gestures import Hand, hand_target, measure_body
 from masquerade.actions.library import ActionLibrary, load_library
 from masquerade.actions.robot import load_robot
 from masquerade.actions.robot_names import QIBULLET, named_robots, qibullet_robots_folder
+from masquerade.actions.transitions import ClipStretch, RoutePlanner, route_collisions
 from masquerade.actions.urdf import origin_pose
 
 from .conftest import run_cli
@@ -92,6 +93,28 @@ def test_pepper_reads_every_motion(configs: dict[str, Path]) -> None:
     swung straight across from beside its hips, its hands ran into its legs."""
     lib = library(configs, "pepper")
     assert [m for m in lib.motion_names if not _reads_as(m, Reading(lib, m))] == []
+
+
+def test_a_way_found_clear_is_clear_on_the_samples_the_check_takes(configs: dict[str, Path]) -> None:
+    """Out of Pepper's folded arms, some ways leave from a later keyframe of the fold: the onward
+    way had been checked on its own samples, and whole, sampled at other instants, its fingers
+    grazed its legs (actions check counted 14 such ways as collisions)."""
+    lib = library(configs, "pepper")
+    planner = RoutePlanner(lib.robot)
+    stretched = 0
+    for index in range(len(lib.yaw_offsets)):
+        clip = lib.clip("cross_arms", index)
+        for second in range(int(clip.duration) + 1):
+            for target in lib.motion_names:
+                if target == "cross_arms":
+                    continue
+                route = planner.plan(
+                    clip.state(float(second)), lib.clip(target, index).state(0.0), (clip, second)
+                )
+                stretched += isinstance(route.legs[0], ClipStretch)
+                if route.touching is None:
+                    assert route_collisions(lib.robot, route) == [], (second, target, index)
+    assert stretched > 0  # the case is there
 
 
 def test_nao_folds_its_thick_arms_apart(configs: dict[str, Path]) -> None:

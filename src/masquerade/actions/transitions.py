@@ -293,7 +293,11 @@ class RoutePlanner:
         for stop in later:
             onward = yield from self._clear_way(clip.state(float(stop)), target)
             if onward.touching is None:
-                return Route((ClipStretch(clip, at, float(stop) - at), *onward.legs))
+                # checked again whole, on its own samples: after the stretch the onward way is
+                # sampled at other instants, between which Pepper's fingers had grazed its legs
+                stretched = Route((ClipStretch(clip, at, float(stop) - at), *onward.legs))
+                if (yield from _first_touch(self.robot, stretched)) is None:
+                    return stretched
         return route
 
     def _clear_way(self, start: State, target: State) -> Search[Route]:
