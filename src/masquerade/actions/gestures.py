@@ -283,7 +283,7 @@ def measure_body(robot: RobotModel) -> Body:
 
 def _chest(robot: RobotModel, shoulders: Mapping[Any, np.ndarray], arm: float) -> float:
     """How far ahead of the shoulders the torso's front reaches (m): the collision shapes at rest of
-    the torso and the links fixed to it, at least a person's (PR2's torso lies behind its shoulders).
+    the torso and the links fixed to it, at least a person's (Talos's and TIAGo's reach less far).
     Forearms folded across a deep chest (Pepper's reaches 0.46 arm lengths ahead of its shoulders)
     must come further forward."""
     ahead = float(np.mean([s[0] for s in shoulders.values()]))
