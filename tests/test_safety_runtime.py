@@ -8,6 +8,7 @@ timeout, and the loop ends at rest even while the read never returns."""
 
 from __future__ import annotations
 
+import gc
 import logging
 import math
 import threading
@@ -158,6 +159,19 @@ def test_a_failing_source_brings_the_robot_to_rest_then_reports_one_error(librar
     assert not any(last.velocities) and robot.guard.limited == robot.guard.rejected == 0
     assert any(isinstance(e, WarningEvent) and "robot to its rest pose" in e.message for e in events)
     assert speed_ratio(robot.arrivals, robot.joints) <= 1.1
+
+
+def test_the_loop_runs_with_the_library_out_of_the_collectors_scans(library) -> None:
+    """A full collection over the objects alive at the start (the library, the model) can hold the
+    loop; frozen, they are not scanned while it runs, and are again once it returns."""
+    runtime, robot, _ = session(library, block=0.0)
+    frozen: list[int] = []
+    forward = robot._forward
+    robot._forward = lambda command: (frozen.append(gc.get_freeze_count()), forward(command))  # type: ignore[method-assign]
+    before = gc.get_freeze_count()
+    with pytest.raises(SourceError):
+        runtime.run(4.0)
+    assert min(frozen) > before + 10_000 and gc.get_freeze_count() == before
 
 
 def test_no_control_changes_the_clock_of_a_real_robot(library) -> None:

@@ -13,6 +13,7 @@ viewer, the event log and the metrics.
 
 from __future__ import annotations
 
+import gc
 import math
 import random
 import time
@@ -252,7 +253,19 @@ class Runtime:
         When the source ends, the watchdog takes the robot to rest as it would for an unplugged
         camera; in every case the loop returns once the robot is at rest, within its limits. A
         source that raises is a `SourceError`, raised once the robot is at rest.
+
+        While the loop runs, what was alive at its start (the action library and the robot model,
+        over a hundred thousand objects) is frozen out of the garbage collector's scans: a full
+        collection over three robots' libraries takes 77 ms, long enough to hold the loop (the
+        likely cause of a 0.42 s gap the test suite once saw on a busy machine).
         """
+        gc.freeze()
+        try:
+            return self._loop(seconds)
+        finally:
+            gc.unfreeze()
+
+    def _loop(self, seconds: float | None) -> float:
         rate = self.config.control_rate
         # a source read off the loop is asked every tick: its frame is taken as soon as it is there
         frame_period = 1.0 / (rate if isinstance(self.source, OffLoopSource) else self.source.frame_rate)
