@@ -228,6 +228,11 @@ def _reads_as(motion: str, r: Reading) -> bool:
     raise AssertionError(f"no reading for {motion}")
 
 
+def unread(library: ActionLibrary) -> list[str]:
+    """The motions whose forward kinematics do not read as their name."""
+    return [m for m in library.motion_names if not _reads_as(m, Reading(library, m))]
+
+
 @pytest.mark.parametrize("library", ROBOTS, indirect=True)
 def test_each_motion_reads_as_its_name(library: ActionLibrary) -> None:
     motions = [m for m in library.motion_names if m not in HANDS_AT_BODY]
@@ -446,7 +451,7 @@ def test_a_head_that_cannot_stay_level_goes_with_the_torso(tmp_path: Path) -> No
     assert run_cli(["actions", "init-robot", str(tmp_path / "alex.urdf"), "-o", str(config)]) == 0
     library = load_library(config)
     assert "do not resolve" not in config.read_text()
-    assert [m for m in library.motion_names if not _reads_as(m, Reading(library, m))] == []
+    assert unread(library) == []
 
 
 def test_init_robot_names_collision_meshes_placed_apart_from_their_visuals(
@@ -506,7 +511,7 @@ def test_a_robot_without_a_head_hangs_its_arms_from_its_highest_link(tmp_path: P
     library = load_library(tmp_path / "humanoid.yaml")
     robot = library.robot
     assert robot.head == "torso" and set(robot.hands.values()) == {"l_wrist", "r_wrist"}
-    assert [m for m in library.motion_names if not _reads_as(m, Reading(library, m))] == []
+    assert unread(library) == []
 
 
 def test_meshes_sit_on_their_links_whichever_up_axis_their_files_name(configs: dict[str, Path]) -> None:

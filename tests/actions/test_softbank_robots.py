@@ -19,7 +19,7 @@ from masquerade.actions.transitions import ClipStretch, RoutePlanner, route_coll
 from masquerade.actions.urdf import origin_pose
 
 from .conftest import run_cli
-from .test_any_robot import Reading, _reads_as, variant_problems
+from .test_any_robot import unread, variant_problems
 
 pytestmark = pytest.mark.slow
 
@@ -92,7 +92,7 @@ def test_pepper_reads_every_motion(configs: dict[str, Path]) -> None:
     0.46 arm lengths ahead of its shoulders: folded at a person's depth, its forearms were in it, and
     swung straight across from beside its hips, its hands ran into its legs."""
     lib = library(configs, "pepper")
-    assert [m for m in lib.motion_names if not _reads_as(m, Reading(lib, m))] == []
+    assert unread(lib) == []
 
 
 def test_a_way_found_clear_is_clear_on_the_samples_the_check_takes(configs: dict[str, Path]) -> None:
@@ -124,8 +124,8 @@ def test_nao_folds_its_thick_arms_apart(configs: dict[str, Path]) -> None:
     hands brought before its face touch each other and the head: the motions to the face and the
     beckoning curl do not all read yet, and only those may not."""
     lib = library(configs, "nao")
-    unread = {m for m in lib.motion_names if not _reads_as(m, Reading(lib, m))}
-    assert "cross_arms" not in unread and unread <= {"cry", "hide_away", "teasing", "attract_closer"}
+    missed = set(unread(lib))
+    assert "cross_arms" not in missed and missed <= {"cry", "hide_away", "teasing", "attract_closer"}
 
 
 def test_approximated_shapes_follow_the_body(configs: dict[str, Path]) -> None:

@@ -318,24 +318,27 @@ def with_points(text: str, points: Mapping[str, tuple[str, Sequence[float]]]) ->
     root = ET.fromstring(text)
     links = {link.get("name") for link in root.findall("link")}
     for name, (parent, xyz) in points.items():
-        if parent not in links:
-            continue
-        ET.SubElement(root, "link", name=name)
-        joint = ET.SubElement(root, "joint", name=f"{name}_joint", type="fixed")
-        ET.SubElement(joint, "parent", link=parent)
-        ET.SubElement(joint, "child", link=name)
-        ET.SubElement(joint, "origin", xyz=" ".join(f"{v:.9g}" for v in xyz))
+        if parent in links:
+            pose = np.eye(4)
+            pose[:3, 3] = xyz
+            _fix_link(root, name, parent, pose)
     return ET.tostring(root, encoding="unicode")
 
 
 def with_screen(text: str, head: str, pose: np.ndarray) -> str:
     """The URDF with a visual-only `face_screen` box fixed to the head at `pose` (4×4, head frame)."""
     root = ET.fromstring(text)
-    link = ET.SubElement(root, "link", name=VIRTUAL_SCREEN_LINK)
+    link = _fix_link(root, VIRTUAL_SCREEN_LINK, head, pose)
     geometry = ET.SubElement(ET.SubElement(link, "visual"), "geometry")
     ET.SubElement(geometry, "box", size=" ".join(f"{v:g}" for v in VIRTUAL_SCREEN))
-    joint = ET.SubElement(root, "joint", name=f"{VIRTUAL_SCREEN_LINK}_joint", type="fixed")
-    ET.SubElement(joint, "parent", link=head)
-    ET.SubElement(joint, "child", link=VIRTUAL_SCREEN_LINK)
-    _set_origin(joint, pose)
     return ET.tostring(root, encoding="unicode")
+
+
+def _fix_link(root: ET.Element, name: str, parent: str, pose: np.ndarray) -> ET.Element:
+    """A new link `name` fixed to `parent` at `pose` (4×4, parent frame), by a joint `name`_joint."""
+    link = ET.SubElement(root, "link", name=name)
+    joint = ET.SubElement(root, "joint", name=f"{name}_joint", type="fixed")
+    ET.SubElement(joint, "parent", link=parent)
+    ET.SubElement(joint, "child", link=name)
+    _set_origin(joint, pose)
+    return link
