@@ -35,7 +35,7 @@ from browser_helpers import (
     wait_for,
 )
 from PIL import Image
-from playwright.sync_api import Page
+from playwright.sync_api import Locator, Page
 
 from masquerade.actions.faces import face_shape
 from masquerade.actions.robot import load_robot
@@ -53,14 +53,27 @@ PERSONA, SECONDS, SPEED = "introverted-cooperative", 600, 1.0
 START_TIMEOUT = 60.0
 # The café loops every 120 s, and the book holds long enough to be read in three stretches of it
 # (58-70, 89-94 and 112-120 s): a slow browser that starts reading the screen late in one loop has the
-# next one (with 90 s, a loaded CI machine saw only nods).
-FACES_TIMEOUT = 150.0
+# next two (with 90 and then 150 s, a loaded CI machine saw only nods).
+FACES_TIMEOUT = 240.0
 # How far (mean stroke difference, 0-1) a screen seen clearly is from the face it shows.
 CLEAR = 0.075
 SAMPLES = 3  # screenshots read per face the panel names
 URL = re.compile(r"live view is at (http://\S+)")
 # Chromium's notice that WebGL runs in software covers the top left of the scene in CI.
 HIDE_NOTICES = ".mantine-Notifications-root { display: none !important; }"
+# The faces are read in a quarter of the pixels, with the panel over them hidden (its text is still read):
+# software WebGL draws that 3-4 times faster. Beside four busy processes on 2 cores, a shot and the two
+# reads of the panel took 3-6 s at 1280x800 and 1-2 s at 640x400: too few shots, at the full size, to
+# catch a face held for 5-12 s.
+CLOSE_UP_VIEWPORT = {"width": 640, "height": 400}
+CLOSE_UP_DISTANCE = 0.4
+HIDDEN = "data-hidden-by-test"
+HIDE_PANEL = f"""label => {{
+    let panel = label;
+    for (let node = label; node; node = node.parentElement)
+        if (node.classList.contains("mantine-Paper-root")) panel = node;
+    panel.setAttribute("{HIDDEN}", "");
+}}"""
 
 
 @dataclass(frozen=True, slots=True)
@@ -163,9 +176,14 @@ def recognise(shot: np.ndarray, templates: dict[str, np.ndarray]) -> tuple[str, 
     )
 
 
+def face_text(page: Page) -> Locator:
+    """The panel's `face: NAME EMOJI`."""
+    return page.get_by_text(re.compile(r"^face: ")).first
+
+
 def face_label(page: Page) -> str:
-    """The face the panel names: `face: NAME EMOJI`."""
-    return page.get_by_text(re.compile(r"^face: ")).first.inner_text().split()[1]
+    """The face the panel names (read from the page, whether the panel is shown or not)."""
+    return str(face_text(page).text_content()).split()[1]
 
 
 def test_the_demo_shows_the_robot_a_visitor_and_changing_faces_then_ends(
@@ -189,13 +207,18 @@ def test_the_demo_shows_the_robot_a_visitor_and_changing_faces_then_ends(
         template = face_signature(ink(face_image(face_shape(name))))
         assert template is not None
         templates[name] = template
-    page.goto(close_up(demo.url, robot.screen))
-    page.add_style_tag(content=HIDE_NOTICES)
+    page.set_viewport_size(CLOSE_UP_VIEWPORT)
+    page.goto(close_up(demo.url, robot.screen, CLOSE_UP_DISTANCE))
+    page.add_style_tag(content=HIDE_NOTICES + f"[{HIDDEN}] {{ display: none !important; }}")
+    face_text(page).evaluate(HIDE_PANEL)  # the outermost paper round the face's name: the panel
     recognised: dict[str, list[str]] = {}
     deadline = time.monotonic() + FACES_TIMEOUT
-    shots = 0
+    shots = seen_whole = 0
     while len(recognised) < 2:
-        assert time.monotonic() < deadline, f"faces recognised on the screen: {recognised} (see face-*.png)"
+        assert time.monotonic() < deadline, (
+            f"faces recognised on the screen: {recognised}, in {shots} shots ({seen_whole} with the screen"
+            " seen whole; see face-*.png)"
+        )
         named = face_label(page)
         if len(recognised.get(named, ())) >= SAMPLES:  # wait for the next face: the panel is cheap to read
             time.sleep(0.2)
@@ -205,6 +228,7 @@ def test_the_demo_shows_the_robot_a_visitor_and_changing_faces_then_ends(
         shots += 1
         if not screen_seen_whole(shot, WIDTH / HEIGHT):
             continue
+        seen_whole += 1
         found = recognise(shot, templates)
         if found is not None and found[1] < CLEAR and face_label(page) == named:
             recognised.setdefault(named, []).append(found[0])
