@@ -215,3 +215,35 @@ def test_an_arm_ending_in_its_forearm_has_its_hand_at_the_forearms_far_end(
     (tmp_path / "one.yaml").write_text(config)
     with pytest.raises(InputError, match=r"hand_points\.left: no hand on that side"):
         load_robot(tmp_path / "one.yaml")
+
+
+def test_arms_on_a_shoulder_girdle_are_told_apart_and_measured_from_where_they_part(
+    robot: RobotModel, tmp_path: Path
+) -> None:
+    """ARMAR-4's arms start with a joint each on the spine, at one place: which side an arm is on,
+    and where its shoulder is, are where its joints leave the midline. The default robot on such a
+    girdle keeps both arms and its shoulder width."""
+    from masquerade.actions.gestures import measure_body
+
+    text = robot.urdf_path.read_text()
+    for side, y in (("left", "0.21"), ("right", "-0.21")):
+        mounted = f'<parent link="torso"/>\n    <child link="{side}_shoulder"/>\n    <origin xyz="0 {y} 0.4"'
+        assert mounted in text
+        text = text.replace(
+            mounted,
+            f'<parent link="{side}_girdle"/>\n    <child link="{side}_shoulder"/>\n    <origin xyz="0 {y} 0"',
+        )
+        text = text.replace(
+            "</robot>",
+            f'<link name="{side}_girdle"/>\n<joint name="{side}_girdle_turn" type="revolute">'
+            f'<parent link="torso"/><child link="{side}_girdle"/><origin xyz="0 0 0.4"/><axis xyz="0 0 1"/>'
+            '<limit lower="-0.2" upper="0.2" velocity="1.0" effort="10"/></joint>\n</robot>',
+        )
+    urdf = tmp_path / "girdle.urdf"
+    urdf.write_text(text)
+    assert run_cli(["actions", "init-robot", str(urdf), "-o", str(tmp_path / "girdle.yaml")]) == 0
+    girdled = load_robot(tmp_path / "girdle.yaml")
+    assert girdled.config.hands == robot.config.hands
+    body, default = measure_body(girdled), measure_body(robot)
+    assert body.shoulder_width == pytest.approx(default.shoulder_width, abs=0.01)
+    assert body.arm_length == pytest.approx(default.arm_length, rel=0.05)

@@ -22,6 +22,7 @@ from typing import Any, Literal
 import numpy as np
 
 from masquerade.actions.robot import RobotModel
+from masquerade.actions.urdf import AT_ONE_PLACE
 
 Anchor = Literal["shoulder", "chest", "head"]
 PERSON_CHEST = 0.15  # arm lengths: how far a person's chest reaches ahead of the shoulder joints
@@ -261,15 +262,16 @@ def measure_body(robot: RobotModel) -> Body:
         return front.T @ robot.link_pose(rest, link)[:3, 3]
 
     head = front.T @ robot.head_centre()
-    shoulders, lengths = {}, []
+    arms = {}
     for side, hand in robot.hands.items():
         chain = arm_chain(robot, hand)
-        if not chain:
-            continue
-        points = [at(robot.urdf.joint_map[j].child) for j in chain]
-        points.append(at(hand))
-        shoulders[side] = points[0]
-        lengths.append(sum(float(np.linalg.norm(b - a)) for a, b in itertools.pairwise(points)))
+        if chain:
+            arms[side] = [*(at(robot.urdf.joint_map[j].child) for j in chain), at(hand)]
+    parted = _parting(list(arms.values()))
+    shoulders, lengths = {}, []
+    for side, points in arms.items():
+        shoulders[side] = points[parted]
+        lengths.append(sum(float(np.linalg.norm(b - a)) for a, b in itertools.pairwise(points[parted:])))
     if not shoulders:
         raise ValueError(f"robot {robot.name}: no arm joints between the torso and the hands")
     midline = float(head[1])
@@ -279,6 +281,19 @@ def measure_body(robot: RobotModel) -> Body:
         width = 2 * abs(float(next(iter(shoulders.values()))[1]) - midline)
     arm = float(np.mean(lengths))
     return Body(shoulders, arm, max(width, 0.25 * arm), midline, head, _chest(robot, shoulders, arm), front)
+
+
+def _parting(arms: list[list[np.ndarray]]) -> int:
+    """Where two arms' joints part: 0, unless they start at one place (a shoulder girdle turning both
+    arms about the spine, as ARMAR-4's does), whose shared joints belong to the body, not the arm."""
+    if len(arms) < 2:
+        return 0
+    shared = 0
+    while (
+        shared < min(map(len, arms)) - 1 and np.linalg.norm(arms[0][shared] - arms[1][shared]) < AT_ONE_PLACE
+    ):
+        shared += 1
+    return shared
 
 
 def _chest(robot: RobotModel, shoulders: Mapping[Any, np.ndarray], arm: float) -> float:

@@ -88,8 +88,10 @@ def guess_config(urdf: Path, output: Path) -> Guess:
         raise InputError(f"{urdf}: not a URDF robot with links (a <robot> with <link> elements)")
     try:
         positions, axes = zero_pose_geometry(urdf.read_text(), tree)
-    except ValueError as error:  # pinocchio's parser: "does not contain a valid URDF model"
-        raise InputError(f"{urdf}: pinocchio cannot read it as a URDF: {error}") from None
+    except (
+        ValueError
+    ) as error:  # a vector that is no vector, or pinocchio's "does not contain a valid URDF model"
+        raise InputError(f"{urdf}: not a valid URDF: {error}") from None
     notes: list[str] = []
     misplaced = misplaced_collision_meshes(root)
     if misplaced:
@@ -141,7 +143,17 @@ def guess_config(urdf: Path, output: Path) -> Guess:
     arm_joints: list[str] = []
     held_rolls: list[str] = []  # continuous arm joints: the library moves only joints with limits
     midline = float(positions[head][1])
-    arms = sorted(limbs, key=lambda c: -abs(float(positions[c[0].child][1]) - midline))[:2]
+
+    def lateral(chain: list[UrdfJoint]) -> float:
+        """How far the arm lies to the left of the midline: its links' mean, since a shoulder girdle's
+        first joint can sit on the midline (both of ARMAR-4's arms start at the spine)."""
+        return float(np.mean([positions[joint.child][1] for joint in chain])) - midline
+
+    def outward(chain: list[UrdfJoint]) -> tuple[float, float]:
+        """The two arms are the outermost limbs where they start, or, starting on the midline, where they lie."""
+        return -abs(float(positions[chain[0].child][1]) - midline), -abs(lateral(chain))
+
+    arms = sorted(limbs, key=outward)[:2]
     if len(arms) == 2:  # REP-103 has z up: two arms lie side by side in y, not one above the other
         apart = np.subtract(*(np.mean([positions[j.child] for j in chain], axis=0) for chain in arms))
         if abs(apart[2]) > abs(apart[1]):
@@ -151,7 +163,7 @@ def guess_config(urdf: Path, output: Path) -> Guess:
             )
     # REP-103 puts the left arm at +y; a base frame facing backwards (x to the back) shows as arms
     # named left on the -y side, and the body's front is then -x
-    named = [(_side_in_name(chain[0].name), float(positions[chain[0].child][1]) - midline) for chain in arms]
+    named = [(_side_in_name(chain[0].name), lateral(chain)) for chain in arms]
     backwards = bool(named) and all(side is not None and (side == "left") != (y > 0) for side, y in named)
     if backwards:
         notes.append(
@@ -160,7 +172,7 @@ def guess_config(urdf: Path, output: Path) -> Guess:
     for chain in arms:
         end = chain[-1].child
         hand = next((link for link in tree.fixed_below(end) if HAND.search(link)), end)
-        side = "left" if (positions[chain[0].child][1] > midline) != backwards else "right"
+        side = "left" if (lateral(chain) > 0) != backwards else "right"
         if side in hands:  # two arms on one side of the head: the farther out keeps the side
             continue
         hands[side] = hand
