@@ -75,6 +75,26 @@ def test_bad_config_names_file_and_field(tmp_path: Path) -> None:
         load_robot("no_such_robot")
 
 
+def test_a_vector_that_is_not_three_numbers_is_named_with_its_joint(
+    robot: RobotModel, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    """ARMAR-6's URDF writes `rpy="1.5707963, 1.3089969 1.5707963"`, which urdfdom refuses too: the
+    message names the joint and the value, whether init-robot or the library reads it."""
+    text = robot.urdf_path.read_text()
+    mounted = '<origin xyz="0 0.21 0.4" rpy="0 0 0"/>'
+    assert text.count(mounted) == 1
+    urdf = tmp_path / "comma.urdf"
+    urdf.write_text(text.replace(mounted, '<origin xyz="0 0.21 0.4" rpy="0, 0 0"/>'))
+    assert run_cli(["actions", "init-robot", str(urdf), "-o", str(tmp_path / "comma.yaml")]) == 1
+    message = 'joint "left_shoulder_pitch", <origin rpy>: "0, 0 0" is not three numbers separated by spaces'
+    assert message in capsys.readouterr().err
+    assert not (tmp_path / "comma.yaml").exists()
+    config = tmp_path / "robot.yaml"
+    config.write_text(robot.config_path.read_text().replace("urdf: default.urdf", f"urdf: {urdf}"))
+    with pytest.raises(InputError, match=re.escape(message)):
+        load_robot(config)
+
+
 def test_cli_robot_json(capsys: pytest.CaptureFixture[str]) -> None:
     assert run_cli(["actions", "robot", "--json"]) == 0
     data = json.loads(capsys.readouterr().out)

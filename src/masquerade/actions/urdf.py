@@ -90,7 +90,15 @@ def collada_up_axis(path: Path) -> str:
 
 
 def _vector(text: str | None, default: float = 0.0) -> np.ndarray:
-    return np.array([float(v) for v in text.split()]) if text else np.full(3, default)
+    if not text:
+        return np.full(3, default)
+    try:
+        values = [float(v) for v in text.split()]
+    except ValueError:
+        values = []
+    if len(values) != 3:  # urdfdom refuses them too ("1.57, 0 0": ARMAR-6's)
+        raise ValueError(f'"{text}" is not three numbers separated by spaces')
+    return np.array(values)
 
 
 def _rotation(rpy: np.ndarray) -> np.ndarray:
@@ -234,6 +242,19 @@ def _inertia_box(link: ET.Element) -> tuple[np.ndarray, np.ndarray] | None:
     return np.sqrt(squares), origin_pose(inertial) @ turn
 
 
+def _check_vectors(root: ET.Element) -> None:
+    """Every place, turn and axis is three numbers: the first that is not, named by its link or joint."""
+    for element in (*root.findall("link"), *root.findall("joint")):
+        for inner in element.iter():
+            for attribute in ("xyz", "rpy"):
+                try:
+                    _vector(inner.get(attribute))
+                except ValueError as error:
+                    raise ValueError(
+                        f'{element.tag} "{element.get("name")}", <{inner.tag} {attribute}>: {error}'
+                    ) from None
+
+
 def prepared_urdf(
     text: str,
     urdf_dir: Path,
@@ -250,6 +271,7 @@ def prepared_urdf(
     turns the whole robot about z.
     """
     root = ET.fromstring(text)
+    _check_vectors(root)
     roots = package_roots(package_dirs)
     moved = set(moved)
     joints = root.findall("joint")
