@@ -1,13 +1,14 @@
 from __future__ import annotations
 
 import math
+from pathlib import Path
 
 import numpy as np
 import pytest
 
 from masquerade.actions.clips import load_clips
 from masquerade.actions.library import YAW_OFFSETS, ActionLibrary, load_library, sampled_collisions
-from masquerade.actions.robot import RobotModel
+from masquerade.actions.robot import RobotModel, load_robot
 from masquerade.io import InputError
 
 from .conftest import DATA
@@ -63,6 +64,40 @@ def test_an_arm_in_the_body_is_lifted_clear(robot: RobotModel) -> None:
     (repair,) = library.repairs
     assert repair.kind == "arm_lifted" and repair.detail.startswith("right_shoulder_roll +")
     assert sampled_collisions(robot, library.clip("cross_arms", 0)) == []
+
+
+def test_a_variant_that_touches_beyond_the_arms_repair_is_turned_less_far(
+    pointer: RobotModel, tmp_path: Path
+) -> None:
+    """A head turned far to face someone and bowed can meet the chest (the OpenLoong's), which no arm
+    repair clears: that variant turns less far, says so, and touches nothing. Here a post on the
+    pointer's base stands where its forearm passes when the body turns 1.2 rad."""
+    q = pointer.rest_pose.copy()
+    q[pointer.joint_names.index("turn")] = 1.2
+    pose = pointer.link_pose(q, "forearm")
+    x, y, z = pose[:3, :3] @ [0.0, 0.0, -0.1] + pose[:3, 3]
+    post = (
+        f'<link name="post"><collision><geometry><sphere radius="0.03"/></geometry></collision></link>'
+        f'<joint name="post_joint" type="fixed"><parent link="base"/><child link="post"/>'
+        f'<origin xyz="{x:.4f} {y:.4f} {z:.4f}"/></joint></robot>'
+    )
+    (tmp_path / "pointer.urdf").write_text((DATA / "pointer.urdf").read_text().replace("</robot>", post))
+    (tmp_path / "pointer.yaml").write_text(
+        (DATA / "pointer.yaml")
+        .read_text()
+        .replace("motions: pointer_motions", f"motions: {DATA / 'pointer_motions'}")
+    )
+    robot = load_robot(tmp_path / "pointer.yaml")
+    sway = load_clips(robot)["sway"]  # turns 0 to 0.4 rad and back
+    assert sampled_collisions(robot, sway.shifted(np.eye(len(robot.joints))[0] * 1.0))
+    library = ActionLibrary(robot, {"sway": sway}, yaw_offsets=(0.0, 1.0))
+    (repair,) = library.repairs
+    assert (repair.motion, repair.yaw_index, repair.kind) == ("sway", 1, "yaw_reduced")
+    assert "forearm touches post" in repair.detail or "post touches forearm" in repair.detail
+    turned = library.clip("sway", 1)
+    assert sampled_collisions(robot, turned) == []
+    assert 0.0 < turned.state(0.0)[0][0] < 1.0
+    assert sampled_collisions(robot, library.clip("sway", 0)) == []
 
 
 def test_a_motion_without_clip_or_description_is_an_input_error(pointer: RobotModel) -> None:

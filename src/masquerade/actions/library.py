@@ -28,6 +28,7 @@ from masquerade.io import InputError
 
 YAW_OFFSETS = tuple(-math.pi / 3 + math.pi * i / 9 for i in range(7))
 YAW_LIMIT_MARGIN = 1e-3  # rad: a clamped heading offset keeps this far inside the joint's limits
+VARIANT_SHARES = (1.0, 0.75, 0.5, 0.25, 0.0)  # of a heading offset, tried in turn while a variant touches
 COLLISION_RATE = 25.0  # Hz: self-collision samples along a clip
 REPAIR_LIFTS = (0.05, 0.1, 0.15, 0.2, 0.3, 0.4, 0.5, 0.65, 0.8, 1.0)  # rad tried in turn on a repair joint
 REPAIR_PAD = 0.5  # s: the lift starts and ends this long around the touching stretch
@@ -39,7 +40,7 @@ class Repair:
 
     motion: str
     yaw_index: int  # the variant; -1 for a clip being made (retargeted, solved by IK)
-    kind: str  # "yaw_clamped" | "arm_lifted" | "unrepaired"
+    kind: str  # "yaw_clamped" | "yaw_reduced" | "arm_lifted" | "unrepaired"
     detail: str
 
 
@@ -151,7 +152,30 @@ def lift_arms_clear(robot: RobotModel, clip: Clip, index: int) -> tuple[Clip, li
         touching = sampled_collisions(robot, clip)
         detail = f"{turned} {turn:+.2f} rad on keyframes {lo}..{hi} ({first:.2f}-{last:.2f} s)"
         repairs.append(Repair(clip.name, index, "arm_lifted", detail))
+    arms = frozenset().union(*map(robot.links_below, robot.repair_joints))
+    beside = next(((t, a, b) for t, a, b in touching if a not in arms and b not in arms), None)
+    if beside is not None:  # no arm's repair joint moves either link: a head bowed onto the chest
+        t, a, b = beside
+        repairs.append(Repair(clip.name, index, "unrepaired", f"{a} touches {b} at {t:.2f} s"))
     return clip, repairs
+
+
+def _clear_variant(robot: RobotModel, clip: Clip, index: int, offset: float) -> tuple[Clip, list[Repair]]:
+    """The clip turned by `offset`, its arms lifted clear; turned less far where it still touches
+    (a head that faces people, turned far and bowed, meets the chest: the OpenLoong's)."""
+    for share in VARIANT_SHARES:
+        variant, changes = _yaw_variant(robot, clip, index, offset * share)
+        variant, lifted = lift_arms_clear(robot, variant, index)
+        unrepaired = [r for r in lifted if r.kind == "unrepaired"]
+        if not unrepaired or share == VARIANT_SHARES[-1]:
+            break
+        touched = unrepaired[0].detail
+    if share < 1.0:
+        detail = (
+            f"{robot.heading_joint} offset {offset:+.3f} rad reduced to {offset * share:+.3f} ({touched})"
+        )
+        changes.append(Repair(clip.name, index, "yaw_reduced", detail))
+    return variant, changes + lifted
 
 
 class ActionLibrary:
@@ -172,10 +196,9 @@ class ActionLibrary:
         repairs: list[Repair] = list(made)
         for name, clip in self.clips.items():
             for index, offset in enumerate(self.yaw_offsets):
-                variant, changes = _yaw_variant(robot, clip, index, offset)
-                variant, lifted = lift_arms_clear(robot, variant, index)
+                variant, changes = _clear_variant(robot, clip, index, offset)
                 self.variants[name, index] = variant
-                repairs += changes + lifted
+                repairs += changes
         self.repairs = tuple(repairs)
 
     @property
