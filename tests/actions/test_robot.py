@@ -1,6 +1,7 @@
 from __future__ import annotations
 
 import json
+import math
 import re
 from pathlib import Path
 
@@ -93,6 +94,28 @@ def test_a_vector_that_is_not_three_numbers_is_named_with_its_joint(
     config.write_text(robot.config_path.read_text().replace("urdf: default.urdf", f"urdf: {urdf}"))
     with pytest.raises(InputError, match=re.escape(message)):
         load_robot(config)
+
+
+def test_a_continuous_arm_roll_is_moved_within_half_a_turn_either_way(
+    robot: RobotModel, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    """ARMAR-6's arms turn three continuous joints each, PR2's forearm and wrist rolls are continuous:
+    init-robot moves them (held, ARMAR-6's arms had five joints left for its gestures), bounded to half
+    a turn either way, and says so."""
+    text = robot.urdf_path.read_text()
+    yaw = '<joint name="left_shoulder_yaw" type="revolute">'
+    assert text.count(yaw) == 1 and text.count('<limit lower="-1.6" upper="1.6" velocity="3.0"') == 2
+    text = text.replace(yaw, '<joint name="left_shoulder_yaw" type="continuous">')
+    text = text.replace('<limit lower="-1.6" upper="1.6" velocity="3.0"', '<limit velocity="3.0"', 1)
+    urdf = tmp_path / "roll.urdf"
+    urdf.write_text(text)
+    assert run_cli(["actions", "init-robot", str(urdf), "-o", str(tmp_path / "roll.yaml")]) == 0
+    assert "turn at most 180° either way from zero" in capsys.readouterr().out
+    rolled = load_robot(tmp_path / "roll.yaml")
+    assert rolled.joint_names == robot.joint_names
+    column = rolled.joint_names.index("left_shoulder_yaw")
+    assert (rolled.lower[column], rolled.upper[column]) == pytest.approx((-math.pi, math.pi))
+    assert rolled.joints[column].max_velocity == 3.0
 
 
 def test_cli_robot_json(capsys: pytest.CaptureFixture[str]) -> None:

@@ -7,8 +7,8 @@ The guesses follow the URDF's tree and its geometry at the zero pose, with link 
   those limbs are the arms, each ending at the link after its last joint in series, continuous
   rolls included (where fingers branch off or the chain ends), or a fixed link below it named like
   a hand;
-- the moved joints: the arms', the head's and the torso's revolute joints with limits (prismatic
-  lifts, continuous rolls, wheels, fingers and legs are held);
+- the moved joints: the arms' joints (a continuous roll within half a turn either way), the head's
+  and the torso's revolute joints with limits (prismatic lifts, wheels, fingers and legs are held);
 - the heading: a torso joint turning about the vertical (waist), else the mobile base when the URDF
   has wheels (joints turning without limits about a horizontal axis, near the floor as a leg's
   end), else a head joint turning about the vertical, else the base;
@@ -34,7 +34,7 @@ import yaml
 
 from masquerade.actions.robot import RobotModel
 from masquerade.actions.robot_config import Heading, JointLimits, RobotConfig
-from masquerade.actions.urdf import origin_pose
+from masquerade.actions.urdf import CONTINUOUS_TURN, origin_pose
 from masquerade.actions.urdf_tree import UrdfJoint, UrdfTree, misplaced_collision_meshes, zero_pose_geometry
 from masquerade.io import InputError
 from masquerade.perception.config import CameraConfig
@@ -141,7 +141,7 @@ def guess_config(urdf: Path, output: Path) -> Guess:
     hands: dict[str, str] = {}
     reaches: dict[str, float] = {}  # shoulder to hand link, at the zero pose
     arm_joints: list[str] = []
-    held_rolls: list[str] = []  # continuous arm joints: the library moves only joints with limits
+    rolls: list[str] = []  # continuous arm joints: moved within CONTINUOUS_TURN either way
     midline = float(positions[head][1])
 
     def lateral(chain: list[UrdfJoint]) -> float:
@@ -177,8 +177,8 @@ def guess_config(urdf: Path, output: Path) -> Guess:
             continue
         hands[side] = hand
         reaches[side] = float(np.linalg.norm(positions[hand] - positions[chain[0].child]))
-        arm_joints += [j.name for j in chain if j.moving]
-        held_rolls += [j.name for j in chain if not j.moving]
+        arm_joints += [j.name for j in chain]
+        rolls += [j.name for j in chain if j.kind == "continuous"]
     elements = {link.get("name"): link for link in root.findall("link")}
     hand_points = {
         side: point
@@ -199,8 +199,11 @@ def guess_config(urdf: Path, output: Path) -> Guess:
     torso_names = [j.name for j in torso_joints if j.kind == "revolute"]
     if held_lifts:
         notes.append(f"joints held (prismatic lifts are slow and change the height): {', '.join(held_lifts)}")
-    if held_rolls:
-        notes.append(f"joints held (continuous arm joints, without limits): {', '.join(held_rolls)}")
+    if rolls:
+        notes.append(
+            f"joints: continuous arm joints turn at most {math.degrees(CONTINUOUS_TURN):.0f}° either way from "
+            f"zero, as the URDF gives them no limits: check the robot's cables allow it ({', '.join(rolls)})"
+        )
 
     def vertical(names: list[str]) -> str | None:
         return next((n for n in names if abs(float(axes[n][2])) > VERTICAL), None)

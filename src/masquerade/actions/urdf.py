@@ -32,6 +32,7 @@ from pathlib import Path
 import numpy as np
 
 APPROXIMATE_RADIUS = (0.02, 0.05)  # m: a missing mesh becomes a cylinder this thick, by link length
+CONTINUOUS_TURN = math.pi  # rad either way from zero: how far a moved continuous joint may turn
 AT_ONE_PLACE = 0.005  # m: a link whose child joints are this near its own joint is only between them
 # kg: no part of a robot weighs this little; a link given such a mass (qibullet's NAO and Romeo
 # fingers, 2 mg each; TIAGo's antennas, 1 mg) is a frame or a placeholder, left unmodelled
@@ -142,6 +143,18 @@ def _axis_angle(axis: np.ndarray, angle: float) -> np.ndarray:
     axis = axis / np.linalg.norm(axis)
     k = np.array([[0, -axis[2], axis[1]], [axis[2], 0, -axis[0]], [-axis[1], axis[0], 0]])
     return np.eye(3) + math.sin(angle) * k + (1 - math.cos(angle)) * k @ k
+
+
+def _bound_turn(joint: ET.Element) -> None:
+    """A continuous joint the robot moves, as a revolute one turning `CONTINUOUS_TURN` either way from
+    zero: the trajectories, the limit checks and pinocchio's one-number joint need bounds (an
+    unbounded joint is two numbers in pinocchio, its angle's cosine and sine)."""
+    joint.set("type", "revolute")
+    limit = joint.find("limit")
+    if limit is None:
+        limit = ET.SubElement(joint, "limit", effort="0", velocity="0")
+    limit.set("lower", f"{-CONTINUOUS_TURN:.9g}")
+    limit.set("upper", f"{CONTINUOUS_TURN:.9g}")
 
 
 def _freeze(joint: ET.Element, position: float) -> None:
@@ -311,7 +324,10 @@ def prepared_urdf(
             approximated.append(name)
     for joint in joints:
         name = joint.get("name", "")
-        if joint.get("type") in ("revolute", "prismatic", "continuous") and name not in moved:
+        if joint.get("type") == "continuous" and name in moved:
+            _bound_turn(joint)
+            changed = True
+        elif joint.get("type") in ("revolute", "prismatic", "continuous") and name not in moved:
             limit = joint.find("limit")
             value = held.get(name, 0.0)
             if limit is not None and joint.get("type") != "continuous":
