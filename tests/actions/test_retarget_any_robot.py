@@ -110,7 +110,8 @@ def test_cli_retargets_onto_any_robot(shared_data: Path, tmp_path: Path) -> None
     assert run_cli(args) == 0
     robot = load_robot("tiago")
     clip = load_clip(out, robot)
-    assert robot_raised(robot, clip)["left"].any()
+    (hand,) = robot.hands  # TIAGo's one arm: the person's raised hand goes to it
+    assert robot_raised(robot, clip)[hand].any()
 
 
 def test_a_bad_bvh_is_one_input_error_line_on_any_robot(
