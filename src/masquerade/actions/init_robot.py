@@ -88,9 +88,7 @@ def guess_config(urdf: Path, output: Path) -> Guess:
         raise InputError(f"{urdf}: not a URDF robot with links (a <robot> with <link> elements)")
     try:
         positions, axes = zero_pose_geometry(urdf.read_text(), tree)
-    except (
-        ValueError
-    ) as error:  # a vector that is no vector, or pinocchio's "does not contain a valid URDF model"
+    except ValueError as error:  # a vector that is none, or pinocchio's "does not contain a valid URDF model"
         raise InputError(f"{urdf}: not a valid URDF: {error}") from None
     notes: list[str] = []
     misplaced = misplaced_collision_meshes(root)
