@@ -263,9 +263,9 @@ def test_an_arm_ending_in_its_forearm_has_its_hand_at_the_forearms_far_end(
 def test_arms_on_a_shoulder_girdle_are_told_apart_and_measured_from_where_they_part(
     robot: RobotModel, tmp_path: Path
 ) -> None:
-    """ARMAR-4's arms start with a joint each on the spine, at one place: which side an arm is on,
-    and where its shoulder is, are where its joints leave the midline. The default robot on such a
-    girdle keeps both arms and its shoulder width."""
+    """ARMAR-4's arms start with a joint each on the spine, at one place: an arm's side is where its
+    links lie, and its shoulder where the two arms part. The default robot on such a girdle keeps
+    both arms, its shoulder width and its arm length."""
     from masquerade.actions.gestures import measure_body
 
     text = robot.urdf_path.read_text()
