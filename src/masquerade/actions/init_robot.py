@@ -34,7 +34,7 @@ import yaml
 
 from masquerade.actions.robot import RobotModel
 from masquerade.actions.robot_config import Heading, JointLimits, RobotConfig
-from masquerade.actions.urdf import CONTINUOUS_TURN, origin_pose
+from masquerade.actions.urdf import CONTINUOUS_TURN, check_vectors, origin_pose
 from masquerade.actions.urdf_tree import UrdfJoint, UrdfTree, misplaced_collision_meshes, zero_pose_geometry
 from masquerade.io import InputError
 from masquerade.perception.config import CameraConfig
@@ -83,10 +83,11 @@ def guess_config(urdf: Path, output: Path) -> Guess:
         root = ET.parse(urdf).getroot()
     except (ET.ParseError, OSError) as error:
         raise InputError(f"{urdf}: not a URDF: {error}") from None
-    tree = UrdfTree(root)
-    if root.tag != "robot" or not tree.links:
-        raise InputError(f"{urdf}: not a URDF robot with links (a <robot> with <link> elements)")
     try:
+        check_vectors(root)  # before the tree reads the joints' axes
+        tree = UrdfTree(root)
+        if root.tag != "robot" or not tree.links:
+            raise InputError(f"{urdf}: not a URDF robot with links (a <robot> with <link> elements)")
         positions, axes = zero_pose_geometry(urdf.read_text(), tree)
     except ValueError as error:  # a vector that is none, or pinocchio's "does not contain a valid URDF model"
         raise InputError(f"{urdf}: not a valid URDF: {error}") from None
@@ -142,10 +143,13 @@ def guess_config(urdf: Path, output: Path) -> Guess:
     rolls: list[str] = []  # continuous arm joints: moved within CONTINUOUS_TURN either way
     midline = float(positions[head][1])
 
+    def centre(chain: list[UrdfJoint]) -> np.ndarray:
+        return np.mean([positions[joint.child] for joint in chain], axis=0)
+
     def lateral(chain: list[UrdfJoint]) -> float:
         """How far the arm lies to the left of the midline: its links' mean, since a shoulder girdle's
         first joint can sit on the midline (both of ARMAR-4's arms start at the spine)."""
-        return float(np.mean([positions[joint.child][1] for joint in chain])) - midline
+        return float(centre(chain)[1]) - midline
 
     def outward(chain: list[UrdfJoint]) -> tuple[float, float]:
         """The two arms are the outermost limbs where they start, or, starting on the midline, where they lie."""
@@ -153,7 +157,7 @@ def guess_config(urdf: Path, output: Path) -> Guess:
 
     arms = sorted(limbs, key=outward)[:2]
     if len(arms) == 2:  # REP-103 has z up: two arms lie side by side in y, not one above the other
-        apart = np.subtract(*(np.mean([positions[j.child] for j in chain], axis=0) for chain in arms))
+        apart = np.subtract(*map(centre, arms))
         if abs(apart[2]) > abs(apart[1]):
             raise InputError(
                 f"{urdf}: the arms ({arms[0][0].name}, {arms[1][0].name}) lie one above the other at the "

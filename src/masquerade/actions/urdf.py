@@ -90,7 +90,7 @@ def collada_up_axis(path: Path) -> str:
     return found.group(1).decode() if found else "Y_UP"
 
 
-def _vector(text: str | None, default: float = 0.0) -> np.ndarray:
+def vector(text: str | None, default: float = 0.0) -> np.ndarray:
     if not text:
         return np.full(3, default)
     try:
@@ -126,8 +126,8 @@ def origin_pose(element: ET.Element) -> np.ndarray:
     origin = element.find("origin")
     pose = np.eye(4)
     if origin is not None:
-        pose[:3, :3] = _rotation(_vector(origin.get("rpy")))
-        pose[:3, 3] = _vector(origin.get("xyz"))
+        pose[:3, :3] = _rotation(vector(origin.get("rpy")))
+        pose[:3, 3] = vector(origin.get("xyz"))
     return pose
 
 
@@ -161,7 +161,7 @@ def _freeze(joint: ET.Element, position: float) -> None:
     """Turn a moving joint into a fixed one at `position`."""
     pose = origin_pose(joint)
     axis_element = joint.find("axis")
-    axis = _vector(axis_element.get("xyz") if axis_element is not None else None, 0.0)
+    axis = vector(axis_element.get("xyz") if axis_element is not None else None, 0.0)
     if not axis.any():
         axis = np.array([1.0, 0.0, 0.0])  # URDF's default axis
     motion = np.eye(4)
@@ -255,13 +255,13 @@ def _inertia_box(link: ET.Element) -> tuple[np.ndarray, np.ndarray] | None:
     return np.sqrt(squares), origin_pose(inertial) @ turn
 
 
-def _check_vectors(root: ET.Element) -> None:
+def check_vectors(root: ET.Element) -> None:
     """Every place, turn and axis is three numbers: the first that is not, named by its link or joint."""
     for element in (*root.findall("link"), *root.findall("joint")):
         for inner in element.iter():
             for attribute in ("xyz", "rpy"):
                 try:
-                    _vector(inner.get(attribute))
+                    vector(inner.get(attribute))
                 except ValueError as error:
                     raise ValueError(
                         f'{element.tag} "{element.get("name")}", <{inner.tag} {attribute}>: {error}'
@@ -284,7 +284,7 @@ def prepared_urdf(
     turns the whole robot about z.
     """
     root = ET.fromstring(text)
-    _check_vectors(root)
+    check_vectors(root)
     roots = package_roots(package_dirs)
     moved = set(moved)
     joints = root.findall("joint")

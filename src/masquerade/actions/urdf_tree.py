@@ -12,7 +12,7 @@ from pathlib import Path
 
 import numpy as np
 
-from masquerade.actions.urdf import origin_pose, prepared_urdf
+from masquerade.actions.urdf import origin_pose, prepared_urdf, vector
 from masquerade.errors import require_extra
 
 
@@ -53,16 +53,14 @@ class UrdfTree:
                 kind=element.get("type", "fixed"),
                 parent=element.find("parent").get("link", ""),  # type: ignore[union-attr]
                 child=element.find("child").get("link", ""),  # type: ignore[union-attr]
-                axis=np.array(
-                    [float(v) for v in (axis.get("xyz", "1 0 0") if axis is not None else "1 0 0").split()]
-                ),
+                axis=vector(axis.get("xyz", "1 0 0") if axis is not None else "1 0 0"),
                 limited=limit is not None
                 and limit.get("lower") is not None
                 and limit.get("upper") is not None,
                 velocity=float(limit.get("velocity", 0) or 0) if limit is not None else 0.0,
                 mimic=element.find("mimic") is not None,
                 # NAO's fixed joints carry a zero axis: no axis at all
-                axis_given=axis is not None and any(float(v) for v in axis.get("xyz", "1 0 0").split()),
+                axis_given=axis is not None and bool(vector(axis.get("xyz", "1 0 0")).any()),
             )
         self.links = [link.get("name", "") for link in root.findall("link")]
         self.parent = {j.child: j for j in self.joints.values()}
