@@ -290,3 +290,43 @@ def test_arms_on_a_shoulder_girdle_are_told_apart_and_measured_from_where_they_p
     body, default = measure_body(girdled), measure_body(robot)
     assert body.shoulder_width == pytest.approx(default.shoulder_width, abs=0.01)
     assert body.arm_length == pytest.approx(default.arm_length, rel=0.05)
+
+
+def test_an_arm_with_a_clavicle_bends_its_elbow_to_bring_the_hand_to_the_face(
+    robot: RobotModel, tmp_path: Path
+) -> None:
+    """ARMAR-6's arms start with a clavicle joint near the spine, then three at the shoulder: its
+    elbow is the fifth joint. Found where the arm bends, not counted, the elbow is moved by IK, and
+    the default robot on clavicles covers its face as it does without them."""
+    from masquerade.actions.gesture_ik import REACHED, GestureSolver
+    from masquerade.actions.gestures import Hand, measure_body, shoulder_to_elbow
+
+    text = robot.urdf_path.read_text()
+    for side, sign in (("left", 1), ("right", -1)):
+        mounted = f'<parent link="torso"/>\n    <child link="{side}_shoulder"/>\n    <origin xyz="0 {0.21 * sign} 0.4"'
+        assert mounted in text
+        text = text.replace(
+            mounted,
+            f'<parent link="{side}_clavicle"/>\n    <child link="{side}_shoulder"/>\n'
+            f'    <origin xyz="0 {0.13 * sign} 0"',
+        )
+        text = text.replace(
+            "</robot>",
+            f'<link name="{side}_clavicle"/>\n<joint name="{side}_shrug" type="revolute">'
+            f'<parent link="torso"/><child link="{side}_clavicle"/><origin xyz="0 {0.08 * sign} 0.4"/>'
+            '<axis xyz="1 0 0"/><limit lower="-0.2" upper="0.2" velocity="1.0" effort="10"/></joint>\n</robot>',
+        )
+    urdf = tmp_path / "clavicles.urdf"
+    urdf.write_text(text)
+    assert run_cli(["actions", "init-robot", str(urdf), "-o", str(tmp_path / "clavicles.yaml")]) == 0
+    clavicled = load_robot(tmp_path / "clavicles.yaml")
+    for side, hand in clavicled.hands.items():
+        assert shoulder_to_elbow(clavicled, hand) == [
+            f"{side}_shrug",
+            *(f"{side}_shoulder_{turn}" for turn in ("pitch", "roll", "yaw")),
+            f"{side}_elbow",
+        ]
+    solver = GestureSolver(clavicled)
+    covering = {"main": Hand(0.35, 0.4, -0.05, "head"), "other": Hand(0.35, 0.4, -0.05, "head")}
+    q = solver.solve_pose(covering, solver.rest_q)
+    assert solver._miss(covering, q) <= 2 * REACHED * measure_body(clavicled).arm_length

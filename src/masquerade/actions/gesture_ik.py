@@ -26,12 +26,12 @@ from masquerade.actions.gestures import (
     hand_target,
     measure_body,
     rotation,
+    shoulder_to_elbow,
 )
 from masquerade.actions.library import Repair
 from masquerade.actions.robot import RobotModel
 from masquerade.errors import require_extra
 
-ARM_JOINTS = 4  # joints from the shoulder that IK moves: shoulder (3) and elbow; the rest are the wrist
 IK_STEP = 0.1  # s of the differential IK's time step: with unit gain, one Gauss-Newton step
 IK_ITERATIONS = 60
 IK_TOLERANCE = 1e-4  # rad (or m) of the largest joint change when a keyframe is solved
@@ -125,7 +125,7 @@ class GestureSolver:
         # elbow place the hand, as a person's do, and a wrist bent by IK would fold into the forearm
         held = {robot.heading_joint} if robot.heading_by == "base" else set()
         for hand in robot.hands.values():
-            held.update(arm_chain(robot, hand)[ARM_JOINTS:])
+            held.update(arm_chain(robot, hand)[len(shoulder_to_elbow(robot, hand)) :])
         self.names = [n for n in robot.joint_names if n not in held]
         locked = [model.getJointId(n) for n in robot.joint_names if n in held]
         self.model = _own_model(pinocchio, model, locked, full_rest)
@@ -165,9 +165,8 @@ class GestureSolver:
         # arms out is not enough (forearms across the chest)
         self.elbows = {}
         for side, hand in robot.hands.items():
-            chain = arm_chain(robot, hand)
-            if len(chain) >= ARM_JOINTS:
-                self.elbows[side] = robot.urdf.joint_map[chain[ARM_JOINTS - 1]].child
+            if arm := shoulder_to_elbow(robot, hand):
+                self.elbows[side] = robot.urdf.joint_map[arm[-1]].child
         # seeded, the same for every solve: the library comes out the same each time it is built
         rng = np.random.default_rng(0)
         lower, upper = (

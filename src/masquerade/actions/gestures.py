@@ -26,6 +26,9 @@ from masquerade.actions.urdf import AT_ONE_PLACE
 
 Anchor = Literal["shoulder", "chest", "head"]
 PERSON_CHEST = 0.15  # arm lengths: how far a person's chest reaches ahead of the shoulder joints
+ARM_JOINTS = 4  # joints IK moves in an arm without an elbow (`shoulder_to_elbow`): shoulder (3), one more
+ELBOW_PLACES = (0.25, 0.75)  # shares of the way from the shoulder to the hand an elbow may lie at
+ACROSS = 0.5  # most cosine between an elbow's axis and the arm
 
 
 @dataclass(frozen=True)
@@ -252,22 +255,61 @@ def arm_chain(robot: RobotModel, hand: str) -> list[str]:
     return chain[::-1]
 
 
-def measure_body(robot: RobotModel) -> Body:
-    """Shoulders (the first arm joint of each arm), arm length (the joints' spacing down to the hand),
-    shoulder width and the midline (the head's y; a one-armed robot mirrors its shoulder there)."""
-    rest = robot.rest_pose
+def _arm_points(robot: RobotModel) -> tuple[dict[Any, list[np.ndarray]], int]:
+    """Each arm's joint places down to its hand at rest, in the front frame, and where the two arms
+    part (their shoulders)."""
     front = rotation(0.0, robot.config.front)
 
     def at(link: str) -> np.ndarray:
-        return front.T @ robot.link_pose(rest, link)[:3, 3]
+        return front.T @ robot.link_pose(robot.rest_pose, link)[:3, 3]
 
-    head = front.T @ robot.head_centre()
     arms = {}
     for side, hand in robot.hands.items():
         chain = arm_chain(robot, hand)
         if chain:
             arms[side] = [*(at(robot.urdf.joint_map[j].child) for j in chain), at(hand)]
-    parted = _parting(list(arms.values()))
+    return arms, _parting(list(arms.values()))
+
+
+def shoulder_to_elbow(robot: RobotModel, hand: str) -> list[str]:
+    """The arm joints IK moves to place a hand, top first, down to the elbow; the joints below are the
+    wrist. The elbow is the revolute joint turning about an axis across the arm (from the shoulder to
+    the hand at rest) nearest half way down it: counting joints fails where a clavicle or a girdle
+    comes first (ARMAR-6 and ARMAR-4 had no elbow among their first four) or an upper-arm roll lies
+    half way down (Centauro's). An arm with no such joint (a telescoping one) moves its first
+    ARM_JOINTS."""
+    chain = arm_chain(robot, hand)
+    arms, parted = _arm_points(robot)
+    points = next((arms[s] for s, link in robot.hands.items() if link == hand and s in arms), [])
+    if len(points) < parted + 2:
+        return chain[:ARM_JOINTS]
+    front = rotation(0.0, robot.config.front)
+    down = np.concatenate([[0.0], np.cumsum([np.linalg.norm(b - a) for a, b in itertools.pairwise(points)])])
+    down = (down - down[parted]) / max(float(down[-1] - down[parted]), 1e-9)  # 0 at the shoulder, 1: hand
+    arm = points[-1] - points[parted]  # an elbow's axis is across it, an upper-arm roll's along it
+
+    def across(index: int) -> bool:
+        joint = robot.urdf.joint_map[chain[index]]
+        axis = front.T @ robot.link_pose(robot.rest_pose, joint.child)[:3, :3] @ np.asarray(joint.axis, float)
+        turns = joint.type in ("revolute", "continuous")
+        return turns and abs(float(axis @ arm)) < ACROSS * float(np.linalg.norm(arm))
+
+    # (how far from half way down, index) of each joint that may be the elbow
+    elbows = [
+        (abs(down[index] - 0.5), index)
+        for index in range(parted + 1, len(chain))
+        if ELBOW_PLACES[0] <= down[index] <= ELBOW_PLACES[1] and across(index)
+    ]
+    return chain[: min(elbows)[1] + 1] if elbows else chain[:ARM_JOINTS]
+
+
+def measure_body(robot: RobotModel) -> Body:
+    """Shoulders (the first arm joint of each arm, or where two arms part), arm length (the joints'
+    spacing down to the hand), shoulder width and the midline (the head's y; a one-armed robot
+    mirrors its shoulder there)."""
+    front = rotation(0.0, robot.config.front)
+    head = front.T @ robot.head_centre()
+    arms, parted = _arm_points(robot)
     shoulders, lengths = {}, []
     for side, points in arms.items():
         shoulders[side] = points[parted]

@@ -450,8 +450,7 @@ def _repair_joints(robot: RobotModel, rest: np.ndarray, arm_joints: list[str]) -
     """For each hand, the shoulder joint that moves it farthest sideways, and the sign that moves it
     out. A shoulder's: an elbow can swing a bent forearm's hand out too, but not the upper arm above
     it (Centauro's right elbow had been chosen, and its upper arm stayed in its hips)."""
-    from masquerade.actions.gesture_ik import ARM_JOINTS
-    from masquerade.actions.gestures import arm_chain, measure_body
+    from masquerade.actions.gestures import measure_body, shoulder_to_elbow
 
     body = measure_body(robot)
     repair: dict[str, int] = {}
@@ -459,7 +458,7 @@ def _repair_joints(robot: RobotModel, rest: np.ndarray, arm_joints: list[str]) -
         outward = 1.0 if side == "left" else -1.0
         start = robot.to_body(robot.link_pose(rest, hand)[:3, 3])  # the body's left is +y
         best: tuple[float, str, int] | None = None
-        for name in arm_chain(robot, hand)[: ARM_JOINTS - 1]:
+        for name in shoulder_to_elbow(robot, hand)[:-1]:
             if name not in arm_joints:
                 continue
             column = robot.joint_names.index(name)

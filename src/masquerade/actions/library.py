@@ -108,13 +108,12 @@ def _lift(
 def arm_joints_besides(robot: RobotModel, joint: str) -> list[str]:
     """The shoulder and elbow joints of the arm a repair joint turns, but that one: tried in turn
     when turning it cannot clear a touch (a forearm turned into the hips with the waist)."""
-    from masquerade.actions.gesture_ik import ARM_JOINTS
-    from masquerade.actions.gestures import arm_chain
+    from masquerade.actions.gestures import shoulder_to_elbow
 
     below = robot.links_below(joint)
     for hand in robot.hands.values():
         if hand in below:
-            return [j for j in arm_chain(robot, hand)[:ARM_JOINTS] if j != joint]
+            return [j for j in shoulder_to_elbow(robot, hand) if j != joint]
     return []
 
 
