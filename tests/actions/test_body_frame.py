@@ -91,13 +91,18 @@ def test_a_base_frame_facing_backwards_with_front_pi_reads_as_the_default(turned
 
 
 def test_init_robot_finds_the_front_and_guesses_the_camera_in_the_body_frame(tmp_path: Path) -> None:
+    """The default robot under a base frame turned each quarter turn (iCub's faces backwards, pib's
+    has its left arm at +x): init-robot finds the front from the arms named left and right, and
+    guesses the same camera and the same arms in the body frame."""
     guesses = {}
-    for turn in (0.0, math.pi):
+    for turn in (0.0, math.pi / 2, math.pi, -math.pi / 2):
         folder = tmp_path / f"turn{turn:g}"
         folder.mkdir()
         guesses[turn] = guess_config(_turned_urdf(folder, turn=turn), folder / "robot.yaml").config
-    assert guesses[0.0].front == 0.0 and guesses[math.pi].front == pytest.approx(math.pi, abs=1e-5)
-    assert guesses[0.0].camera == guesses[math.pi].camera
+    for turn, guess in guesses.items():
+        assert guess.front == pytest.approx(turn, abs=1e-5)
+        assert guess.camera == guesses[0.0].camera and guess.hands == guesses[0.0].hands
+        assert guess.rest_pose == pytest.approx(guesses[0.0].rest_pose, abs=0.01)
     assert guesses[0.0].base_height == guesses[math.pi].base_height == 0.0  # its base stands on the floor
     robot = load_robot("default")
     head = robot.link_pose(robot.rest_pose, robot.head)[:3, 3]

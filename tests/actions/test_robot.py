@@ -330,3 +330,19 @@ def test_an_arm_with_a_clavicle_bends_its_elbow_to_bring_the_hand_to_the_face(
     covering = {"main": Hand(0.35, 0.4, -0.05, "head"), "other": Hand(0.35, 0.4, -0.05, "head")}
     q = solver.solve_pose(covering, solver.rest_q)
     assert solver._miss(covering, q) <= 2 * REACHED * measure_body(clavicled).arm_length
+
+
+def test_a_robot_whose_head_is_named_as_its_neck_is_configured_from_the_neck(
+    robot: RobotModel, tmp_path: Path
+) -> None:
+    """JVRC-1 names its head links NECK_Y_S, NECK_R_S and NECK_P_S: with no link named like a head, the
+    last link of the neck is the head, and the arms are found below it (the highest link, a camera
+    fixed to the head, has none)."""
+    text = robot.urdf_path.read_text()
+    assert text.count('"head"') == 3
+    urdf = tmp_path / "necked.urdf"
+    urdf.write_text(text.replace('"head"', '"upper_neck"'))
+    assert run_cli(["actions", "init-robot", str(urdf), "-o", str(tmp_path / "necked.yaml")]) == 0
+    necked = load_robot(tmp_path / "necked.yaml")
+    assert necked.head == "upper_neck" and necked.config.hands == robot.config.hands
+    assert "took the neck's last link, upper_neck" in (tmp_path / "necked.yaml").read_text()

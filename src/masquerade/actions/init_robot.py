@@ -49,6 +49,8 @@ MIN_LIMB_JOINTS = 3
 LEG_SHARE = 0.1  # of the height from the lowest link to the head: a limb ending below it stands on the floor
 HEAD = re.compile(r"head", re.IGNORECASE)
 HAND = re.compile(r"hand|palm|gripper", re.IGNORECASE)
+NECK = re.compile(r"neck", re.IGNORECASE)
+LEFT_OF_FRONT = {round(math.pi, 6): "at -y", math.pi / 2: "at -x", -math.pi / 2: "at +x"}  # by `front`
 LEFT = re.compile(r"(^|[^a-z])(l|left)([^a-z]|$)|left", re.IGNORECASE)
 RIGHT = re.compile(r"(^|[^a-z])(r|right)([^a-z]|$)|right", re.IGNORECASE)
 FOREARM_SHARE = 0.25  # of the arm: an end link whose mass centre lies this far past its origin is a forearm
@@ -101,9 +103,14 @@ def guess_config(urdf: Path, output: Path) -> Guess:
             "fix their <collision><origin>"
         )
 
-    heads = [link for link in tree.links if HEAD.search(link)]
+    # a head, else the top of a neck (JVRC-1's links are NECK_Y_S, NECK_R_S, NECK_P_S)
+    heads = [link for link in tree.links if HEAD.search(link)] or [
+        link for link in tree.links if NECK.search(link)
+    ]
     if heads:
         head = max(heads, key=lambda link: (tree.moving_depth(link), -len(tree.path_up(link))))
+        if not HEAD.search(head):
+            notes.append(f"head: no link is named like a head; took the neck's last link, {head}")
     else:
         head = max(positions, key=lambda link: positions[link][2])
         notes.append(f"head: no link is named like a head; took the highest, {head}")
@@ -141,6 +148,16 @@ def guess_config(urdf: Path, output: Path) -> Guess:
     reaches: dict[str, float] = {}  # shoulder to hand link, at the zero pose
     arm_joints: list[str] = []
     rolls: list[str] = []  # continuous arm joints: moved within CONTINUOUS_TURN either way
+    front = _front(limbs, positions, head)
+    if front:
+        notes.append(
+            f"front: the arms named left lie {LEFT_OF_FRONT[front]} of the base frame, not at +y (REP-103): "
+            f"the body's front is taken {math.degrees(front):+.0f}° from x (front: {front:g})"
+        )
+        c, s = math.cos(front), math.sin(front)
+        positions = {
+            link: np.array([c * p[0] + s * p[1], c * p[1] - s * p[0], p[2]]) for link, p in positions.items()
+        }
     midline = float(positions[head][1])
 
     def centre(chain: list[UrdfJoint]) -> np.ndarray:
@@ -163,18 +180,10 @@ def guess_config(urdf: Path, output: Path) -> Guess:
                 f"{urdf}: the arms ({arms[0][0].name}, {arms[1][0].name}) lie one above the other at the "
                 "zero pose: the model is not z up (REP-103), as a y-up biomechanics model is; turn it z up"
             )
-    # REP-103 puts the left arm at +y; a base frame facing backwards (x to the back) shows as arms
-    # named left on the -y side, and the body's front is then -x
-    named = [(_side_in_name(chain[0].name), lateral(chain)) for chain in arms]
-    backwards = bool(named) and all(side is not None and (side == "left") != (y > 0) for side, y in named)
-    if backwards:
-        notes.append(
-            "front: the arms named left lie on the -y side: the body's front is taken as -x (front: π)"
-        )
     for chain in arms:
         end = chain[-1].child
         hand = next((link for link in tree.fixed_below(end) if HAND.search(link)), end)
-        side = "left" if (lateral(chain) > 0) != backwards else "right"
+        side = "left" if lateral(chain) > 0 else "right"
         if side in hands:  # two arms on one side of the head: the farther out keeps the side
             continue
         hands[side] = hand
@@ -278,7 +287,7 @@ def guess_config(urdf: Path, output: Path) -> Guess:
         face_screen=screen,
         hands=hands,
         hand_points=hand_points,
-        front=round(math.pi, 6) if backwards else 0.0,
+        front=front,
         joints=limits,
     )
     robot = RobotModel(config, output)
@@ -355,6 +364,26 @@ def _forearm_hand(link: ET.Element, reach: float) -> tuple[float, float, float] 
         return None
     x, y, z = (round(float(v), 4) for v in 2 * centre)
     return x, y, z
+
+
+def _front(limbs: list[list[UrdfJoint]], positions: dict[str, np.ndarray], head: str) -> float:
+    """The yaw of the body's front in the base frame: 0 (REP-103, the left arm at +y) unless the limbs
+    named left and right lie across another axis (iCub's left arm is at -y: its base frame faces
+    backwards, front π; pib's is at +x, front -π/2), to the nearest quarter turn, as URDF frames are.
+    A lone named arm tells only whether the frame faces backwards."""
+    named: dict[str, list[np.ndarray]] = {}
+    for chain in limbs:
+        side = _side_in_name(chain[0].name)
+        if side is not None:
+            named.setdefault(side, []).append(np.mean([positions[j.child] for j in chain], axis=0))
+    if set(named) != {"left", "right"}:  # backwards when every named arm lies on the other side in y
+        wrong = [
+            (side == "left") != (centre[1] > positions[head][1]) for side in named for centre in named[side]
+        ]
+        return round(math.pi, 6) if wrong and all(wrong) else 0.0
+    across = np.mean(named["left"], axis=0) - np.mean(named["right"], axis=0)
+    quarters = round(math.atan2(float(across[1]), float(across[0])) / (math.pi / 2)) % 4  # the left arm's way
+    return (-math.pi / 2, 0.0, math.pi / 2, round(math.pi, 6))[quarters]
 
 
 def _side_in_name(name: str) -> str | None:
