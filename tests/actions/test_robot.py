@@ -346,3 +346,18 @@ def test_a_robot_whose_head_is_named_as_its_neck_is_configured_from_the_neck(
     necked = load_robot(tmp_path / "necked.yaml")
     assert necked.head == "upper_neck" and necked.config.hands == robot.config.hands
     assert "took the neck's last link, upper_neck" in (tmp_path / "necked.yaml").read_text()
+
+
+@pytest.mark.parametrize("kind", ["floating", "planar"])
+def test_a_base_left_free_for_a_simulator_is_fixed_where_its_origin_puts_it(
+    robot: RobotModel, tmp_path: Path, kind: str
+) -> None:
+    """URDFs made for simulators may join the base to a world link by a floating or planar joint: it is
+    frozen at its origin like any joint the library does not move, not refused."""
+    base = f'<link name="world"/><joint name="free_base" type="{kind}"><parent link="world"/>'
+    base += '<child link="base_link"/><origin xyz="0 0 0.3"/><axis xyz="0 0 1"/></joint>\n</robot>'
+    urdf = tmp_path / f"{kind}.urdf"
+    urdf.write_text(robot.urdf_path.read_text().replace("</robot>", base))
+    assert run_cli(["actions", "init-robot", str(urdf), "-o", str(tmp_path / f"{kind}.yaml")]) == 0
+    free = load_robot(tmp_path / f"{kind}.yaml")
+    assert free.joint_names == robot.joint_names and free.hands == robot.hands

@@ -14,7 +14,8 @@ that pinocchio, yourdfpy and the viewer all read the same way:
 - a mesh that resolves nowhere replaced by a cylinder along the link (towards its child joints), its
   inertia's box (a torso) or a box at its origin, and reported, so a URDF without its meshes still
   loads and is collision-checked;
-- joints the robot config does not move frozen as fixed joints at their held position;
+- joints the robot config does not move frozen as fixed joints at their held position (a floating
+  or planar base joint at its origin);
 - a virtual revolute `base_yaw` joint under the root link when the heading turns the mobile base;
 - (`with_screen`) a `face_screen` link, a thin box in front of the head, for a robot without a screen.
 """
@@ -33,6 +34,9 @@ import numpy as np
 
 APPROXIMATE_RADIUS = (0.02, 0.05)  # m: a missing mesh becomes a cylinder this thick, by link length
 CONTINUOUS_TURN = math.pi  # rad either way from zero: how far a moved continuous joint may turn
+# joint types frozen unless moved: a floating or planar joint (a base left free for a simulator) too,
+# where its origin puts it; pinocchio would otherwise add its 7 or 4 numbers to every pose
+FROZEN_TYPES = ("revolute", "prismatic", "continuous", "floating", "planar")
 AT_ONE_PLACE = 0.005  # m: a link whose child joints are this near its own joint is only between them
 # kg: no part of a robot weighs this little; a link given such a mass (qibullet's NAO and Romeo
 # fingers, 2 mg each; TIAGo's antennas, 1 mg) is a frame or a placeholder, left unmodelled
@@ -327,7 +331,7 @@ def prepared_urdf(
         if joint.get("type") == "continuous" and name in moved:
             _bound_turn(joint)
             changed = True
-        elif joint.get("type") in ("revolute", "prismatic", "continuous") and name not in moved:
+        elif joint.get("type") in FROZEN_TYPES and name not in moved:
             limit = joint.find("limit")
             value = held.get(name, 0.0)
             if limit is not None and joint.get("type") != "continuous":
