@@ -96,6 +96,29 @@ def test_a_vector_that_is_not_three_numbers_is_named_with_its_joint(
         load_robot(config)
 
 
+@pytest.mark.parametrize(
+    ("broken", "reason"),
+    [
+        (('velocity="1.2"', ""), "joint [waist_yaw]: limit has no velocity"),
+        (('<child link="head"/>', '<child link="hed"/>'), "child link [hed] of joint [head_tilt] not found"),
+    ],
+)
+def test_a_urdf_urdfdom_refuses_gets_its_reason_in_one_line(
+    robot: RobotModel, tmp_path: Path, capfd: pytest.CaptureFixture[str], broken: tuple[str, str], reason: str
+) -> None:
+    """urdfdom (under pinocchio) prints why it refuses a file on the process's stderr, and pinocchio
+    raises only "does not contain a valid URDF model": the one line says urdfdom's reason."""
+    text = robot.urdf_path.read_text()
+    assert broken[0] in text
+    urdf = tmp_path / "broken.urdf"
+    urdf.write_text(text.replace(*broken, 1))
+    capfd.readouterr()
+    assert run_cli(["actions", "init-robot", str(urdf), "-o", str(tmp_path / "broken.yaml")]) == 1
+    error = capfd.readouterr().err.strip().splitlines()
+    assert len(error) == 1 and "broken.urdf: not a valid URDF" in error[0] and reason in error[0]
+    assert not (tmp_path / "broken.yaml").exists()
+
+
 def test_a_continuous_arm_roll_is_moved_within_half_a_turn_either_way(
     robot: RobotModel, tmp_path: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:

@@ -26,7 +26,7 @@ import numpy as np
 
 from masquerade.actions.commands import JointSpec
 from masquerade.actions.robot_config import RobotConfig
-from masquerade.actions.urdf import prepared_urdf, with_points, with_screen
+from masquerade.actions.urdf import parsed_model, prepared_urdf, with_points, with_screen
 from masquerade.errors import require_extra
 from masquerade.io import InputError, atomic_write_text, load_model
 
@@ -288,7 +288,10 @@ class RobotModel:
     @cached_property
     def _pinocchio(self) -> tuple[Any, Any, Any, Any, Any, np.ndarray]:
         pinocchio = require_extra("pinocchio", "robot", "the action library")
-        model = pinocchio.buildModelFromXML(self.prepared.text)
+        try:
+            model = parsed_model(pinocchio, self.prepared.text)
+        except ValueError as error:
+            raise InputError(f"{self.urdf_path}: not a valid URDF: {error}") from None
         # meshes are checked as their triangles (coal's bounding-volume trees), as MoveIt checks them:
         # a convex hull fills a concave torso's shoulder pockets and flags every arm raised in front
         geometry = pinocchio.buildGeomFromUrdfString(model, self.prepared.text, pinocchio.COLLISION)

@@ -25,10 +25,13 @@ from __future__ import annotations
 import math
 import os
 import re
+import sys
+import tempfile
 import xml.etree.ElementTree as ET
 from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
@@ -352,6 +355,32 @@ def prepared_urdf(
         changed = True
     changed = changed or bool(approximated)
     return PreparedUrdf(ET.tostring(root, encoding="unicode"), tuple(approximated), turned, changed)
+
+
+def parsed_model(pinocchio: Any, text: str) -> Any:
+    """pinocchio's model of a URDF, or a ValueError with urdfdom's reason for refusing it. urdfdom (C++,
+    under pinocchio) prints its reasons on the process's stderr ("joint [waist_yaw]: limit has no
+    velocity") and pinocchio raises only "does not contain a valid URDF model": the first is kept for
+    the one message, and what it prints on a file it reads is passed on."""
+    sys.stderr.flush()
+    saved = os.dup(2)
+    failure: ValueError | None = None
+    with tempfile.TemporaryFile() as said:
+        os.dup2(said.fileno(), 2)
+        try:
+            model = pinocchio.buildModelFromXML(text)
+        except ValueError as error:
+            failure = error
+        finally:
+            os.dup2(saved, 2)
+            os.close(saved)
+        said.seek(0)
+        printed = said.read().decode(errors="replace")
+    if failure is None:
+        sys.stderr.write(printed)
+        return model
+    reasons = [line.split("Error:", 1)[1].strip() for line in printed.splitlines() if "Error:" in line]
+    raise ValueError(reasons[0] if reasons else str(failure))
 
 
 def with_points(text: str, points: Mapping[str, tuple[str, Sequence[float]]]) -> str:

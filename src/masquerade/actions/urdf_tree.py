@@ -12,7 +12,7 @@ from pathlib import Path
 
 import numpy as np
 
-from masquerade.actions.urdf import origin_pose, prepared_urdf, vector
+from masquerade.actions.urdf import origin_pose, parsed_model, prepared_urdf, vector
 from masquerade.errors import require_extra
 
 
@@ -114,7 +114,7 @@ def zero_pose_geometry(text: str, tree: UrdfTree) -> tuple[dict[str, np.ndarray]
     pinocchio = require_extra("pinocchio", "robot", "init-robot")
     moving = [j.name for j in tree.joints.values() if j.moving]
     prepared = prepared_urdf(text, Path("."), moved=moving, held={})
-    model = pinocchio.buildModelFromXML(prepared.text)
+    model = parsed_model(pinocchio, prepared.text)
     data = model.createData()
     q = np.clip(np.zeros(model.nq), model.lowerPositionLimit, model.upperPositionLimit)
     pinocchio.framesForwardKinematics(model, data, q)
