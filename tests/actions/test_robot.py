@@ -384,3 +384,26 @@ def test_a_base_left_free_for_a_simulator_is_fixed_where_its_origin_puts_it(
     assert run_cli(["actions", "init-robot", str(urdf), "-o", str(tmp_path / f"{kind}.yaml")]) == 0
     free = load_robot(tmp_path / f"{kind}.yaml")
     assert free.joint_names == robot.joint_names and free.hands == robot.hands
+
+
+def test_a_visual_of_no_size_is_left_out_and_loads_without_warnings(
+    robot: RobotModel, tmp_path: Path
+) -> None:
+    """ARMAR-4's URDF gives links placeholder spheres of radius 0: trimesh divided by that radius to
+    draw them, a RuntimeWarning on every load. Such a visual is left out; a collision shape stays."""
+    import warnings
+
+    placeholder = '<geometry><sphere radius="0.00"/></geometry>'
+    text = robot.urdf_path.read_text()
+    assert text.count('<link name="head">') == 1
+    shapes = f'<visual>{placeholder}<material name="white"/></visual><collision>{placeholder}</collision>'
+    urdf = tmp_path / "placeholder.urdf"
+    urdf.write_text(text.replace('<link name="head">', f'<link name="head">{shapes}'))
+    config = tmp_path / "robot.yaml"
+    config.write_text(robot.config_path.read_text().replace("urdf: default.urdf", f"urdf: {urdf}"))
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", RuntimeWarning)
+        placed = load_robot(config)
+    head = placed.urdf.link_map["head"]
+    assert len(head.visuals) == len(robot.urdf.link_map["head"].visuals)
+    assert len(head.collisions) == len(robot.urdf.link_map["head"].collisions) + 1

@@ -164,6 +164,19 @@ def _bound_turn(joint: ET.Element) -> None:
     limit.set("upper", f"{CONTINUOUS_TURN:.9g}")
 
 
+def _sizeless(element: ET.Element) -> bool:
+    """Whether a shape has no size: a radius of 0 (ARMAR-4's placeholder spheres) or a box of none. As
+    a visual it shows nothing, and trimesh divides by its size to draw it; as a collision shape it
+    stays, so that the link still counts as shaped where adjacency is decided."""
+    geometry = element.find("geometry")
+    for shape in geometry if geometry is not None else []:
+        if shape.tag == "box":
+            return not vector(shape.get("size"), 0.0).any()
+        if shape.tag in ("sphere", "cylinder", "capsule"):
+            return not float(shape.get("radius", 0) or 0)
+    return False
+
+
 def _freeze(joint: ET.Element, position: float) -> None:
     """Turn a moving joint into a fixed one at `position`."""
     pose = origin_pose(joint)
@@ -308,6 +321,10 @@ def prepared_urdf(
         name = link.get("name", "")
         missing = False
         for element in link.findall("visual") + link.findall("collision"):
+            if element.tag == "visual" and _sizeless(element):
+                link.remove(element)
+                changed = True
+                continue
             mesh = element.find("geometry/mesh")
             if mesh is None:
                 continue
