@@ -355,20 +355,22 @@ def test_an_arm_with_a_clavicle_bends_its_elbow_to_bring_the_hand_to_the_face(
     assert solver._miss(covering, q) <= 2 * REACHED * measure_body(clavicled).arm_length
 
 
-def test_a_robot_whose_head_is_named_as_its_neck_is_configured_from_the_neck(
-    robot: RobotModel, tmp_path: Path
+@pytest.mark.parametrize(("renamed", "head"), [("upper_neck", "upper_neck"), ("skull", "skull")])
+def test_a_robot_whose_head_is_not_named_so_is_configured_from_its_neck(
+    robot: RobotModel, tmp_path: Path, renamed: str, head: str
 ) -> None:
-    """JVRC-1 names its head links NECK_Y_S, NECK_R_S and NECK_P_S: with no link named like a head, the
-    last link of the neck is the head, and the arms are found below it (the highest link, a camera
-    fixed to the head, has none)."""
+    """JVRC-1 names its head links NECK_Y_S, NECK_R_S and NECK_P_S: with no link named like a head,
+    the head is where the neck's joints end (past a joint below a link named neck, to a skull), and
+    the arms are found below it (the highest link, a screen fixed to the head, has none)."""
     text = robot.urdf_path.read_text()
     assert text.count('"head"') == 3
     urdf = tmp_path / "necked.urdf"
-    urdf.write_text(text.replace('"head"', '"upper_neck"'))
+    urdf.write_text(text.replace('"head"', f'"{renamed}"'))
     assert run_cli(["actions", "init-robot", str(urdf), "-o", str(tmp_path / "necked.yaml")]) == 0
     necked = load_robot(tmp_path / "necked.yaml")
-    assert necked.head == "upper_neck" and necked.config.hands == robot.config.hands
-    assert "took the neck's last link, upper_neck" in (tmp_path / "necked.yaml").read_text()
+    assert necked.head == head and necked.config.hands == robot.config.hands
+    assert necked.joint_names == robot.joint_names  # the head's own tilt too
+    assert f"took the end of the neck, {head}" in (tmp_path / "necked.yaml").read_text()
 
 
 @pytest.mark.parametrize("kind", ["floating", "planar"])

@@ -103,14 +103,16 @@ def guess_config(urdf: Path, output: Path) -> Guess:
             "fix their <collision><origin>"
         )
 
-    # a head, else the top of a neck (JVRC-1's links are NECK_Y_S, NECK_R_S, NECK_P_S)
+    # a head, else the end of a neck (JVRC-1's links are NECK_Y_S, NECK_R_S, NECK_P_S)
     heads = [link for link in tree.links if HEAD.search(link)] or [
         link for link in tree.links if NECK.search(link)
     ]
     if heads:
         head = max(heads, key=lambda link: (tree.moving_depth(link), -len(tree.path_up(link))))
-        if not HEAD.search(head):
-            notes.append(f"head: no link is named like a head; took the neck's last link, {head}")
+        if not HEAD.search(head):  # a neck: the head is where its joints end
+            while len(below := [joint for joint in tree.first_moving(head) if joint.moving]) == 1:
+                head = below[0].child
+            notes.append(f"head: no link is named like a head; took the end of the neck, {head}")
     else:
         head = max(positions, key=lambda link: positions[link][2])
         notes.append(f"head: no link is named like a head; took the highest, {head}")
