@@ -283,6 +283,33 @@ def test_an_arm_ending_in_its_forearm_has_its_hand_at_the_forearms_far_end(
         load_robot(tmp_path / "one.yaml")
 
 
+def _arms_mounted_on(
+    robot: RobotModel, tmp_path: Path, link: str, joint: str, inner: float, axis: str
+) -> RobotModel:
+    """The default robot with each shoulder on a new link (`{side}_{link}`), turned about `axis` by a
+    revolute joint (`{side}_{joint}`) on the torso `inner` m from the midline (0: both on the spine,
+    a girdle), configured by init-robot alone."""
+    text = robot.urdf_path.read_text()
+    for side, sign in (("left", 1), ("right", -1)):
+        mounted = f'<parent link="torso"/>\n    <child link="{side}_shoulder"/>\n    <origin xyz="0 {0.21 * sign} 0.4"'
+        assert mounted in text
+        text = text.replace(
+            mounted,
+            f'<parent link="{side}_{link}"/>\n    <child link="{side}_shoulder"/>\n'
+            f'    <origin xyz="0 {(0.21 - inner) * sign:g} 0"',
+        )
+        text = text.replace(
+            "</robot>",
+            f'<link name="{side}_{link}"/>\n<joint name="{side}_{joint}" type="revolute">'
+            f'<parent link="torso"/><child link="{side}_{link}"/><origin xyz="0 {inner * sign:g} 0.4"/>'
+            f'<axis xyz="{axis}"/><limit lower="-0.2" upper="0.2" velocity="1.0" effort="10"/></joint>\n</robot>',
+        )
+    urdf = tmp_path / f"{link}.urdf"
+    urdf.write_text(text)
+    assert run_cli(["actions", "init-robot", str(urdf), "-o", str(tmp_path / f"{link}.yaml")]) == 0
+    return load_robot(tmp_path / f"{link}.yaml")
+
+
 def test_arms_on_a_shoulder_girdle_are_told_apart_and_measured_from_where_they_part(
     robot: RobotModel, tmp_path: Path
 ) -> None:
@@ -291,24 +318,7 @@ def test_arms_on_a_shoulder_girdle_are_told_apart_and_measured_from_where_they_p
     both arms, its shoulder width and its arm length."""
     from masquerade.actions.gestures import measure_body
 
-    text = robot.urdf_path.read_text()
-    for side, y in (("left", "0.21"), ("right", "-0.21")):
-        mounted = f'<parent link="torso"/>\n    <child link="{side}_shoulder"/>\n    <origin xyz="0 {y} 0.4"'
-        assert mounted in text
-        text = text.replace(
-            mounted,
-            f'<parent link="{side}_girdle"/>\n    <child link="{side}_shoulder"/>\n    <origin xyz="0 {y} 0"',
-        )
-        text = text.replace(
-            "</robot>",
-            f'<link name="{side}_girdle"/>\n<joint name="{side}_girdle_turn" type="revolute">'
-            f'<parent link="torso"/><child link="{side}_girdle"/><origin xyz="0 0 0.4"/><axis xyz="0 0 1"/>'
-            '<limit lower="-0.2" upper="0.2" velocity="1.0" effort="10"/></joint>\n</robot>',
-        )
-    urdf = tmp_path / "girdle.urdf"
-    urdf.write_text(text)
-    assert run_cli(["actions", "init-robot", str(urdf), "-o", str(tmp_path / "girdle.yaml")]) == 0
-    girdled = load_robot(tmp_path / "girdle.yaml")
+    girdled = _arms_mounted_on(robot, tmp_path, "girdle", "girdle_turn", inner=0.0, axis="0 0 1")
     assert girdled.config.hands == robot.config.hands
     body, default = measure_body(girdled), measure_body(robot)
     assert body.shoulder_width == pytest.approx(default.shoulder_width, abs=0.01)
@@ -324,25 +334,7 @@ def test_an_arm_with_a_clavicle_bends_its_elbow_to_bring_the_hand_to_the_face(
     from masquerade.actions.gesture_ik import REACHED, GestureSolver
     from masquerade.actions.gestures import Hand, measure_body, shoulder_to_elbow
 
-    text = robot.urdf_path.read_text()
-    for side, sign in (("left", 1), ("right", -1)):
-        mounted = f'<parent link="torso"/>\n    <child link="{side}_shoulder"/>\n    <origin xyz="0 {0.21 * sign} 0.4"'
-        assert mounted in text
-        text = text.replace(
-            mounted,
-            f'<parent link="{side}_clavicle"/>\n    <child link="{side}_shoulder"/>\n'
-            f'    <origin xyz="0 {0.13 * sign} 0"',
-        )
-        text = text.replace(
-            "</robot>",
-            f'<link name="{side}_clavicle"/>\n<joint name="{side}_shrug" type="revolute">'
-            f'<parent link="torso"/><child link="{side}_clavicle"/><origin xyz="0 {0.08 * sign} 0.4"/>'
-            '<axis xyz="1 0 0"/><limit lower="-0.2" upper="0.2" velocity="1.0" effort="10"/></joint>\n</robot>',
-        )
-    urdf = tmp_path / "clavicles.urdf"
-    urdf.write_text(text)
-    assert run_cli(["actions", "init-robot", str(urdf), "-o", str(tmp_path / "clavicles.yaml")]) == 0
-    clavicled = load_robot(tmp_path / "clavicles.yaml")
+    clavicled = _arms_mounted_on(robot, tmp_path, "clavicle", "shrug", inner=0.08, axis="1 0 0")
     for side, hand in clavicled.hands.items():
         assert shoulder_to_elbow(clavicled, hand) == [
             f"{side}_shrug",

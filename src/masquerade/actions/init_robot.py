@@ -163,7 +163,7 @@ def guess_config(urdf: Path, output: Path) -> Guess:
     midline = float(positions[head][1])
 
     def centre(chain: list[UrdfJoint]) -> np.ndarray:
-        return np.mean([positions[joint.child] for joint in chain], axis=0)
+        return _centre(chain, positions)
 
     def lateral(chain: list[UrdfJoint]) -> float:
         """How far the arm lies to the left of the midline: its links' mean, since a shoulder girdle's
@@ -368,6 +368,11 @@ def _forearm_hand(link: ET.Element, reach: float) -> tuple[float, float, float] 
     return x, y, z
 
 
+def _centre(chain: list[UrdfJoint], positions: dict[str, np.ndarray]) -> np.ndarray:
+    """Where a limb lies: the mean of its links' places."""
+    return np.mean([positions[joint.child] for joint in chain], axis=0)
+
+
 def _front(limbs: list[list[UrdfJoint]], positions: dict[str, np.ndarray], head: str) -> float:
     """The yaw of the body's front in the base frame: 0 (REP-103, the left arm at +y) unless the limbs
     named left and right lie across another axis (iCub's left arm is at -y: its base frame faces
@@ -377,7 +382,7 @@ def _front(limbs: list[list[UrdfJoint]], positions: dict[str, np.ndarray], head:
     for chain in limbs:
         side = _side_in_name(chain[0].name)
         if side is not None:
-            named.setdefault(side, []).append(np.mean([positions[j.child] for j in chain], axis=0))
+            named.setdefault(side, []).append(_centre(chain, positions))
     if set(named) != {"left", "right"}:  # backwards when every named arm lies on the other side in y
         wrong = [
             (side == "left") != (centre[1] > positions[head][1]) for side in named for centre in named[side]
