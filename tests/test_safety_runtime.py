@@ -14,6 +14,7 @@ import math
 import threading
 import time
 from collections.abc import Callable
+from dataclasses import replace
 
 import numpy as np
 import pytest
@@ -28,7 +29,7 @@ from masquerade.errors import SourceError
 from masquerade.events import DecisionEvent, Event, FrameEvent, TransitionStart, WarningEvent, WatchdogEvent
 from masquerade.perception.skeleton import Frame
 from masquerade.perception.sources import PoseSource, open_source
-from masquerade.runtime import RealTimeClock, Runtime
+from masquerade.runtime import SETTLE, RealTimeClock, Runtime
 from masquerade.session import open_runtime
 from masquerade.vocabulary import default_vocabulary
 
@@ -238,6 +239,48 @@ def at_rest(library, command: JointCommand) -> bool:
 def rest_seconds(event: WatchdogEvent) -> float:
     """How long the watchdog said the way to rest takes ("... robot to its rest pose in 1.23 s")."""
     return float(event.message.rsplit(" in ", 1)[1].removesuffix(" s"))
+
+
+class Loaded(RobotOnTheWall):
+    """A robot whose commands reach it after up to `delay` s of other work in the tick (a loaded
+    machine): each tick's wait is on time, and the time before its command leaves is drawn at random."""
+
+    def __init__(self, runtime: Runtime, wall: Wall, delay: float) -> None:
+        super().__init__(runtime, wall)
+        self.delays = np.random.default_rng(1)
+        self.delay = delay
+
+    def send(self, command: JointCommand) -> None:
+        self.wall.now += self.delays.uniform(0.0, self.delay)
+        super().send(command)
+
+
+def test_on_a_loaded_machine_the_run_ends_only_once_the_rest_pose_itself_is_sent(library) -> None:
+    """Commands that leave at uneven times reach the robot closer together than their stamps; the
+    guard then forwards the limited move toward them, a little behind. The run goes on sending the
+    rest pose until the guard forwards it as it is: the robot ends at rest, not just short of it."""
+    runtime, _, _ = session(library, block=0.0)
+    runtime.source.at = math.inf
+    robot = Loaded(runtime, runtime.clock._wall, delay=2 * JITTER)
+    runtime.driver = robot
+    runtime.run(seconds=6.0)
+    assert robot.guard.limited > 0  # the uneven times did make the guard limit commands
+    assert at_rest(library, robot.arrivals[-1].command)
+    assert robot.guard.rejected == 0 and speed_ratio(robot.arrivals, robot.joints) <= 1.1
+
+
+def test_a_robot_never_sent_the_rest_pose_as_it_is_still_ends_the_run_in_bounded_time(library) -> None:
+    runtime, robot, events = session(library, block=0.0)
+    runtime.source.at = math.inf
+
+    def a_hair_short(command: JointCommand) -> JointCommand:
+        """A guard that never forwards a command as it is."""
+        return replace(command, positions=(command.positions[0] - 1e-9, *command.positions[1:]))
+
+    robot.guard.check = a_hair_short  # type: ignore[method-assign]
+    end = runtime.run(seconds=3.0)
+    warnings = [e for e in events if isinstance(e, WarningEvent) and "not at rest" in e.message]
+    assert [e.t for e in warnings] == [end] and 3.0 + SETTLE < end < 3.0 + SETTLE + 2.0
 
 
 @pytest.mark.slow

@@ -25,6 +25,7 @@ from typing import Protocol
 
 import numpy as np
 
+from masquerade.actions.commands import JointCommand
 from masquerade.actions.library import ActionLibrary
 from masquerade.actions.stage import Actions, Outcome
 from masquerade.behavior.database import BehaviorDatabase
@@ -57,6 +58,10 @@ from masquerade.vocabulary import Guest, Vocabulary
 # wall seconds a tick keeps free of the search for a way (`Actions.search`) before the next tick: a
 # search step (one collision query of a detailed mesh model) takes up to about a millisecond
 SEARCH_MARGIN = 0.003
+
+# runtime seconds past the planned end of the way to rest that the loop goes on sending the rest
+# pose, for a real robot's guard to forward it as it is (`Runtime._sent_as_is`); then it gives up
+SETTLE = 2.0
 
 
 class Clock(Protocol):
@@ -292,7 +297,12 @@ class Runtime:
             self.driver.send(command)
             self.bus.publish(JointsEvent(t, command.names, command.positions))
             if resting_until is not None:
-                if t >= resting_until:
+                if t >= resting_until and self._sent_as_is(command):
+                    return self._ended(t)
+                if t >= resting_until + SETTLE:
+                    self.bus.publish(
+                        WarningEvent(t, f"the robot is not at rest {SETTLE:.0f} s after its way there")
+                    )
                     return self._ended(t)
             elif self._stopping or t >= end:
                 resting_until = t + self.actions.rest(t) + 1.0 / rate
@@ -308,6 +318,13 @@ class Runtime:
                 self._watchdog(t)
             self.actions.search(partial(self._spare, (tick + 1) / rate))
             tick += 1
+
+    def _sent_as_is(self, command: JointCommand) -> bool:
+        """Whether the robot was sent this command itself. On a loaded machine commands reach a real
+        robot closer together than their stamps, and the driver's guard forwards the limited move
+        toward them, a little behind: the loop then goes on sending the rest pose until it is there."""
+        state = self.driver.state()
+        return state.positions == command.positions and state.velocities == command.velocities
 
     def _spare(self, next_t: float) -> bool:
         """Whether the tick has time left for another search step before `next_t`."""
