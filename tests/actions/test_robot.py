@@ -96,6 +96,34 @@ def test_a_vector_that_is_not_three_numbers_is_named_with_its_joint(
         load_robot(config)
 
 
+@pytest.mark.parametrize("macro", ["property", "substitution"])
+def test_a_xacro_file_is_refused_with_how_to_expand_it(
+    robot: RobotModel, tmp_path: Path, capsys: pytest.CaptureFixture[str], macro: str
+) -> None:
+    """urdfdom reads a xacro file's includes and macros as missing links; what to do is expand it."""
+    text = robot.urdf_path.read_text()
+    mounted = '<origin xyz="0 0.21 0.4" rpy="0 0 0"/>'
+    assert text.count(mounted) == 1 and text.count('<robot name="masquerade_default">') == 1
+    text = text.replace('<robot name="masquerade_default">', XACRO_ROBOT)
+    if macro == "property":
+        text = text.replace(mounted, f'<xacro:property name="mount" value="0.21"/>{mounted}')
+    else:
+        text = text.replace(mounted, '<origin xyz="0 ${mount} 0.4" rpy="0 0 0"/>')
+    urdf = tmp_path / "robot.urdf.xacro"
+    urdf.write_text(text)
+    assert run_cli(["actions", "init-robot", str(urdf), "-o", str(tmp_path / "robot.yaml")]) == 1
+    error = capsys.readouterr().err.strip().splitlines()
+    assert len(error) == 1 and "robot.urdf.xacro: not a valid URDF: a xacro file, not yet" in error[0]
+    assert "expanded" in error[0] and "xacro FILE" in error[0] and not (tmp_path / "robot.yaml").exists()
+    config = tmp_path / "config.yaml"
+    config.write_text(robot.config_path.read_text().replace("urdf: default.urdf", f"urdf: {urdf}"))
+    with pytest.raises(InputError, match="a xacro file, not yet expanded"):
+        load_robot(config)
+
+
+XACRO_ROBOT = '<robot name="masquerade_default" xmlns:xacro="http://www.ros.org/wiki/xacro">'
+
+
 @pytest.mark.parametrize(
     ("broken", "reason"),
     [

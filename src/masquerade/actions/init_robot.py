@@ -34,7 +34,7 @@ import yaml
 
 from masquerade.actions.robot import RobotModel
 from masquerade.actions.robot_config import Heading, JointLimits, RobotConfig
-from masquerade.actions.urdf import CONTINUOUS_TURN, check_vectors, origin_pose
+from masquerade.actions.urdf import CONTINUOUS_TURN, check_urdf, origin_pose
 from masquerade.actions.urdf_tree import UrdfJoint, UrdfTree, misplaced_collision_meshes, zero_pose_geometry
 from masquerade.io import InputError
 from masquerade.perception.config import CameraConfig
@@ -86,7 +86,7 @@ def guess_config(urdf: Path, output: Path) -> Guess:
     except (ET.ParseError, OSError) as error:
         raise InputError(f"{urdf}: not a URDF: {error}") from None
     try:
-        check_vectors(root)  # before the tree reads the joints' axes
+        check_urdf(root)  # before the tree reads the joints' axes
         tree = UrdfTree(root)
         if root.tag != "robot" or not tree.links:
             raise InputError(f"{urdf}: not a URDF robot with links (a <robot> with <link> elements)")

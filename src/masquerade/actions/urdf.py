@@ -275,8 +275,18 @@ def _inertia_box(link: ET.Element) -> tuple[np.ndarray, np.ndarray] | None:
     return np.sqrt(squares), origin_pose(inertial) @ turn
 
 
-def check_vectors(root: ET.Element) -> None:
-    """Every place, turn and axis is three numbers: the first that is not, named by its link or joint."""
+def check_urdf(root: ET.Element) -> None:
+    """What urdfdom would refuse without saying why: a xacro file not yet expanded (its includes and
+    macros read as missing links), and a place, turn or axis that is not three numbers (the first
+    such, named by its link or joint)."""
+    for element in root.iter():
+        namespace, _, tag = element.tag.rpartition("}")
+        if "xacro" in namespace or any("${" in value or "$(" in value for value in element.attrib.values()):
+            what = f"<xacro:{tag}>" if "xacro" in namespace else f"<{tag}> with ${{…}} or $(…)"
+            raise ValueError(
+                f"a xacro file, not yet expanded ({what}): expand it with xacro "
+                "(`xacro FILE [name:=value …] > robot.urdf`) and give the URDF it writes"
+            )
     for element in (*root.findall("link"), *root.findall("joint")):
         for inner in element.iter():
             for attribute in ("xyz", "rpy"):
@@ -304,7 +314,7 @@ def prepared_urdf(
     turns the whole robot about z.
     """
     root = ET.fromstring(text)
-    check_vectors(root)
+    check_urdf(root)
     roots = package_roots(package_dirs)
     moved = set(moved)
     joints = root.findall("joint")
