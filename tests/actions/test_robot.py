@@ -147,6 +147,29 @@ def test_a_urdf_urdfdom_refuses_gets_its_reason_in_one_line(
     assert not (tmp_path / "broken.yaml").exists()
 
 
+def test_the_hand_is_the_grasp_point_not_a_camera_the_gripper_carries(
+    robot: RobotModel, tmp_path: Path
+) -> None:
+    """Stretch 4's wrist carries `gripper_camera_link` before its `grasp_center_link`: a frame named
+    like a sensor is passed over, and a grasp point is a hand."""
+    text = robot.urdf_path.read_text()
+    hand = '<joint name="left_hand_joint" type="fixed">'
+    assert text.count(hand) == 1 and text.count('"left_hand"') == 2
+    camera = (
+        '<joint name="left_gripper_camera_joint" type="fixed"><parent link="left_forearm"/>'
+        '<child link="left_gripper_camera_link"/><origin xyz="0.03 0 -0.2"/></joint>'
+        '<link name="left_gripper_camera_link"/>'
+    )
+    text = text.replace(hand, camera + hand).replace('"left_hand"', '"left_grasp_point"')
+    urdf = tmp_path / "camera.urdf"
+    urdf.write_text(text)
+    assert run_cli(["actions", "init-robot", str(urdf), "-o", str(tmp_path / "camera.yaml")]) == 0
+    assert load_robot(tmp_path / "camera.yaml").config.hands == {
+        "left": "left_grasp_point",
+        "right": "right_hand",
+    }
+
+
 def test_a_continuous_arm_roll_is_moved_within_half_a_turn_either_way(
     robot: RobotModel, tmp_path: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:

@@ -48,7 +48,10 @@ VERTICAL = 0.9  # |cos| of a yaw joint's axis with the vertical
 MIN_LIMB_JOINTS = 3
 LEG_SHARE = 0.1  # of the height from the lowest link to the head: a limb ending below it stands on the floor
 HEAD = re.compile(r"head", re.IGNORECASE)
-HAND = re.compile(r"hand|palm|gripper", re.IGNORECASE)
+HAND = re.compile(r"hand|palm|gripper|grasp", re.IGNORECASE)
+SENSOR = re.compile(r"camera|optical|imu|lidar|laser|depth|aruco|marker", re.IGNORECASE)
+"""A frame named like a sensor is no hand, even where a gripper carries it (Stretch 4's
+`gripper_camera_link`)."""
 NECK = re.compile(r"neck", re.IGNORECASE)
 LEFT_OF_FRONT = {round(math.pi, 6): "at -y", math.pi / 2: "at -x", -math.pi / 2: "at +x"}  # by `front`
 LEFT = re.compile(r"(^|[^a-z])(l|left)([^a-z]|$)|left", re.IGNORECASE)
@@ -184,7 +187,9 @@ def guess_config(urdf: Path, output: Path) -> Guess:
             )
     for chain in arms:
         end = chain[-1].child
-        hand = next((link for link in tree.fixed_below(end) if HAND.search(link)), end)
+        hand = next(
+            (link for link in tree.fixed_below(end) if HAND.search(link) and not SENSOR.search(link)), end
+        )
         side = "left" if lateral(chain) > 0 else "right"
         if side in hands:  # two arms on one side of the head: the farther out keeps the side
             continue
