@@ -255,15 +255,20 @@ class Loaded(RobotOnTheWall):
         super().send(command)
 
 
-def test_on_a_loaded_machine_the_run_ends_only_once_the_rest_pose_itself_is_sent(library) -> None:
+@pytest.mark.parametrize("seconds", [6.0, None])
+def test_on_a_loaded_machine_the_run_ends_only_once_the_rest_pose_itself_is_sent(
+    library, seconds: float | None
+) -> None:
     """Commands that leave at uneven times reach the robot closer together than their stamps; the
-    guard then forwards the limited move toward them, a little behind. The run goes on sending the
-    rest pose until the guard forwards it as it is: the robot ends at rest, not just short of it."""
+    guard then forwards the limited move toward them, a little behind. The run, stopped or at its
+    source's end, goes on sending the rest pose until the guard forwards it as it is: the robot ends
+    at rest, not just short of it."""
     runtime, _, _ = session(library, block=0.0)
     runtime.source.at = math.inf
     robot = Loaded(runtime, runtime.clock._wall, delay=2 * JITTER)
     runtime.driver = robot
-    runtime.run(seconds=6.0)
+    end = runtime.run(seconds=seconds)
+    assert end > (seconds or runtime.source.duration)
     assert robot.guard.limited > 0  # the uneven times did make the guard limit commands
     assert at_rest(library, robot.arrivals[-1].command)
     assert robot.guard.rejected == 0 and speed_ratio(robot.arrivals, robot.joints) <= 1.1

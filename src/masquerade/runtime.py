@@ -296,26 +296,27 @@ class Runtime:
             command = self.actions.player.step(t)
             self.driver.send(command)
             self.bus.publish(JointsEvent(t, command.names, command.positions))
-            if resting_until is not None:
-                if t >= resting_until and self._sent_as_is(command):
+            if resting_until is None:
+                if self._stopping or t >= end:
+                    resting_until = t + self.actions.rest(t) + 1.0 / rate
+                    self._perform(t, Outcome(face=self.actions.show(t, self._idle_face())))
+                elif t > source_end and self._lost and not self.actions.player.in_transition:
+                    resting_until = t  # the watchdog's way to rest is over
+                else:
+                    if t >= next_frame_t - 1e-9:
+                        next_frame_t += frame_period
+                        frame = self._read(t)
+                        if frame is not None:
+                            self._on_frame(t, frame)
+                    self._watchdog(t)
+            if resting_until is not None and t >= resting_until:
+                if self._sent_as_is(command):
                     return self._ended(t)
                 if t >= resting_until + SETTLE:
                     self.bus.publish(
                         WarningEvent(t, f"the robot is not at rest {SETTLE:.0f} s after its way there")
                     )
                     return self._ended(t)
-            elif self._stopping or t >= end:
-                resting_until = t + self.actions.rest(t) + 1.0 / rate
-                self._perform(t, Outcome(face=self.actions.show(t, self._idle_face())))
-            elif t > source_end and self._lost and not self.actions.player.in_transition:
-                return self._ended(t)
-            else:
-                if t >= next_frame_t - 1e-9:
-                    next_frame_t += frame_period
-                    frame = self._read(t)
-                    if frame is not None:
-                        self._on_frame(t, frame)
-                self._watchdog(t)
             self.actions.search(partial(self._spare, (tick + 1) / rate))
             tick += 1
 
