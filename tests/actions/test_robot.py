@@ -147,6 +147,36 @@ def test_a_urdf_urdfdom_refuses_gets_its_reason_in_one_line(
     assert not (tmp_path / "broken.yaml").exists()
 
 
+def test_an_unnamed_material_is_named_so_urdfdom_parses_its_visual_quietly(
+    robot: RobotModel, tmp_path: Path, capfd: pytest.CaptureFixture[str]
+) -> None:
+    """Unitree's H1-2 writes `<material><color .../></material>`: urdfdom refuses such a visual,
+    printing four lines on stderr for each; named, nothing is printed."""
+    text = robot.urdf_path.read_text()
+    named = '<material name="grey"/>'
+    assert text.count(named) > 3
+    urdf = tmp_path / "unnamed.urdf"
+    urdf.write_text(text.replace(named, '<material><color rgba="0.6 0.6 0.65 1"/></material>'))
+    capfd.readouterr()
+    assert run_cli(["actions", "init-robot", str(urdf), "-o", str(tmp_path / "unnamed.yaml")]) == 0
+    unnamed = load_robot(tmp_path / "unnamed.yaml")
+    assert unnamed.collisions(unnamed.rest_pose) == []  # the model is built (urdfdom parses it here)
+    assert "Error" not in capfd.readouterr().err
+
+
+def test_arms_hanging_lowest_are_arms_when_named_so(robot: RobotModel, tmp_path: Path) -> None:
+    """An upper body on a stand (NEXTAGE Open: LARM_JOINT0 to 5, no hand link) hangs its arms below
+    everything else at the zero pose, where a quadruped has its feet: arms by their names."""
+    text = robot.urdf_path.read_text()
+    wrist = '<origin xyz="0 0 -0.24" rpy="0 0 0"/>'
+    assert text.count(wrist) == 2 and text.count('_hand"') == 4
+    text = text.replace(wrist, '<origin xyz="0 0 -1.2" rpy="0 0 0"/>').replace('_hand"', '_tip"')
+    urdf = tmp_path / "stand.urdf"
+    urdf.write_text(text)
+    assert run_cli(["actions", "init-robot", str(urdf), "-o", str(tmp_path / "stand.yaml")]) == 0
+    assert sorted(load_robot(tmp_path / "stand.yaml").config.hands) == ["left", "right"]
+
+
 def test_the_hand_is_the_grasp_point_not_a_camera_the_gripper_carries(
     robot: RobotModel, tmp_path: Path
 ) -> None:

@@ -53,6 +53,7 @@ SENSOR = re.compile(r"camera|optical|imu|lidar|laser|depth|aruco|marker", re.IGN
 """A frame named like a sensor is no hand, even where a gripper carries it (Stretch 4's
 `gripper_camera_link`)."""
 NECK = re.compile(r"neck", re.IGNORECASE)
+ARM = re.compile(r"arm|shoulder|elbow|wrist", re.IGNORECASE)
 LEFT_OF_FRONT = {round(math.pi, 6): "at -y", math.pi / 2: "at -x", -math.pi / 2: "at +x"}  # by `front`
 LEFT = re.compile(r"(^|[^a-z])(l|left)([^a-z]|$)|left", re.IGNORECASE)
 RIGHT = re.compile(r"(^|[^a-z])(r|right)([^a-z]|$)|right", re.IGNORECASE)
@@ -122,13 +123,19 @@ def guess_config(urdf: Path, output: Path) -> Guess:
     above_head = tree.path_up(head)
     # a limb ending on the floor (its end or a link fixed to it, such as a foot, in the lowest tenth of
     # the height up to the head, at the zero pose) is a leg: a quadruped has no arms to gesture with.
-    # Not when it ends at a hand: an upper body on a stand hangs its arms lowest
+    # Not when it ends at a hand or is named as an arm: an upper body on a stand hangs its arms lowest
+    # (NEXTAGE's LARM_JOINT0 to 5)
     floor = min(float(position[2]) for position in positions.values())
     ground = floor + LEG_SHARE * (float(positions[head][2]) - floor)
 
     def leg(chain: list[UrdfJoint]) -> bool:
         ends = [chain[-1].child, *tree.fixed_below(chain[-1].child)]
-        return min(float(positions[end][2]) for end in ends) <= ground and not any(map(HAND.search, ends))
+        named_arm = any(ARM.search(name) for joint in chain for name in (joint.name, joint.child))
+        return (
+            min(float(positions[end][2]) for end in ends) <= ground
+            and not any(map(HAND.search, ends))
+            and not named_arm
+        )
 
     torso, limbs = None, []
     if heads:

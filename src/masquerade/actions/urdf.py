@@ -14,6 +14,8 @@ that pinocchio, yourdfpy and the viewer all read the same way:
 - a mesh that resolves nowhere replaced by a cylinder along the link (towards its child joints), its
   inertia's box (a torso) or a box at its origin, and reported, so a URDF without its meshes still
   loads and is collision-checked;
+- a visual of no size left out (trimesh divides by its size), and an unnamed material named (urdfdom
+  refuses the visual);
 - joints the robot config does not move frozen as fixed joints at their held position (a floating
   or planar base joint at its origin);
 - a virtual revolute `base_yaw` joint under the root link when the heading turns the mobile base;
@@ -330,11 +332,17 @@ def prepared_urdf(
     for link in root.findall("link"):
         name = link.get("name", "")
         missing = False
-        for element in link.findall("visual") + link.findall("collision"):
+        for k, element in enumerate(link.findall("visual") + link.findall("collision")):
             if element.tag == "visual" and _sizeless(element):
                 link.remove(element)
                 changed = True
                 continue
+            material = element.find("material")
+            if material is not None and not material.get("name"):
+                # urdfdom refuses the visual (and says so on stderr) of an unnamed material, as
+                # exporters write them (Unitree's H1-2): it is named here
+                material.set("name", f"{name}_{k}")
+                changed = True
             mesh = element.find("geometry/mesh")
             if mesh is None:
                 continue
