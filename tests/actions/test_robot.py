@@ -3,6 +3,7 @@ from __future__ import annotations
 import json
 import math
 import re
+import xml.etree.ElementTree as ET
 from pathlib import Path
 
 import numpy as np
@@ -175,6 +176,26 @@ def test_arms_hanging_lowest_are_arms_when_named_so(robot: RobotModel, tmp_path:
     urdf.write_text(text)
     assert run_cli(["actions", "init-robot", str(urdf), "-o", str(tmp_path / "stand.yaml")]) == 0
     assert sorted(load_robot(tmp_path / "stand.yaml").config.hands) == ["left", "right"]
+
+
+def test_a_capsule_is_checked_as_its_cylinder_and_two_spheres(
+    robot: RobotModel, tmp_path: Path, capfd: pytest.CaptureFixture[str]
+) -> None:
+    """RB-Y1's collision shapes are `<capsule>`s, which urdfdom refuses ("Unknown tag: capsule")."""
+    text = robot.urdf_path.read_text()
+    arm = '<cylinder radius="0.035" length="0.22"/>'
+    assert text.count(arm) == 4  # both upper arms, drawn and checked
+    urdf = tmp_path / "capsule.urdf"
+    urdf.write_text(text.replace(arm, '<capsule radius="0.035" length="0.15"/>'))
+    capfd.readouterr()
+    assert run_cli(["actions", "init-robot", str(urdf), "-o", str(tmp_path / "capsule.yaml")]) == 0
+    capsule = load_robot(tmp_path / "capsule.yaml")
+    assert capsule.collisions(capsule.rest_pose) == []
+    assert "Error" not in capfd.readouterr().err and "capsule" not in capsule.prepared.text
+    root = ET.fromstring(capsule.prepared.text)
+    upper_arm = next(link for link in root.iter("link") if link.get("name") == "left_upper_arm")
+    shapes = [(c.find("geometry")[0].tag, c.find("origin").get("xyz")) for c in upper_arm.iter("collision")]  # type: ignore[index, union-attr]
+    assert shapes == [("cylinder", "0 0 -0.14"), ("sphere", "0 0 -0.215"), ("sphere", "0 0 -0.065")]
 
 
 def test_the_hand_is_the_grasp_point_not_a_camera_the_gripper_carries(
@@ -444,6 +465,33 @@ def test_a_robot_whose_head_is_not_named_so_is_configured_from_its_neck(
     assert necked.head == head and necked.config.hands == robot.config.hands
     assert necked.joint_names == robot.joint_names  # the head's own tilt too
     assert f"took the end of the neck, {head}" in (tmp_path / "necked.yaml").read_text()
+
+
+def test_with_no_head_or_neck_named_the_arms_are_found_below_the_joints_the_highest_link_is_on(
+    robot: RobotModel, tmp_path: Path
+) -> None:
+    """Kinova's Movo names its head links pan_link and tilt_link, and its highest link is a camera on
+    them: the arms hang from the torso below those joints, not from the camera."""
+    text = robot.urdf_path.read_text()
+    assert text.count('"head"') == 3 and text.count('"neck"') == 3
+    urdf = tmp_path / "pan_tilt.urdf"
+    urdf.write_text(text.replace('"head"', '"tilt_link"').replace('"neck"', '"pan_link"'))
+    assert run_cli(["actions", "init-robot", str(urdf), "-o", str(tmp_path / "pan_tilt.yaml")]) == 0
+    pan_tilt = load_robot(tmp_path / "pan_tilt.yaml")
+    assert pan_tilt.config.hands == robot.config.hands and pan_tilt.joint_names == robot.joint_names
+
+
+def test_an_eye_that_turns_in_the_head_is_not_the_head(robot: RobotModel, tmp_path: Path) -> None:
+    """InMoov's eyes are links named i01.head.eyeRight_link on joints below its skull."""
+    eye = (
+        '<joint name="head_eye_joint" type="revolute"><parent link="head"/><child link="head_eye_left"/>'
+        '<origin xyz="0.1 0.04 0.05"/><axis xyz="0 0 1"/><limit lower="-0.5" upper="0.5" velocity="2" '
+        'effort="1"/></joint><link name="head_eye_left"/>\n</robot>'
+    )
+    urdf = tmp_path / "eyed.urdf"
+    urdf.write_text(robot.urdf_path.read_text().replace("</robot>", eye))
+    assert run_cli(["actions", "init-robot", str(urdf), "-o", str(tmp_path / "eyed.yaml")]) == 0
+    assert load_robot(tmp_path / "eyed.yaml").head == "head"
 
 
 @pytest.mark.parametrize("kind", ["floating", "planar"])

@@ -53,7 +53,9 @@ SENSOR = re.compile(r"camera|optical|imu|lidar|laser|depth|aruco|marker", re.IGN
 """A frame named like a sensor is no hand, even where a gripper carries it (Stretch 4's
 `gripper_camera_link`)."""
 NECK = re.compile(r"neck", re.IGNORECASE)
+IN_THE_HEAD = re.compile(rf"eye|jaw|mouth|brow|{SENSOR.pattern}", re.IGNORECASE)
 ARM = re.compile(r"arm|shoulder|elbow|wrist", re.IGNORECASE)
+ARM_SHARE = 0.15  # of the height from the lowest link to the head: the shortest arm (longer than a finger)
 LEFT_OF_FRONT = {round(math.pi, 6): "at -y", math.pi / 2: "at -x", -math.pi / 2: "at +x"}  # by `front`
 LEFT = re.compile(r"(^|[^a-z])(l|left)([^a-z]|$)|left", re.IGNORECASE)
 RIGHT = re.compile(r"(^|[^a-z])(r|right)([^a-z]|$)|right", re.IGNORECASE)
@@ -107,8 +109,9 @@ def guess_config(urdf: Path, output: Path) -> Guess:
             "fix their <collision><origin>"
         )
 
-    # a head, else the end of a neck (JVRC-1's links are NECK_Y_S, NECK_R_S, NECK_P_S)
-    heads = [link for link in tree.links if HEAD.search(link)] or [
+    # a head, else the end of a neck (JVRC-1's links are NECK_Y_S, NECK_R_S, NECK_P_S); not a part
+    # the head carries (InMoov's i01.head.eyeRight_link turns on joints of its own below the skull)
+    heads = [link for link in tree.links if HEAD.search(link) and not IN_THE_HEAD.search(link)] or [
         link for link in tree.links if NECK.search(link)
     ]
     if heads:
@@ -137,17 +140,24 @@ def guess_config(urdf: Path, output: Path) -> Guess:
             and not named_arm
         )
 
+    def long(chain: list[UrdfJoint]) -> bool:
+        """Long enough for an arm, not a hand's finger."""
+        reach = np.linalg.norm(positions[chain[-1].child] - positions[chain[0].child])
+        return bool(reach >= ARM_SHARE * (float(positions[head][2]) - floor))
+
     torso, limbs = None, []
-    if heads:
-        candidates = [joint.parent for joint in above_head]
-    else:
-        # a robot with no head (none named, the highest link taken) hangs both arms from that link or
-        # one fixed to it; the highest link of a lone arm or of a hand's fingers is on a limb
-        fixed = itertools.takewhile(lambda joint: joint.kind == "fixed", above_head)
-        candidates = [head, *(joint.parent for joint in fixed)]
-    for link in candidates:
+    candidates = [joint.parent for joint in above_head]
+    if not heads:
+        # a robot with no head (none named, the highest link taken) hangs both arms from that link,
+        # one fixed to it, or one below the joints it is on (Movo's pan and tilt, its highest link a
+        # camera): the highest link of a lone arm or of a hand's fingers is on a limb
+        fixed = len(list(itertools.takewhile(lambda joint: joint.kind == "fixed", above_head)))
+        candidates = [head, *candidates]
+    for depth, link in enumerate(candidates):
         starts = [j for j in tree.first_moving(link) if j.moving and j not in above_head]
         limbs = [c for c in map(tree.serial_chain, starts) if len(c) >= MIN_LIMB_JOINTS and not leg(c)]
+        if not heads and depth > fixed:
+            limbs = [c for c in limbs if long(c)]
         if len(limbs) >= (1 if heads else 2):
             torso = link
             break

@@ -14,8 +14,8 @@ that pinocchio, yourdfpy and the viewer all read the same way:
 - a mesh that resolves nowhere replaced by a cylinder along the link (towards its child joints), its
   inertia's box (a torso) or a box at its origin, and reported, so a URDF without its meshes still
   loads and is collision-checked;
-- a visual of no size left out (trimesh divides by its size), and an unnamed material named (urdfdom
-  refuses the visual);
+- a visual of no size left out (trimesh divides by its size), an unnamed material named (urdfdom
+  refuses the visual) and a `<capsule>` made a cylinder and two spheres (urdfdom knows no capsule);
 - joints the robot config does not move frozen as fixed joints at their held position (a floating
   or planar base joint at its origin);
 - a virtual revolute `base_yaw` joint under the root link when the heading turns the mobile base;
@@ -24,6 +24,7 @@ that pinocchio, yourdfpy and the viewer all read the same way:
 
 from __future__ import annotations
 
+import copy
 import math
 import os
 import re
@@ -177,6 +178,27 @@ def _sizeless(element: ET.Element) -> bool:
         if shape.tag in ("sphere", "cylinder", "capsule"):
             return not float(shape.get("radius", 0) or 0)
     return False
+
+
+def _capsule_in_parts(link: ET.Element, element: ET.Element, capsule: ET.Element) -> None:
+    """A `<capsule>` (RB-Y1's collision shapes, as Drake and MuJoCo read them; urdfdom refuses the
+    tag) as the same shape in URDF's own: its cylinder, and a sphere at each end along its z."""
+    radius, length = capsule.get("radius", "0"), float(capsule.get("length", "0"))
+    geometry = element.find("geometry")
+    assert geometry is not None
+    pose = origin_pose(element)
+    for end in (-0.5, 0.5):
+        cap = copy.deepcopy(element)
+        shape = cap.find("geometry")
+        assert shape is not None
+        shape.clear()
+        ET.SubElement(shape, "sphere", radius=radius)
+        shift = np.eye(4)
+        shift[2, 3] = end * length
+        _set_origin(cap, pose @ shift)
+        link.append(cap)
+    geometry.remove(capsule)
+    ET.SubElement(geometry, "cylinder", radius=radius, length=f"{length:.9g}")
 
 
 def _freeze(joint: ET.Element, position: float) -> None:
@@ -337,6 +359,10 @@ def prepared_urdf(
                 link.remove(element)
                 changed = True
                 continue
+            capsule = element.find("geometry/capsule")
+            if capsule is not None:
+                _capsule_in_parts(link, element, capsule)
+                changed = True
             material = element.find("material")
             if material is not None and not material.get("name"):
                 # urdfdom refuses the visual (and says so on stderr) of an unnamed material, as
