@@ -198,6 +198,30 @@ def test_a_capsule_is_checked_as_its_cylinder_and_two_spheres(
     assert shapes == [("cylinder", "0 0 -0.14"), ("sphere", "0 0 -0.215"), ("sphere", "0 0 -0.065")]
 
 
+def test_a_urdf_with_no_collision_shapes_is_checked_by_its_visual_ones(
+    robot: RobotModel, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    """LuxAI's QTrobot URDF draws its links and gives them no collision shape: every pose would pass.
+    The default robot draws what it checks (but for its shoulder balls, left out here), so with its
+    collision shapes taken out it touches in the same random poses as before."""
+    ball = r'<visual>\s*<origin xyz="0 0 0" rpy="0 0 0"/>\s*<geometry><sphere radius="0.045"/></geometry>'
+    text, balls = re.subn(ball + r".*?</visual>", "", robot.urdf_path.read_text(), flags=re.DOTALL)
+    assert balls == 2
+    (tmp_path / "checked.urdf").write_text(text)
+    (tmp_path / "drawn.urdf").write_text(re.sub(r"<collision>.*?</collision>", "", text, flags=re.DOTALL))
+    for name in ("checked", "drawn"):
+        urdf, config = str(tmp_path / f"{name}.urdf"), str(tmp_path / f"{name}.yaml")
+        assert run_cli(["actions", "init-robot", urdf, "-o", config]) == 0
+    assert "the URDF has no collision shapes: its visual shapes are checked" in capsys.readouterr().out
+    checked = load_robot(tmp_path / "checked.yaml")
+    with pytest.warns(UserWarning, match="no link has a collision shape"):
+        drawn = load_robot(tmp_path / "drawn.yaml")
+    rng = np.random.default_rng(0)
+    poses = [rng.uniform(robot.lower, robot.upper) for _ in range(200)]
+    touching = [bool(checked.collisions(q)) for q in poses]
+    assert sum(touching) >= 5 and [bool(drawn.collisions(q)) for q in poses] == touching
+
+
 def test_the_hand_is_the_grasp_point_not_a_camera_the_gripper_carries(
     robot: RobotModel, tmp_path: Path
 ) -> None:

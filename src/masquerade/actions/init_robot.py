@@ -337,6 +337,11 @@ def guess_config(urdf: Path, output: Path) -> Guess:
             "approximated (cylinders along the links, a torso's box from its inertia); add package_dirs to use "
             "the real ones"
         )
+    if robot.prepared.checked_as_drawn:
+        notes.append(
+            "collision: the URDF has no collision shapes: its visual shapes are checked instead; give the "
+            "links <collision> shapes that cover the real robot"
+        )
     rest, touching = _rest_pose(robot)
     repair = _repair_joints(robot, rest, arm_joints)
     rest = _clear_when_turned(robot, rest, repair)

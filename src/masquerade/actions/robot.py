@@ -103,6 +103,11 @@ class RobotModel:
                 "for the real shapes",
                 stacklevel=2,
             )
+        if self.prepared.checked_as_drawn:
+            warnings.warn(
+                f"{self.urdf_path.name}: no link has a collision shape: the visual shapes are checked instead",
+                stacklevel=2,
+            )
         self.joints = self._joint_specs(where)
         self.joint_names = tuple(joint.name for joint in self.joints)
         self.lower = np.array([j.lower for j in self.joints])

@@ -11,6 +11,7 @@ that pinocchio, yourdfpy and the viewer all read the same way:
 - (`follow_up_axis`) a COLLADA mesh whose `<up_axis>` is Y_UP or X_UP turned to z up in its
   `<origin>`, as the COLLADA specification says (RViz and MoveIt ignore the tag, and so do the mesh
   loaders here, coal's and trimesh's, unless told);
+- a URDF with no collision shape checked by its visual shapes;
 - a mesh that resolves nowhere replaced by a cylinder along the link (towards its child joints), its
   inertia's box (a torso) or a box at its origin, and reported, so a URDF without its meshes still
   loads and is collision-checked;
@@ -65,6 +66,7 @@ class PreparedUrdf:
     approximated_links: tuple[str, ...]  # links whose meshes did not resolve
     turned_up_axis: int  # COLLADA meshes not z up (turned when asked to follow their <up_axis>)
     changed: bool  # False: the original file says the same
+    checked_as_drawn: bool  # the URDF has no collision shapes: its visual ones are checked
 
 
 def package_roots(extra: Iterable[Path] = ()) -> list[Path]:
@@ -351,6 +353,17 @@ def prepared_urdf(
     approximated = []
     changed = False
     turned = 0
+    # a URDF with no collision shapes at all (LuxAI's QTrobot) would pass every check: its visual
+    # shapes are checked instead
+    checked_as_drawn = False
+    for link in root.findall("link") if root.find("link/collision") is None else []:
+        for visual in link.findall("visual"):
+            collision = copy.deepcopy(visual)
+            collision.tag = "collision"
+            for material in collision.findall("material"):
+                collision.remove(material)
+            link.append(collision)
+            checked_as_drawn = changed = True
     for link in root.findall("link"):
         name = link.get("name", "")
         missing = False
@@ -415,7 +428,8 @@ def prepared_urdf(
         )
         changed = True
     changed = changed or bool(approximated)
-    return PreparedUrdf(ET.tostring(root, encoding="unicode"), tuple(approximated), turned, changed)
+    text = ET.tostring(root, encoding="unicode")
+    return PreparedUrdf(text, tuple(approximated), turned, changed, checked_as_drawn)
 
 
 def parsed_model(pinocchio: Any, text: str) -> Any:
