@@ -360,8 +360,8 @@ def prepared_urdf(
         for visual in link.findall("visual"):
             collision = copy.deepcopy(visual)
             collision.tag = "collision"
-            for material in collision.findall("material"):
-                collision.remove(material)
+            for colour in collision.findall("material"):
+                collision.remove(colour)
             link.append(collision)
             checked_as_drawn = changed = True
     for link in root.findall("link"):
