@@ -50,8 +50,8 @@ LEG_SHARE = 0.1  # of the height from the lowest link to the head: a limb ending
 HEAD = re.compile(r"head", re.IGNORECASE)
 HAND = re.compile(r"hand|palm|gripper|grasp", re.IGNORECASE)
 SENSOR = re.compile(r"camera|optical|imu|lidar|laser|depth|aruco|marker", re.IGNORECASE)
-"""A frame named like a sensor is no hand, even where a gripper carries it (Stretch 4's
-`gripper_camera_link`)."""
+"""A frame named like a sensor is neither hand nor head, even where a gripper or a head carries it
+(Stretch 4's `gripper_camera_link`)."""
 NECK = re.compile(r"neck", re.IGNORECASE)
 IN_THE_HEAD = re.compile(rf"eye|jaw|mouth|brow|{SENSOR.pattern}", re.IGNORECASE)
 ARM = re.compile(r"arm|shoulder|elbow|wrist", re.IGNORECASE)
@@ -147,11 +147,11 @@ def guess_config(urdf: Path, output: Path) -> Guess:
 
     torso, limbs = None, []
     candidates = [joint.parent for joint in above_head]
+    fixed = len(list(itertools.takewhile(lambda joint: joint.kind == "fixed", above_head)))
     if not heads:
         # a robot with no head (none named, the highest link taken) hangs both arms from that link,
         # one fixed to it, or one below the joints it is on (Movo's pan and tilt, its highest link a
         # camera): the highest link of a lone arm or of a hand's fingers is on a limb
-        fixed = len(list(itertools.takewhile(lambda joint: joint.kind == "fixed", above_head)))
         candidates = [head, *candidates]
     for depth, link in enumerate(candidates):
         starts = [j for j in tree.first_moving(link) if j.moving and j not in above_head]

@@ -372,15 +372,15 @@ def prepared_urdf(
                 link.remove(element)
                 changed = True
                 continue
-            capsule = element.find("geometry/capsule")
-            if capsule is not None:
-                _capsule_in_parts(link, element, capsule)
-                changed = True
             material = element.find("material")
             if material is not None and not material.get("name"):
                 # urdfdom refuses the visual (and says so on stderr) of an unnamed material, as
                 # exporters write them (Unitree's H1-2): it is named here
                 material.set("name", f"{name}_{k}")
+                changed = True
+            capsule = element.find("geometry/capsule")
+            if capsule is not None:
+                _capsule_in_parts(link, element, capsule)
                 changed = True
             mesh = element.find("geometry/mesh")
             if mesh is None:
