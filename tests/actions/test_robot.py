@@ -222,6 +222,21 @@ def test_a_urdf_with_no_collision_shapes_is_checked_by_its_visual_ones(
     assert sum(touching) >= 5 and [bool(drawn.collisions(q)) for q in poses] == touching
 
 
+def test_a_urdf_in_other_units_than_metres_is_said_to_be(
+    robot: RobotModel, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    """InMoov's URDF, exported from Blender, stands 15.6 m tall."""
+
+    def tenfold(match: re.Match[str]) -> str:
+        return 'xyz="' + " ".join(f"{10 * float(v):g}" for v in match.group(1).split()) + '"'
+
+    text = re.sub(r'xyz="([^"]*)"', tenfold, robot.urdf_path.read_text())
+    urdf = tmp_path / "tenfold.urdf"
+    urdf.write_text(text)
+    run_cli(["actions", "init-robot", str(urdf), "-o", str(tmp_path / "tenfold.yaml")])
+    assert "size: the head is 14 m above the lowest link" in capsys.readouterr().out  # 1.4 m, tenfold
+
+
 def test_the_hand_is_the_grasp_point_not_a_camera_the_gripper_carries(
     robot: RobotModel, tmp_path: Path
 ) -> None:

@@ -55,6 +55,7 @@ SENSOR = re.compile(r"camera|optical|imu|lidar|laser|depth|aruco|marker", re.IGN
 NECK = re.compile(r"neck", re.IGNORECASE)
 IN_THE_HEAD = re.compile(rf"eye|jaw|mouth|brow|{SENSOR.pattern}", re.IGNORECASE)
 ARM = re.compile(r"arm|shoulder|elbow|wrist", re.IGNORECASE)
+PLAUSIBLE_HEIGHT = (0.1, 3.0)  # m from the lowest link to the head: a robot's, in metres
 ARM_SHARE = 0.15  # of the height from the lowest link to the head: the shortest arm (longer than a finger)
 LEFT_OF_FRONT = {round(math.pi, 6): "at -y", math.pi / 2: "at -x", -math.pi / 2: "at +x"}  # by `front`
 LEFT = re.compile(r"(^|[^a-z])(l|left)([^a-z]|$)|left", re.IGNORECASE)
@@ -129,7 +130,13 @@ def guess_config(urdf: Path, output: Path) -> Guess:
     # Not when it ends at a hand or is named as an arm: an upper body on a stand hangs its arms lowest
     # (NEXTAGE's LARM_JOINT0 to 5)
     floor = min(float(position[2]) for position in positions.values())
-    ground = floor + LEG_SHARE * (float(positions[head][2]) - floor)
+    height = float(positions[head][2]) - floor
+    ground = floor + LEG_SHARE * height
+    if not PLAUSIBLE_HEIGHT[0] <= height <= PLAUSIBLE_HEIGHT[1]:
+        notes.append(
+            f"size: the head is {height:.3g} m above the lowest link; URDF lengths are metres: check the "
+            "file's scale (InMoov's export stands 15.6 m tall)"
+        )
 
     def leg(chain: list[UrdfJoint]) -> bool:
         ends = [chain[-1].child, *tree.fixed_below(chain[-1].child)]
@@ -143,7 +150,7 @@ def guess_config(urdf: Path, output: Path) -> Guess:
     def long(chain: list[UrdfJoint]) -> bool:
         """Long enough for an arm, not a hand's finger."""
         reach = np.linalg.norm(positions[chain[-1].child] - positions[chain[0].child])
-        return bool(reach >= ARM_SHARE * (float(positions[head][2]) - floor))
+        return bool(reach >= ARM_SHARE * height)
 
     torso, limbs = None, []
     candidates = [joint.parent for joint in above_head]
