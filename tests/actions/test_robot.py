@@ -233,7 +233,7 @@ def test_a_urdf_in_other_units_than_metres_is_said_to_be(
     text = re.sub(r'xyz="([^"]*)"', tenfold, robot.urdf_path.read_text())
     urdf = tmp_path / "tenfold.urdf"
     urdf.write_text(text)
-    run_cli(["actions", "init-robot", str(urdf), "-o", str(tmp_path / "tenfold.yaml")])
+    assert run_cli(["actions", "init-robot", str(urdf), "-o", str(tmp_path / "tenfold.yaml")]) == 0
     assert "size: the head is 14 m above the lowest link" in capsys.readouterr().out  # 1.4 m, tenfold
 
 
