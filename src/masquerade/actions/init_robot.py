@@ -157,9 +157,14 @@ def guess_config(urdf: Path, output: Path) -> Guess:
     fixed = len(list(itertools.takewhile(lambda joint: joint.kind == "fixed", above_head)))
     if not heads:
         # a robot with no head (none named, the highest link taken) hangs both arms from that link,
-        # one fixed to it, or one below the joints it is on (Movo's pan and tilt, its highest link a
-        # camera): the highest link of a lone arm or of a hand's fingers is on a limb
-        candidates = [head, *candidates]
+        # one fixed to it, or one below the few joints it is on (Movo's pan and tilt, its highest link
+        # a camera); the highest link of a lone arm or of a hand's fingers is on a limb, a limb's
+        # joints or more up from where the others branch
+        passed = np.cumsum([joint.moving for joint in above_head])  # moving joints up to each candidate
+        candidates = [
+            head,
+            *(link for link, n in zip(candidates, passed, strict=True) if n < MIN_LIMB_JOINTS),
+        ]
     for depth, link in enumerate(candidates):
         starts = [j for j in tree.first_moving(link) if j.moving and j not in above_head]
         limbs = [c for c in map(tree.serial_chain, starts) if len(c) >= MIN_LIMB_JOINTS and not leg(c)]
