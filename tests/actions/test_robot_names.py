@@ -76,6 +76,13 @@ def test_the_cached_config_is_reused_and_made_again_when_the_urdf_or_version_cha
     third = robot.config_path()
     assert third not in (first, second) and not second.exists()
     assert load_model(RobotConfig, third).urdf == str(urdf.resolve())
+    # the same URDF installed elsewhere (a new virtual environment, the old one removed): the config
+    # naming the old place is not taken for it
+    moved = tmp_path / "elsewhere" / "mine.urdf"
+    moved.parent.mkdir()
+    shutil.move(urdf, moved)
+    fourth = NamedRobot("mine", EXAMPLE_ROBOT_DATA, moved).config_path()
+    assert fourth != third and load_model(RobotConfig, fourth).urdf == str(moved.resolve())
 
 
 def test_a_joint_named_like_a_link_configures(tmp_path: Path) -> None:

@@ -45,12 +45,14 @@ class NamedRobot:
 
     @property
     def cached_config(self) -> Path:
-        """Where init-robot's config for this URDF, masquerade version and init-robot code goes (the
-        code too: a development checkout keeps its version while its guesses improve)."""
+        """Where init-robot's config for this URDF (its place too: the config names it, and a
+        reinstall elsewhere leaves the old place empty), masquerade version and init-robot code goes
+        (the code too: a development checkout keeps its version while its guesses improve)."""
         import platformdirs
 
         guesser = resources.files("masquerade.actions").joinpath("init_robot.py").read_bytes()
-        digest = hashlib.sha256(b"\0".join((__version__.encode(), guesser, self.path.read_bytes())))
+        place = str(self.path.resolve()).encode()
+        digest = hashlib.sha256(b"\0".join((__version__.encode(), guesser, place, self.path.read_bytes())))
         return (
             platformdirs.user_cache_path("masquerade")
             / "robots"
