@@ -321,9 +321,13 @@ class Runtime:
             tick += 1
 
     def _sent_as_is(self, command: JointCommand) -> bool:
-        """Whether the robot was sent this command itself. On a loaded machine commands reach a real
-        robot closer together than their stamps, and the driver's guard forwards the limited move
-        toward them, a little behind: the loop then goes on sending the rest pose until it is there."""
+        """Whether the robot was sent this command itself, past the way to rest (at the tick the way
+        ends, rounding can leave the player on it, where ruckig's velocities are 1e-13, not 0). On a
+        loaded machine commands reach a real robot closer together than their stamps, and the
+        driver's guard forwards the limited move toward them, a little behind: the loop then goes on
+        sending the rest pose until it is there."""
+        if self.actions.player.in_transition:
+            return False
         state = self.driver.state()
         return state.positions == command.positions and state.velocities == command.velocities
 
