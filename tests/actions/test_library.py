@@ -66,6 +66,23 @@ def test_an_arm_in_the_body_is_lifted_clear(robot: RobotModel) -> None:
     assert sampled_collisions(robot, library.clip("cross_arms", 0)) == []
 
 
+def test_a_lift_keeps_the_motions_ends_where_transitions_meet_it(robot: RobotModel) -> None:
+    """Touching from 0.7 s to 3.7 s, the lift's stretch reaches both ends of the clip; the keyframes
+    between clear it, so the first and last stay as they were."""
+    clip = load_clips(robot)["cross_arms"]
+    keyframes = clip.keyframes.copy()
+    keyframes[1:-1, robot.joint_names.index("right_shoulder_roll")] = -0.02
+    keyframes[1:-1, robot.joint_names.index("right_shoulder_yaw")] = -1.4
+    pressed = clip.refit(keyframes, robot)
+    assert sampled_collisions(robot, pressed)
+    library = ActionLibrary(robot, {"cross_arms": pressed}, yaw_offsets=(0.0,))
+    (repair,) = library.repairs
+    assert repair.kind == "arm_lifted" and "on keyframes 1..2" in repair.detail
+    lifted = library.clip("cross_arms", 0)
+    assert np.array_equal(lifted.keyframes[[0, -1]], pressed.keyframes[[0, -1]])
+    assert sampled_collisions(robot, lifted) == []
+
+
 def test_a_variant_that_touches_beyond_the_arms_repair_is_turned_less_far(
     pointer: RobotModel, tmp_path: Path
 ) -> None:

@@ -49,13 +49,18 @@ def sampled_collisions(
 ) -> list[tuple[float, str, str]]:
     """(clip time, link, link) for every sample (`within` a stretch of clip time) where two links
     are closer than the margin."""
-    times = clip.sample_times(rate)
-    if within is not None:
-        times = times[(times >= within[0]) & (times <= within[1])]
-    positions = clip.sample(times)[0]
+    times, positions = _samples(clip, rate, within)
     return [
         (float(t), a, b) for t, q in zip(times, positions, strict=True) for a, b, _ in robot.collisions(q)
     ]
+
+
+def _samples(clip: Clip, rate: float, within: tuple[float, float] | None) -> tuple[np.ndarray, np.ndarray]:
+    """The clip's collision sample times (`within` a stretch of clip time) and joint positions."""
+    times = clip.sample_times(rate)
+    if within is not None:
+        times = times[(times >= within[0]) & (times <= within[1])]
+    return times, clip.sample(times)[0]
 
 
 def _yaw_variant(robot: RobotModel, clip: Clip, index: int, offset: float) -> tuple[Clip, list[Repair]]:
@@ -99,10 +104,18 @@ def _lift(
         # accelerations at their neighbours): check that stretch
         last_row = len(candidate.times) - 1
         changed = (float(candidate.times[max(lo - 2, 0)]), float(candidate.times[min(hi + 2, last_row)]))
-        remaining = sampled_collisions(robot, candidate, within=None if clip.loop else changed)
-        if not any(a in links or b in links for _, a, b in remaining):
+        if not _touches(robot, candidate, links, within=None if clip.loop else changed):
             return sign * lift, candidate
     return None
+
+
+def _touches(
+    robot: RobotModel, clip: Clip, links: frozenset[str], within: tuple[float, float] | None
+) -> bool:
+    """Whether any of `links` touches at a collision sample `within` a stretch of clip time: asked
+    sample by sample, as most lifts tried still touch and need not be sampled to the end."""
+    positions = _samples(clip, COLLISION_RATE, within)[1]
+    return any(a in links or b in links for q in positions for a, b, _ in robot.collisions(q))
 
 
 def arm_joints_besides(robot: RobotModel, joint: str) -> list[str]:
@@ -137,10 +150,16 @@ def lift_arms_clear(robot: RobotModel, clip: Clip, index: int) -> tuple[Clip, li
             rows = np.union1d(rows, [0, len(clip.times) - 1])  # a loop's last keyframe is its first
         ways = [(joint, sign), (joint, -sign)]
         ways += [(other, way) for other in arm_joints_besides(robot, joint) for way in (1.0, -1.0)]
+        # a motion's ends are where transitions meet it (the rest pose): they are lifted too only when
+        # lifting the keyframes between cannot clear the touch (ARMAR-6's arms, crossed clear of each
+        # other with its ends turned out by 1 rad, could not get back to rest past its platform)
+        between = rows[(rows > 0) & (rows < len(clip.times) - 1)]
+        tried = [between, rows] if not clip.loop and 0 < len(between) < len(rows) else [rows]
         repaired = None
-        for turned, way in ways:
-            repaired = _lift(robot, clip, robot.joint_names.index(turned), links, rows, way)
+        for (turned, way), lifted in ((w, r) for r in tried for w in ways):
+            repaired = _lift(robot, clip, robot.joint_names.index(turned), links, lifted, way)
             if repaired is not None:
+                lo, hi = int(lifted.min()), int(lifted.max())
                 break
         if repaired is None:
             repairs.append(
