@@ -66,21 +66,40 @@ def test_an_arm_in_the_body_is_lifted_clear(robot: RobotModel) -> None:
     assert sampled_collisions(robot, library.clip("cross_arms", 0)) == []
 
 
-def test_a_lift_keeps_the_motions_ends_where_transitions_meet_it(robot: RobotModel) -> None:
-    """Touching from 0.7 s to 3.7 s, the lift's stretch reaches both ends of the clip; the keyframes
-    between clear it, so the first and last stay as they were."""
+def test_a_lift_leaves_a_motions_ends_where_the_way_to_them_would_touch(
+    robot: RobotModel, tmp_path: Path
+) -> None:
+    """Touching from 0.7 s to 3.7 s, the lift's stretch reaches both ends of the clip. Turned out 0.4
+    rad there, its start is clear, but the way into it from where the clip began passes a post (as
+    ARMAR-6's hands passed its platform): the keyframes between are lifted instead."""
     clip = load_clips(robot)["cross_arms"]
     keyframes = clip.keyframes.copy()
-    keyframes[1:-1, robot.joint_names.index("right_shoulder_roll")] = -0.02
+    roll = robot.joint_names.index("right_shoulder_roll")
+    keyframes[1:-1, roll] = -0.02  # press the upper arm inward, between the ends
     keyframes[1:-1, robot.joint_names.index("right_shoulder_yaw")] = -1.4
     pressed = clip.refit(keyframes, robot)
-    assert sampled_collisions(robot, pressed)
-    library = ActionLibrary(robot, {"cross_arms": pressed}, yaw_offsets=(0.0,))
+    q = pressed.keyframes[0].copy()
+    q[roll] += 0.2  # half way out to where the ends would be lifted
+    x, y, z = robot.link_pose(q, "right_hand")[:3, 3]
+    post = (
+        f'<link name="post"><collision><geometry><sphere radius="0.02"/></geometry></collision></link>'
+        f'<joint name="post_joint" type="fixed"><parent link="base_link"/><child link="post"/>'
+        f'<origin xyz="{x:.4f} {y:.4f} {z:.4f}"/></joint></robot>'
+    )
+    shipped = Path(robot.config_path).parent
+    (tmp_path / "default.urdf").write_text((shipped / "default.urdf").read_text().replace("</robot>", post))
+    (tmp_path / "default.yaml").write_text((shipped / "default.yaml").read_text())
+    with_post = load_robot(tmp_path / "default.yaml")
+    assert sampled_collisions(with_post, pressed) and not with_post.collisions(pressed.keyframes[0])
+    library = ActionLibrary(with_post, {"cross_arms": pressed}, yaw_offsets=(0.0,))
     (repair,) = library.repairs
     assert repair.kind == "arm_lifted" and "on keyframes 1..2" in repair.detail
     lifted = library.clip("cross_arms", 0)
     assert np.array_equal(lifted.keyframes[[0, -1]], pressed.keyframes[[0, -1]])
-    assert sampled_collisions(robot, lifted) == []
+    assert sampled_collisions(with_post, lifted) == []
+    # without the post, lifting the ends too is kept: the ways to them are clear
+    (repair,) = ActionLibrary(robot, {"cross_arms": pressed}, yaw_offsets=(0.0,)).repairs
+    assert "on keyframes 0..3" in repair.detail
 
 
 def test_a_variant_that_touches_beyond_the_arms_repair_is_turned_less_far(

@@ -118,6 +118,33 @@ def _touches(
     return any(a in links or b in links for q in positions for a, b, _ in robot.collisions(q))
 
 
+def _first_lift(
+    robot: RobotModel, clip: Clip, links: frozenset[str], rows: np.ndarray, ways: list[tuple[str, float]]
+) -> tuple[str, float, Clip] | None:
+    """The first of `ways` (joint, sign) whose lift over the keyframes `rows` clears `links`: the
+    joint, its turn and the lifted clip."""
+    for turned, way in ways:
+        lifted = _lift(robot, clip, robot.joint_names.index(turned), links, rows, way)
+        if lifted is not None:
+            return turned, *lifted
+    return None
+
+
+def _meets_its_ends(robot: RobotModel, clip: Clip, lifted: Clip) -> bool:
+    """Whether the ways from the clip's first keyframe to the lifted one, and from the lifted last
+    keyframe to the clip's, keep clear of the body (as the player plans them)."""
+    from masquerade.actions.transitions import TransitionPlanner, route_collisions
+
+    planner = TransitionPlanner(robot)
+    still = np.zeros(len(robot.joints))
+    ends = ((clip.keyframes[0], lifted.keyframes[0]), (lifted.keyframes[-1], clip.keyframes[-1]))
+    return not any(
+        route_collisions(robot, planner.plan((a, still, still), (b, still, still)))
+        for a, b in ends
+        if not np.array_equal(a, b)
+    )
+
+
 def arm_joints_besides(robot: RobotModel, joint: str) -> list[str]:
     """The shoulder and elbow joints of the arm a repair joint turns, but that one: tried in turn
     when turning it cannot clear a touch (a forearm turned into the hips with the waist)."""
@@ -150,23 +177,25 @@ def lift_arms_clear(robot: RobotModel, clip: Clip, index: int) -> tuple[Clip, li
             rows = np.union1d(rows, [0, len(clip.times) - 1])  # a loop's last keyframe is its first
         ways = [(joint, sign), (joint, -sign)]
         ways += [(other, way) for other in arm_joints_besides(robot, joint) for way in (1.0, -1.0)]
-        # a motion's ends are where transitions meet it (the rest pose): they are lifted too only when
-        # lifting the keyframes between cannot clear the touch (ARMAR-6's arms, crossed clear of each
-        # other with its ends turned out by 1 rad, could not get back to rest past its platform)
+        repaired = _first_lift(robot, clip, links, rows, ways)
+        # a motion's ends are where transitions meet it: lifted so far that the way back to where they
+        # were touches (ARMAR-6's, turned out 1 rad, could not get back to rest past its platform),
+        # the keyframes between are lifted instead where that clears the touch
         between = rows[(rows > 0) & (rows < len(clip.times) - 1)]
-        tried = [between, rows] if not clip.loop and 0 < len(between) < len(rows) else [rows]
-        repaired = None
-        for (turned, way), lifted in ((w, r) for r in tried for w in ways):
-            repaired = _lift(robot, clip, robot.joint_names.index(turned), links, lifted, way)
-            if repaired is not None:
-                lo, hi = int(lifted.min()), int(lifted.max())
-                break
+        if (
+            repaired is not None
+            and 0 < len(between) < len(rows)
+            and not _meets_its_ends(robot, clip, repaired[2])
+        ):
+            inner = _first_lift(robot, clip, links, between, ways)
+            if inner is not None:
+                repaired, lo, hi = inner, int(between.min()), int(between.max())
         if repaired is None:
             repairs.append(
                 Repair(clip.name, index, "unrepaired", f"{joint}: still touching at {hits[0]:.2f} s")
             )
             continue
-        turn, clip = repaired
+        turned, turn, clip = repaired
         touching = sampled_collisions(robot, clip)
         detail = f"{turned} {turn:+.2f} rad on keyframes {lo}..{hi} ({first:.2f}-{last:.2f} s)"
         repairs.append(Repair(clip.name, index, "arm_lifted", detail))
