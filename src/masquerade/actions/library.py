@@ -5,7 +5,8 @@ by θ_w = -π/3 + π·i/9, i = 0..6, with collision handling, giving 13 × 7 = 9
 the person's heading picks the nearest variant. Here the offset goes to the robot's heading joint
 (a waist yaw, the mobile base's yaw or the head's pan). Each variant is checked against the joint
 limits (an offset that would leave them is clamped) and for self-collision with the URDF collision
-geometry (an arm that touches the body is turned away from it over the touching stretch).
+geometry (an arm that touches the body is turned away from it over the touching stretch; the
+motion's first and last poses, where transitions meet it, only where the ways to them stay clear).
 
 A motion comes from the file its robot config's `motion_overrides` names (a clip or a BVH to
 retarget), else from the robot's own clip file when it has one (the default robot's are hand-keyed),
