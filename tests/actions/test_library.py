@@ -5,6 +5,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+import yaml
 
 from masquerade.actions.clips import load_clips
 from masquerade.actions.library import YAW_OFFSETS, ActionLibrary, load_library, sampled_collisions
@@ -66,6 +67,24 @@ def test_an_arm_in_the_body_is_lifted_clear(robot: RobotModel) -> None:
     assert sampled_collisions(robot, library.clip("cross_arms", 0)) == []
 
 
+def _with_post(robot: RobotModel, at: np.ndarray, radius: float, folder: Path) -> RobotModel:
+    """The robot with a ball (`post`) of `radius` fixed to its base link at `at` (base frame, m): an
+    obstacle where a test needs one. Its config is written to `folder`, naming its files by path."""
+    x, y, z = at
+    post = (
+        f'<link name="post"><collision><geometry><sphere radius="{radius}"/></geometry></collision></link>'
+        f'<joint name="post_joint" type="fixed"><parent link="{robot.urdf.base_link}"/><child link="post"/>'
+        f'<origin xyz="{x:.4f} {y:.4f} {z:.4f}"/></joint></robot>'
+    )
+    (folder / "robot.urdf").write_text(Path(robot.urdf_path).read_text().replace("</robot>", post))
+    config = yaml.safe_load(Path(robot.config_path).read_text())
+    config["urdf"] = str(folder / "robot.urdf")
+    if "motions" in config:
+        config["motions"] = str(Path(robot.config_path).parent / config["motions"])
+    (folder / "robot.yaml").write_text(yaml.safe_dump(config))
+    return load_robot(folder / "robot.yaml")
+
+
 def test_a_lift_leaves_a_motions_ends_where_the_way_to_them_would_touch(
     robot: RobotModel, tmp_path: Path
 ) -> None:
@@ -80,16 +99,7 @@ def test_a_lift_leaves_a_motions_ends_where_the_way_to_them_would_touch(
     pressed = clip.refit(keyframes, robot)
     q = pressed.keyframes[0].copy()
     q[roll] += 0.2  # half way out to where the ends would be lifted
-    x, y, z = robot.link_pose(q, "right_hand")[:3, 3]
-    post = (
-        f'<link name="post"><collision><geometry><sphere radius="0.02"/></geometry></collision></link>'
-        f'<joint name="post_joint" type="fixed"><parent link="base_link"/><child link="post"/>'
-        f'<origin xyz="{x:.4f} {y:.4f} {z:.4f}"/></joint></robot>'
-    )
-    shipped = Path(robot.config_path).parent
-    (tmp_path / "default.urdf").write_text((shipped / "default.urdf").read_text().replace("</robot>", post))
-    (tmp_path / "default.yaml").write_text((shipped / "default.yaml").read_text())
-    with_post = load_robot(tmp_path / "default.yaml")
+    with_post = _with_post(robot, robot.link_pose(q, "right_hand")[:3, 3], 0.02, tmp_path)
     assert sampled_collisions(with_post, pressed) and not with_post.collisions(pressed.keyframes[0])
     library = ActionLibrary(with_post, {"cross_arms": pressed}, yaw_offsets=(0.0,))
     (repair,) = library.repairs
@@ -111,19 +121,7 @@ def test_a_variant_that_touches_beyond_the_arms_repair_is_turned_less_far(
     q = pointer.rest_pose.copy()
     q[pointer.joint_names.index("turn")] = 1.2
     pose = pointer.link_pose(q, "forearm")
-    x, y, z = pose[:3, :3] @ [0.0, 0.0, -0.1] + pose[:3, 3]
-    post = (
-        f'<link name="post"><collision><geometry><sphere radius="0.03"/></geometry></collision></link>'
-        f'<joint name="post_joint" type="fixed"><parent link="base"/><child link="post"/>'
-        f'<origin xyz="{x:.4f} {y:.4f} {z:.4f}"/></joint></robot>'
-    )
-    (tmp_path / "pointer.urdf").write_text((DATA / "pointer.urdf").read_text().replace("</robot>", post))
-    (tmp_path / "pointer.yaml").write_text(
-        (DATA / "pointer.yaml")
-        .read_text()
-        .replace("motions: pointer_motions", f"motions: {DATA / 'pointer_motions'}")
-    )
-    robot = load_robot(tmp_path / "pointer.yaml")
+    robot = _with_post(pointer, pose[:3, :3] @ [0.0, 0.0, -0.1] + pose[:3, 3], 0.03, tmp_path)
     sway = load_clips(robot)["sway"]  # turns 0 to 0.4 rad and back
     assert sampled_collisions(robot, sway.shifted(np.eye(len(robot.joints))[0] * 1.0))
     library = ActionLibrary(robot, {"sway": sway}, yaw_offsets=(0.0, 1.0))
@@ -134,6 +132,18 @@ def test_a_variant_that_touches_beyond_the_arms_repair_is_turned_less_far(
     assert sampled_collisions(robot, turned) == []
     assert 0.0 < turned.state(0.0)[0][0] < 1.0
     assert sampled_collisions(robot, library.clip("sway", 0)) == []
+
+
+def test_a_variant_straight_ahead_that_no_repair_clears_is_tried_once(
+    pointer: RobotModel, tmp_path: Path
+) -> None:
+    """Turning less far cannot change the variant that does not turn: its touch is reported once,
+    not as a turn reduced from +0.000 to +0.000 rad after five tries. A post sits on the head."""
+    robot = _with_post(pointer, np.array([0.0, 0.0, 1.47]), 0.03, tmp_path)
+    sway = load_clips(robot)["sway"]
+    library = ActionLibrary(robot, {"sway": sway}, yaw_offsets=(0.0,))
+    assert [r.kind for r in library.repairs] == ["unrepaired"]
+    assert "face" in library.repairs[0].detail and "post" in library.repairs[0].detail
 
 
 def test_a_motion_without_clip_or_description_is_an_input_error(pointer: RobotModel) -> None:

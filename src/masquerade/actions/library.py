@@ -92,11 +92,15 @@ def _lift(
     """The smallest turn of one repair joint, by `sign`, over the keyframes `rows` that leaves none of
     `links` touching (the turn and the clip), or None."""
     lo, hi = int(rows.min()), int(rows.max())
+    before = clip.keyframes
     for lift in REPAIR_LIFTS:
         keyframes = clip.keyframes.copy()
         keyframes[rows, column] = np.clip(
             keyframes[rows, column] + sign * lift, robot.lower[column], robot.upper[column]
         )
+        if np.array_equal(keyframes, before):  # at the joint's limit: turning further changes nothing
+            return None
+        before = keyframes
         try:
             candidate = clip.refit(keyframes, robot)
         except ValueError:  # turned this far, the curve between keyframes leaves the limits
@@ -211,17 +215,16 @@ def lift_arms_clear(robot: RobotModel, clip: Clip, index: int) -> tuple[Clip, li
 def _clear_variant(robot: RobotModel, clip: Clip, index: int, offset: float) -> tuple[Clip, list[Repair]]:
     """The clip turned by `offset`, its arms lifted clear; turned less far where it still touches
     (a head that faces people, turned far and bowed, meets the chest: the OpenLoong's)."""
-    for share in VARIANT_SHARES:
-        variant, changes = _yaw_variant(robot, clip, index, offset * share)
+    offsets = list(dict.fromkeys(offset * share for share in VARIANT_SHARES))  # straight ahead: one
+    for tried in offsets:
+        variant, changes = _yaw_variant(robot, clip, index, tried)
         variant, lifted = lift_arms_clear(robot, variant, index)
         unrepaired = [r for r in lifted if r.kind == "unrepaired"]
-        if not unrepaired or share == VARIANT_SHARES[-1]:
+        if not unrepaired or tried == offsets[-1]:
             break
         touched = unrepaired[0].detail
-    if share < 1.0:
-        detail = (
-            f"{robot.heading_joint} offset {offset:+.3f} rad reduced to {offset * share:+.3f} ({touched})"
-        )
+    if tried != offset:
+        detail = f"{robot.heading_joint} offset {offset:+.3f} rad reduced to {tried:+.3f} ({touched})"
         changes.append(Repair(clip.name, index, "yaw_reduced", detail))
     return variant, changes + lifted
 
