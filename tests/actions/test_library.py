@@ -67,17 +67,13 @@ def test_an_arm_in_the_body_is_lifted_clear(robot: RobotModel) -> None:
     assert sampled_collisions(robot, library.clip("cross_arms", 0)) == []
 
 
-def _with_post(
-    robot: RobotModel, at: np.ndarray, radius: float, folder: Path, parent: str | None = None
-) -> RobotModel:
-    """The robot with a ball (`post`) of `radius` fixed to its base link (or `parent`) at `at` (m, in
-    that link's frame at zero): an obstacle where a test needs one. Its config is written to
-    `folder`, naming its files by path."""
+def _with_post(robot: RobotModel, at: np.ndarray, radius: float, folder: Path) -> RobotModel:
+    """The robot with a ball (`post`) of `radius` fixed to its base link at `at` (base frame, m): an
+    obstacle where a test needs one. Its config is written to `folder`, naming its files by path."""
     x, y, z = at
-    parent = parent or robot.urdf.base_link
     post = (
         f'<link name="post"><collision><geometry><sphere radius="{radius}"/></geometry></collision></link>'
-        f'<joint name="post_joint" type="fixed"><parent link="{parent}"/><child link="post"/>'
+        f'<joint name="post_joint" type="fixed"><parent link="{robot.urdf.base_link}"/><child link="post"/>'
         f'<origin xyz="{x:.4f} {y:.4f} {z:.4f}"/></joint></robot>'
     )
     (folder / "robot.urdf").write_text(Path(robot.urdf_path).read_text().replace("</robot>", post))
@@ -138,17 +134,16 @@ def test_a_variant_that_touches_beyond_the_arms_repair_is_turned_less_far(
     assert sampled_collisions(robot, library.clip("sway", 0)) == []
 
 
-def test_a_variant_is_not_turned_less_far_for_a_touch_the_turn_does_not_move(
+def test_a_variant_straight_ahead_that_no_repair_clears_is_tried_once(
     pointer: RobotModel, tmp_path: Path
 ) -> None:
-    """A ball on the pointer's body round its shoulder holds the forearm's end however the arm
-    turns, and turns with the body: turning less far cannot clear it, so each variant keeps its turn
-    and reports the touch once (the one straight ahead had said 'reduced from +0.000 to +0.000')."""
-    robot = _with_post(pointer, np.array([0.0, -0.15, 0.25]), 0.3, tmp_path, parent="body")
+    """Turning less far cannot change the variant that does not turn: its touch is reported once,
+    not as a turn reduced from +0.000 to +0.000 rad after five tries. A post sits on the head."""
+    robot = _with_post(pointer, np.array([0.0, 0.0, 1.47]), 0.03, tmp_path)
     sway = load_clips(robot)["sway"]
-    library = ActionLibrary(robot, {"sway": sway}, yaw_offsets=(0.0, 1.0))
-    assert [(r.yaw_index, r.kind) for r in library.repairs] == [(0, "unrepaired"), (1, "unrepaired")]
-    assert library.clip("sway", 1).state(0.0)[0][0] == pytest.approx(1.0)
+    library = ActionLibrary(robot, {"sway": sway}, yaw_offsets=(0.0,))
+    assert [r.kind for r in library.repairs] == ["unrepaired"]
+    assert "face" in library.repairs[0].detail and "post" in library.repairs[0].detail
 
 
 def test_a_motion_without_clip_or_description_is_an_input_error(pointer: RobotModel) -> None:

@@ -220,21 +220,13 @@ def _clear_variant(robot: RobotModel, clip: Clip, index: int, offset: float) -> 
         variant, changes = _yaw_variant(robot, clip, index, tried)
         variant, lifted = lift_arms_clear(robot, variant, index)
         unrepaired = [r for r in lifted if r.kind == "unrepaired"]
-        if not unrepaired or tried == offsets[-1] or not _turned_apart(robot, variant):
+        if not unrepaired or tried == offsets[-1]:
             break
         touched = unrepaired[0].detail
     if tried != offset:
         detail = f"{robot.heading_joint} offset {offset:+.3f} rad reduced to {tried:+.3f} ({touched})"
         changes.append(Repair(clip.name, index, "yaw_reduced", detail))
     return variant, changes + lifted
-
-
-def _turned_apart(robot: RobotModel, clip: Clip) -> bool:
-    """Whether a touch left in the clip is between a link the heading joint turns and one it does
-    not: only such a touch can clear by turning less far (an arm in a column that a head pan does
-    not move touches at every turn; Movo's were tried five times in each variant)."""
-    turned = robot.links_below(robot.heading_joint)
-    return any((a in turned) != (b in turned) for _, a, b in sampled_collisions(robot, clip))
 
 
 class ActionLibrary:
