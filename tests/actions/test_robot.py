@@ -10,6 +10,7 @@ import numpy as np
 import pytest
 
 from masquerade.actions.robot import RobotModel, load_robot
+from masquerade.actions.urdf import prepared_urdf
 from masquerade.io import InputError
 
 from .conftest import DATA, run_cli
@@ -569,3 +570,27 @@ def test_a_visual_of_no_size_is_left_out_and_loads_without_warnings(
     head = placed.urdf.link_map["head"]
     assert len(head.visuals) == len(robot.urdf.link_map["head"].visuals)
     assert len(head.collisions) == len(robot.urdf.link_map["head"].collisions) + 1
+
+
+def test_a_torso_whose_arms_hang_from_fixed_mounts_is_approximated_as_a_torso(tmp_path: Path) -> None:
+    """Movo's arms and head hang from its column by fixed mounting plates. Without its mesh the column
+    had become a rod to its head, and the arms swept through it wherever they moved; it is a torso,
+    the box of its inertia, as a column with moving joints on it is."""
+    mesh = '<collision><geometry><mesh filename="package://not_installed/m.stl"/></geometry></collision>'
+    inertial = '<inertial><origin xyz="0 0 0.3"/><mass value="10"/>'
+    inertial += '<inertia ixx="0.3" iyy="0.3" izz="0.2" ixy="0" ixz="0" iyz="0"/></inertial>'
+    parts = [f'<robot name="column"><link name="column">{mesh}{inertial}</link>']
+    for name, y in (("left", 0.15), ("right", -0.15), ("head", 0.0)):
+        parts.append(
+            f'<joint name="{name}_mount" type="fixed"><parent link="column"/><child link="{name}_plate"/>'
+            f'<origin xyz="0 {y} {0.6 if name == "head" else 0.5}"/></joint><link name="{name}_plate"/>'
+            f'<joint name="{name}_turn" type="revolute"><parent link="{name}_plate"/>'
+            f'<child link="{name}_link"/><axis xyz="0 1 0"/>'
+            '<limit lower="-1" upper="1" velocity="1" effort="1"/></joint>'
+            f'<link name="{name}_link"/>'
+        )
+    text = "".join(parts) + "</robot>"
+    prepared = prepared_urdf(text, tmp_path, moved=["left_turn", "right_turn", "head_turn"], held={})
+    assert prepared.approximated_links == ("column",)
+    column = next(link for link in ET.fromstring(prepared.text).iter("link") if link.get("name") == "column")
+    assert [shape.tag for shape in column.findall("collision/geometry/*")] == ["box"]

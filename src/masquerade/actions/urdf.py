@@ -237,7 +237,7 @@ def _approximate(link: ET.Element, element: ET.Element, children: list[tuple[np.
     far = max((offset for offset, _ in children), key=np.linalg.norm, default=np.zeros(3))
     length = float(np.linalg.norm(far))
     radius = min(max(0.12 * length, APPROXIMATE_RADIUS[0]), APPROXIMATE_RADIUS[1])
-    moving = sum(turns for _, turns in children)
+    moving = sum(moves for _, moves in children)
     if (moving and length <= AT_ONE_PLACE) or 0 < _mass(link) <= PLACEHOLDER_MASS:
         link.remove(element)
         return
@@ -263,6 +263,31 @@ def _approximate(link: ET.Element, element: ET.Element, children: list[tuple[np.
     else:
         ET.SubElement(geometry, "box", size=" ".join([f"{2 * radius:.4g}"] * 3))
     _set_origin(element, pose)
+
+
+def _child_joints(joints: list[ET.Element]) -> dict[str, list[tuple[np.ndarray, bool]]]:
+    """Each link's child joints: their places, and whether the robot moves beyond them (the joint
+    turns, or one further down does: Movo's arms hang from its column by fixed mounting plates, and
+    the column carrying them is a torso, not a rod to its head)."""
+    below: dict[str, list[ET.Element]] = {}
+    for joint in joints:
+        parent = joint.find("parent")
+        if parent is not None:
+            below.setdefault(parent.get("link", ""), []).append(joint)
+
+    beyond: dict[str, bool] = {}  # whether the robot moves below a link
+
+    def moves(joint: ET.Element) -> bool:
+        child = joint.find("child")
+        link = child.get("link", "") if child is not None else ""
+        if link not in beyond:
+            beyond[link] = False  # a loop (urdfdom refuses it) ends here
+            beyond[link] = any(moves(further) for further in below.get(link, []))
+        return joint.get("type") in ("revolute", "prismatic", "continuous") or beyond[link]
+
+    return {
+        link: [(origin_pose(joint)[:3, 3], moves(joint)) for joint in found] for link, found in below.items()
+    }
 
 
 def _mass(link: ET.Element) -> float:
@@ -344,12 +369,7 @@ def prepared_urdf(
     roots = package_roots(package_dirs)
     moved = set(moved)
     joints = root.findall("joint")
-    child_joints: dict[str, list[tuple[np.ndarray, bool]]] = {}  # their places, and whether they turn
-    for joint in joints:
-        parent = joint.find("parent")
-        if parent is not None:
-            turns = joint.get("type") in ("revolute", "prismatic", "continuous")
-            child_joints.setdefault(parent.get("link", ""), []).append((origin_pose(joint)[:3, 3], turns))
+    child_joints = _child_joints(joints)
     approximated = []
     changed = False
     turned = 0
