@@ -594,3 +594,36 @@ def test_a_torso_whose_arms_hang_from_fixed_mounts_is_approximated_as_a_torso(tm
     assert prepared.approximated_links == ("column",)
     column = next(link for link in ET.fromstring(prepared.text).iter("link") if link.get("name") == "column")
     assert [shape.tag for shape in column.findall("collision/geometry/*")] == ["box"]
+
+
+def test_parts_that_only_slide_along_each_other_are_not_checked(robot: RobotModel, tmp_path: Path) -> None:
+    """Stretch's telescoping arm: its segments and the lift carrying them overlap by design wherever
+    they slide, and the segments retracted had been flagged touching the lift, which held every
+    keyframe of its arm. A mast of two sliding segments on the default robot's torso: the top one,
+    retracted into the torso, is not checked against it, and still is against the arms."""
+    segment = (
+        '<joint name="{0}" type="prismatic"><parent link="{1}"/><child link="{0}_link"/>'
+        '<origin xyz="{2} 0 {3}"/><axis xyz="0 0 1"/><limit lower="0" upper="0.2" velocity="0.5" '
+        'effort="10"/></joint><link name="{0}_link"><collision><origin xyz="0 0 0.1"/><geometry>'
+        '<box size="0.04 0.04 0.2"/></geometry></collision></link>'
+    )
+    mast = segment.format("mast_lower", "torso", -0.09, 0.1) + segment.format(
+        "mast_upper", "mast_lower_link", 0, 0
+    )
+    urdf = tmp_path / "mast.urdf"
+    urdf.write_text(robot.urdf_path.read_text().replace("</robot>", mast + "\n</robot>"))
+    config = tmp_path / "mast.yaml"
+    joints = "joints:\n  mast_lower: {max_acceleration: 1.0, max_jerk: 10.0}\n"
+    joints += "  mast_upper: {max_acceleration: 1.0, max_jerk: 10.0}\n"
+    text = robot.config_path.read_text().replace("urdf: default.urdf", f"urdf: {urdf}")
+    config.write_text(text.replace("joints:\n", joints))
+    masted = load_robot(config)
+    geometry = masted._pinocchio[3]
+    objects = geometry.geometryObjects
+    checked = {
+        frozenset((masted._link_of(objects[p.first].name), masted._link_of(objects[p.second].name)))
+        for p in geometry.collisionPairs
+    }
+    assert frozenset(("torso", "mast_upper_link")) not in checked
+    assert frozenset(("left_hand", "mast_upper_link")) in checked
+    assert masted.collisions(masted.rest_pose) == []

@@ -31,6 +31,8 @@ from masquerade.errors import require_extra
 from masquerade.io import InputError, atomic_write_text, load_model
 
 DEFAULT_ROBOT = "default"
+# pinocchio's prismatic joint models (a planar joint, frozen before, also starts with P)
+PRISMATIC_JOINTS = frozenset({"JointModelPX", "JointModelPY", "JointModelPZ", "JointModelPrismaticUnaligned"})
 
 
 def robot_config_path(name_or_path: str | Path) -> Path:
@@ -311,12 +313,27 @@ class RobotModel:
             while above and above not in shaped:
                 above = model.parents[above]
             parent[joint] = above
+
+        # nor are links that only slide along each other (every joint between them prismatic): a
+        # telescope's segments and the lift carrying them overlap by design wherever they slide, and
+        # Stretch's, flagged touching once retracted, had held every keyframe of its arm
+        def ancestors(joint: int) -> list[int]:
+            found = [joint]
+            while found[-1]:
+                found.append(model.parents[found[-1]])
+            return found
+
+        def slides(a: int, b: int) -> bool:
+            up_a, up_b = ancestors(a), ancestors(b)
+            between = [j for j in up_a if j not in up_b] + [j for j in up_b if j not in up_a]
+            return all(model.joints[j].shortname() in PRISMATIC_JOINTS for j in between)
+
         for i in range(len(objects)):
             for k in range(i + 1, len(objects)):
                 a, b = objects[i].parentJoint, objects[k].parentJoint
                 adjacent = a == b or parent[a] == b or parent[b] == a
                 links = frozenset((self._link_of(objects[i].name), self._link_of(objects[k].name)))
-                if not adjacent and links not in allowed:
+                if not adjacent and links not in allowed and not slides(a, b):
                     geometry.addCollisionPair(pinocchio.CollisionPair(i, k))
         index_q = np.array([model.joints[model.getJointId(name)].idx_q for name in self.joint_names])
         geometry_data = pinocchio.GeometryData(geometry)
