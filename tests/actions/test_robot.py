@@ -149,6 +149,48 @@ def test_a_urdf_urdfdom_refuses_gets_its_reason_in_one_line(
     assert not (tmp_path / "broken.yaml").exists()
 
 
+@pytest.mark.parametrize(
+    ("broken", "reason"),
+    [
+        (
+            (
+                "</robot>",
+                '<joint name="brace" type="fixed"><parent link="head"/><child link="torso"/></joint></robot>',
+            ),
+            'link "torso" is the child of two joints, "waist_pitch" and "brace"',
+        ),
+        (
+            (
+                '<parent link="waist_link"/>\n    <child link="torso"/>',
+                '<parent link="head"/>\n    <child link="torso"/>',
+            ),
+            'joint "head_pan" closes a loop through link "torso"',
+        ),
+    ],
+)
+def test_links_that_are_no_tree_are_refused_in_one_line(
+    robot: RobotModel,
+    tmp_path: Path,
+    capsys: pytest.CaptureFixture[str],
+    broken: tuple[str, str],
+    reason: str,
+) -> None:
+    """pinocchio crashed the process (a segmentation fault) on a link with two parents, and init-robot
+    never returned from a loop of links: both are refused before pinocchio reads the file."""
+    text = robot.urdf_path.read_text()
+    assert text.count(broken[0]) == 1
+    urdf = tmp_path / "knot.urdf"
+    urdf.write_text(text.replace(*broken))
+    assert run_cli(["actions", "init-robot", str(urdf), "-o", str(tmp_path / "knot.yaml")]) == 1
+    error = capsys.readouterr().err.strip().splitlines()
+    assert len(error) == 1 and "knot.urdf: not a valid URDF" in error[0] and reason in error[0]
+    assert not (tmp_path / "knot.yaml").exists()
+    config = tmp_path / "robot.yaml"
+    config.write_text(robot.config_path.read_text().replace("urdf: default.urdf", f"urdf: {urdf}"))
+    with pytest.raises(InputError, match=re.escape(reason)):
+        load_robot(config)
+
+
 def test_an_unnamed_material_is_named_so_urdfdom_parses_its_visual_quietly(
     robot: RobotModel, tmp_path: Path, capfd: pytest.CaptureFixture[str]
 ) -> None:
@@ -627,3 +669,22 @@ def test_parts_that_only_slide_along_each_other_are_not_checked(robot: RobotMode
     assert frozenset(("torso", "mast_upper_link")) not in checked
     assert frozenset(("left_hand", "mast_upper_link")) in checked
     assert masted.collisions(masted.rest_pose) == []
+
+
+def test_a_chain_of_thousands_of_fixed_links_is_approximated_without_recursing(
+    robot: RobotModel, tmp_path: Path
+) -> None:
+    """Whether a link carries moving joints is found by walking up from each, not by recursion: a
+    sensor tree exported as 3000 fixed links, one below the other, is read like any other."""
+    links, above = [], "face_screen"
+    for k in range(3000):
+        links.append(
+            f'<joint name="fixed_{k}" type="fixed"><parent link="{above}"/><child link="part_{k}"/>'
+            f'<origin xyz="0 0 0.0001"/></joint><link name="part_{k}"/>'
+        )
+        above = f"part_{k}"
+    mesh = '<collision><geometry><mesh filename="package://not_installed/m.stl"/></geometry></collision>'
+    text = robot.urdf_path.read_text().replace("</robot>", "".join(links) + "</robot>")
+    text = text.replace('<link name="part_0"/>', f'<link name="part_0">{mesh}</link>')
+    prepared = prepared_urdf(text, tmp_path, moved=robot.joint_names, held={})
+    assert prepared.approximated_links == ("part_0",)

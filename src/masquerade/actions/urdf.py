@@ -269,25 +269,24 @@ def _child_joints(joints: list[ET.Element]) -> dict[str, list[tuple[np.ndarray, 
     """Each link's child joints: their places, and whether the robot moves beyond them (the joint
     turns, or one further down does: Movo's arms hang from its column by fixed mounting plates, and
     the column carrying them is a torso, not a rod to its head)."""
-    below: dict[str, list[ET.Element]] = {}
+    moving = ("revolute", "prismatic", "continuous")
+    ends = []  # (joint, parent link, child link)
     for joint in joints:
-        parent = joint.find("parent")
-        if parent is not None:
-            below.setdefault(parent.get("link", ""), []).append(joint)
-
-    beyond: dict[str, bool] = {}  # whether the robot moves below a link
-
-    def moves(joint: ET.Element) -> bool:
-        child = joint.find("child")
-        link = child.get("link", "") if child is not None else ""
-        if link not in beyond:
-            beyond[link] = False  # a loop (urdfdom refuses it) ends here
-            beyond[link] = any(moves(further) for further in below.get(link, []))
-        return joint.get("type") in ("revolute", "prismatic", "continuous") or beyond[link]
-
-    return {
-        link: [(origin_pose(joint)[:3, 3], moves(joint)) for joint in found] for link, found in below.items()
-    }
+        parent, child = joint.find("parent"), joint.find("child")
+        if parent is not None and child is not None:
+            ends.append((joint, parent.get("link", ""), child.get("link", "")))
+    parent_of = {below: above for _, above, below in ends}
+    beyond: set[str] = set()  # the links a moving joint hangs below, walked up from each
+    for joint, above, _ in ends:
+        link = above if joint.get("type") in moving else None
+        while link is not None and link not in beyond:
+            beyond.add(link)
+            link = parent_of.get(link)
+    found: dict[str, list[tuple[np.ndarray, bool]]] = {}
+    for joint, above, below in ends:
+        moves = joint.get("type") in moving or below in beyond
+        found.setdefault(above, []).append((origin_pose(joint)[:3, 3], moves))
+    return found
 
 
 def _mass(link: ET.Element) -> float:
@@ -328,8 +327,9 @@ def _inertia_box(link: ET.Element) -> tuple[np.ndarray, np.ndarray] | None:
 
 def check_urdf(root: ET.Element) -> None:
     """What urdfdom would refuse without saying why: a xacro file not yet expanded (its includes and
-    macros read as missing links), and a place, turn or axis that is not three numbers (the first
-    such, named by its link or joint)."""
+    macros read as missing links), a place, turn or axis that is not three numbers (the first
+    such, named by its link or joint), and links that are no tree (pinocchio crashed on a link with
+    two parents and never returned from a loop)."""
     for element in root.iter():
         namespace, _, tag = element.tag.rpartition("}")
         if "xacro" in namespace or any("${" in value or "$(" in value for value in element.attrib.values()):
@@ -347,6 +347,32 @@ def check_urdf(root: ET.Element) -> None:
                     raise ValueError(
                         f'{element.tag} "{element.get("name")}", <{inner.tag} {attribute}>: {error}'
                     ) from None
+    _check_tree(root)
+
+
+def _check_tree(root: ET.Element) -> None:
+    """A ValueError naming the joint where the links stop forming a tree: a second parent, or a loop."""
+    parent_of: dict[str, tuple[str, str]] = {}  # link: (its parent link, the joint between)
+    for joint in root.findall("joint"):
+        parent, child = joint.find("parent"), joint.find("child")
+        if parent is None or child is None:
+            continue  # urdfdom names what is missing
+        name, link = joint.get("name"), child.get("link", "")
+        if link in parent_of:
+            raise ValueError(
+                f'link "{link}" is the child of two joints, "{parent_of[link][1]}" and "{name}": '
+                "the links of a URDF form a tree"
+            )
+        parent_of[link] = (parent.get("link", ""), str(name))
+    for link in parent_of:
+        seen = {link}
+        while link in parent_of:
+            link, joint_name = parent_of[link]
+            if link in seen:
+                raise ValueError(
+                    f'joint "{joint_name}" closes a loop through link "{link}": the links of a URDF form a tree'
+                )
+            seen.add(link)
 
 
 def prepared_urdf(
