@@ -149,6 +149,9 @@ def test_a_urdf_urdfdom_refuses_gets_its_reason_in_one_line(
     assert not (tmp_path / "broken.yaml").exists()
 
 
+GARBAGE_MESH = b"solid broken\n\x00\xff not a mesh"
+
+
 @pytest.mark.parametrize(
     ("broken", "reason"),
     [
@@ -166,29 +169,52 @@ def test_a_urdf_urdfdom_refuses_gets_its_reason_in_one_line(
             ),
             'joint "head_pan" closes a loop through link "torso"',
         ),
+        (
+            ('<box size="0.2 0.3 0.42"/>', '<box size="nan 0.3 0.42"/>'),
+            'link "torso", <box size>: "nan 0.3 0.42" is no size',
+        ),
+        (
+            ('<cylinder radius="0.12" length="0.8"/>', '<cylinder radius="-0.12" length="0.8"/>'),
+            'link "base_link", <cylinder radius>: "-0.12" is no size',
+        ),
+        (
+            ('<axis xyz="0 0 1"/>', '<axis xyz="0 0 0"/>'),
+            'joint "waist_yaw", <axis xyz>: "0 0 0" has no direction',
+        ),
+        (
+            (
+                '<geometry><box size="0.2 0.3 0.42"/></geometry>\n    </collision>',
+                '<geometry><mesh filename="torso.stl"/></geometry>\n    </collision>',
+            ),
+            "a collision mesh does not load: Could not load resource",
+        ),
     ],
 )
-def test_links_that_are_no_tree_are_refused_in_one_line(
+def test_a_urdf_no_robot_could_be_is_refused_in_one_line(
     robot: RobotModel,
     tmp_path: Path,
     capsys: pytest.CaptureFixture[str],
     broken: tuple[str, str],
     reason: str,
 ) -> None:
-    """pinocchio crashed the process (a segmentation fault) on a link with two parents, and init-robot
-    never returned from a loop of links: both are refused before pinocchio reads the file."""
+    """What urdfdom takes but no robot can be: pinocchio crashed the process (a segmentation fault) on
+    a link with two parents and never returned from a loop of links; a size of nan or below zero and
+    a moving joint's axis of zeros made shapes and poses that are no geometry (the zero axis scaled
+    every link below it to 0.88 of its size); a mesh that does not load ended in a traceback."""
     text = robot.urdf_path.read_text()
-    assert text.count(broken[0]) == 1
+    assert broken[0] in text
     urdf = tmp_path / "knot.urdf"
-    urdf.write_text(text.replace(*broken))
+    urdf.write_text(text.replace(*broken, 1))
+    (tmp_path / "torso.stl").write_bytes(GARBAGE_MESH)
     assert run_cli(["actions", "init-robot", str(urdf), "-o", str(tmp_path / "knot.yaml")]) == 1
     error = capsys.readouterr().err.strip().splitlines()
-    assert len(error) == 1 and "knot.urdf: not a valid URDF" in error[0] and reason in error[0]
+    assert len(error) == 1 and "knot.urdf: " in error[0] and reason in error[0]
     assert not (tmp_path / "knot.yaml").exists()
     config = tmp_path / "robot.yaml"
     config.write_text(robot.config_path.read_text().replace("urdf: default.urdf", f"urdf: {urdf}"))
     with pytest.raises(InputError, match=re.escape(reason)):
-        load_robot(config)
+        loaded = load_robot(config)
+        loaded.collisions(loaded.rest_pose)
 
 
 def test_an_unnamed_material_is_named_so_urdfdom_parses_its_visual_quietly(

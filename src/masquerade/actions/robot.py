@@ -301,7 +301,14 @@ class RobotModel:
             raise InputError(f"{self.urdf_path}: not a valid URDF: {error}") from None
         # meshes are checked as their triangles (coal's bounding-volume trees), as MoveIt checks them:
         # a convex hull fills a concave torso's shoulder pockets and flags every arm raised in front
-        geometry = pinocchio.buildGeomFromUrdfString(model, self.prepared.text, pinocchio.COLLISION)
+        try:
+            geometry = pinocchio.buildGeomFromUrdfString(model, self.prepared.text, pinocchio.COLLISION)
+        except ValueError as error:  # coal's loader says where in its sources, then what, then a hint
+            said = str(error).partition("message:")[2] or str(error)
+            what = "; ".join(
+                line.strip() for line in said.splitlines() if line.strip() and "Hint" not in line
+            )
+            raise InputError(f"{self.urdf_path}: a collision mesh does not load: {what}") from None
         allowed = {frozenset(pair) for pair in self.config.allowed_collisions}
         objects = geometry.geometryObjects
         # adjacent links are never checked: they touch at their joint. As in MoveIt, a link without

@@ -41,13 +41,16 @@ import numpy as np
 
 APPROXIMATE_RADIUS = (0.02, 0.05)  # m: a missing mesh becomes a cylinder this thick, by link length
 CONTINUOUS_TURN = math.pi  # rad either way from zero: how far a moved continuous joint may turn
+MOVING_TYPES = ("revolute", "prismatic", "continuous")
 # joint types frozen unless moved: a floating or planar joint (a base left free for a simulator) too,
 # where its origin puts it; pinocchio would otherwise add its 7 or 4 numbers to every pose
-FROZEN_TYPES = ("revolute", "prismatic", "continuous", "floating", "planar")
+FROZEN_TYPES = (*MOVING_TYPES, "floating", "planar")
 AT_ONE_PLACE = 0.005  # m: a link whose child joints are this near its own joint is only between them
 # kg: no part of a robot weighs this little; a link given such a mass (qibullet's NAO and Romeo
 # fingers, 2 mg each; TIAGo's antennas, 1 mg) is a frame or a placeholder, left unmodelled
 PLACEHOLDER_MASS = 1e-5
+# the shapes' size attributes (a mesh's scale may be negative: a mirrored mesh)
+SIZES = {"box": ("size",), "cylinder": ("radius", "length"), "sphere": ("radius",)}
 VIRTUAL_SCREEN = (0.01, 0.16, 0.12)  # m: depth, width, height of the face screen drawn at the head
 VIRTUAL_SCREEN_LINK = "face_screen"
 # COLLADA's axis conventions turned to Z_UP (right +x, up +z, in -y), as columns: file axes → z-up axes
@@ -269,7 +272,6 @@ def _child_joints(joints: list[ET.Element]) -> dict[str, list[tuple[np.ndarray, 
     """Each link's child joints: their places, and whether the robot moves beyond them (the joint
     turns, or one further down does: Movo's arms hang from its column by fixed mounting plates, and
     the column carrying them is a torso, not a rod to its head)."""
-    moving = ("revolute", "prismatic", "continuous")
     ends = []  # (joint, parent link, child link)
     for joint in joints:
         parent, child = joint.find("parent"), joint.find("child")
@@ -278,13 +280,13 @@ def _child_joints(joints: list[ET.Element]) -> dict[str, list[tuple[np.ndarray, 
     parent_of = {below: above for _, above, below in ends}
     beyond: set[str] = set()  # the links a moving joint hangs below, walked up from each
     for joint, above, _ in ends:
-        link = above if joint.get("type") in moving else None
+        link = above if joint.get("type") in MOVING_TYPES else None
         while link is not None and link not in beyond:
             beyond.add(link)
             link = parent_of.get(link)
     found: dict[str, list[tuple[np.ndarray, bool]]] = {}
     for joint, above, below in ends:
-        moves = joint.get("type") in moving or below in beyond
+        moves = joint.get("type") in MOVING_TYPES or below in beyond
         found.setdefault(above, []).append((origin_pose(joint)[:3, 3], moves))
     return found
 
@@ -347,7 +349,29 @@ def check_urdf(root: ET.Element) -> None:
                     raise ValueError(
                         f'{element.tag} "{element.get("name")}", <{inner.tag} {attribute}>: {error}'
                     ) from None
+            for attribute in SIZES.get(inner.tag, ()):
+                if not _is_size(value := inner.get(attribute, "")):
+                    raise ValueError(
+                        f'{element.tag} "{element.get("name")}", <{inner.tag} {attribute}>: "{value}" is '
+                        "no size (metres, finite, none negative)"
+                    )
+    for joint in root.findall("joint"):
+        axis = joint.find("axis")
+        if joint.get("type") in MOVING_TYPES and axis is not None and not vector(axis.get("xyz"), 1.0).any():
+            raise ValueError(
+                f'joint "{joint.get("name")}", <axis xyz>: "{axis.get("xyz")}" has no direction to '
+                f"{'slide' if joint.get('type') == 'prismatic' else 'turn'} along"
+            )
     _check_tree(root)
+
+
+def _is_size(text: str) -> bool:
+    """Whether an attribute is one or more finite lengths, none negative (urdfdom takes "nan")."""
+    try:
+        values = [float(v) for v in text.split()]
+    except ValueError:
+        return False
+    return bool(values) and all(math.isfinite(v) and v >= 0 for v in values)
 
 
 def _check_tree(root: ET.Element) -> None:
