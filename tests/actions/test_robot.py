@@ -76,6 +76,13 @@ def test_bad_config_names_file_and_field(tmp_path: Path) -> None:
         load_robot(bad)
     with pytest.raises(InputError, match="unknown robot"):
         load_robot("no_such_robot")
+    # a pair naming no link would leave the pair meant checked; a camera at nan puts every person there
+    bad.write_text(f"{(DATA / 'pointer.yaml').read_text()}allowed_collisions: [[face, tpi]]\n")
+    with pytest.raises(InputError, match=r"bad.yaml: allowed_collisions\[0\]: 'tpi' is not a link"):
+        load_robot(bad)
+    bad.write_text(f"{(DATA / 'pointer.yaml').read_text()}camera: {{position: [.nan, 0, 1.2]}}\n")
+    with pytest.raises(InputError, match=r"bad.yaml: camera.position.0: Input should be a finite number"):
+        load_robot(bad)
 
 
 def test_a_vector_that_is_not_three_numbers_is_named_with_its_joint(

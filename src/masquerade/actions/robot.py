@@ -126,7 +126,13 @@ class RobotModel:
         }
         links = set(self.urdf.link_map)
         named = [("head", config.head), ("face_screen", config.face_screen), ("torso", config.torso)]
-        for field, link in named + [(f"hands.{side}", link) for side, link in config.hands.items()]:
+        named += [(f"hands.{side}", link) for side, link in config.hands.items()]
+        named += [
+            (f"allowed_collisions[{k}]", link)
+            for k, pair in enumerate(config.allowed_collisions)
+            for link in pair
+        ]
+        for field, link in named:
             if link is not None and link not in links:
                 raise InputError(f"{where}: {field}: {link!r} is not a link of {self.urdf_path.name}")
         self.head = config.head

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from pydantic import BaseModel, ConfigDict, Field
+from pydantic import BaseModel, ConfigDict, Field, FiniteFloat
 
 from masquerade.perception.formats.camera import CameraPose
 
@@ -26,12 +26,12 @@ class CameraConfig(BaseModel):
 
     model_config = ConfigDict(frozen=True, extra="forbid")
 
-    position: tuple[float, float, float] = Field(
+    position: tuple[FiniteFloat, FiniteFloat, FiniteFloat] = Field(
         (0.0, 0.0, 1.2),
         description="The camera link's position in the robot's body frame (m: x the body's front, z up, "
         "from the URDF base); gaze is measured from it.",
     )
-    rpy: tuple[float, float, float] = Field(
+    rpy: tuple[FiniteFloat, FiniteFloat, FiniteFloat] = Field(
         (0.0, 0.0, 0.0), description="Its roll, pitch, yaw (rad, URDF convention); positive pitch looks down."
     )
     horizontal_fov: float | None = Field(
