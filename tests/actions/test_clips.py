@@ -62,6 +62,9 @@ def test_keyframes_naming_unknown_joints_or_leaving_limits_are_errors(
     path.write_text(text.replace("t: 0.6", "t: 0.2"))
     with pytest.raises(InputError, match="keyframe times must increase"):
         load_clip(path, pointer)
+    path.write_text(text.replace("t: 0.6", "t: .nan"))  # nan is never smaller than the time before
+    with pytest.raises(InputError, match="keyframe times must be finite"):
+        load_clip(path, pointer)
 
 
 def test_refit_keeps_timing_and_moves_poses(robot: RobotModel) -> None:

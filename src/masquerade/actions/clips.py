@@ -55,6 +55,8 @@ class ClipFile(BaseModel):
         if any("t" not in frame for frame in self.keyframes):
             raise ValueError("every keyframe needs t")
         times = [frame["t"] for frame in self.keyframes]
+        if not np.isfinite(times).all():
+            raise ValueError("keyframe times must be finite numbers of seconds")
         if times[0] != 0.0:
             raise ValueError("the first keyframe is at t: 0")
         if any(b <= a for a, b in itertools.pairwise(times)):
