@@ -112,6 +112,17 @@ def test_a_bvh_without_arms_is_an_input_error(robot: RobotModel, tmp_path: Path)
         retarget_bvh(bvh, robot, "x")
 
 
+def test_a_bvh_of_one_frame_is_an_input_error(robot: RobotModel, shared_data: Path, tmp_path: Path) -> None:
+    """A pose, not a motion: the clip's fit had failed in scipy ("`x` must contain at least 2 elements")."""
+    text = (shared_data / MOCAP / "dataset-1_bow_happy_001.bvh").read_text()
+    head, _, motion = text.partition("MOTION\n")
+    rows = motion.splitlines()
+    bvh = tmp_path / "pose.bvh"
+    bvh.write_text(f"{head}MOTION\nFrames: 1\n{rows[1]}\n{rows[2]}\n")
+    with pytest.raises(InputError, match=r"pose\.bvh: one frame of motion, a pose"):
+        retarget_bvh(bvh, robot, "small_bow")
+
+
 @pytest.mark.slow
 def test_a_retargeted_clip_plays_in_a_run_through_a_robot_config(shared_data: Path, tmp_path: Path) -> None:
     """The README's recipe: the shipped clips copied, one replaced by a retargeted bow, a robot config

@@ -132,6 +132,8 @@ def retarget_bvh(path: Path, robot: RobotModel, name: str) -> tuple[Clip, list[R
     path = Path(path)
     bvh = read_bvh(path)
     roles = role_indices(bvh.joint_names, path)
+    if len(bvh.motion) < 2:
+        raise InputError(f"{path}: one frame of motion, a pose: a clip is made from two frames or more")
     if set(CLOSED_FORM_JOINTS) <= set(robot.joint_names):
         clip = closed_form(bvh, roles, path, robot, name)
     else:
