@@ -76,6 +76,11 @@ def test_bad_config_names_file_and_field(tmp_path: Path) -> None:
         load_robot(bad)
     with pytest.raises(InputError, match="unknown robot"):
         load_robot("no_such_robot")
+    bad.write_text(text.replace("joint: spin", "joint: nod"))  # it would nod at each person
+    with pytest.raises(
+        InputError, match=r"bad.yaml: heading.joint: 'nod' turns about .*, not about the vertical"
+    ):
+        load_robot(bad)
     # a pair naming no link would leave the pair meant checked; a camera at nan puts every person there
     bad.write_text(f"{(DATA / 'pointer.yaml').read_text()}allowed_collisions: [[face, tpi]]\n")
     with pytest.raises(InputError, match=r"bad.yaml: allowed_collisions\[0\]: 'tpi' is not a link"):

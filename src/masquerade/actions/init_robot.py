@@ -32,7 +32,7 @@ from typing import Any
 import numpy as np
 import yaml
 
-from masquerade.actions.robot import RobotModel
+from masquerade.actions.robot import VERTICAL, RobotModel
 from masquerade.actions.robot_config import Heading, JointLimits, RobotConfig
 from masquerade.actions.urdf import CONTINUOUS_TURN, check_urdf, origin_pose
 from masquerade.actions.urdf_tree import UrdfJoint, UrdfTree, misplaced_collision_meshes, zero_pose_geometry
@@ -44,7 +44,6 @@ JERK_PER_VELOCITY = 40.0  # 1/s²
 BASE_LIMITS = JointLimits(max_velocity=1.0, max_acceleration=2.0, max_jerk=10.0)  # rad/s…: a slow turn
 DEFAULT_VELOCITY = 1.0  # rad/s when the URDF gives none
 PLAUSIBLE_VELOCITY = 50.0  # rad/s: faster than any arm motor: a placeholder (iCub's URDF says 100)
-VERTICAL = 0.9  # |cos| of a yaw joint's axis with the vertical
 MIN_LIMB_JOINTS = 3
 LEG_SHARE = 0.1  # of the height from the lowest link to the head: a limb ending below it stands on the floor
 HEAD = re.compile(r"head", re.IGNORECASE)

@@ -31,6 +31,7 @@ from masquerade.errors import require_extra
 from masquerade.io import InputError, atomic_write_text, load_model
 
 DEFAULT_ROBOT = "default"
+VERTICAL = 0.9  # |cos| of a yaw joint's axis with the vertical
 # pinocchio's prismatic joint models (a planar joint, frozen before, also starts with P)
 PRISMATIC_JOINTS = frozenset({"JointModelPX", "JointModelPY", "JointModelPZ", "JointModelPrismaticUnaligned"})
 
@@ -119,6 +120,7 @@ class RobotModel:
         self.max_jerk = np.array([j.max_jerk for j in self.joints])
         self.heading_by = config.heading.by
         self.heading_joint = self._known_joint(config.heading.joint, f"{where}: heading.joint")
+        self._check_turns_to_face(where)
         self.heading_index = self.joint_names.index(self.heading_joint)
         self.repair_joints = {
             self._known_joint(j, f"{where}: repair_joints"): float(sign)
@@ -255,6 +257,18 @@ class RobotModel:
         if not corners:
             corners = [self.link_positions(q, link.name) for link in self.urdf.robot.links]
         return min(float(points[:, 2].min()) for points in corners)
+
+    def _check_turns_to_face(self, where: str) -> None:
+        """The heading joint turns about the vertical (at the zero pose): a pitch or an elbow named
+        there would nod or swing an arm at each person instead of facing them."""
+        joint = self.urdf.joint_map[self.heading_joint]
+        axis = self.urdf.get_transform(joint.child)[:3, :3] @ np.asarray(joint.axis, float)
+        if joint.type == "prismatic" or abs(axis[2]) < VERTICAL * np.linalg.norm(axis):
+            how = "slides" if joint.type == "prismatic" else f"turns about {np.round(axis, 2).tolist()}"
+            raise InputError(
+                f"{where}: heading.joint: {self.heading_joint!r} {how}, not about the vertical: the heading "
+                "turns the robot to face a person (a waist or torso yaw, a head pan, or by: base)"
+            )
 
     def _known_joint(self, name: str, field: str) -> str:
         if name not in self.urdf.actuated_joint_names:
