@@ -726,3 +726,32 @@ def test_a_chain_of_thousands_of_fixed_links_is_approximated_without_recursing(
     text = text.replace('<link name="part_0"/>', f'<link name="part_0">{mesh}</link>')
     prepared = prepared_urdf(text, tmp_path, moved=robot.joint_names, held={})
     assert prepared.approximated_links == ("part_0",)
+
+
+def test_hands_never_rest_through_the_floor_when_every_rest_tried_touches(
+    robot: RobotModel, tmp_path: Path
+) -> None:
+    """Movo's arms point forward at the zero pose and reach below its base when they hang, and its
+    head met its column once turned in every rest tried: the first try, hands 29 cm through the
+    floor, had won the tie. The default robot with such arms (1.2 m to the hand, forward at zero)
+    and a post its turning torso meets: its hands rest above the floor."""
+    text = robot.urdf_path.read_text().replace(
+        '<origin xyz="0 0 -0.24" rpy="0 0 0"/>', '<origin xyz="0 0 -1.2"/>'
+    )
+    for y in ("0.21", "-0.21"):
+        shoulder = f'<origin xyz="0 {y} 0.4" rpy="0 0 0"/>\n    <axis xyz="0 -1 0"/>\n    <limit lower="-1.0" upper="3.0"'
+        assert shoulder in text
+        forward = f'<origin xyz="0 {y} 0.4" rpy="0 -1.5708 0"/>\n    <axis xyz="0 -1 0"/>\n    <limit lower="-2.6" upper="1.4"'
+        text = text.replace(shoulder, forward)
+    post = (
+        '<joint name="post_joint" type="fixed"><parent link="base_link"/><child link="post"/>'
+        '<origin xyz="0.16 0 1.0"/></joint><link name="post"><collision><geometry>'
+        '<box size="0.02 0.02 0.2"/></geometry></collision></link>'
+    )
+    urdf = tmp_path / "reaching.urdf"
+    urdf.write_text(text.replace("</robot>", post + "\n</robot>"))
+    assert run_cli(["actions", "init-robot", str(urdf), "-o", str(tmp_path / "reaching.yaml")]) == 0
+    reaching = load_robot(tmp_path / "reaching.yaml")
+    zero = np.clip(np.zeros(len(reaching.joints)), reaching.lower, reaching.upper)
+    assert reaching.lowest_point(reaching.rest_pose) >= reaching.lowest_point(zero) - 0.01
+    assert reaching.config.base_height == 0.0

@@ -457,7 +457,9 @@ def _per_pose(counts: dict[tuple[str, str], int]) -> float:
 
 def _rest_pose(robot: RobotModel) -> tuple[np.ndarray, list[tuple[str, str]]]:
     """Hands hanging beside the body, by IK, spread out further until they clear the body (hips,
-    a mobile base); the link pairs that still touch there."""
+    a mobile base); the link pairs that still touch there. Where every try touches, the one with
+    the fewest contacts above the floor: hands through the floor are no rest at all (Movo's, whose
+    head touched its column in each try once turned, had hung 29 cm through it)."""
     from masquerade.actions.gesture_ik import LIMIT_MARGINS, GestureSolver
     from masquerade.actions.gestures import Hand
 
@@ -466,7 +468,7 @@ def _rest_pose(robot: RobotModel) -> tuple[np.ndarray, list[tuple[str, str]]]:
     margin, share = LIMIT_MARGINS[0]
     room = np.minimum(margin, (robot.upper - robot.lower) * share)
     floor = robot.lowest_point(np.clip(np.zeros(len(robot.joints)), robot.lower, robot.upper))
-    found: list[tuple[float, np.ndarray, list[tuple[str, str]]]] = []
+    found: list[tuple[bool, float, np.ndarray, list[tuple[str, str]]]] = []
     for forward, across, up in HANGING:
         hanging = Hand(forward, across, up)
         upright = {"main": hanging, "other": hanging, "gaze": (0.0, 0.0), "lean": 0.0}
@@ -475,7 +477,7 @@ def _rest_pose(robot: RobotModel) -> tuple[np.ndarray, list[tuple[str, str]]]:
         rest = np.clip(np.round(rest, 3), robot.lower + room, robot.upper - room)
         if any(kind == "keyframe_held" for kind, _ in notes):
             # not hanging: the arms kept the zero pose (NAO's point forward), clear but no rest
-            found.append((math.inf, rest, []))
+            found.append((True, math.inf, rest, []))
             continue
         touching = sorted({(min(a, b), max(a, b)) for a, b, _ in robot.collisions(rest)})
         if not touching and robot.lowest_point(rest) < floor - FLOOR_TOLERANCE:
@@ -483,10 +485,10 @@ def _rest_pose(robot: RobotModel) -> tuple[np.ndarray, list[tuple[str, str]]]:
         turned = [] if touching else _turned_collisions(robot, rest)
         if turned:  # clear at rest but not once turned toward a person: spread further
             touching = [("turned", "")] * len(turned)
-        found.append((len(touching), rest, touching))
+        found.append((("floor", "") in touching, len(touching), rest, touching))
         if not touching:
             break
-    _, rest, touching = min(found, key=lambda f: f[0])
+    *_, rest, touching = min(found, key=lambda f: f[:2])
     return rest, sorted({(min(a, b), max(a, b)) for a, b, _ in robot.collisions(rest)})
 
 
