@@ -388,15 +388,17 @@ def _check_tree(root: ET.Element) -> None:
                 "the links of a URDF form a tree"
             )
         parent_of[link] = (parent.get("link", ""), str(name))
-    for link in parent_of:
-        seen = {link}
-        while link in parent_of:
+    rooted: set[str] = set()  # links whose parents lead to a root
+    for start in parent_of:
+        link, seen = start, {start}
+        while link in parent_of and link not in rooted:
             link, joint_name = parent_of[link]
             if link in seen:
                 raise ValueError(
                     f'joint "{joint_name}" closes a loop through link "{link}": the links of a URDF form a tree'
                 )
             seen.add(link)
+        rooted |= seen
 
 
 def prepared_urdf(
