@@ -88,6 +88,9 @@ def test_bad_config_names_file_and_field(tmp_path: Path) -> None:
     bad.write_text(f"{(DATA / 'pointer.yaml').read_text()}camera: {{position: [.nan, 0, 1.2]}}\n")
     with pytest.raises(InputError, match=r"bad.yaml: camera.position.0: Input should be a finite number"):
         load_robot(bad)
+    bad.write_text(f"{(DATA / 'pointer.yaml').read_text()}package_dirs: [not_here]\n")  # meshes left unfound
+    with pytest.raises(InputError, match=r"bad.yaml: package_dirs\[0\]: no such folder .*not_here"):
+        load_robot(bad)
 
 
 def test_a_vector_that_is_not_three_numbers_is_named_with_its_joint(

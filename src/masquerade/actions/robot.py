@@ -74,6 +74,10 @@ class RobotModel:
         where = str(self.config_path)
         if not self.urdf_path.is_file():
             raise InputError(f"{where}: urdf: no such file {self.urdf_path}")
+        package_dirs = [self.config_path.parent / d for d in config.package_dirs]
+        for k, folder in enumerate(package_dirs):
+            if not folder.is_dir():  # its meshes would be approximated, as if none had been given
+                raise InputError(f"{where}: package_dirs[{k}]: no such folder {folder}")
         base_yaw = config.heading.joint if config.heading.by == "base" else None
         try:
             self.prepared = prepared_urdf(
@@ -81,7 +85,7 @@ class RobotModel:
                 self.urdf_path.parent,
                 moved=set(config.joints),
                 held={},
-                package_dirs=[self.config_path.parent / d for d in config.package_dirs],
+                package_dirs=package_dirs,
                 base_yaw=base_yaw,
                 follow_up_axis=config.follow_up_axis,
             )
