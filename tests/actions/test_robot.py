@@ -88,6 +88,11 @@ def test_bad_config_names_file_and_field(tmp_path: Path) -> None:
     bad.write_text(f"{(DATA / 'pointer.yaml').read_text()}camera: {{position: [.nan, 0, 1.2]}}\n")
     with pytest.raises(InputError, match=r"bad.yaml: camera.position.0: Input should be a finite number"):
         load_robot(bad)
+    bad.write_text(
+        text.replace("joint: spin", "joint: turn").replace("hands: {right: tip}", "hands: {right: face}")
+    )
+    with pytest.raises(InputError, match=r"bad.yaml: hands: .*each arm ends in a hand of its own"):
+        load_robot(bad)  # the head, pulled by IK to where a hand goes
     bad.write_text(f"{(DATA / 'pointer.yaml').read_text()}package_dirs: [not_here]\n")  # meshes left unfound
     with pytest.raises(InputError, match=r"bad.yaml: package_dirs\[0\]: no such folder .*not_here"):
         load_robot(bad)

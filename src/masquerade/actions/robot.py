@@ -141,6 +141,12 @@ class RobotModel:
         for field, link in named:
             if link is not None and link not in links:
                 raise InputError(f"{where}: {field}: {link!r} is not a link of {self.urdf_path.name}")
+        hands = list(config.hands.values())
+        if len(set(hands)) < len(hands) or config.head in hands:  # IK would pull one link two ways
+            raise InputError(
+                f"{where}: hands: {dict(config.hands)}, head: {config.head!r}: each arm ends in a hand of its "
+                "own, not in the other's or the head"
+            )
         self.head = config.head
         self.torso = config.torso
         self.face_screen = config.face_screen
