@@ -219,8 +219,9 @@ def test_a_urdf_no_robot_could_be_is_refused_in_one_line(
 ) -> None:
     """What urdfdom takes but no robot can be: pinocchio crashed the process (a segmentation fault) on
     a link with two parents and never returned from a loop of links; a size of nan or below zero and
-    a moving joint's axis of zeros made shapes and poses that are no geometry (the zero axis scaled
-    every link below it to 0.88 of its size); a mesh that does not load ended in a traceback."""
+    a moving joint's axis of zeros made shapes and poses that are no geometry (turned 0.5 rad about
+    the zero axis, the links below were scaled by cos 0.5, not turned); a mesh that does not load
+    ended in a traceback."""
     text = robot.urdf_path.read_text()
     assert broken[0] in text
     urdf = tmp_path / "knot.urdf"
