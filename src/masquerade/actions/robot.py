@@ -124,7 +124,7 @@ class RobotModel:
         self.max_jerk = np.array([j.max_jerk for j in self.joints])
         self.heading_by = config.heading.by
         self.heading_joint = self._known_joint(config.heading.joint, f"{where}: heading.joint")
-        self._check_turns_to_face(where)
+        self.heading_axis = self._heading_axis(where)
         self.heading_index = self.joint_names.index(self.heading_joint)
         self.repair_joints = {
             self._known_joint(j, f"{where}: repair_joints"): float(sign)
@@ -203,9 +203,7 @@ class RobotModel:
     def heading_turn(self) -> float:
         """Which way the body turns per radian of heading-joint offset, about the body's z: +1 to the
         left (the joint's axis points up), -1 to the right (it points down, as iCub's torso yaw)."""
-        joint = self.urdf.joint_map[self.heading_joint]
-        axis = self.link_pose(self.rest_pose, joint.child)[:3, :3] @ np.asarray(joint.axis, dtype=float)
-        return 1.0 if axis[2] >= 0 else -1.0
+        return 1.0 if self.heading_axis[2] >= 0 else -1.0
 
     def screen_pose(self) -> np.ndarray:
         """Where a virtual face screen goes in the head's frame: in front of the head at rest, upright
@@ -268,9 +266,9 @@ class RobotModel:
             corners = [self.link_positions(q, link.name) for link in self.urdf.robot.links]
         return min(float(points[:, 2].min()) for points in corners)
 
-    def _check_turns_to_face(self, where: str) -> None:
-        """The heading joint turns about the vertical (at the zero pose): a pitch or an elbow named
-        there would nod or swing an arm at each person instead of facing them."""
+    def _heading_axis(self, where: str) -> np.ndarray:
+        """The heading joint's axis in the base frame at the zero pose, which must be about vertical:
+        a pitch or an elbow named there would nod or swing an arm at each person instead of facing them."""
         joint = self.urdf.joint_map[self.heading_joint]
         axis = self.urdf.get_transform(joint.child)[:3, :3] @ np.asarray(joint.axis, float)
         if joint.type == "prismatic" or abs(axis[2]) < VERTICAL * np.linalg.norm(axis):
@@ -279,6 +277,7 @@ class RobotModel:
                 f"{where}: heading.joint: {self.heading_joint!r} {how}, not about the vertical: the heading "
                 "turns the robot to face a person (a waist or torso yaw, a head pan, or by: base)"
             )
+        return axis
 
     def _known_joint(self, name: str, field: str) -> str:
         if name not in self.urdf.actuated_joint_names:

@@ -268,15 +268,21 @@ def _approximate(link: ET.Element, element: ET.Element, children: list[tuple[np.
     _set_origin(element, pose)
 
 
-def _child_joints(joints: list[ET.Element]) -> dict[str, list[tuple[np.ndarray, bool]]]:
-    """Each link's child joints: their places, and whether the robot moves beyond them (the joint
-    turns, or one further down does: Movo's arms hang from its column by fixed mounting plates, and
-    the column carrying them is a torso, not a rod to its head)."""
-    ends = []  # (joint, parent link, child link)
+def _joint_ends(joints: list[ET.Element]) -> list[tuple[ET.Element, str, str]]:
+    """Each joint with its parent and child links, of the joints that name both."""
+    ends = []
     for joint in joints:
         parent, child = joint.find("parent"), joint.find("child")
         if parent is not None and child is not None:
             ends.append((joint, parent.get("link", ""), child.get("link", "")))
+    return ends
+
+
+def _child_joints(joints: list[ET.Element]) -> dict[str, list[tuple[np.ndarray, bool]]]:
+    """Each link's child joints: their places, and whether the robot moves beyond them (the joint
+    turns, or one further down does: Movo's arms hang from its column by fixed mounting plates, and
+    the column carrying them is a torso, not a rod to its head)."""
+    ends = _joint_ends(joints)
     parent_of = {below: above for _, above, below in ends}
     beyond: set[str] = set()  # the links a moving joint hangs below, walked up from each
     for joint, above, _ in ends:
@@ -377,17 +383,14 @@ def _is_size(text: str) -> bool:
 def _check_tree(root: ET.Element) -> None:
     """A ValueError naming the joint where the links stop forming a tree: a second parent, or a loop."""
     parent_of: dict[str, tuple[str, str]] = {}  # link: (its parent link, the joint between)
-    for joint in root.findall("joint"):
-        parent, child = joint.find("parent"), joint.find("child")
-        if parent is None or child is None:
-            continue  # urdfdom names what is missing
-        name, link = joint.get("name"), child.get("link", "")
+    for joint, parent, link in _joint_ends(root.findall("joint")):  # urdfdom names a missing end
+        name = joint.get("name")
         if link in parent_of:
             raise ValueError(
                 f'link "{link}" is the child of two joints, "{parent_of[link][1]}" and "{name}": '
                 "the links of a URDF form a tree"
             )
-        parent_of[link] = (parent.get("link", ""), str(name))
+        parent_of[link] = (parent, str(name))
     rooted: set[str] = set()  # links whose parents lead to a root
     for start in parent_of:
         link, seen = start, {start}
