@@ -8,6 +8,8 @@ import pytest
 import yaml
 
 from masquerade.actions.clips import load_clips
+from masquerade.actions.gesture_ik import GestureSolver
+from masquerade.actions.gestures import gesture, measure_body
 from masquerade.actions.library import YAW_OFFSETS, ActionLibrary, load_library, sampled_collisions
 from masquerade.actions.robot import RobotModel, load_robot
 from masquerade.io import InputError
@@ -70,10 +72,15 @@ def test_an_arm_in_the_body_is_lifted_clear(robot: RobotModel) -> None:
 def _with_post(robot: RobotModel, at: np.ndarray, radius: float, folder: Path) -> RobotModel:
     """The robot with a ball (`post`) of `radius` fixed to its base link at `at` (base frame, m): an
     obstacle where a test needs one. Its config is written to `folder`, naming its files by path."""
+    return _with_obstacle(robot, at, f'<sphere radius="{radius}"/>', robot.urdf.base_link, folder)
+
+
+def _with_obstacle(robot: RobotModel, at: np.ndarray, geometry: str, parent: str, folder: Path) -> RobotModel:
+    """The robot with a shape (`post`) fixed to one of its links at `at` (that link's frame, m)."""
     x, y, z = at
     post = (
-        f'<link name="post"><collision><geometry><sphere radius="{radius}"/></geometry></collision></link>'
-        f'<joint name="post_joint" type="fixed"><parent link="{robot.urdf.base_link}"/><child link="post"/>'
+        f'<link name="post"><collision><geometry>{geometry}</geometry></collision></link>'
+        f'<joint name="post_joint" type="fixed"><parent link="{parent}"/><child link="post"/>'
         f'<origin xyz="{x:.4f} {y:.4f} {z:.4f}"/></joint></robot>'
     )
     (folder / "robot.urdf").write_text(Path(robot.urdf_path).read_text().replace("</robot>", post))
@@ -83,6 +90,30 @@ def _with_post(robot: RobotModel, at: np.ndarray, radius: float, folder: Path) -
         config["motions"] = str(Path(robot.config_path).parent / config["motions"])
     (folder / "robot.yaml").write_text(yaml.safe_dump(config))
     return load_robot(folder / "robot.yaml")
+
+
+def test_hands_go_round_a_tray_that_no_pass_in_front_clears(robot: RobotModel, tmp_path: Path) -> None:
+    """A tray held across the chest at the height of the elbows, reaching further forward than the
+    arms and wider than they are: the hands get from rest to the face only out round its sides,
+    which no pass in front finds (Movo's upper arm met its pan-tilt base so). The planner's way
+    (OMPL) clears it, and the solved clip touches nothing."""
+    tray = _with_obstacle(robot, np.array([0.36, 0.0, 0.16]), '<box size="0.5 1.0 0.02"/>', "torso", tmp_path)
+    solver = GestureSolver(tray)
+    clip = solver.solve(gesture("hide_away"))
+    assert sampled_collisions(tray, clip) == [] and solver.held == []
+    head = tray.link_positions(clip.keyframes, tray.head)
+    hands = [tray.link_positions(clip.keyframes, hand) for hand in tray.hands.values()]
+    at_face = int(np.argmin(sum(np.linalg.norm(hand - head, axis=1) for hand in hands)))
+    reach = 0.6 * measure_body(tray).arm_length  # as near as the reading of hide_away asks
+    assert all(np.linalg.norm(hand[at_face] - head[at_face]) < reach for hand in hands)
+    rest, face = clip.keyframes[0], clip.keyframes[at_face]
+    touched = {
+        link
+        for share in np.linspace(0, 1, 50)
+        for *pair, _ in tray.collisions(rest + (face - rest) * share)
+        for link in pair
+    }
+    assert "post" in touched  # the straight way runs into the tray
 
 
 def test_a_lift_leaves_a_motions_ends_where_the_way_to_them_would_touch(

@@ -4,7 +4,9 @@ pink (differential IK on pinocchio: weighted frame and posture tasks in a small 
 limits) takes each keyframe's targets from the keyframe before's pose, so the robot's own arm length,
 joint axes and limits decide how the motion looks on it. A pose that touches the body is solved again
 with the elbows out and the hands moved away from the body; a way between keyframes that touches it
-passes a pose in front; the library then checks and repairs the clip as it does every clip.
+passes a pose in front, else follows a way OMPL's sampling planner finds round the body
+(`way_planner`); where the clip's curve strays from a clear straight way into the body, keyframes put
+on that way hold it there; the library then checks and repairs the clip as it does every clip.
 """
 
 from __future__ import annotations
@@ -28,8 +30,9 @@ from masquerade.actions.gestures import (
     rotation,
     shoulder_to_elbow,
 )
-from masquerade.actions.library import Repair
+from masquerade.actions.library import Repair, sampled_collisions
 from masquerade.actions.robot import RobotModel
+from masquerade.actions.way_planner import plan_way
 from masquerade.errors import require_extra
 
 IK_STEP = 0.1  # s of the differential IK's time step: with unit gain, one Gauss-Newton step
@@ -48,6 +51,11 @@ CLEARING_MOVES = tuple(itertools.product((0.0, 0.05, 0.1, 0.15, 0.2, 0.3), (0.0,
 SOFTENING = (0.75, 0.5, 0.25, 0.0)  # shares of a gaze or lean tried in turn while it touches the body
 VIA_FORWARD = 0.3  # arm lengths ahead of the targets: where hands pass when the straight way touches
 WAY_CHECKS = 10  # points checked on the straight way from one keyframe's pose to the next
+# a clip's curve between two keyframes keeps each joint between their values (PCHIP is monotone), so
+# keyframes put on the straight way between two keep it near that way: halved this often, at most, and
+# no shorter than this (rad)
+STRAIGHTENINGS = 4
+STRAIGHT_SPACING = 0.1
 HAND_COST, GAZE_COST, LEAN_COST, POSTURE_COST = 1.0, 0.3, 0.5, 1e-2
 # pink's Levenberg-Marquardt scale on the hand tasks, damping by the squared miss: towards a target
 # out of reach (NAO's face, its arm folded at the elbow's limit) undamped Gauss-Newton steps swing the
@@ -107,6 +115,13 @@ def _own_model(pinocchio: Any, model: Any, locked: list[int], rest: np.ndarray) 
             frame.name += "/joint"
             model.frames[index] = frame
     return pinocchio.buildReducedModel(model, locked, rest) if locked else model
+
+
+def _clear_rows(robot: RobotModel, a: np.ndarray, b: np.ndarray) -> bool:
+    """Whether the straight way between two joint vectors keeps clear of the body (sampled)."""
+    return not any(
+        robot.collisions(a + (b - a) * share) for share in np.linspace(0.0, 1.0, WAY_CHECKS + 2)[1:-1]
+    )
 
 
 class GestureSolver:
@@ -344,15 +359,16 @@ class GestureSolver:
             return start, tried_first
         return q, move
 
-    def _via(self, targets: dict[str, Any], start: np.ndarray, end: np.ndarray) -> np.ndarray | None:
-        """A pose to pass on the way from `start` to `end` when the straight way touches the body, clear
-        with a clear way in and out: the hands' targets moved forward (the hands come round the body),
-        else one hand there first (an arm folds over the other), else the hands that cross the midline
-        on their own side (arms lifted before they fold: Pepper's hands, swung straight across from
-        beside its hips, ran into its legs); or None."""
+    def _vias(self, targets: dict[str, Any], start: np.ndarray, end: np.ndarray) -> list[np.ndarray]:
+        """The poses to pass on the way from `start` to `end` when the straight way touches the body,
+        clear with clear ways between: a pose with the hands' targets moved forward (the hands come
+        round the body), else one hand there first (an arm folds over the other), else the hands that
+        cross the midline on their own side (arms lifted before they fold: Pepper's hands, swung
+        straight across from beside its hips, ran into its legs); else the poses of a way the sampling
+        planner finds (`way_planner`); else none."""
         hands = [name for name, value in targets.items() if isinstance(value, Hand)]
         if not hands or self._clear_way(start, end):
-            return None
+            return []
         tries = [(_moved(targets, VIA_FORWARD, 0.0), (start + end) / 2)]
         if len(hands) == 2:
             tries += [({n: v for n, v in targets.items() if n != later}, start) for later in reversed(hands)]
@@ -368,15 +384,54 @@ class GestureSolver:
                 and self._clear_way(start, via)
                 and self._clear_way(via, end)
             ):
-                return via
-        return None
+                return [via]
+        if self.robot.collisions(self.full(start)) or self.robot.collisions(self.full(end)):
+            return []  # a way from or to a touching pose: the library turns the arms away
+        index = self.index_q
+        planned = plan_way(
+            lambda moved: not self.robot.collisions(self.full(self._at(moved))),
+            start[index],
+            end[index],
+            self.model.lowerPositionLimit[index],
+            self.model.upperPositionLimit[index],
+        )
+        return [] if planned is None else [self._at(moved) for moved in planned]
+
+    def _at(self, moved: np.ndarray) -> np.ndarray:
+        """Reduced joint positions with the moved joints at `moved` (in `names` order)."""
+        q = self.rest_q.copy()
+        q[self.index_q] = moved
+        return q
 
     def _clear_way(self, a: np.ndarray, b: np.ndarray) -> bool:
         """Whether the straight way between two reduced poses keeps clear of the body (sampled)."""
-        return not any(
-            self.robot.collisions(self.full(a + (b - a) * share))
-            for share in np.linspace(0.0, 1.0, WAY_CHECKS + 2)[1:-1]
-        )
+        return _clear_rows(self.robot, self.full(a), self.full(b))
+
+    def _follow_clear_ways(self, clip: Clip) -> Clip:
+        """The clip with a keyframe put half way along the straight way between two keyframes (the
+        way the solver checked), again and again, wherever its curve between them touches the body
+        and the straight way does not: the curve bends away from the straight way by how each joint
+        speeds up and slows down (Movo's upper arm, swinging from rest to its face, met its pan-tilt
+        base). Halved, not filled with keyframes: each short stretch between them must slow down for
+        its jerk, and a dozen of them tripled Movo's motion."""
+        for _ in range(STRAIGHTENINGS):
+            touching = sampled_collisions(self.robot, clip)
+            spans = sorted({int(np.searchsorted(clip.times, t, "right")) - 1 for t, _, _ in touching})
+            keyframes, authored = list(clip.keyframes), list(clip.authored)
+            for span in reversed(spans):
+                a, b = clip.keyframes[span], clip.keyframes[span + 1]
+                if np.linalg.norm(b - a) > STRAIGHT_SPACING and _clear_rows(self.robot, a, b):
+                    keyframes.insert(span + 1, (a + b) / 2)
+                    authored.insert(span + 1, (clip.authored[span] + clip.authored[span + 1]) / 2)
+            if len(keyframes) == len(clip.keyframes):
+                break
+            try:
+                clip = Clip.fit(
+                    clip.name, np.array(authored), np.array(keyframes), self.robot, clip.loop, clip.source
+                )
+            except ValueError:  # a curve that leaves the limits: the library repairs the clip as it was
+                break
+        return clip
 
     def solve(self, gesture: Gesture) -> Clip:
         """The gesture as a clip of this robot: IK keyframes, kept inside the limits, time-scaled."""
@@ -413,11 +468,13 @@ class GestureSolver:
                         Repair(gesture.name, -1, kind, f"the keyframe at {key.t:.2f} s: {detail}")
                         for kind, detail in dict(notes).items()  # the last of each kind
                     ]
-            via = self._via(passing, previous, q) if times else None
-            if via is not None:  # half way there, in front: the hands come round, not through
-                rows.append(self.full(via))
-                times.append((times[-1] + key.t) / 2)
-                at_rest.append(False)
+            vias = self._vias(passing, previous, q) if times else []
+            if vias:  # passed evenly on the way there: the hands come round, not through
+                left = times[-1]
+                for count, via in enumerate(vias, 1):
+                    rows.append(self.full(via))
+                    times.append(left + (key.t - left) * count / (len(vias) + 1))
+                    at_rest.append(False)
             rows.append(self.full(q))
             times.append(key.t)
             at_rest.append(key.rest)
@@ -433,7 +490,9 @@ class GestureSolver:
             inside = np.clip(keyframes, robot.lower + room, robot.upper - room)
             inside[at_rest] = keyframes[at_rest]  # the rest pose as configured, even at a limit
             try:
-                return Clip.fit(gesture.name, np.array(times), inside, robot, loop=loop, source=source)
+                clip = Clip.fit(gesture.name, np.array(times), inside, robot, loop=loop, source=source)
             except ValueError as error:
                 failure = error
+                continue
+            return self._follow_clear_ways(clip)
         raise ValueError(f"{gesture.name} on robot {robot.name}: {failure}")
