@@ -1,10 +1,13 @@
-"""A way between two poses round the body where no pass in front is found: OMPL's RRT-Connect.
+"""A way between two poses round the body where no pass in front is found: OMPL's AORRTC.
 
 The gesture solver tries a straight way between keyframes, then a few poses to pass (the hands moved
 forward, one hand first, each on its own side). Where all of them touch (Movo's upper arm meets its
 pan-tilt base on every way from rest to its face), a sampling planner searches the joint space for a
-way, and OMPL's path simplifier cuts it down to a few poses to pass. The search is seeded and bounded
-by a count of collision queries, not by time, so the same robot gets the same clips on any machine.
+way, and OMPL's path simplifier cuts it down to a few poses to pass. AORRTC (RRT-Connect that goes on
+shortening the way it found) rather than RRT-Connect: the first way RRT-Connect finds wanders, and
+ARMAR-6's crying took 12.7 s with it, 9.5 s with AORRTC's (6.8 s through the body). The search is
+seeded and bounded by a count of collision queries, not by time, so the same robot gets the same
+clips on any machine.
 """
 
 from __future__ import annotations
@@ -61,7 +64,7 @@ def plan_way(
             state[index] = float(value)
         ends.append(state)
     setup.setStartAndGoalStates(*ends)
-    setup.setPlanner(ompl_geometric.RRTConnect(information))
+    setup.setPlanner(ompl_geometric.AORRTC(information))
     search = ompl_base.PlannerTerminationCondition(lambda: asked >= queries // 2)
     if not setup.solve(search) or not setup.haveExactSolutionPath():
         return None
