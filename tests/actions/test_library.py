@@ -7,11 +7,14 @@ import numpy as np
 import pytest
 import yaml
 
-from masquerade.actions.clips import load_clips
+from masquerade.actions.clips import Clip, load_clips
 from masquerade.actions.gesture_ik import GestureSolver
 from masquerade.actions.gestures import gesture, measure_body
 from masquerade.actions.library import YAW_OFFSETS, ActionLibrary, load_library, sampled_collisions
+from masquerade.actions.player import ActionPlayer
 from masquerade.actions.robot import RobotModel, load_robot
+from masquerade.actions.stage import Actions
+from masquerade.errors import PlanningError
 from masquerade.io import InputError
 
 from .conftest import DATA
@@ -175,6 +178,27 @@ def test_a_variant_straight_ahead_that_no_repair_clears_is_tried_once(
     library = ActionLibrary(robot, {"sway": sway}, yaw_offsets=(0.0,))
     assert [r.kind for r in library.repairs] == ["unrepaired"]
     assert "face" in library.repairs[0].detail and "post" in library.repairs[0].detail
+
+
+def test_a_variant_no_repair_clears_is_never_played(pointer: RobotModel, tmp_path: Path) -> None:
+    """The player refuses it as it refuses a way that touches the body, and the stage goes on with
+    what it plays, saying why: a robot must not be sent into itself."""
+    q = pointer.rest_pose.copy()
+    q[[pointer.joint_names.index("turn"), pointer.joint_names.index("nod")]] = 0.4, -0.2  # as far as it sways
+    face = pointer.link_pose(q, "face")  # a post just off the side of the face there
+    robot = _with_post(pointer, face[:3, :3] @ [0.05, 0.07, 0.05] + face[:3, 3], 0.01, tmp_path)
+    rest = robot.rest_pose
+    still = Clip.fit("still", np.array([0.0, 1.0]), np.array([rest, rest]), robot)
+    library = ActionLibrary(robot, {"still": still, "sway": load_clips(robot)["sway"]}, yaw_offsets=(0.0,))
+    _, *links = library.touching["sway", 0]
+    assert set(links) == {"face", "post"} and list(library.touching) == [("sway", 0)]
+    with pytest.raises(PlanningError, match=r"sway\[0\] touches the body \((face and post|post and face)"):
+        ActionPlayer(library).play(0.0, "sway", 0)
+    actions = Actions(library)
+    assert actions.play(0.0, "still", 0.0).motion is not None
+    refused = actions.play(1.0, "sway", 0.0)
+    assert refused.motion is None and refused.problem is not None and "touches the body" in refused.problem
+    assert actions.player.current_motion == "still"
 
 
 def test_a_motion_without_clip_or_description_is_an_input_error(pointer: RobotModel) -> None:

@@ -244,12 +244,17 @@ class ActionLibrary:
         self.clips = dict(clips)
         self.yaw_offsets = tuple(yaw_offsets)
         self.variants: dict[tuple[str, int], Clip] = {}
+        # the variants no repair cleared, with their first touch (clip time, link, link): never played
+        self.touching: dict[tuple[str, int], tuple[float, str, str]] = {}
         repairs: list[Repair] = list(made)
         for name, clip in self.clips.items():
             for index, offset in enumerate(self.yaw_offsets):
                 variant, changes = _clear_variant(robot, clip, index, offset)
                 self.variants[name, index] = variant
                 repairs += changes
+                unrepaired = any(change.kind == "unrepaired" for change in changes)
+                if unrepaired and (touches := sampled_collisions(robot, variant)):
+                    self.touching[name, index] = touches[0]
         self.repairs = tuple(repairs)
 
     @property

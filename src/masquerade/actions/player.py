@@ -67,8 +67,8 @@ class ActionPlayer:
 
     def play(self, t: float, motion: str, yaw_index: int) -> float:
         """Move from the command at time t to the start of `motion` (yaw variant `yaw_index`), then
-        play it; returns the transition's duration (s). A motion no way clear of the body leads to is
-        a PlanningError, and what plays goes on."""
+        play it; returns the transition's duration (s). A motion that touches the body, or that no way
+        clear of the body leads to, is a PlanningError, and what plays goes on."""
         return self.start(t, motion, yaw_index, self.planning(t, motion, yaw_index).finish())
 
     def planning(self, t: float, motion: str, yaw_index: int) -> Planning:
@@ -78,7 +78,12 @@ class ActionPlayer:
         return self._planner.planning(self.state(t), target, self._playing(t))
 
     def start(self, t: float, motion: str, yaw_index: int, route: Route) -> float:
-        """`play` on a way `planning` found."""
+        """`play` on a way `planning` found; a variant the library could not clear of the body is a
+        PlanningError, as a way that touches it is."""
+        touching = self.library.touching.get((motion, yaw_index))
+        if touching is not None:
+            at, a, b = touching
+            raise PlanningError(f"{motion}[{yaw_index}] touches the body ({a} and {b} {at:.1f} s into it)")
         duration = self._go(t, route, self.library.clip(motion, yaw_index), clear=True)
         self._motion, self._yaw_index = motion, yaw_index
         return duration
