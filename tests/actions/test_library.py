@@ -119,6 +119,29 @@ def test_hands_go_round_a_tray_that_no_pass_in_front_clears(robot: RobotModel, t
     assert "post" in touched  # the straight way runs into the tray
 
 
+def test_a_clip_no_lift_clears_is_held_to_a_way_round_the_body(robot: RobotModel, tmp_path: Path) -> None:
+    """Any clip (hand-keyed, retargeted), not only a solved one: a tray wider than the arms reach out
+    to stands across the chest, and the hand-keyed hide_away's hands run into it on their way up. No
+    lift of an arm clears it; the planner's ways round its front edge do, and the hands still come to
+    the face."""
+    tray = _with_obstacle(
+        robot, np.array([0.28, 0.0, 0.16]), '<box size="0.34 1.6 0.02"/>', "torso", tmp_path
+    )
+    clip = load_clips(robot)["hide_away"]
+    assert sampled_collisions(tray, clip)
+    library = ActionLibrary(tray, {"hide_away": clip}, yaw_offsets=(0.0,))
+    assert [r.kind for r in library.repairs] == ["way_routed"] and library.touching == {}
+    routed = library.clip("hide_away", 0)
+    assert sampled_collisions(tray, routed) == []
+    head = tray.link_positions(routed.keyframes, tray.head)
+    reach = 0.6 * measure_body(tray).arm_length  # as near as the reading of hide_away asks
+    near = [
+        np.linalg.norm(tray.link_positions(routed.keyframes, hand) - head, axis=1) < reach
+        for hand in tray.hands.values()
+    ]
+    assert np.any(near[0] & near[1])
+
+
 def test_a_lift_leaves_a_motions_ends_where_the_way_to_them_would_touch(
     robot: RobotModel, tmp_path: Path
 ) -> None:

@@ -30,7 +30,7 @@ from masquerade.actions.gestures import (
     rotation,
     shoulder_to_elbow,
 )
-from masquerade.actions.library import Repair, sampled_collisions
+from masquerade.actions.library import Repair, clear_way, follow_clear_ways
 from masquerade.actions.robot import RobotModel
 from masquerade.actions.way_planner import plan_way
 from masquerade.errors import require_extra
@@ -50,12 +50,6 @@ NO_MOVE: Move = (0.0, 0.0)
 CLEARING_MOVES = tuple(itertools.product((0.0, 0.05, 0.1, 0.15, 0.2, 0.3), (0.0, 0.3, 0.6, 0.9)))
 SOFTENING = (0.75, 0.5, 0.25, 0.0)  # shares of a gaze or lean tried in turn while it touches the body
 VIA_FORWARD = 0.3  # arm lengths ahead of the targets: where hands pass when the straight way touches
-WAY_CHECKS = 10  # points checked on the straight way from one keyframe's pose to the next
-# a clip's curve between two keyframes keeps each joint between their values (PCHIP is monotone), so
-# keyframes put on the straight way between two keep it near that way: halved this often, at most, and
-# no shorter than this (rad)
-STRAIGHTENINGS = 4
-STRAIGHT_SPACING = 0.1
 HAND_COST, GAZE_COST, LEAN_COST, POSTURE_COST = 1.0, 0.3, 0.5, 1e-2
 # pink's Levenberg-Marquardt scale on the hand tasks, damping by the squared miss: towards a target
 # out of reach (NAO's face, its arm folded at the elbow's limit) undamped Gauss-Newton steps swing the
@@ -115,13 +109,6 @@ def _own_model(pinocchio: Any, model: Any, locked: list[int], rest: np.ndarray) 
             frame.name += "/joint"
             model.frames[index] = frame
     return pinocchio.buildReducedModel(model, locked, rest) if locked else model
-
-
-def _clear_rows(robot: RobotModel, a: np.ndarray, b: np.ndarray) -> bool:
-    """Whether the straight way between two joint vectors keeps clear of the body (sampled)."""
-    return not any(
-        robot.collisions(a + (b - a) * share) for share in np.linspace(0.0, 1.0, WAY_CHECKS + 2)[1:-1]
-    )
 
 
 class GestureSolver:
@@ -405,33 +392,7 @@ class GestureSolver:
 
     def _clear_way(self, a: np.ndarray, b: np.ndarray) -> bool:
         """Whether the straight way between two reduced poses keeps clear of the body (sampled)."""
-        return _clear_rows(self.robot, self.full(a), self.full(b))
-
-    def _follow_clear_ways(self, clip: Clip) -> Clip:
-        """The clip with a keyframe put half way along the straight way between two keyframes (the
-        way the solver checked), again and again, wherever its curve between them touches the body
-        and the straight way does not: the curve bends away from the straight way by how each joint
-        speeds up and slows down (Movo's upper arm, swinging from rest to its face, met its pan-tilt
-        base). Halved, not filled with keyframes: each short stretch between them must slow down for
-        its jerk, and a dozen of them tripled Movo's motion."""
-        for _ in range(STRAIGHTENINGS):
-            touching = sampled_collisions(self.robot, clip)
-            spans = sorted({int(np.searchsorted(clip.times, t, "right")) - 1 for t, _, _ in touching})
-            keyframes, authored = list(clip.keyframes), list(clip.authored)
-            for span in reversed(spans):
-                a, b = clip.keyframes[span], clip.keyframes[span + 1]
-                if np.linalg.norm(b - a) > STRAIGHT_SPACING and _clear_rows(self.robot, a, b):
-                    keyframes.insert(span + 1, (a + b) / 2)
-                    authored.insert(span + 1, (clip.authored[span] + clip.authored[span + 1]) / 2)
-            if len(keyframes) == len(clip.keyframes):
-                break
-            try:
-                clip = Clip.fit(
-                    clip.name, np.array(authored), np.array(keyframes), self.robot, clip.loop, clip.source
-                )
-            except ValueError:  # a curve that leaves the limits: the library repairs the clip as it was
-                break
-        return clip
+        return clear_way(self.robot, self.full(a), self.full(b))
 
     def solve(self, gesture: Gesture) -> Clip:
         """The gesture as a clip of this robot: IK keyframes, kept inside the limits, time-scaled."""
@@ -494,5 +455,5 @@ class GestureSolver:
             except ValueError as error:
                 failure = error
                 continue
-            return self._follow_clear_ways(clip)
+            return follow_clear_ways(robot, clip)[0]
         raise ValueError(f"{gesture.name} on robot {robot.name}: {failure}")

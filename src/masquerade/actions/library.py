@@ -7,6 +7,9 @@ the person's heading picks the nearest variant. Here the offset goes to the robo
 limits (an offset that would leave them is clamped) and for self-collision with the URDF collision
 geometry (an arm that touches the body is turned away from it over the touching stretch; the
 motion's first and last poses, where transitions meet it, only where the ways to them stay clear).
+Where no turn clears it, the clip is held to ways clear of the body between its keyframes (the
+straight way, else one the sampling planner finds round the body); a variant still touching is
+never played.
 
 A motion comes from the file its robot config's `motion_overrides` names (a clip or a BVH to
 retarget), else from the robot's own clip file when it has one (the default robot's are hand-keyed),
@@ -33,6 +36,12 @@ VARIANT_SHARES = (1.0, 0.75, 0.5, 0.25, 0.0)  # of a heading offset, tried in tu
 COLLISION_RATE = 25.0  # Hz: self-collision samples along a clip
 REPAIR_LIFTS = (0.05, 0.1, 0.15, 0.2, 0.3, 0.4, 0.5, 0.65, 0.8, 1.0)  # rad tried in turn on a repair joint
 REPAIR_PAD = 0.5  # s: the lift starts and ends this long around the touching stretch
+WAY_CHECKS = 10  # points checked on the straight way from one keyframe's pose to the next
+# a clip's curve between two keyframes keeps each joint between their values (PCHIP is monotone), so
+# keyframes put on the straight way between two keep it near that way: halved this often, at most, and
+# no shorter than this (rad)
+STRAIGHTENINGS = 4
+STRAIGHT_SPACING = 0.1
 
 
 @dataclass(frozen=True, slots=True)
@@ -41,7 +50,7 @@ class Repair:
 
     motion: str
     yaw_index: int  # the variant; -1 for a clip being made (retargeted, solved by IK)
-    kind: str  # "yaw_clamped" | "yaw_reduced" | "arm_lifted" | "unrepaired"
+    kind: str  # "yaw_clamped" | "yaw_reduced" | "arm_lifted" | "way_routed" | "unrepaired"
     detail: str
 
 
@@ -212,9 +221,73 @@ def lift_arms_clear(robot: RobotModel, clip: Clip, index: int) -> tuple[Clip, li
     return clip, repairs
 
 
+def follow_clear_ways(robot: RobotModel, clip: Clip, plan: bool = False) -> tuple[Clip, list[float]]:
+    """The clip held to ways clear of the body between its keyframes wherever its curve between two
+    touches the body, and the clip times where it was: where the straight way between them is clear,
+    a keyframe is put half way along it, again and again (the curve bends away from the straight way
+    by how each joint speeds up and slows down: Movo's upper arm, swinging from rest to its face,
+    met its pan-tilt base); with `plan`, where it is not and both keyframes are clear, the poses of
+    a way round the body the sampling planner finds (`way_planner`) are put between them. Halved, not
+    filled with keyframes: each short stretch between them must slow down for its jerk, and a dozen
+    of them tripled Movo's motion."""
+    from masquerade.actions.way_planner import plan_way
+
+    # the joints the planner may move: not a base turned for the heading, which turns the whole body
+    free = np.ones(len(robot.joints), dtype=bool)
+    if robot.heading_by == "base":
+        free[robot.heading_index] = False
+    routed: list[float] = []
+    for _ in range(STRAIGHTENINGS):
+        touching = sampled_collisions(robot, clip)
+        last = len(clip.times) - 2  # a touch at the clip's end is on its last stretch
+        spans = sorted({min(int(np.searchsorted(clip.times, t, "right")) - 1, last) for t, _, _ in touching})
+        keyframes, authored = list(clip.keyframes), list(clip.authored)
+        for span in reversed(spans):
+            a, b = clip.keyframes[span], clip.keyframes[span + 1]
+            start, end = clip.authored[span], clip.authored[span + 1]
+            if np.linalg.norm(b - a) > STRAIGHT_SPACING and clear_way(robot, a, b):
+                passed = [(a + b) / 2]
+            elif (
+                plan and np.array_equal(a[~free], b[~free]) and not robot.collisions(a) + robot.collisions(b)
+            ):
+
+                def at(moved: np.ndarray, a: np.ndarray = a) -> np.ndarray:
+                    q = a.copy()
+                    q[free] = moved
+                    return q
+
+                lower, upper = robot.lower[free], robot.upper[free]
+                found = plan_way(
+                    lambda moved: not robot.collisions(at(moved)), a[free], b[free], lower, upper
+                )
+                passed = [] if found is None else [at(moved) for moved in found]
+            else:
+                passed = []
+            shares = np.arange(1, len(passed) + 1) / (len(passed) + 1)
+            keyframes[span + 1 : span + 1] = passed
+            authored[span + 1 : span + 1] = list(start + (end - start) * shares)
+            routed += [float(clip.times[span])] if passed else []
+        if len(keyframes) == len(clip.keyframes):
+            break
+        try:
+            clip = Clip.fit(clip.name, np.array(authored), np.array(keyframes), robot, clip.loop, clip.source)
+        except ValueError:  # a curve that leaves the limits: repaired as it was
+            break
+    return clip, routed
+
+
+def clear_way(robot: RobotModel, a: np.ndarray, b: np.ndarray) -> bool:
+    """Whether the straight way between two joint vectors keeps clear of the body (sampled)."""
+    return not any(
+        robot.collisions(a + (b - a) * share) for share in np.linspace(0.0, 1.0, WAY_CHECKS + 2)[1:-1]
+    )
+
+
 def _clear_variant(robot: RobotModel, clip: Clip, index: int, offset: float) -> tuple[Clip, list[Repair]]:
     """The clip turned by `offset`, its arms lifted clear; turned less far where it still touches
-    (a head that faces people, turned far and bowed, meets the chest: the OpenLoong's)."""
+    (a head that faces people, turned far and bowed, meets the chest: the OpenLoong's); where that
+    leaves it touching, turned as far as asked and held to ways round the body (`follow_clear_ways`),
+    then its arms lifted clear."""
     offsets = list(dict.fromkeys(offset * share for share in VARIANT_SHARES))  # straight ahead: one
     for tried in offsets:
         variant, changes = _yaw_variant(robot, clip, index, tried)
@@ -223,6 +296,17 @@ def _clear_variant(robot: RobotModel, clip: Clip, index: int, offset: float) -> 
         if not unrepaired or tried == offsets[-1]:
             break
         touched = unrepaired[0].detail
+    if unrepaired:
+        turned, turning = _yaw_variant(robot, clip, index, offset)
+        routed, at = follow_clear_ways(robot, turned, plan=True)
+        if at:
+            routed, routed_lifts = lift_arms_clear(robot, routed, index)
+            if not any(r.kind == "unrepaired" for r in routed_lifts):
+                where = ", ".join(f"{t:.2f}" for t in sorted(set(at)))
+                held = Repair(
+                    clip.name, index, "way_routed", f"held to ways clear of the body from {where} s"
+                )
+                return routed, [*turning, held, *routed_lifts]
     if tried != offset:
         detail = f"{robot.heading_joint} offset {offset:+.3f} rad reduced to {tried:+.3f} ({touched})"
         changes.append(Repair(clip.name, index, "yaw_reduced", detail))
