@@ -248,7 +248,9 @@ def follow_clear_ways(robot: RobotModel, clip: Clip, plan: bool = False) -> tupl
             if np.linalg.norm(b - a) > STRAIGHT_SPACING and clear_way(robot, a, b):
                 passed = [(a + b) / 2]
             elif (
-                plan and np.array_equal(a[~free], b[~free]) and not robot.collisions(a) + robot.collisions(b)
+                plan
+                and np.array_equal(a[~free], b[~free])
+                and not (robot.collisions(a) or robot.collisions(b))
             ):
 
                 def at(moved: np.ndarray, a: np.ndarray = a) -> np.ndarray:

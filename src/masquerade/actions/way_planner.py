@@ -1,9 +1,9 @@
 """A way between two poses round the body where no pass in front is found: OMPL's AORRTC.
 
 The gesture solver tries a straight way between keyframes, then a few poses to pass (the hands moved
-forward, one hand first, each on its own side). Where all of them touch (Movo's upper arm meets its
-pan-tilt base on every way from rest to its face), a sampling planner searches the joint space for a
-way, and OMPL's path simplifier cuts it down to a few poses to pass. AORRTC (RRT-Connect that goes on
+forward, one hand first, each on its own side). Where all of them touch (on two of the ways of Movo's
+hide_away every pass met its pan-tilt base), a sampling planner searches the joint space for a way,
+and OMPL's path simplifier cuts it down to a few poses to pass. AORRTC (RRT-Connect that goes on
 shortening the way it found) rather than RRT-Connect: the first way RRT-Connect finds wanders, and
 ARMAR-6's crying took 12.7 s with it, 9.5 s with AORRTC's (6.8 s through the body). The search is
 seeded and bounded by a count of collision queries, not by time, so the same robot gets the same
