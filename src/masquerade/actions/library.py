@@ -28,6 +28,7 @@ import numpy as np
 
 from masquerade.actions.clips import Clip, load_clips, override_clips
 from masquerade.actions.robot import RobotModel, load_robot
+from masquerade.actions.way_planner import plan_way
 from masquerade.io import InputError
 
 YAW_OFFSETS = tuple(-math.pi / 3 + math.pi * i / 9 for i in range(7))
@@ -230,8 +231,6 @@ def follow_clear_ways(robot: RobotModel, clip: Clip, plan: bool = False) -> tupl
     a way round the body the sampling planner finds (`way_planner`) are put between them. Halved, not
     filled with keyframes: each short stretch between them must slow down for its jerk, and a dozen
     of them tripled Movo's motion."""
-    from masquerade.actions.way_planner import plan_way
-
     # the joints the planner may move: not a base turned for the heading, which turns the whole body
     free = np.ones(len(robot.joints), dtype=bool)
     if robot.heading_by == "base":
