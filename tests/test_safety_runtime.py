@@ -151,6 +151,26 @@ def test_a_long_search_for_a_way_does_not_hold_the_loop(library, monkeypatch, le
         assert gaps.max() > 0.01 + JITTER
 
 
+def test_a_search_longer_than_its_lead_does_not_hold_the_loop_either(library, monkeypatch) -> None:
+    """With a lead of 50 ms, the same searches run past their motions' due ticks: commands still
+    keep the tick rate, and each motion starts late, once its way is found (searched again where
+    the robot had moved on), within the limits."""
+    monkeypatch.setattr(stage, "AT_ONCE", 0)
+    runtime, robot, events = session(library, block=0.0)
+    runtime.source.at = math.inf
+    runtime.actions.plan_lead = 0.05
+    slow_collisions(monkeypatch, library.robot, runtime.clock._wall, 0.004)
+    runtime.run(seconds=6.0)
+    starts = [e for e in events if isinstance(e, TransitionStart)]
+    decided = [e.t for e in events if isinstance(e, DecisionEvent)]
+    gaps = np.diff([arrival.at for arrival in robot.arrivals if arrival.command.t < 6.0])
+    assert gaps.max() < 0.01 + JITTER and robot.guard.limited == robot.guard.rejected == 0
+    after = [s.t - max(d for d in decided if d < s.t) for s in starts]
+    assert len(starts) >= 4 and min(after) >= 0.05 - 1e-6
+    assert sum(delay > 0.05 + 0.011 for delay in after) >= 2  # found late, searched again
+    assert not any(isinstance(e, WarningEvent) for e in events)
+
+
 def test_a_failing_source_brings_the_robot_to_rest_then_reports_one_error(library) -> None:
     runtime, robot, events = session(library, block=0.0)
     with pytest.raises(SourceError, match="pose source greeting failed: Frame didn't arrive within 5000"):

@@ -77,7 +77,8 @@ class Clock(Protocol):
 
 
 class SimulatedClock:
-    """No waiting: simulated time runs as fast as the machine allows."""
+    """No waiting: simulated time runs as fast as the machine allows, and a tick has all the time a
+    search for a way needs (it ends in the tick it begins: see `Actions.due`)."""
 
     def wait_until(self, t: float) -> float:
         return 0.0
@@ -86,7 +87,7 @@ class SimulatedClock:
         return None
 
     def time_left(self, t: float) -> float:
-        return 0.0  # no spare time: a search runs whole when its motion is due
+        return math.inf
 
 
 class RealTimeClock:

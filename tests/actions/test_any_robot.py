@@ -16,6 +16,7 @@ import numpy as np
 import pytest
 import yourdfpy
 
+from masquerade.actions import stage
 from masquerade.actions.check import limit_problems, transition_problems
 from masquerade.actions.gesture_ik import GestureSolver
 from masquerade.actions.gestures import arm_chain, gesture, measure_body
@@ -23,7 +24,13 @@ from masquerade.actions.library import ActionLibrary, load_library, sampled_coll
 from masquerade.actions.player import ActionPlayer
 from masquerade.actions.robot import load_robot
 from masquerade.actions.stage import Actions, Outcome
-from masquerade.actions.transitions import RoutePlanner, TransitionPlanner, route_collisions, steps
+from masquerade.actions.transitions import (
+    ClipStretch,
+    RoutePlanner,
+    TransitionPlanner,
+    route_collisions,
+    steps,
+)
 
 from .conftest import run_cli
 
@@ -310,10 +317,10 @@ def test_a_long_search_goes_on_in_spare_time_and_its_motion_starts_later(library
     later, on the way one whole search from there finds."""
     actions = Actions(library)
     push = library.clip("push_away", 3)
-    started = actions.play(0.0, "push_away", 3).motion
+    started = actions.play(0.0, "push_away", 0.0).motion
     assert started is not None
     leave = started.t + started.duration + 2.0
-    assert actions.play(leave, "cry", 3) == Outcome()
+    assert actions.play(leave, "cry", 0.0) == Outcome()
     for _ in range(40):
         actions.search(steps(5))
     at = leave + actions.plan_lead
@@ -325,6 +332,40 @@ def test_a_long_search_goes_on_in_spare_time_and_its_motion_starts_later(library
         (push, 2.0 + actions.plan_lead),
     )
     assert begun.duration == pytest.approx(whole.duration) and whole.touching is None
+
+
+@pytest.mark.parametrize("library", ["talos"], indirect=True)
+def test_a_search_late_for_its_motion_does_not_hold_the_loop_and_changes_no_command(
+    library: ActionLibrary, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """Cry chosen to be due as push reaches 2 s, where its way plays push on to the next keyframe;
+    the search gets no spare time before it is due, then only enough a tick to end halfway there.
+    Nothing starts meanwhile and push plays on; the way is then taken as from when cry was due, so
+    every command is the one of the search finished on time."""
+    actions = Actions(library)
+    push, lead = library.clip("push_away", 3), actions.plan_lead
+    started = actions.play(0.0, "push_away", 0.0).motion
+    assert started is not None
+    monkeypatch.setattr(stage, "AT_ONCE", 0)  # cry's way, found at once, is searched for in spare time
+    due = started.t + started.duration + 2.0
+    assert actions.play(due - lead, "cry", 0.0) == Outcome()
+    searched = [0]
+    on_time = RoutePlanner(library.robot).planning(
+        push.state(2.0), library.clip("cry", 3).state(0.0), (push, 2.0)
+    )
+    on_time.advance(lambda: searched.append(1) is None)
+    way = on_time.finish()
+    assert isinstance(way.legs[0], ClipStretch) and way.touching is None
+    per_tick = math.ceil(len(searched) / (way.legs[0].duration * 50))
+    ticks = 0
+    while (begun := actions.due(due + ticks / 100).motion) is None:
+        assert np.allclose(actions.player.step(due + ticks / 100).positions, push.state(2.0 + ticks / 100)[0])
+        actions.search(steps(per_tick))
+        ticks += 1
+    assert ticks > 1 and begun.t == pytest.approx(due + ticks / 100) and begun.previous == "push_away"
+    assert begun.duration == pytest.approx(way.duration - ticks / 100)
+    for k in range(ticks, round(way.duration * 100), 7):
+        assert np.allclose(actions.player.step(due + k / 100).positions, way.state(k / 100)[0])
 
 
 def test_a_quadruped_is_refused_in_one_line(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:

@@ -15,7 +15,7 @@ from masquerade.actions.library import ActionLibrary
 from masquerade.actions.player import ActionPlayer
 from masquerade.actions.robot import RobotModel, load_robot
 from masquerade.actions.stage import Actions, Outcome
-from masquerade.actions.transitions import TransitionPlanner
+from masquerade.actions.transitions import RoutePlanner, TransitionPlanner
 
 RATE = 1000.0
 SLACK = 1.02  # finite differences of a piecewise-polynomial profile, a little over the exact peak
@@ -185,10 +185,58 @@ def test_a_motion_no_clear_way_leads_to_is_not_started_but_the_rest_always_is(
     free = Actions(library)
     assert free.play(0.0, "wave_hand_big", 3).motion is not None  # the same choice, with the real margin
     assert actions.rest(2.0) >= 0.0
-    # a search longer than a motion gets at once: the answer comes when the motion is due
+    # a search longer than a motion gets at once: the answer comes when it is found, on time or late
     monkeypatch.setattr(stage, "AT_ONCE", 4)
     later = Actions(touchy)
     assert later.play(0.0, "wave_hand_big", 3) == Outcome()
-    assert later.due(later.plan_lead - 0.01) == Outcome()
-    refused = later.due(later.plan_lead)
+    assert later.due(later.plan_lead) == Outcome()  # still searching: nothing starts, nothing is said
+    later.search(lambda: True)
+    refused = later.due(later.plan_lead + 0.5)
     assert refused.problem is not None and "touches the body" in refused.problem
+
+
+def test_a_way_found_late_is_taken_from_a_robot_standing_still_else_searched_again(
+    library: ActionLibrary, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """Found after its motion was due, a way from the rest pose is taken from the robot still
+    there. Push's way from the moving wave is not: the robot has moved on, so it is searched for
+    again from later, with twice the lead, and starts then. A motion whose searches are all late is
+    not played, and the push goes on."""
+    monkeypatch.setattr(stage, "AT_ONCE", 0)
+    actions = Actions(library)
+    lead = actions.plan_lead
+    assert actions.play(0.0, "wave_hand_big", 0.0) == Outcome()
+    assert actions.due(lead) == Outcome()  # not found yet: the robot stays at rest
+    actions.search(lambda: True)
+    waved = actions.due(lead + 0.5).motion
+    wave = RoutePlanner(library.robot).plan(
+        actions.player.state(0.0), library.clip("wave_hand_big", 3).state(0.0)
+    )
+    assert (
+        waved is not None
+        and waved.t == pytest.approx(lead + 0.5)
+        and waved.duration == pytest.approx(wave.duration)
+    )
+    assert actions.play(5.0, "push_away", 0.0) == Outcome()
+    assert actions.due(5.0 + lead) == Outcome()  # not found yet: the wave plays on
+    actions.search(lambda: True)
+    assert actions.due(5.0 + lead + 0.01) == Outcome()  # found from where the wave has gone on
+    actions.search(lambda: True)
+    again = 5.0 + lead + 0.01 + 2 * lead
+    assert actions.due(again - 0.01) == Outcome()
+    begun = actions.due(again).motion
+    assert begun is not None and begun.t == pytest.approx(again) and begun.motion == "push_away"
+    assert actions.player.current_motion == "push_away"
+
+    late = again + begun.duration  # push has 5 s to play: it moves through every search
+    assert actions.play(late, "wave_hand_big", 0.0) == Outcome()
+    for searches in range(stage.LATE_SEARCHES):
+        late += lead * 2**searches
+        assert actions.due(late) == Outcome()
+        actions.search(lambda: True)
+        late += 0.01
+        outcome = actions.due(late)
+    assert (
+        outcome.problem is not None and "3 searches for a way round the body were too late" in outcome.problem
+    )
+    assert actions.player.current_motion == "push_away"

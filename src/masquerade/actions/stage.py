@@ -3,24 +3,28 @@
 `Actions.apply` chooses the yaw variant nearest the person, whether the motion starts again, and
 whether the face changes; the player then gives the joint command of every control tick. A motion
 starts on the next tick when a few search steps find a way there clear of the body (nearly always);
-a longer search (0.1–0.4 s on a humanoid whose every direct way touches) would hold the loop, so it
+a longer search (0.1–2 s on a humanoid whose every direct way touches) would hold the loop, so it
 gets the loop's spare time (`search`) and the motion starts `plan_lead` later. The steps are
-counted, not timed, and the result does not depend on how the search was sliced: a simulation is
-exact. What happened comes back as an `Outcome` for the runtime to send and publish: the stage
-knows neither the driver nor the event bus.
+counted, not timed, and the way found does not depend on how the search was sliced: a simulation,
+whose searches all finish in the tick they begin, is exact. A search still going when its motion
+is due never holds the loop either: the motion playing goes on while it does (`due`). What
+happened comes back as an `Outcome` for the runtime to send and publish: the stage knows neither
+the driver nor the event bus.
 """
 
 from __future__ import annotations
 
 import math
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
+
+import numpy as np
 
 from masquerade.actions.commands import FaceCommand
 from masquerade.actions.faces import face_command
 from masquerade.actions.library import ActionLibrary
 from masquerade.actions.player import ActionPlayer
-from masquerade.actions.transitions import Planning, State
+from masquerade.actions.transitions import ClipStretch, Planning, State
 from masquerade.behavior.engine import Decision
 from masquerade.errors import PlanningError
 
@@ -31,6 +35,9 @@ REAIM_VARIANTS = 2
 # way and a first detour (on a humanoid with meshes, up to about 40 ms); a longer search goes on in
 # the control loop's spare time and the motion starts `plan_lead` later
 AT_ONCE = 64
+# searches again, each given twice the lead of the one before, for a motion whose way was found too
+# late to take (`Actions.due`): then it is not played
+LATE_SEARCHES = 3
 
 
 @dataclass(frozen=True, slots=True)
@@ -61,6 +68,7 @@ class _Pending:
     motion: str
     yaw: int
     planning: Planning
+    searches: int = 1
 
 
 class Actions:
@@ -90,36 +98,71 @@ class Actions:
         sent) when `AT_ONCE` search steps find its way; else on the first tick `plan_lead` after t,
         the search going on meanwhile (`search`) and the motion starting when `due`. A later choice
         replaces a motion not yet started. No way clear of the body: what plays goes on."""
-        start = t + 1.0 / self.control_rate
         yaw = self.library.nearest_variant(heading)
         self._pending = None
-        now = self._searched_from(start, motion, yaw)
+        now = self._searched_from(t + 1.0 / self.control_rate, motion, yaw)
         if now.planning.found_within(AT_ONCE) or self.plan_lead <= 0.0:
-            return self._start(now)
-        later = max(math.ceil((t + self.plan_lead) * self.control_rate - 1e-6) / self.control_rate, start)
-        self._pending = self._searched_from(later, motion, yaw)
+            return self._start(now, now.t)
+        self._pending = self._searched_from(self._tick_after(t, self.plan_lead), motion, yaw)
         return Outcome()
+
+    def _tick_after(self, t: float, lead: float) -> float:
+        """The first tick `lead` s after t (the next one at least)."""
+        return max(
+            math.ceil((t + lead) * self.control_rate - 1e-6) / self.control_rate, t + 1.0 / self.control_rate
+        )
 
     def _searched_from(self, t: float, motion: str, yaw: int) -> _Pending:
         """`motion` to start at t, its way searched for from the command the player has for t."""
         return _Pending(t, motion, yaw, self.player.planning(t, motion, yaw))
 
     def due(self, t: float) -> Outcome:
-        """Before the command for t: the motion chosen to start at t starts (its search finished now
-        if it is not yet), as `play` says."""
+        """Before the command for t: the motion chosen to start at t starts, as `play` says.
+
+        A search not finished by then goes on in the spare time of the ticks after, the motion
+        playing going on meanwhile. A way found late is still taken where the robot has not left it:
+        a way that first plays the clip on to a later keyframe, before that keyframe (as from when it
+        was due); any way, from a robot held still. Else the motion is searched for again, the lead
+        doubled, at most `LATE_SEARCHES` times in all. A way that touches the body is refused as
+        when on time."""
         pending = self._pending
-        if pending is None or t < pending.t - 1e-9:
+        if pending is None or t < pending.t - 1e-9 or not pending.planning.done:
             return Outcome()
         self._pending = None
-        return self._start(pending)
+        route = pending.planning.finish()
+        first = route.legs[0]
+        played_on = isinstance(first, ClipStretch)
+        if route.touching is not None or t <= pending.t + (first.duration if played_on else 0.0) + 1e-9:
+            return self._start(pending, t)
+        if not played_on and self._held(pending.t, t):
+            return self._start(replace(pending, t=t), t)
+        if pending.searches < LATE_SEARCHES:
+            later = self._tick_after(t, self.plan_lead * 2**pending.searches)
+            self._pending = replace(
+                self._searched_from(later, pending.motion, pending.yaw), searches=pending.searches + 1
+            )
+            return Outcome()
+        searched = f"{pending.searches} searches for a way round the body were too late"
+        return Outcome(
+            problem=f"{self.player.current_motion or 'rest'} → {pending.motion} not played: {searched}"
+        )
 
-    def _start(self, pending: _Pending) -> Outcome:
+    def _held(self, since: float, t: float) -> bool:
+        """Whether the robot is commanded to stand still at t where it stood still at `since`: a way
+        from there is a way from here."""
+        (a, va, aa), (b, vb, ab) = self.player.state(since), self.player.state(t)
+        return not (va.any() or aa.any() or vb.any() or ab.any()) and np.array_equal(a, b)
+
+    def _start(self, pending: _Pending, now: float) -> Outcome:
+        """Take the way found for `pending` from `pending.t` (at or before `now`); the outcome
+        says how long it takes from `now`."""
         previous = self.player.current_motion or "rest"
         try:
             duration = self.player.start(pending.t, pending.motion, pending.yaw, pending.planning.finish())
         except PlanningError as error:
             return Outcome(problem=f"{previous} → {pending.motion} not played: {error}")
-        return Outcome(MotionStart(pending.t, previous, pending.motion, duration, pending.yaw))
+        begun = MotionStart(now, previous, pending.motion, duration - (now - pending.t), pending.yaw)
+        return Outcome(begun)
 
     def search(self, more: Callable[[], bool]) -> None:
         """Search on for the way of the motion due next while `more()` says the tick has time."""
