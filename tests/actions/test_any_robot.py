@@ -25,8 +25,9 @@ from masquerade.actions.player import ActionPlayer
 from masquerade.actions.robot import load_robot
 from masquerade.actions.stage import Actions, Outcome
 from masquerade.actions.transitions import (
-    ClipStretch,
+    Playing,
     RoutePlanner,
+    Stretch,
     TransitionPlanner,
     route_collisions,
     steps,
@@ -329,7 +330,7 @@ def test_a_long_search_goes_on_in_spare_time_and_its_motion_starts_later(library
     whole = RoutePlanner(library.robot).plan(
         push.state(2.0 + actions.plan_lead),
         library.clip("cry", 3).state(0.0),
-        (push, 2.0 + actions.plan_lead),
+        (Playing(push), 2.0 + actions.plan_lead),
     )
     assert begun.duration == pytest.approx(whole.duration) and whole.touching is None
 
@@ -351,11 +352,11 @@ def test_a_search_late_for_its_motion_does_not_hold_the_loop_and_changes_no_comm
     assert actions.play(due - lead, "cry", 0.0) == Outcome()
     searched = [0]
     on_time = RoutePlanner(library.robot).planning(
-        push.state(2.0), library.clip("cry", 3).state(0.0), (push, 2.0)
+        push.state(2.0), library.clip("cry", 3).state(0.0), (Playing(push), 2.0)
     )
     on_time.advance(lambda: searched.append(1) is None)
     way = on_time.finish()
-    assert isinstance(way.legs[0], ClipStretch) and way.touching is None
+    assert isinstance(way.legs[0], Stretch) and way.touching is None
     per_tick = math.ceil(len(searched) / (way.legs[0].duration * 50))
     ticks = 0
     while (begun := actions.due(due + ticks / 100).motion) is None:

@@ -15,7 +15,7 @@ from masquerade.actions.gestures import Hand, hand_target, measure_body
 from masquerade.actions.library import ActionLibrary, load_library
 from masquerade.actions.robot import load_robot
 from masquerade.actions.robot_names import QIBULLET, named_robots, qibullet_robots_folder
-from masquerade.actions.transitions import ClipStretch, RoutePlanner, route_collisions
+from masquerade.actions.transitions import Playing, RoutePlanner, Stretch, route_collisions
 from masquerade.actions.urdf import origin_pose
 
 from .conftest import run_cli
@@ -109,9 +109,9 @@ def test_a_way_found_clear_is_clear_on_the_samples_the_check_takes(configs: dict
                 if target == "cross_arms":
                     continue
                 route = planner.plan(
-                    clip.state(float(second)), lib.clip(target, index).state(0.0), (clip, second)
+                    clip.state(float(second)), lib.clip(target, index).state(0.0), (Playing(clip), second)
                 )
-                stretched += isinstance(route.legs[0], ClipStretch)
+                stretched += isinstance(route.legs[0], Stretch)
                 if route.touching is None:
                     assert route_collisions(lib.robot, route) == [], (second, target, index)
     assert stretched > 0  # the case is there

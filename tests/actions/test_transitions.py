@@ -11,6 +11,7 @@ import pytest
 import yaml
 
 from masquerade.actions import stage
+from masquerade.actions.clips import Clip
 from masquerade.actions.library import ActionLibrary
 from masquerade.actions.player import ActionPlayer
 from masquerade.actions.robot import RobotModel, load_robot
@@ -240,3 +241,46 @@ def test_a_way_found_late_is_taken_from_a_robot_standing_still_else_searched_aga
         outcome.problem is not None and "3 searches for a way round the body were too late" in outcome.problem
     )
     assert actions.player.current_motion == "push_away"
+
+
+def test_a_way_no_pass_from_mid_transition_clears_plays_the_transition_on_to_where_it_arrives(
+    pointer: RobotModel, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """The pointer's face may nod only over its raised arm (as if a low arm were in the way). Chosen
+    while the arm is still rising to "raise", "nod" has no way clear from there: every way nods
+    before the arm is up. The way to "raise" is played on to where it arrives, and nods from there."""
+    lift, nod = pointer.joint_names.index("arm_lift"), pointer.joint_names.index("nod")
+    raised = pointer.rest_pose.copy()
+    raised[lift] = 1.5
+    nodding = raised.copy()
+    nodding[nod] = 0.4
+    clips = {
+        name: Clip.fit(name, np.array([0.0, 1.0]), np.array([pose, pose]), pointer)
+        for name, pose in (("raise", raised), ("nod", nodding))
+    }
+    library = ActionLibrary(pointer, clips, yaw_offsets=(0.0,))
+    real = pointer.collisions
+
+    def arm_in_the_way(q: np.ndarray) -> list:
+        return [*real(q), *([("face", "arm", 0.0)] if q[lift] < 1.4 and q[nod] > 0.05 else [])]
+
+    monkeypatch.setattr(pointer, "collisions", arm_in_the_way)
+    actions = Actions(library, plan_lead=0.0)
+    rising = actions.play(0.0, "raise", 0.0).motion
+    assert rising is not None
+    chosen = round(rising.duration / 2, 2)
+    assert actions.player.state(chosen)[1][lift] > 0.5  # the arm is rising fast
+    assert (
+        RoutePlanner(pointer)
+        .plan(actions.player.state(chosen + 0.01), library.clip("nod", 0).state(0.0))
+        .touching
+    )
+    nodded = actions.play(chosen, "nod", 0.0).motion
+    assert nodded is not None and nodded.duration > rising.t + rising.duration - nodded.t
+    commands = [actions.player.step(chosen + k / 100) for k in range(1, round(nodded.duration * 100) + 100)]
+    arrived = rising.t + rising.duration
+    for command in commands:
+        assert not arm_in_the_way(np.array(command.positions))
+        if command.t <= arrived:  # the way to raise, as it was
+            assert command.positions[nod] == pytest.approx(pointer.rest_pose[nod])
+    assert commands[-1].positions == pytest.approx(tuple(nodding))

@@ -19,7 +19,7 @@ from masquerade.actions.clips import Clip
 from masquerade.actions.library import ActionLibrary, sampled_collisions
 from masquerade.actions.robot import RobotModel
 from masquerade.actions.stage import AT_ONCE
-from masquerade.actions.transitions import Route, RoutePlanner, Transition, route_collisions
+from masquerade.actions.transitions import Playing, Route, RoutePlanner, Transition, route_collisions
 
 TOLERANCE = 1e-6  # relative slack for floating-point rounding at a limit
 
@@ -110,7 +110,9 @@ def check_library(library: ActionLibrary, control_rate: float = 100.0) -> CheckR
                     if target == source:
                         continue
                     began = time.perf_counter()  # the stage searches as a motion is chosen: its cost
-                    planning = planner.planning(start, library.clip(target, index).state(0.0), (clip, second))
+                    planning = planner.planning(
+                        start, library.clip(target, index).state(0.0), (Playing(clip), second)
+                    )
                     deferred += not planning.found_within(AT_ONCE)
                     transition = planning.finish()
                     plan_seconds.append(time.perf_counter() - began)
@@ -151,7 +153,9 @@ def export_rows(
     """Times and (T, N) positions: `source` from its start to `start` s, the transition, then `target`."""
     first: Clip = library.clip(source, yaw_index)
     second: Clip = library.clip(target, yaw_index)
-    transition = RoutePlanner(library.robot, rate).plan(first.state(start), second.state(0.0), (first, start))
+    transition = RoutePlanner(library.robot, rate).plan(
+        first.state(start), second.state(0.0), (Playing(first), start)
+    )
     total = start + transition.duration + second.duration
     times = np.arange(round(total * rate) + 1) / rate
     rows = []

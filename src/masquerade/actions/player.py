@@ -13,7 +13,7 @@ import numpy as np
 from masquerade.actions.clips import Clip
 from masquerade.actions.commands import JointCommand
 from masquerade.actions.library import ActionLibrary
-from masquerade.actions.transitions import Planning, Route, RoutePlanner, State
+from masquerade.actions.transitions import Planning, Playing, Route, RoutePlanner, State
 from masquerade.errors import PlanningError
 
 
@@ -59,11 +59,14 @@ class ActionPlayer:
         self._now = max(self._now, t)
         return route.duration
 
-    def _playing(self, t: float) -> tuple[Clip, float] | None:
-        """The clip commanded at time t and its time then; None in a transition or at rest."""
-        if self._clip is None or self._transition_at(t) is not None:
+    def _playing(self, t: float) -> tuple[Playing, float] | None:
+        """What plays on from time t (a motion, or the way to it) and its time then; None at rest
+        or on the way there."""
+        if self._clip is None:
             return None
-        return self._clip, t - self._clip_start
+        if (route := self._transition_at(t)) is not None:
+            return Playing(self._clip, route), t - self._transition_start
+        return Playing(self._clip), t - self._clip_start
 
     def play(self, t: float, motion: str, yaw_index: int) -> float:
         """Move from the command at time t to the start of `motion` (yaw variant `yaw_index`), then

@@ -24,7 +24,7 @@ from masquerade.actions.commands import FaceCommand
 from masquerade.actions.faces import face_command
 from masquerade.actions.library import ActionLibrary
 from masquerade.actions.player import ActionPlayer
-from masquerade.actions.transitions import ClipStretch, Planning, State
+from masquerade.actions.transitions import Planning, State, Stretch
 from masquerade.behavior.engine import Decision
 from masquerade.errors import PlanningError
 
@@ -131,7 +131,7 @@ class Actions:
         self._pending = None
         route = pending.planning.finish()
         first = route.legs[0]
-        played_on = isinstance(first, ClipStretch)
+        played_on = isinstance(first, Stretch)
         if route.touching is not None or t <= pending.t + (first.duration if played_on else 0.0) + 1e-9:
             return self._start(pending, t)
         if not played_on and self._held(pending.t, t):

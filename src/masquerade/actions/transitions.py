@@ -21,11 +21,12 @@ rest pose at the target's heading, else with the arms first turned out from the 
 joints (as the library repairs a variant), carried round and lowered into the target, else with
 one other shoulder or elbow joint turned instead (as the library's repair tries them). Each detour
 stops at its poses; the first way clear of the body is taken. Where every way out of a moving arm
-touches (two hands closing fast: braking carries them on), the motion playing is left at a later
-keyframe instead, where it has slowed or turned. Planning and checking happen from the player's own
-commanded state at the instant the way starts, so the robot never starts on a way that has not been
-checked; the search (`Planning`) can run a collision query at a time in the control loop's spare
-time before then.
+touches (two hands closing fast: braking carries them on), what plays is played on and left later
+instead, where it has slowed or turned: the motion playing at one of its next keyframes, or a way
+to a motion still under way where it stops or arrives (then at the motion's keyframes). Planning
+and checking happen from the player's own commanded state at the instant the way starts, so the
+robot never starts on a way that has not been checked; the search (`Planning`) can run a collision
+query at a time in the control loop's spare time before then.
 """
 
 from __future__ import annotations
@@ -149,15 +150,16 @@ class TransitionPlanner:
 
 
 @dataclass(frozen=True)
-class ClipStretch:
-    """`duration` s of a clip from clip time `start`: the motion playing, played on to where it is left."""
+class Stretch:
+    """`duration` s of what plays from its time `start`: the motion playing (or the way to it) played
+    on to where the way leaves it."""
 
-    clip: Clip
+    playing: Playing
     start: float
     duration: float
 
     def state(self, t: float) -> State:
-        return self.clip.state(self.start + min(max(t, 0.0), self.duration))
+        return self.playing.state(self.start + min(max(t, 0.0), self.duration))
 
     def position_range(self) -> tuple[np.ndarray, np.ndarray]:
         """The lowest and highest position of every joint, sampled as densely as the clip's limit checks."""
@@ -170,7 +172,7 @@ class Route:
     """Legs played one after another (one transition when the direct way is clear); `touching` names
     the first contact of the way taken when no way was clear: (time, link, link)."""
 
-    legs: tuple[Transition | ClipStretch, ...]
+    legs: tuple[Transition | Stretch, ...]
     touching: tuple[float, str, str] | None = None
 
     @property
@@ -189,6 +191,37 @@ class Route:
         transitions, sampled in a stretch of clip)."""
         ranges = [leg.position_range() for leg in self.legs]
         return np.min([low for low, _ in ranges], axis=0), np.max([high for _, high in ranges], axis=0)
+
+
+@dataclass(frozen=True)
+class Playing:
+    """What the player goes on commanding while nothing new starts: `clip`, on its own clock (held at
+    its end, or looped); or, when a way to it is under way, the rest of that `route` and then the
+    clip, on the route's clock."""
+
+    clip: Clip
+    route: Route | None = None
+
+    def state(self, t: float) -> State:
+        if self.route is None:
+            return self.clip.state(t)
+        if t < self.route.duration:
+            return self.route.state(t)
+        return self.clip.state(t - self.route.duration)
+
+    def exits(self, t: float) -> tuple[float, np.ndarray]:
+        """t on this clock (a loop's in its first round), and the later times a way may leave from:
+        the ends of the route's legs (where it stops, and where it arrives), then the clip's
+        keyframes (round a loop to where it starts again)."""
+        clip = self.clip
+        if self.route is None:
+            t = clip.local_time(t)
+            later = clip.times[clip.times > t]
+            if clip.loop:
+                later = np.concatenate([later, clip.times[1:] + clip.duration])[: len(clip.times) - 1]
+            return t, later
+        ends = np.cumsum([leg.duration for leg in self.route.legs])
+        return t, np.concatenate([ends[ends > t], clip.times[1:] + self.route.duration])
 
 
 def route_collisions(robot: RobotModel, route: Route | Transition) -> list[tuple[float, str, str]]:
@@ -270,32 +303,29 @@ class RoutePlanner:
         self._turns = [out * lift for lift in DETOUR_LIFTS] if out.any() else []
         self._turns += [turn * lift for turn in others for lift in OTHER_JOINT_LIFTS]
 
-    def plan(self, start: State, target: State, leaving: tuple[Clip, float] | None = None) -> Route:
+    def plan(self, start: State, target: State, leaving: tuple[Playing, float] | None = None) -> Route:
         """The direct transition if it is clear of the body, else the first clear detour, else (when
-        `leaving` names the clip playing and its time at `start`) the same from one of its next
-        keyframes; if none is clear, the direct one with `touching` set (the caller decides whether
-        to move at all)."""
+        `leaving` names what plays and its time at `start`) the same from one of its next exits;
+        if none is clear, the direct one with `touching` set (the caller decides whether to move at
+        all)."""
         return self.planning(start, target, leaving).finish()
 
-    def planning(self, start: State, target: State, leaving: tuple[Clip, float] | None = None) -> Planning:
+    def planning(self, start: State, target: State, leaving: tuple[Playing, float] | None = None) -> Planning:
         """`plan`, searched a step at a time."""
         return Planning(self._search(start, target, leaving))
 
-    def _search(self, start: State, target: State, leaving: tuple[Clip, float] | None) -> Search[Route]:
+    def _search(self, start: State, target: State, leaving: tuple[Playing, float] | None) -> Search[Route]:
         route = yield from self._clear_way(start, target)
         if route.touching is None or leaving is None:
             return route
-        clip, at = leaving
-        at = clip.local_time(at)
-        later = clip.times[clip.times > at]
-        if clip.loop:  # round to where the loop starts again
-            later = np.concatenate([later, clip.times[1:] + clip.duration])[: len(clip.times) - 1]
+        playing, at = leaving
+        at, later = playing.exits(at)
         for stop in later:
-            onward = yield from self._clear_way(clip.state(float(stop)), target)
+            onward = yield from self._clear_way(playing.state(float(stop)), target)
             if onward.touching is None:
                 # checked again whole, on its own samples: after the stretch the onward way is
                 # sampled at other instants, between which Pepper's fingers had grazed its legs
-                stretched = Route((ClipStretch(clip, at, float(stop) - at), *onward.legs))
+                stretched = Route((Stretch(playing, at, float(stop) - at), *onward.legs))
                 if (yield from _first_touch(self.robot, stretched)) is None:
                     return stretched
         return route
