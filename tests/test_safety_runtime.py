@@ -148,7 +148,7 @@ def test_a_long_search_for_a_way_does_not_hold_the_loop(library, monkeypatch, le
         decided = [e.t for e in events if isinstance(e, DecisionEvent)]
         assert all(any(abs(s.t - (d + lead)) < 0.011 for d in decided) for s in starts)
     else:
-        assert gaps.max() > 0.01 + JITTER
+        assert gaps.max() > 0.01 + JITTER and runtime.most_late > JITTER
 
 
 def test_a_search_longer_than_its_lead_does_not_hold_the_loop_either(library, monkeypatch) -> None:

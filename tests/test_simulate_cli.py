@@ -97,7 +97,9 @@ def test_run_says_what_runs_its_watchdog_events_and_a_summary(capsys, tmp_path: 
     )
     assert "watchdog lost: no frame for 0.5 s" in err and "watchdog resumed" in err
     # --seconds ends the run, then the robot goes to rest: it stops after 2.5 s, long before the scenario's end.
-    stopped = re.fullmatch(r"masquerade run: stopped after ([\d.]+) s; .*", last)
+    stopped = re.fullmatch(
+        r"masquerade run: stopped after ([\d.]+) s; .*; the loop was at most (\d+) ms late", last
+    )
     assert stopped is not None and 2.5 <= float(stopped[1]) < 10.0
     assert "watchdog lost 1 / resumed 1" in last
 

@@ -294,7 +294,7 @@ def run(
             view.close()
         if publisher is not None:
             publisher.close()
-        typer.echo(console.summary())  # a signal's stop too
+        typer.echo(console.summary(runtime.most_late))  # a signal's stop too
 
 
 def _open_ros2_events(runtime: Runtime) -> EventPublisher:
@@ -330,10 +330,12 @@ class RunConsole:
             self.warnings += 1
             typer.echo(f"  {event.t:8.2f} s  warning: {event.message}", err=True)
 
-    def summary(self) -> str:
+    def summary(self, most_late: float) -> str:
+        """The counts, and how far behind its ticks the loop fell at worst (`Runtime.most_late`)."""
         return (
             f"masquerade run: stopped after {self.seconds:.1f} s; {self.decisions} decisions, "
-            f"{self.warnings} warnings, watchdog lost {self.watchdog['lost']} / resumed {self.watchdog['resumed']}"
+            f"{self.warnings} warnings, watchdog lost {self.watchdog['lost']} / resumed {self.watchdog['resumed']}; "
+            f"the loop was at most {most_late * 1e3:.0f} ms late"
         )
 
 

@@ -202,6 +202,7 @@ class Runtime:
         self._failure: SourceError | None = None
         self._notices: deque[str] = deque()
         self.t = 0.0
+        self.most_late = 0.0  # wall seconds: the longest the loop was held past a tick, at worst
 
     def _engine(self, database: BehaviorDatabase) -> BehaviorEngine:
         return BehaviorEngine(
@@ -286,6 +287,7 @@ class Runtime:
             t = tick / rate
             self.t = t
             late = self.clock.wait_until(t)
+            self.most_late = max(self.most_late, late)
             if late > JITTER and self.real_robot:  # a simulated robot may catch up; a real one must not
                 self.clock.skip(t)
                 replanned = self._after_gap(t, late)

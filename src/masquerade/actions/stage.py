@@ -121,8 +121,8 @@ class Actions:
 
         A search not finished by then goes on in the spare time of the ticks after, the motion
         playing going on meanwhile. A way found late is still taken where the robot has not left it:
-        a way that first plays the clip on to a later keyframe, before that keyframe (as from when it
-        was due); any way, from a robot held still. Else the motion is searched for again, the lead
+        a way that first plays on what plays (`Stretch`), before it leaves it (as from when it was
+        due); any way, from a robot held still. Else the motion is searched for again, the lead
         doubled, at most `LATE_SEARCHES` times in all. A way that touches the body is refused as
         when on time."""
         pending = self._pending
