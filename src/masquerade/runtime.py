@@ -143,7 +143,8 @@ class RuntimeConfig:
     control_rate      joint commands per second.
     plan_lead         seconds from choosing a motion to its start when its way clear of the body is
                       not found at once (`Actions.play`): the search gets the loop's spare time
-                      meanwhile, about 5 ms a tick at 100 Hz, so 0.3 s covers 150 ms of search.
+                      meanwhile, about 5 ms a tick at 100 Hz, so 0.3 s covers 150 ms of search; a
+                      longer one goes on after, the motion playing going on (`Actions.due`).
     watchdog_timeout  seconds without a frame before the robot goes to its safe idle pose: 15
                       frames of a 30 fps camera, past a pose model's slowest frame (~0.1 s), and
                       as far as a visitor walks (~0.7 m) while the robot does not see.
