@@ -153,8 +153,8 @@ def test_a_long_search_for_a_way_does_not_hold_the_loop(library, monkeypatch, le
 
 def test_a_search_longer_than_its_lead_does_not_hold_the_loop_either(library, monkeypatch) -> None:
     """With a lead of 50 ms, the same searches run past their motions' due ticks: commands still
-    keep the tick rate, and each motion starts late, once its way is found (searched again where
-    the robot had moved on), within the limits."""
+    keep the tick rate, no motion starts before its lead, and those found late start once their
+    way is found (searched again where the robot had moved on), within the limits."""
     monkeypatch.setattr(stage, "AT_ONCE", 0)
     runtime, robot, events = session(library, block=0.0)
     runtime.source.at = math.inf
