@@ -129,8 +129,8 @@ def slow_collisions(monkeypatch: pytest.MonkeyPatch, robot, wall: Wall, cost: fl
 def test_a_long_search_for_a_way_does_not_hold_the_loop(library, monkeypatch, lead) -> None:
     """With collision queries of 4 ms each, a motion's way searched whole when chosen holds the loop
     past the jitter; given `plan_lead` (and no steps at once), the search runs in the ticks' spare
-    time: commands keep the tick rate and each motion starts the lead later. (The rest at the end is
-    searched when it is called for: it starts at once.)"""
+    time: commands keep the tick rate to the end (the rest's way is searched so too), each motion
+    starts the lead later, and the run ends with the robot at rest."""
     monkeypatch.setattr(stage, "AT_ONCE", 0)
     runtime, robot, events = session(library, block=0.0)
     runtime.source.at = math.inf  # no failure: only the searches are slow
@@ -141,10 +141,8 @@ def test_a_long_search_for_a_way_does_not_hold_the_loop(library, monkeypatch, le
     gaps = np.diff([arrival.at for arrival in robot.arrivals])
     assert len(starts) >= 2
     if lead:
-        playing = gaps[
-            [a.command.t < 6.0 for a in robot.arrivals[1:]]
-        ]  # the rest at the end is searched at once
-        assert playing.max() < 0.01 + JITTER and robot.guard.limited == 0
+        assert gaps.max() < 0.01 + JITTER and robot.guard.limited == 0 and runtime.most_late < JITTER
+        assert at_rest(library, robot.arrivals[-1].command)
         decided = [e.t for e in events if isinstance(e, DecisionEvent)]
         assert all(any(abs(s.t - (d + lead)) < 0.011 for d in decided) for s in starts)
     else:
@@ -163,8 +161,9 @@ def test_a_search_longer_than_its_lead_does_not_hold_the_loop_either(library, mo
     runtime.run(seconds=6.0)
     starts = [e for e in events if isinstance(e, TransitionStart)]
     decided = [e.t for e in events if isinstance(e, DecisionEvent)]
-    gaps = np.diff([arrival.at for arrival in robot.arrivals if arrival.command.t < 6.0])
+    gaps = np.diff([arrival.at for arrival in robot.arrivals])
     assert gaps.max() < 0.01 + JITTER and robot.guard.limited == robot.guard.rejected == 0
+    assert at_rest(library, robot.arrivals[-1].command)
     after = [s.t - max(d for d in decided if d < s.t) for s in starts]
     assert len(starts) >= 4 and min(after) >= 0.05 - 1e-6
     assert sum(delay > 0.05 + 0.011 for delay in after) >= 2  # found late, searched again

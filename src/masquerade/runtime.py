@@ -292,19 +292,27 @@ class Runtime:
             if late > JITTER and self.real_robot:  # a simulated robot may catch up; a real one must not
                 self.clock.skip(t)
                 replanned = self._after_gap(t, late)
-                if resting_until is not None and replanned is not None:
+                if resting_until is not None and resting_until < math.inf and replanned is not None:
                     resting_until = t + replanned + 1.0 / rate
             while self._notices:
                 self.bus.publish(WarningEvent(t, self._notices.popleft()))
-            self._perform(t, self.actions.due(t))
+            outcome = self.actions.due(t)
+            if outcome.rest is not None and resting_until is not None:  # the stop's way to rest begins
+                resting_until = t + outcome.rest + 1.0 / rate
+            self._perform(t, outcome)
             command = self.actions.player.step(t)
             self.driver.send(command)
             self.bus.publish(JointsEvent(t, command.names, command.positions))
             if resting_until is None:
                 if self._stopping or t >= end:
-                    resting_until = t + self.actions.rest(t) + 1.0 / rate
+                    duration = self.actions.rest(t)  # None: its way begins when found (`Actions.due`)
+                    resting_until = math.inf if duration is None else t + duration + 1.0 / rate
                     self._perform(t, Outcome(face=self.actions.show(t, self._idle_face())))
-                elif t > source_end and self._lost and not self.actions.player.in_transition:
+                elif (
+                    t > source_end
+                    and self._lost
+                    and not (self.actions.player.in_transition or self.actions.waiting)
+                ):
                     resting_until = t  # the watchdog's way to rest is over
                 else:
                     if t >= next_frame_t - 1e-9:
@@ -490,7 +498,8 @@ class Runtime:
     def _trip(self, t: float, reason: str) -> None:
         self._lost = True
         duration = self.actions.rest(t)
-        self.bus.publish(WatchdogEvent(t, "lost", f"{reason}: robot to its rest pose in {duration:.2f} s"))
+        way = "once its way is found" if duration is None else f"in {duration:.2f} s"
+        self.bus.publish(WatchdogEvent(t, "lost", f"{reason}: robot to its rest pose {way}"))
         self._perform(t, Outcome(face=self.actions.show(t, self._idle_face())))
 
     def _switch_persona(self, t: float, name: str) -> None:

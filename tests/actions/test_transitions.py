@@ -284,3 +284,36 @@ def test_a_way_no_pass_from_mid_transition_clears_plays_the_transition_on_to_whe
         if command.t <= arrived:  # the way to raise, as it was
             assert command.positions[nod] == pytest.approx(pointer.rest_pose[nod])
     assert commands[-1].positions == pytest.approx(tuple(nodding))
+
+
+def test_a_rest_whose_way_is_not_found_at_once_is_searched_as_a_motions_and_never_refused(
+    library: ActionLibrary, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """The stop's or the watchdog's rest, its way not found within the steps a way gets at once:
+    the wave plays on while it is searched for, and the way starts when due. Searched too late
+    every time, it is searched whole at the last, not refused."""
+    actions = Actions(library)
+    assert actions.play(0.0, "wave_hand_big", 0.0).motion is not None
+    monkeypatch.setattr(stage, "AT_ONCE", 0)
+    lead = actions.plan_lead
+    assert actions.rest(3.0) is None and actions.waiting
+    assert actions.due(3.0 + lead - 0.01) == Outcome() and actions.player.current_motion == "wave_hand_big"
+    actions.search(lambda: True)
+    rested = actions.due(3.0 + lead)
+    assert rested.rest is not None and not actions.waiting and actions.player.current_motion is None
+    end = 3.0 + lead + rested.rest
+    assert actions.player.step(end).positions == pytest.approx(tuple(library.robot.rest_pose))
+    assert actions.player.step(end - 0.1).positions != pytest.approx(tuple(library.robot.rest_pose))
+
+    assert actions.play(10.0, "wave_hand_big", 0.0) == Outcome()
+    actions.search(lambda: True)
+    assert actions.due(10.0 + lead).motion is not None
+    late = 12.0
+    assert actions.rest(late) is None
+    for searches in range(stage.LATE_SEARCHES):
+        late += lead * 2**searches
+        assert actions.due(late) == Outcome()
+        actions.search(lambda: True)
+        late += 0.01
+        outcome = actions.due(late)  # found a tick too late, from the moving wave
+    assert outcome.rest is not None and outcome.problem is None and actions.player.current_motion is None

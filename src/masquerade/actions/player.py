@@ -94,7 +94,15 @@ class ActionPlayer:
     def rest(self, t: float) -> float:
         """Move from the command at time t to the rest pose and hold it (watchdog, shutdown): on the
         first way clear of the body, and if none is, the direct one (a rest is never refused)."""
-        duration = self._go(t, self._planner.plan(self.state(t), self._rest, self._playing(t)), None)
+        return self.rest_on(t, self.resting(t).finish())
+
+    def resting(self, t: float) -> Planning:
+        """The search for `rest`'s way, as `planning` is for a motion's."""
+        return self._planner.planning(self.state(t), self._rest, self._playing(t))
+
+    def rest_on(self, t: float, route: Route) -> float:
+        """`rest` on a way `resting` found; returns how long it takes (s)."""
+        duration = self._go(t, route, None)
         self._motion, self._yaw_index = None, None
         return duration
 

@@ -53,20 +53,22 @@ class MotionStart:
 
 @dataclass(frozen=True, slots=True)
 class Outcome:
-    """What one call changed: a motion started (or why it could not be), a face to show."""
+    """What one call changed: a motion started (or why it could not be), the way to rest begun (how
+    long it takes from then, s), a face to show."""
 
     motion: MotionStart | None = None
     problem: str | None = None
     face: FaceCommand | None = None
+    rest: float | None = None
 
 
 @dataclass(frozen=True, slots=True)
 class _Pending:
-    """A motion chosen to start at `t`, its way being searched for."""
+    """A motion (None: the rest pose) chosen to start at `t`, its way being searched for."""
 
     t: float
-    motion: str
-    yaw: int
+    motion: str | None
+    yaw: int | None
     planning: Planning
     searches: int = 1
 
@@ -112,9 +114,17 @@ class Actions:
             math.ceil((t + lead) * self.control_rate - 1e-6) / self.control_rate, t + 1.0 / self.control_rate
         )
 
-    def _searched_from(self, t: float, motion: str, yaw: int) -> _Pending:
-        """`motion` to start at t, its way searched for from the command the player has for t."""
+    def _searched_from(self, t: float, motion: str | None, yaw: int | None) -> _Pending:
+        """`motion` (None: the rest pose) to start at t, its way searched for from the command the
+        player has for t."""
+        if motion is None or yaw is None:
+            return _Pending(t, None, None, self.player.resting(t))
         return _Pending(t, motion, yaw, self.player.planning(t, motion, yaw))
+
+    @property
+    def waiting(self) -> bool:
+        """Whether a motion or the rest is chosen and has not started yet."""
+        return self._pending is not None
 
     def due(self, t: float) -> Outcome:
         """Before the command for t: the motion chosen to start at t starts, as `play` says.
@@ -142,6 +152,8 @@ class Actions:
                 self._searched_from(later, pending.motion, pending.yaw), searches=pending.searches + 1
             )
             return Outcome()
+        if pending.motion is None:  # the rest is never refused: searched whole now
+            return self._start(self._searched_from(t, None, None), t)
         searched = f"{pending.searches} searches for a way round the body were too late"
         return Outcome(
             problem=f"{self.player.current_motion or 'rest'} → {pending.motion} not played: {searched}"
@@ -156,6 +168,8 @@ class Actions:
     def _start(self, pending: _Pending, now: float) -> Outcome:
         """Take the way found for `pending` from `pending.t` (at or before `now`); the outcome
         says how long it takes from `now`."""
+        if pending.motion is None or pending.yaw is None:
+            return Outcome(rest=self.player.rest_on(pending.t, pending.planning.finish()) - (now - pending.t))
         previous = self.player.current_motion or "rest"
         try:
             duration = self.player.start(pending.t, pending.motion, pending.yaw, pending.planning.finish())
@@ -176,10 +190,20 @@ class Actions:
         self.face = face
         return face_command(t, face)
 
-    def rest(self, t: float) -> float:
-        """Go to the rest pose from the next tick, dropping the motion due; returns how long it takes (s)."""
+    def rest(self, t: float) -> float | None:
+        """Go to the rest pose, dropping the motion due: from the next tick when `AT_ONCE` search
+        steps find its way, returning how long it takes (s); else as `play` and `due` start a motion,
+        returning None (`due`'s outcome then says how long it takes). A rest is never refused: the
+        player takes the direct way when none is clear, and a rest whose searches are all late is
+        searched whole when the last is."""
+        now = self._searched_from(t + 1.0 / self.control_rate, None, None)
         self._pending = None
-        return self.player.rest(t + 1.0 / self.control_rate)
+        if now.planning.found_within(AT_ONCE) or self.plan_lead <= 0.0:
+            rest = self._start(now, now.t).rest
+            assert rest is not None
+            return rest
+        self._pending = self._searched_from(self._tick_after(t, self.plan_lead), None, None)
+        return None
 
     def replan(self, t: float, start: State) -> float:
         """The robot stands at `start`, not where the plan has it: move from there at t (see
