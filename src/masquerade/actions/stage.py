@@ -100,7 +100,10 @@ class Actions:
         sent) when `AT_ONCE` search steps find its way; else on the first tick `plan_lead` after t,
         the search going on meanwhile (`search`) and the motion starting when `due`. A later choice
         replaces a motion not yet started. No way clear of the body: what plays goes on."""
-        yaw = self.library.nearest_variant(heading)
+        return self._choose(t, motion, self.library.nearest_variant(heading))
+
+    def _choose(self, t: float, motion: str | None, yaw: int | None) -> Outcome:
+        """`play` (None: `rest`)."""
         self._pending = None
         now = self._searched_from(t + 1.0 / self.control_rate, motion, yaw)
         if now.planning.found_within(AT_ONCE) or self.plan_lead <= 0.0:
@@ -196,14 +199,7 @@ class Actions:
         returning None (`due`'s outcome then says how long it takes). A rest is never refused: the
         player takes the direct way when none is clear, and a rest whose searches are all late is
         searched whole when the last is."""
-        now = self._searched_from(t + 1.0 / self.control_rate, None, None)
-        self._pending = None
-        if now.planning.found_within(AT_ONCE) or self.plan_lead <= 0.0:
-            rest = self._start(now, now.t).rest
-            assert rest is not None
-            return rest
-        self._pending = self._searched_from(self._tick_after(t, self.plan_lead), None, None)
-        return None
+        return self._choose(t, None, None).rest
 
     def replan(self, t: float, start: State) -> float:
         """The robot stands at `start`, not where the plan has it: move from there at t (see
