@@ -35,8 +35,8 @@ REAIM_VARIANTS = 2
 # way and a first detour (on a humanoid with meshes, up to about 40 ms); a longer search goes on in
 # the control loop's spare time and the motion starts `plan_lead` later
 AT_ONCE = 64
-# searches again, each given twice the lead of the one before, for a motion whose way was found too
-# late to take (`Actions.due`): then it is not played
+# searches in all, each given twice the lead of the one before, for a motion whose way was found too
+# late to take (`Actions.due`): then it is not played (the rest is searched whole)
 LATE_SEARCHES = 3
 
 
@@ -136,8 +136,8 @@ class Actions:
         playing going on meanwhile. A way found late is still taken where the robot has not left it:
         a way that first plays on what plays (`Stretch`), before it leaves it (as from when it was
         due); any way, from a robot held still. Else the motion is searched for again, the lead
-        doubled, at most `LATE_SEARCHES` times in all. A way that touches the body is refused as
-        when on time."""
+        doubled, at most `LATE_SEARCHES` times in all (the rest's last is searched whole: a rest is
+        never refused). A way that touches the body is refused as when on time."""
         pending = self._pending
         if pending is None or t < pending.t - 1e-9 or not pending.planning.done:
             return Outcome()
