@@ -54,6 +54,17 @@ def test_inflections_negation_intensifiers_and_contrast():
     assert read_text("It can't wait to play.").extraversion > 0  # an idiom, not a negation
 
 
+def test_what_an_attitude_is_about_describes_it_less_than_the_persona():
+    janitor = read_text("A grumpy old janitor, tired of noisy happy children.")
+    assert janitor.valence < 0 and janitor.agreeableness < 0  # the children are happy, not him
+    nurse, dogs = read_text("A kind nurse, afraid of aggressive dogs."), read_text("Aggressive dogs.")
+    assert dogs.agreeableness < 0 < nurse.agreeableness
+    assert next(h for h in nurse.hits if h.words == "aggressive").scale < 0.5
+    # the scope ends with the segment: what comes after "and" is the persona again
+    scales = {h.words: h.scale for h in read_text("Fond of cats and cheerful.").hits}
+    assert scales["cats"] < 0.5 and scales["cheerful"] == 1.0
+
+
 def test_multi_word_expressions_are_read_whole():
     reading = read_text("A bad-tempered old man.")
     assert reading.hits[0].words == "bad tempered"

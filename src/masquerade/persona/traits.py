@@ -10,7 +10,8 @@ Two data files written for masquerade drive it (their headers state source and l
 Words are matched by their Snowball stems, so inflections need no entries; an expression may have
 up to two other words between its own ("waves the children over"). Negation ("not", "never",
 "n't") turns the next hits of its clause around and weakens them, intensifiers ("very") and
-softeners ("a bit") scale them, and a contrast ("kind but shy") gives the part after it more weight.
+softeners ("a bit") scale them, a contrast ("kind but shy") gives the part after it more weight, and
+what an attitude is about ("tired of noisy children") counts less than the persona's own words.
 """
 
 from __future__ import annotations
@@ -51,6 +52,16 @@ INTENSIFIERS = {
 }  # fmt: skip
 CONTRASTS = frozenset({"but", "yet", "however", "though", "although", "secretly"})
 BEFORE_CONTRAST, AFTER_CONTRAST = 0.8, 1.2
+# an attitude's object ("terrified of crocodiles", "gentle with children") says what the persona
+# feels about, not what it is like: its words count for OBJECT_SHARE, up to the end of the segment
+_ATTITUDE_TEXT = (
+    "afraid scared terrified frightened fearful petrified wary suspicious nervous shy jealous envious "
+    "fond proud ashamed tired sick bored obsessed crazy mad angry furious annoyed worried protective "
+    "kind gentle rude cruel mean patient impatient good great"
+)
+ATTITUDES = frozenset(_ATTITUDE_TEXT.split())
+OBJECT_PREPOSITIONS = frozenset({"of", "by", "about", "around", "with", "at", "to", "towards", "toward"})
+OBJECT_SHARE = 0.3
 SATURATION = 0.9  # tanh gain: one clear word makes a trait of about ±0.6, two of about ±0.9
 MAX_GAP = 2  # other words allowed between the words of an expression
 _WORD = re.compile(r"[a-z]+(?:'[a-z]+)?")
@@ -104,14 +115,17 @@ def _clauses(text: str) -> list[list[Token]]:
         weight = BEFORE_CONTRAST if CONTRASTS & set(_WORD.findall(sentence)) else 1.0
         for part in re.split(r"[,:()\"]", sentence):
             tokens: list[Token] = []
-            negated, boost = 0, 1.0
+            negated, boost, share, previous = 0, 1.0, 1.0, ""
             for word in _WORD.findall(part):
                 boundary = word in SEGMENT_BREAKS or word in CONTRASTS
                 if word in CONTRASTS:
                     weight = AFTER_CONTRAST
                 if boundary:
-                    negated = 0
-                scale = weight * boost
+                    negated, share = 0, 1.0
+                elif previous in ATTITUDES and word in OBJECT_PREPOSITIONS:
+                    share = OBJECT_SHARE
+                previous = word
+                scale = weight * boost * share
                 if negated and word not in STOPWORDS and not boundary:
                     scale *= NEGATED_SHARE
                     negated -= 1
