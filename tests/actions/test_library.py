@@ -239,3 +239,30 @@ def test_motions_without_a_clip_are_solved_for_the_robot(pointer: RobotModel) ->
 def test_shipped_variants_needed_no_repair(library: ActionLibrary) -> None:
     assert library.repairs == ()
     assert np.all([clip.duration > 1.0 for clip in library.variants.values()])
+
+
+def test_a_bow_the_head_cannot_take_whole_is_taken_as_far_as_it_clears(
+    robot: RobotModel, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """The chin meets the chest past 60 % of a deep bow (as Romeo's head meets its torso): the bow is
+    taken nearly that far, not cut to a quarter (Romeo's had read as no bow at all)."""
+    solver = GestureSolver(robot, restarts=0)
+    bow = {"gaze": (0.8, 0.0), "lean": 0.3}
+    rest_forward = robot.link_pose(robot.rest_pose, robot.head)[:3, 0]
+
+    def head_down(q: np.ndarray) -> float:
+        forward = robot.link_pose(q, robot.head)[:3, 0]
+        return math.acos(float(np.clip(forward @ rest_forward, -1.0, 1.0)))
+
+    whole = head_down(solver.full(solver.solve_pose(bow, solver.rest_q)))
+    real = robot.collisions
+
+    def chin_on_chest(q: np.ndarray) -> list:
+        return [*real(q), *([(robot.head, "chest", 0.0)] if head_down(q) > 0.6 * whole else [])]
+
+    monkeypatch.setattr(robot, "collisions", chin_on_chest)
+    notes: list[tuple[str, str]] = []
+    q, _ = solver.solve_clear(bow, solver.rest_q, notes=notes)
+    assert not chin_on_chest(solver.full(q))
+    assert 0.5 * whole < head_down(solver.full(q)) <= 0.6 * whole
+    assert [kind for kind, _ in notes] == ["gaze_softened"] and "chest" in notes[0][1]

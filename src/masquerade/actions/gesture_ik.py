@@ -48,7 +48,8 @@ RESTARTS = 6  # seeded starts tried when differential IK stops short of a target
 Move = tuple[float, float]  # (forward, out): how far a touching pose's hand targets were moved
 NO_MOVE: Move = (0.0, 0.0)
 CLEARING_MOVES = tuple(itertools.product((0.0, 0.05, 0.1, 0.15, 0.2, 0.3), (0.0, 0.3, 0.6, 0.9)))
-SOFTENING = (0.75, 0.5, 0.25, 0.0)  # shares of a gaze or lean tried in turn while it touches the body
+# halvings of the share of a gaze or lean the head can take without touching the body (to 1/16)
+SOFTENING_STEPS = 4
 VIA_FORWARD = 0.3  # arm lengths ahead of the targets: where hands pass when the straight way touches
 HAND_COST, GAZE_COST, LEAN_COST, POSTURE_COST = 1.0, 0.3, 0.5, 1e-2
 # pink's Levenberg-Marquardt scale on the hand tasks, damping by the squared miss: towards a target
@@ -268,6 +269,28 @@ class GestureSolver:
         row[self.columns] = q[self.index_q]
         return row
 
+    def _head_contacts(self, q: np.ndarray) -> list[tuple[str, str]]:
+        return [(a, b) for a, b, _ in self.robot.collisions(self.full(q)) if {a, b} & self.head_links]
+
+    def _softest(
+        self, targets: dict[str, Any], start: np.ndarray
+    ) -> tuple[dict[str, Any], np.ndarray, float]:
+        """The largest share of the gaze and lean the head takes clear of the body, by bisection (a
+        smaller bow is clear where a larger one is), with its targets and pose; share 0 where none is."""
+        low, high, found = 0.0, 1.0, None
+        for _ in range(SOFTENING_STEPS):
+            share = (low + high) / 2
+            softened = _softened(targets, share)
+            q = self.solve_pose(softened, start)
+            if self._head_contacts(q):
+                high = share
+            else:
+                low, found = share, (softened, q)
+        if found is None:
+            softened = _softened(targets, 0.0)
+            found = (softened, self.solve_pose(softened, start))
+        return *found, low
+
     def solve_clear(
         self,
         targets: dict[str, Any],
@@ -292,15 +315,12 @@ class GestureSolver:
         cover modelled over a joint (a pair for allowed_collisions)."""
         notes = [] if notes is None else notes
         q = first = self.solve_pose(targets, start)
-        for share in SOFTENING:
-            head = [(a, b) for a, b, _ in self.robot.collisions(self.full(q)) if {a, b} & self.head_links]
-            if not head:
-                break
+        if head := self._head_contacts(q):
+            targets, q, share = self._softest(targets, start)
+            first = q
             notes.append(
                 ("gaze_softened", f"gaze and lean taken {share:.0%} of the way ({' touches '.join(head[0])})")
             )
-            targets = _softened(targets, share)
-            q = first = self.solve_pose(targets, start)
         if not any(isinstance(value, Hand) for value in targets.values()):
             return q, NO_MOVE  # no hand to move: arms that touch are the library's to turn away
         clear: tuple[np.ndarray, Move] | None = None
