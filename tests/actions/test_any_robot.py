@@ -379,19 +379,28 @@ def test_a_quadruped_is_refused_in_one_line(tmp_path: Path, capsys: pytest.Captu
     assert not (tmp_path / "go1.yaml").exists()
 
 
-def test_a_keyframe_no_clear_pose_is_found_for_says_which_links_touch(tmp_path: Path) -> None:
-    """Baxter's URDF gives its lower shoulder a cover reaching over the elbow, which touches as the
-    forearm folds across the chest: the keyframe is held, and the library names the cover."""
+def test_shapes_of_one_arm_touching_at_the_zero_pose_are_not_checked_against_each_other(
+    configs: dict[str, Path], tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    """Baxter's URDF draws the cylinder over its upper arm flush against its forearm's at the elbow.
+    Checked, every straight elbow touched: the arms neither stretched up (yawn) nor folded (cross_arms;
+    the keyframes were held). Within one arm at the zero pose, the pair touches by construction and
+    init-robot allows it. Talos's hands touch its thighs at the zero pose: two limbs, still checked."""
+    capsys.readouterr()
     urdf = robots_folder() / "baxter_description/urdf/baxter.urdf"
     assert run_cli(["actions", "init-robot", str(urdf), "-o", str(tmp_path / "baxter.yaml")]) == 0
-    solver = GestureSolver(load_robot(tmp_path / "baxter.yaml"))
-    folded = gesture("cross_arms")
-    assert folded is not None
-    solver.solve(folded)
-    held = [r for r in solver.held if r.motion == "cross_arms" and r.kind == "keyframe_held"]
-    assert held and all(r.yaw_index == -1 for r in held)
-    pair = re.search(r"\((\w+) touches (\w+)\)", held[0].detail)
-    assert pair is not None and "left_upper_elbow_visual" in pair.groups()
+    assert "2 within an arm at the zero pose" in capsys.readouterr().out
+    baxter = load_robot(tmp_path / "baxter.yaml")
+    assert {"left_upper_elbow_visual", "left_upper_forearm"} in map(set, baxter.config.allowed_collisions)
+    solver = GestureSolver(baxter)
+    for name in ("cross_arms", "yawn"):
+        motion = gesture(name)
+        assert motion is not None
+        clip = solver.solve(motion)
+        assert [r for r in solver.held if r.motion == name] == [] and sampled_collisions(baxter, clip) == []
+    talos = load_robot(configs["talos"])
+    zero = np.clip(np.zeros(len(talos.joints)), talos.lower, talos.upper)
+    assert any(("leg" in a) != ("leg" in b) for a, b, _ in talos.collisions(zero))  # a leg and an arm
 
 
 def test_pr2_arms_run_through_their_rolls_to_the_grippers_and_its_base_turns_on_its_wheels(

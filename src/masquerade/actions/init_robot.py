@@ -180,6 +180,7 @@ def guess_config(urdf: Path, output: Path) -> Guess:
     hands: dict[str, str] = {}
     reaches: dict[str, float] = {}  # shoulder to hand link, at the zero pose
     arm_joints: list[str] = []
+    arm_roots: list[str] = []  # each arm's first joint
     rolls: list[str] = []  # continuous arm joints: moved within CONTINUOUS_TURN either way
     front = _front(limbs, positions, head)
     if front:
@@ -224,6 +225,7 @@ def guess_config(urdf: Path, output: Path) -> Guess:
         hands[side] = hand
         reaches[side] = float(np.linalg.norm(positions[hand] - positions[chain[0].child]))
         arm_joints += [j.name for j in chain]
+        arm_roots.append(chain[0].name)
         rolls += [j.name for j in chain if j.kind == "continuous"]
     elements = {link.get("name"): link for link in root.findall("link")}
     hand_points = {
@@ -341,7 +343,8 @@ def guess_config(urdf: Path, output: Path) -> Guess:
         )
     # pairs touching in nearly every random pose touch by construction
     inherent = sorted(p for p, n in counts.items() if n >= ALWAYS_TOUCHING_SHARE * ALWAYS_TOUCHING_SAMPLES)
-    robot = RobotModel(config.model_copy(update={"allowed_collisions": inherent}), output)
+    drawn = _touching_as_drawn(robot, arm_roots)
+    robot = RobotModel(config.model_copy(update={"allowed_collisions": sorted({*inherent, *drawn})}), output)
     if robot.prepared.approximated_links:
         notes.append(
             f"meshes of {len(robot.prepared.approximated_links)} links do not resolve: collision shapes are "
@@ -358,7 +361,7 @@ def guess_config(urdf: Path, output: Path) -> Guess:
     rest = _clear_when_turned(robot, rest, repair)
     # the floor under the lowest shape at rest: the body frame's origin, as perception reads heights
     base_height = max(-robot.lowest_point(rest), 0.0)
-    allowed = sorted({*inherent, *touching})
+    allowed = sorted({*inherent, *drawn, *touching})
     config = config.model_copy(update={"allowed_collisions": allowed, "base_height": round(base_height, 3)})
     robot = RobotModel(config, output)
     # in the body frame, as perception reads it: at the front of the head, where eyes or a camera are
@@ -388,7 +391,8 @@ def guess_config(urdf: Path, output: Path) -> Guess:
         pairs = ", ".join(f"{a}-{b}" for a, b in allowed[:6])
         notes.append(
             f"allowed_collisions: {len(allowed)} link pairs are never checked ({len(inherent)} touch in "
-            f"{ALWAYS_TOUCHING_SHARE:.0%} of random poses, {len(set(touching) - set(inherent))} at rest): {pairs}"
+            f"{ALWAYS_TOUCHING_SHARE:.0%} of random poses, {len(set(drawn) - set(inherent))} within an arm at the "
+            f"zero pose, {len(set(touching) - set(inherent) - set(drawn))} at rest): {pairs}"
         )
     return Guess(config, notes)
 
@@ -453,6 +457,18 @@ def _touching_counts(robot: RobotModel) -> dict[tuple[str, str], int]:
 def _per_pose(counts: dict[tuple[str, str], int]) -> float:
     """How many link pairs touch in a random pose, on average."""
     return sum(counts.values()) / ALWAYS_TOUCHING_SAMPLES
+
+
+def _touching_as_drawn(robot: RobotModel, arm_roots: list[str]) -> list[tuple[str, str]]:
+    """Link pairs of one arm touching at the zero pose, the arm as its URDF draws it: shapes that
+    meet at a joint by construction. Baxter's upper arm and forearm cylinders lie flush at its
+    elbow: checked, they had kept its elbows bent, so no arm stretched up or folded. Pairs of two
+    limbs (a hand on a thigh at the zero pose) stay checked."""
+    q = np.clip(np.zeros(len(robot.joints)), robot.lower, robot.upper)
+    arms = [robot.links_below(root) for root in arm_roots]
+    return sorted(
+        {(min(a, b), max(a, b)) for a, b, _ in robot.collisions(q) if any({a, b} <= arm for arm in arms)}
+    )
 
 
 def _rest_pose(robot: RobotModel) -> tuple[np.ndarray, list[tuple[str, str]]]:
