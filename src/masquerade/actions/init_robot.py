@@ -14,8 +14,9 @@ The guesses follow the URDF's tree and its geometry at the zero pose, with link 
   end), else a head joint turning about the vertical, else the base;
 - acceleration and jerk limits from the velocity limits (the URDF has none), the rest pose solved by
   IK with the hands hanging beside the body, link pairs that touch whatever the joints do (as
-  MoveIt's setup assistant finds them: in 95 % of random poses) or already at rest allowed, the arm
-  joint that turns each arm sideways as its collision repair, the camera at the head.
+  MoveIt's setup assistant finds them: in 95 % of random poses), within one arm at the zero pose
+  (shapes drawn flush at a joint) or already at rest allowed, the arm joint that turns each arm
+  sideways as its collision repair, the camera at the head.
 """
 
 from __future__ import annotations
