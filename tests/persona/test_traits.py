@@ -36,6 +36,11 @@ def test_words_the_old_lexicon_missed_are_read():
         ("flirt", "extraversion", 1),
     ]:
         assert sign * read_text(f"A {word} robot.").scores[dimension] > 0.3, word
+    # everyday manners and states, as people describe a character in ordinary words
+    barista = read_text("A barista who is always in a hurry and has no time for chit-chat.")
+    assert barista.arousal > 0.3 and barista.agreeableness < 0.1
+    assert read_text("A bouncer who takes no nonsense.").dominance > 0.5
+    assert read_text("An overworked nurse at the end of a long night shift.").arousal < -0.3
 
 
 def test_everyday_words_carry_no_trait():
