@@ -11,6 +11,8 @@ Expected observations were written from looking at the frames, before any thresh
 from __future__ import annotations
 
 import json
+import subprocess
+import sys
 from collections.abc import Callable
 from pathlib import Path
 
@@ -243,3 +245,31 @@ def test_a_live_capture_hands_over_the_newest_frame_and_counts_the_dropped(share
     assert np.array_equal(taken[-1], frames[-1])  # the newest frame is always the one handed over
     assert latest.produced == len(frames) and latest.taken == len(taken)
     assert latest.dropped == len(frames) - len(taken)  # whatever came between two takes: counted
+
+
+def test_a_video_that_does_not_open_says_why_in_one_line(
+    shared_data: Path, model: Path, tmp_path: Path
+) -> None:
+    """FFmpeg says why on the process's stderr ("moov atom not found"), a line of its own before the
+    error; it now comes in the error's one line."""
+    cut = tmp_path / "cut.mp4"  # an MP4 cut short: its index (the moov atom) is at the end
+    import cv2
+
+    capture = cv2.VideoCapture(str(shared_data / "video" / "tfjs_pose_1.mp4"))
+    writer = cv2.VideoWriter(str(tmp_path / "whole.mp4"), cv2.VideoWriter_fourcc(*"mp4v"), 30, (64, 64))
+    for _ in range(30):
+        ok, frame = capture.read()
+        assert ok
+        writer.write(cv2.resize(frame, (64, 64)))
+    writer.release()
+    cut.write_bytes((tmp_path / "whole.mp4").read_bytes()[:2000])
+    cli = [sys.executable, "-c", "from masquerade.cli import main; main()"]
+    done = subprocess.run(
+        [*cli, "observe", f"video:{cut}", "--pose-model", str(model)],
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
+    lines = done.stderr.strip().splitlines()
+    assert done.returncode != 0 and len(lines) == 1, done.stderr
+    assert str(cut) in lines[0] and "cannot open it (" in lines[0]

@@ -29,23 +29,36 @@ _CAPTURING = threading.RLock()
 
 
 @contextmanager
+def captured_native_stderr() -> Iterator[list[bytes]]:
+    """Within the block, file descriptor 2 goes to a file; the yielded list gets its lines when the
+    block ends (or fails)."""
+    lines: list[bytes] = []
+    with _CAPTURING, tempfile.TemporaryFile() as capture:
+        sys.stderr.flush()
+        saved = os.dup(2)
+        os.dup2(capture.fileno(), 2)
+        try:
+            yield lines
+        finally:
+            sys.stderr.flush()
+            os.dup2(saved, 2)
+            os.close(saved)
+            capture.seek(0)
+            lines.extend(capture)
+
+
+@contextmanager
 def quiet_native_logs() -> Iterator[None]:
     """Within the block, native INFO and WARNING lines on stderr are dropped; any other line, an
     error, a Python warning, is written to stderr when the block ends (or fails)."""
     if os.environ.get(SHOW_ALL):
         yield
         return
-    with _CAPTURING, tempfile.TemporaryFile() as capture:
-        sys.stderr.flush()
-        saved = os.dup(2)
-        os.dup2(capture.fileno(), 2)
-        try:
+    lines: list[bytes] = []
+    try:
+        with captured_native_stderr() as lines:
             yield
-        finally:
-            sys.stderr.flush()
-            os.dup2(saved, 2)
-            os.close(saved)
-            capture.seek(0)
-            kept = b"".join(line for line in capture if not CHATTER.match(line))
-            if kept:
-                os.write(2, kept)
+    finally:
+        kept = b"".join(line for line in lines if not CHATTER.match(line))
+        if kept:
+            os.write(2, kept)

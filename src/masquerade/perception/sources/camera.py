@@ -16,6 +16,8 @@ from __future__ import annotations
 
 import logging
 import math
+import os
+import re
 from contextlib import nullcontext
 from pathlib import Path
 from typing import Any
@@ -26,7 +28,7 @@ from masquerade.errors import SourceError
 from masquerade.io import InputError
 from masquerade.perception.formats.camera import CameraPose, Intrinsics
 from masquerade.perception.formats.mediapipe import from_world_landmarks, plausible
-from masquerade.perception.native_logs import quiet_native_logs
+from masquerade.perception.native_logs import captured_native_stderr, quiet_native_logs
 from masquerade.perception.pose_model import find_pose_model
 from masquerade.perception.skeleton import Frame
 from masquerade.perception.sources import DEFAULT_MAX_PEOPLE, require
@@ -35,6 +37,7 @@ from masquerade.perception.sources.newest import Newest
 log = logging.getLogger("masquerade")
 
 GUESSED_FOV = math.radians(60)  # a typical webcam's horizontal field of view
+FFMPEG_CONTEXT = re.compile(r"^\[[^\]]* @ 0x[0-9a-f]+\] ")  # "[tcp @ 0x5592cbc8e6c0] " before FFmpeg's line
 NETWORK_SCHEMES = ("rtsp", "rtsps", "rtmp", "http", "https", "udp", "tcp", "srt")  # what FFmpeg streams
 
 
@@ -95,9 +98,17 @@ class OpenCvSource:
     ) -> None:
         self._cv2 = require("cv2", "camera")
         self.name = f"camera:{device}" if isinstance(device, int) else f"video:{device}"
-        self._capture = self._cv2.VideoCapture(device)
+        # FFmpeg says why a stream does not open on stderr ("[tcp @ 0x…] Connection … refused"): in
+        # the one error message instead
+        with captured_native_stderr() as said:
+            self._capture = self._cv2.VideoCapture(device)
         if not self._capture.isOpened():
-            raise InputError(f"{self.name}: cannot open it")
+            why = "; ".join(
+                FFMPEG_CONTEXT.sub("", line.decode(errors="replace")).strip() for line in said if line.strip()
+            )
+            raise InputError(f"{self.name}: cannot open it" + (f" ({why})" if why else ""))
+        if said:
+            os.write(2, b"".join(said))
         self._live = isinstance(device, int) or is_network_stream(device) or Path(device).is_fifo()
         fps = self._capture.get(self._cv2.CAP_PROP_FPS)
         self.frame_rate = float(fps) if fps and fps > 0 else 30.0
