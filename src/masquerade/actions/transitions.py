@@ -23,7 +23,8 @@ one other shoulder or elbow joint turned instead (as the library's repair tries 
 stops at its poses; the first way clear of the body is taken. Where every way out of a moving arm
 touches (two hands closing fast: braking carries them on), what plays is played on and left later
 instead, where it has slowed or turned: the motion playing at one of its next keyframes, or a way
-to a motion still under way where it stops or arrives (then at the motion's keyframes). Planning
+to a motion still under way where it stops or arrives (then at the motion's keyframes), the direct
+way from any of them before a detour from one. Planning
 and checking happen from the player's own commanded state at the instant the way starts, so the
 robot never starts on a way that has not been checked; the search (`Planning`) can run a collision
 query at a time in the control loop's spare time before then.
@@ -305,9 +306,9 @@ class RoutePlanner:
 
     def plan(self, start: State, target: State, leaving: tuple[Playing, float] | None = None) -> Route:
         """The direct transition if it is clear of the body, else the first clear detour, else (when
-        `leaving` names what plays and its time at `start`) the same from one of its next exits;
-        if none is clear, the direct one with `touching` set (the caller decides whether to move at
-        all)."""
+        `leaving` names what plays and its time at `start`) the direct way from one of its next
+        exits, else a detour from one; if none is clear, the direct one with `touching` set (the
+        caller decides whether to move at all)."""
         return self.planning(start, target, leaving).finish()
 
     def planning(self, start: State, target: State, leaving: tuple[Playing, float] | None = None) -> Planning:
@@ -315,14 +316,27 @@ class RoutePlanner:
         return Planning(self._search(start, target, leaving))
 
     def _search(self, start: State, target: State, leaving: tuple[Playing, float] | None) -> Search[Route]:
-        route = yield from self._clear_way(start, target)
+        direct, touching = yield from self._direct(start, target)
+        if touching is None:
+            return direct
+        route = (yield from self._detoured(start, target)) or Route(direct.legs, touching)
         if route.touching is None or leaving is None:
             return route
         playing, at = leaving
         at, later = playing.exits(at)
-        for stop in later:
-            onward = yield from self._clear_way(playing.state(float(stop)), target)
-            if onward.touching is None:
+        # the direct way from every later exit before any detour from one: ARMAR-6 tries about 90
+        # detours at each exit, and its searches had taken 1.5 s; a direct way leaving further on
+        # arrived sooner than the detour in 72 of the 77 transitions where the two differ
+        for detoured in (False, True):
+            for stop in later:
+                state = playing.state(float(stop))
+                if detoured:
+                    onward = yield from self._detoured(state, target)
+                else:
+                    onward, touching = yield from self._direct(state, target)
+                    onward = onward if touching is None else None
+                if onward is None:
+                    continue
                 # checked again whole, on its own samples: after the stretch the onward way is
                 # sampled at other instants, between which Pepper's fingers had grazed its legs
                 stretched = Route((Stretch(playing, at, float(stop) - at), *onward.legs))
@@ -330,17 +344,19 @@ class RoutePlanner:
                     return stretched
         return route
 
-    def _clear_way(self, start: State, target: State) -> Search[Route]:
+    def _direct(self, start: State, target: State) -> Search[tuple[Route, tuple[float, str, str] | None]]:
+        """The direct transition, and where it first touches the body (None: clear)."""
         direct = Route((self.transitions.plan(start, target),))
-        touching = yield from _first_touch(self.robot, direct)
-        if touching is None:
-            return direct
+        return direct, (yield from _first_touch(self.robot, direct))
+
+    def _detoured(self, start: State, target: State) -> Search[Route | None]:
+        """The first detour clear of the body, else None."""
         for poses in self._detours(start[0], target[0]):
             yield
             route = self._through(start, poses, target)
             if (yield from _first_touch(self.robot, route)) is None:
                 return route
-        return Route(direct.legs, touching)
+        return None
 
     def _detours(self, start: np.ndarray, target: np.ndarray) -> list[list[np.ndarray]]:
         """Poses to stop at on the way: the rest pose at the target's heading, then the arms turned
