@@ -16,7 +16,7 @@ from masquerade.actions.library import ActionLibrary
 from masquerade.actions.player import ActionPlayer
 from masquerade.actions.robot import RobotModel, load_robot
 from masquerade.actions.stage import Actions, Outcome
-from masquerade.actions.transitions import RoutePlanner, TransitionPlanner
+from masquerade.actions.transitions import Playing, RoutePlanner, Stretch, Transition, TransitionPlanner
 
 RATE = 1000.0
 SLACK = 1.02  # finite differences of a piecewise-polynomial profile, a little over the exact peak
@@ -317,3 +317,43 @@ def test_a_rest_whose_way_is_not_found_at_once_is_searched_as_a_motions_and_neve
         late += 0.01
         outcome = actions.due(late)  # found a tick too late, from the moving wave
     assert outcome.rest is not None and outcome.problem is None and actions.player.current_motion is None
+
+
+def test_a_later_keyframes_direct_way_is_found_before_any_detour_from_one_nearer(
+    robot: RobotModel, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """The head may nod only once the right arm is up. Chosen while the arm rises, through a
+    keyframe half way up, to the top, "nod" is clear directly only from the top, and no detour
+    (43 on the default robot) clears it. The search takes the direct way from the top without
+    trying the detours from half way: ARMAR-6's searches had tried about 90 at each keyframe."""
+    arm, tilt = robot.joint_names.index("right_shoulder_pitch"), robot.joint_names.index("head_tilt")
+
+    def pose(lift: float, nod: float = 0.0) -> np.ndarray:
+        q = robot.rest_pose.copy()
+        q[arm], q[tilt] = lift, nod
+        return q
+
+    rising = Clip.fit("rise", np.array([0.0, 1.0, 2.0]), np.array([pose(0.0), pose(0.6), pose(1.2)]), robot)
+    nodding = Clip.fit("nod", np.array([0.0, 1.0]), np.array([pose(1.2, 0.3), pose(1.2, 0.3)]), robot)
+    real, queries = robot.collisions, [0]
+
+    def nod_into_the_arm(q: np.ndarray) -> list:
+        queries[0] += 1
+        return [*real(q), *([("head", "right_upper_arm", 0.0)] if q[tilt] > 0.05 and q[arm] < 1.1 else [])]
+
+    monkeypatch.setattr(robot, "collisions", nod_into_the_arm)
+    planner, target = RoutePlanner(robot), nodding.state(0.0)
+
+    def searched(start: tuple, leaving: tuple[Playing, float] | None = None) -> tuple:
+        queries[0] = 0
+        return planner.plan(start, target, leaving), queries[0]
+
+    from_now, now_queries = searched(rising.state(0.5))
+    from_half_way, half_way_queries = searched(rising.state(1.0))
+    assert from_now.touching and from_half_way.touching  # neither directly nor round the body
+    found, found_queries = searched(rising.state(0.5), (Playing(rising), 0.5))
+    assert found.touching is None and len(found.legs) == 2
+    stretch, onward = found.legs
+    assert isinstance(stretch, Stretch) and stretch.start + stretch.duration == pytest.approx(2.0)
+    assert isinstance(onward, Transition)
+    assert found_queries < now_queries + half_way_queries  # the detours from half way were not tried
