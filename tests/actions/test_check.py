@@ -7,6 +7,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from masquerade.actions.check import MIDWAY_EVERY
 from masquerade.actions.library import ActionLibrary
 
 from .conftest import run_cli
@@ -19,6 +20,8 @@ def test_actions_check_covers_91_variants_and_every_transition(capsys: pytest.Ca
     assert report["clips"] == 13 and report["variants"] == 91
     assert report["transitions"] > 13 * 12 * 7 * 4  # each whole second of each clip into each other clip
     assert report["violations"] == 0 and report["collisions"] == 0, report["problems"][:5]
+    # every MIDWAY_EVERYth transition is left half way too, for a third motion: all clear, so all are
+    assert report["from_ways"] == -(-report["transitions"] // MIDWAY_EVERY)
     plan = report["plan_ms"]
     assert 0 < plan["median"] <= plan["p95"] <= plan["max"]  # what choosing a motion costs the loop
 

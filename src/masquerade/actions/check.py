@@ -4,7 +4,9 @@ Variants are checked from their analytic derivatives at the control rate and for
 transitions start at each whole second of each variant and go to the start of every other motion
 in the same yaw variant (as the paper's in-betweening does), planned as the player plans them (the
 direct way, or a detour where it touches the body), checked from ruckig's position extrema, its
-states at the control rate and the jerk of successive accelerations, and for self-collision.
+states at the control rate and the jerk of successive accelerations, and for self-collision. A
+person's next reaction can come while the robot is still on its way, and the player plans from
+there too: every `MIDWAY_EVERY`th transition is also left half way, for the start of a third motion.
 """
 
 from __future__ import annotations
@@ -22,6 +24,7 @@ from masquerade.actions.stage import AT_ONCE
 from masquerade.actions.transitions import Playing, Route, RoutePlanner, Transition, route_collisions
 
 TOLERANCE = 1e-6  # relative slack for floating-point rounding at a limit
+MIDWAY_EVERY = 4  # of the transitions, those also left half way (checked the same way)
 
 
 @dataclass(frozen=True)
@@ -34,6 +37,7 @@ class CheckReport:
     repairs: int
     detours: int = 0  # transitions that do not take the direct way (round the body, or later)
     deferred: int = 0  # transitions searched longer than a motion's way gets at once (start plan_lead later)
+    from_ways: int = 0  # transitions planned from half way along one (their problems counted too)
     plan_ms: dict[str, float] = field(default_factory=dict)  # what planning one transition took
     problems: tuple[str, ...] = field(default=())
 
@@ -47,6 +51,7 @@ class CheckReport:
             "repairs": self.repairs,
             "detours": self.detours,
             "deferred": self.deferred,
+            "from_ways": self.from_ways,
             "plan_ms": self.plan_ms,
             "problems": list(self.problems),
         }
@@ -101,30 +106,46 @@ def check_library(library: ActionLibrary, control_rate: float = 100.0) -> CheckR
         problems += [f"{motion}[{index}]: {p}" for p in found]
         problems += [f"{motion}[{index}]: {a} touches {b} at {t:.2f} s" for t, a, b in touching[:1]]
     planner = RoutePlanner(robot, control_rate)
+    names = library.motion_names
+    from_ways = 0
+
+    def checked(name: str, route: Route) -> None:
+        nonlocal violations, collisions
+        found = transition_problems(robot, route, control_rate)
+        touching = route_collisions(robot, route)
+        violations += bool(found)
+        collisions += bool(touching)
+        problems.extend(f"{name}: {p}" for p in found)
+        problems.extend(f"{name}: {a} touches {b} at {t:.2f} s" for t, a, b in touching[:1])
+
     for index in range(len(library.yaw_offsets)):
-        for source in library.motion_names:
+        for source in names:
             clip = library.clip(source, index)
             for second in range(int(clip.duration) + 1):
                 start = clip.state(float(second))
-                for target in library.motion_names:
+                for target in names:
                     if target == source:
                         continue
                     began = time.perf_counter()  # the stage searches as a motion is chosen: its cost
-                    planning = planner.planning(
-                        start, library.clip(target, index).state(0.0), (Playing(clip), second)
-                    )
+                    goal = library.clip(target, index)
+                    planning = planner.planning(start, goal.state(0.0), (Playing(clip), second))
                     deferred += not planning.found_within(AT_ONCE)
                     transition = planning.finish()
                     plan_seconds.append(time.perf_counter() - began)
-                    transitions += 1
                     detours += len(transition.legs) > 1
-                    found = transition_problems(robot, transition, control_rate)
-                    touching = route_collisions(robot, transition)
-                    violations += bool(found)
-                    collisions += bool(touching)
                     name = f"{source}@{second}s->{target}[{index}]"
-                    problems += [f"{name}: {p}" for p in found]
-                    problems += [f"{name}: {a} touches {b} at {t:.2f} s" for t, a, b in touching[:1]]
+                    checked(name, transition)
+                    if transitions % MIDWAY_EVERY == 0 and transition.touching is None:
+                        after = names[(names.index(target) + 1) % len(names)]
+                        at = transition.duration / 2
+                        onward = planner.plan(
+                            transition.state(at),
+                            library.clip(after, index).state(0.0),
+                            (Playing(goal, transition), at),
+                        )
+                        from_ways += 1
+                        checked(f"{name}@{at:.2f}s->{after}", onward)
+                    transitions += 1
     return CheckReport(
         clips=len(library.clips),
         variants=len(library.variants),
@@ -134,6 +155,7 @@ def check_library(library: ActionLibrary, control_rate: float = 100.0) -> CheckR
         repairs=len(library.repairs),
         detours=detours,
         deferred=deferred,
+        from_ways=from_ways,
         plan_ms=_milliseconds(plan_seconds),
         problems=tuple(problems),
     )

@@ -145,7 +145,8 @@ def check(
     rate: Annotated[float, typer.Option(help="Control rate (Hz) the checks sample at.")] = 100.0,
     as_json: JsonFlag = False,
 ) -> None:
-    """Check every clip × yaw variant and every transition (each whole second into each other clip)."""
+    """Check every clip × yaw variant and every transition (each whole second into each other clip,
+    some also from half way into a third)."""
     from masquerade.actions.check import check_library
     from masquerade.actions.library import load_library
 
@@ -165,6 +166,7 @@ def check(
             "repairs",
             "detours",
             "deferred",
+            "from_ways",
         ):
             typer.echo(f"{key}: {summary[key]}")
         plan = report.plan_ms
