@@ -24,10 +24,10 @@ stops at its poses; the first way clear of the body is taken. Where every way ou
 touches (two hands closing fast: braking carries them on), what plays is played on and left later
 instead, where it has slowed or turned: the motion playing at one of its next keyframes, or a way
 to a motion still under way where it stops or arrives (then at the motion's keyframes), the direct
-way from any of them before a detour from one. Planning
-and checking happen from the player's own commanded state at the instant the way starts, so the
-robot never starts on a way that has not been checked; the search (`Planning`) can run a collision
-query at a time in the control loop's spare time before then.
+way from any of them before a detour from one. Planning and checking happen from the player's own
+commanded state at the instant the way starts, so the robot never starts on a way that has not been
+checked; the search (`Planning`) can run a collision query at a time in the control loop's spare
+time before then.
 """
 
 from __future__ import annotations
