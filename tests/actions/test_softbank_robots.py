@@ -117,6 +117,39 @@ def test_a_way_found_clear_is_clear_on_the_samples_the_check_takes(configs: dict
     assert stretched > 0  # the case is there
 
 
+@pytest.mark.parametrize("name", ["nao", "pepper"])
+def test_a_way_left_half_way_is_not_refused_for_what_plays_anyway(
+    configs: dict[str, Path], name: str
+) -> None:
+    """A motion chosen while the arms are still on their way to another: a way from there that plays
+    the way under way on is checked from where it leaves it, as that part plays whether the new way
+    is taken or not. Sampled from the new way's start, at other instants than the way under way was,
+    it came nearer NAO's and Pepper's bodies than the margin (their arms move at up to 7.5 rad/s),
+    and `actions check` found 28 and 21 motions refused so."""
+    lib = library(configs, name)
+    robot, names = lib.robot, lib.motion_names
+    planner = RoutePlanner(robot)
+    grazed_in_what_plays = 0
+    for source in names:
+        clip = lib.clip(source, 0)
+        for second in range(int(clip.duration) + 1):
+            for target in names:
+                if target == source:
+                    continue
+                goal = lib.clip(target, 0)
+                way = planner.plan(clip.state(float(second)), goal.state(0.0), (Playing(clip), second))
+                if way.touching is not None or way.duration == 0.0:
+                    continue
+                after, at = names[(names.index(target) + 1) % len(names)], way.duration / 2
+                onward = planner.plan(way.state(at), lib.clip(after, 0).state(0.0), (Playing(goal, way), at))
+                stretch = onward.legs[0]
+                if onward.touching is None and isinstance(stretch, Stretch):
+                    assert route_collisions(robot, onward) == []
+                    samples = np.arange(1.0, stretch.duration * 10) / 10  # at the check's 10 Hz
+                    grazed_in_what_plays += any(robot.collisions(onward.state(t)[0]) for t in samples)
+    assert grazed_in_what_plays > 0  # taken now; refused before
+
+
 def test_nao_folds_its_thick_arms_apart(configs: dict[str, Path]) -> None:
     """NAO's hands are a fifth of its arm length thick: crossed at a person's spacing, its forearms
     touched, and a crossed hand only came forward to clear; crossed hands now part in height. Its

@@ -232,8 +232,15 @@ def route_collisions(robot: RobotModel, route: Route | Transition) -> list[tuple
 
 
 def _collision_times(route: Route | Transition) -> list[float]:
-    """The samples a way is checked at (the ends are a clip's or the rest pose)."""
-    return [float(t) for t in np.arange(1.0, route.duration * COLLISION_RATE) / COLLISION_RATE]
+    """The samples a way is checked at: from where it leaves what plays to before its end (the end
+    is a clip's or the rest pose). A way's first stretch, what plays played on, plays whether the
+    way is taken or not and was checked where it was planned: sampled again at other instants, the
+    way NAO's and Pepper's arms were on came nearer their bodies than the margin between its own
+    samples, and every way from half along it was refused."""
+    first = route.legs[0] if isinstance(route, Route) else None
+    leaves = first.duration if isinstance(first, Stretch) else 0.0
+    times = np.arange(1.0, route.duration * COLLISION_RATE) / COLLISION_RATE
+    return [float(t) for t in times if t > leaves]
 
 
 def _first_touch(robot: RobotModel, route: Route) -> Search[tuple[float, str, str] | None]:
